@@ -1,0 +1,1 @@
+"""PDDL and PPDDL domain files read by homekb.planning (data, not code)."""

@@ -1,0 +1,1 @@
+"""Plan execution on a simulated mobile manipulator (pybullet)."""

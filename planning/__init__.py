@@ -1,0 +1,1 @@
+"""Task planning from the knowledge base (PDDL generation, solving, policies)."""
