@@ -35,6 +35,7 @@ def run(kb: KnowledgeBase, text: str, bindings: Mapping[str, Node] | None = None
     """
     if not text or not text.strip():
         raise QueryError("empty SPARQL query")
+    kb.refresh()
     try:
         return kb.dataset.query(text, initNs=PREFIXES, initBindings=dict(bindings or {}))
     except Exception as exc:  # pyparsing and rdflib raise several types

@@ -109,6 +109,7 @@ class KnowledgeBase:
         self.derived: Graph = self.dataset.graph(DERIVED_GRAPH)
         self.changes = ChangeLog()
         self._listeners: list[Listener] = []
+        self._refreshers: list[Callable[[], None]] = []
         self._clock = 0.0
         self.sources: list[str] = []
         self.warnings: list[str] = []
@@ -143,6 +144,19 @@ class KnowledgeBase:
     def subscribe(self, listener: Listener) -> None:
         """Call ``listener`` with every change from now on, as it happens."""
         self._listeners.append(listener)
+
+    def add_refresher(self, refresher: Callable[[], None]) -> None:
+        """Run ``refresher`` whenever :meth:`refresh` is called (before every query).
+
+        Lazy derived data (the computed spatial relations) registers here, so that
+        it is brought up to date once per query rather than once per write.
+        """
+        self._refreshers.append(refresher)
+
+    def refresh(self) -> None:
+        """Bring every lazily derived fact up to date with the asserted ones."""
+        for refresher in self._refreshers:
+            refresher()
 
     def _record(self, change: Change) -> None:
         self.changes.append(change)
