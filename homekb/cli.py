@@ -1,0 +1,267 @@
+"""The ``homekb`` command line: parses arguments and dispatches to the library.
+
+Every command prints readable text by default and JSON with ``--json``. Errors
+the user can fix (a malformed map, an unknown term, a query syntax error) are
+printed as one line on stderr with exit status 2, never as a traceback.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from collections.abc import Callable, Sequence
+from typing import Any
+
+from homekb import __version__
+from homekb.kb.errors import HomekbError
+
+MAP_HELP = ("a map to load: a built-in name (demo), a homekb home file (.yaml), a KnowRob "
+            "OWL map (.owl) or a saved KB (.trig); repeat to load several together "
+            "(default: demo)")
+
+EXAMPLES = """\
+examples:
+  homekb info --map demo
+  homekb query --prolog "object_dimensions(knowrob:'Drawer13', D, W, H)"
+  homekb query --sparql "SELECT ?o WHERE { knowrob:Dishwasher37 knowrob:properPhysicalParts ?o }" \\
+      --map ../shared/data/knowrob/ccrl2_semantic_map.owl
+  homekb check --map demo
+  homekb export --map demo --format turtle -o demo.ttl
+"""
+
+
+def _add_map_options(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--map", "-m", dest="maps", action="append", metavar="M", help=MAP_HELP)
+    parser.add_argument("--knowrob-owl", metavar="FILE",
+                        help="use this KnowRob OWL file for KnowRob's vocabulary instead of "
+                             "homekb's own definitions of it (never fetched from the network)")
+
+
+def _add_json(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--json", action="store_true", help="print JSON for programs")
+
+
+def build_parser() -> argparse.ArgumentParser:
+    """The argument parser of the ``homekb`` command, with every subcommand."""
+    parser = argparse.ArgumentParser(
+        prog="homekb", formatter_class=argparse.RawDescriptionHelpFormatter,
+        description="A KnowRob-style knowledge base and task planner for household robots.",
+        epilog=EXAMPLES)
+    parser.add_argument("--version", action="version", version=f"homekb {__version__}")
+    commands = parser.add_subparsers(dest="command", metavar="COMMAND", required=True)
+
+    query = commands.add_parser(
+        "query", help="ask the KB in KnowRob-style Prolog or in SPARQL",
+        description="Ask the KB a question. Prolog queries see KnowRob's predicates "
+                    "(rdf_has/3, rdf_triple/3, rdfs_subproperty_of/2, owl_individual_of/2, "
+                    "object_dimensions/4, map_root_objects/2, ...) with the knowrob: and "
+                    "homekb: prefixes registered. SPARQL queries have the prefixes knowrob:, "
+                    "homekb:, rdf:, rdfs:, owl:, xsd:, skos: predefined; the default graph "
+                    "is the union of ontology, map and derived facts.")
+    language = query.add_mutually_exclusive_group(required=True)
+    language.add_argument("--prolog", metavar="QUERY", help="a Prolog goal, e.g. "
+                          "\"rdf_has(knowrob:'Drawer13', knowrob:openingTrajectory, T)\"")
+    language.add_argument("--sparql", metavar="QUERY", help="a SPARQL 1.1 query")
+    query.add_argument("--limit", type=int, default=None, metavar="N",
+                       help="stop after N Prolog solutions (default: all)")
+    _add_map_options(query)
+    _add_json(query)
+    query.set_defaults(handler=_cmd_query)
+
+    info = commands.add_parser("info", help="counts of classes, individuals and triples",
+                               description="Show what the loaded KB holds: counts of classes, "
+                                           "individuals and triples per graph, and each map's "
+                                           "root objects.")
+    _add_map_options(info)
+    _add_json(info)
+    info.set_defaults(handler=_cmd_info)
+
+    check = commands.add_parser(
+        "check", help="check ontology and map for consistency (HermiT)",
+        description="Run the HermiT reasoner (through owlready2) over the ontology and the "
+                    "map: report consistency, the individuals at fault, and inferred types. "
+                    "Exit status 1 when inconsistent.")
+    _add_map_options(check)
+    _add_json(check)
+    check.set_defaults(handler=_cmd_check)
+
+    export = commands.add_parser("export", help="write the KB as Turtle or RDF/XML",
+                                 description="Export the loaded map (and derived facts) as "
+                                             "Turtle or RDF/XML.")
+    _add_map_options(export)
+    export.add_argument("--format", "-f", choices=["turtle", "xml"], default="turtle")
+    export.add_argument("--output", "-o", metavar="FILE", required=True, help="file to write")
+    export.add_argument("--with-ontology", action="store_true",
+                        help="include the ontology (TBox) in the export")
+    _add_json(export)
+    export.set_defaults(handler=_cmd_export)
+    return parser
+
+
+def _open(args: argparse.Namespace):
+    from homekb.kb.maps import open_kb
+
+    kb = open_kb(args.maps or ["demo"], knowrob_owl=args.knowrob_owl)
+    for warning in kb.warnings:
+        print(f"warning: {warning}", file=sys.stderr)
+    return kb
+
+
+def _emit(args: argparse.Namespace, data: Any, text: Callable[[], str]) -> None:
+    if args.json:
+        print(json.dumps(data, indent=2, default=str))
+    else:
+        print(text())
+
+
+def _cmd_query(args: argparse.Namespace) -> int:
+    kb = _open(args)
+    if args.prolog is not None:
+        from homekb.kb.prolog import prolog_query
+
+        solutions = prolog_query(kb, args.prolog, limit=args.limit)
+        _emit(args, solutions, lambda: _format_solutions(solutions))
+        return 0 if solutions else 1
+    from homekb.kb import sparql
+
+    result = sparql.run(kb, args.sparql)
+    if result.type in ("CONSTRUCT", "DESCRIBE"):
+        print(sparql.graph_text(result, "json-ld" if args.json else "turtle"))
+        return 0
+    table = sparql.to_json(result)
+    _emit(args, table, lambda: _format_sparql(table))
+    return 0
+
+
+def _format_value(value: Any) -> str:
+    from homekb.kb.namespaces import short
+
+    if isinstance(value, list):
+        return "[" + ", ".join(_format_value(v) for v in value) + "]"
+    if isinstance(value, str) and value.startswith(("http://", "https://")):
+        return short(value)
+    if isinstance(value, str):
+        return repr(value)
+    return str(value)
+
+
+def _format_solutions(solutions: list[dict[str, Any]]) -> str:
+    if not solutions:
+        return "false."
+    lines = []
+    for solution in solutions:
+        if not solution:
+            lines.append("true.")
+            continue
+        lines.append(",\n".join(f"{name} = {_format_value(value)}"
+                                for name, value in solution.items()) + " ;")
+    lines[-1] = lines[-1].rstrip(" ;") + "."
+    return "\n".join(lines)
+
+
+def _format_sparql(table: dict[str, Any]) -> str:
+    from homekb.kb.namespaces import short
+
+    if "boolean" in table:
+        return "yes" if table["boolean"] else "no"
+    names = table["head"]["vars"]
+    rows = []
+    for binding in table["results"]["bindings"]:
+        row = []
+        for name in names:
+            cell = binding.get(name)
+            if cell is None:
+                row.append("")
+            elif cell["type"] == "uri":
+                row.append(short(cell["value"]))
+            else:
+                row.append(cell["value"])
+        rows.append(row)
+    widths = [max([len(n) + 1] + [len(r[i]) for r in rows]) for i, n in enumerate(names)]
+    header = "  ".join(f"?{n}".ljust(w) for n, w in zip(names, widths, strict=True))
+    body = ["  ".join(c.ljust(w) for c, w in zip(r, widths, strict=True)) for r in rows]
+    return "\n".join([header, *body, f"({len(rows)} row{'s' if len(rows) != 1 else ''})"])
+
+
+def _cmd_info(args: argparse.Namespace) -> int:
+    from homekb.kb.summary import summarize
+
+    kb = _open(args)
+    summary = summarize(kb)
+
+    def text() -> str:
+        from homekb.kb.namespaces import short
+
+        lines = [f"sources: {', '.join(summary['sources']) or '(none)'}",
+                 f"classes: {summary['classes']}",
+                 f"individuals: {summary['individuals']}",
+                 "triples: " + ", ".join(f"{k} {v}" for k, v in summary["triples"].items())]
+        for entry in summary["maps"]:
+            roots = entry["root_objects"]
+            lines.append(f"map {short(entry['map'])}: {len(roots)} root objects")
+            lines.extend(f"  {short(r)}" for r in roots)
+        return "\n".join(lines)
+
+    _emit(args, summary, text)
+    return 0
+
+
+def _cmd_check(args: argparse.Namespace) -> int:
+    from dataclasses import asdict
+
+    from homekb.kb.owlcheck import check
+
+    kb = _open(args)
+    report = check(kb)
+    data = asdict(report)
+
+    def text() -> str:
+        from homekb.kb.namespaces import short
+
+        verdict = "consistent" if report.consistent else "INCONSISTENT"
+        lines = [f"{verdict} ({report.seconds:.1f} s, HermiT)"]
+        if report.inconsistent_individuals:
+            lines.append("individuals at fault: "
+                         + ", ".join(short(i) for i in report.inconsistent_individuals))
+        if report.unsatisfiable_classes:
+            lines.append("unsatisfiable classes: "
+                         + ", ".join(short(c) for c in report.unsatisfiable_classes))
+        inferred = report.inferred_types
+        if inferred:
+            lines.append(f"inferred types for {len(inferred)} individuals, e.g.:")
+            for individual in sorted(inferred)[:10]:
+                lines.append(f"  {short(individual)}: "
+                             + ", ".join(short(c) for c in inferred[individual]))
+        lines.extend(report.messages)
+        return "\n".join(lines)
+
+    _emit(args, data, text)
+    return 0 if report.consistent else 1
+
+
+def _cmd_export(args: argparse.Namespace) -> int:
+    from homekb.kb.export import export
+
+    kb = _open(args)
+    path = export(kb, args.output, args.format, with_ontology=args.with_ontology)
+    _emit(args, {"file": str(path), "format": args.format},
+          lambda: f"wrote {path} ({args.format})")
+    return 0
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Run the ``homekb`` command; return its exit status."""
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    try:
+        return args.handler(args)
+    except HomekbError as exc:
+        print(f"homekb {args.command}: error: {exc}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        return 130
+
+
+if __name__ == "__main__":
+    sys.exit(main())
