@@ -96,6 +96,33 @@ def build_parser() -> argparse.ArgumentParser:
                         help="include the ontology (TBox) in the export")
     _add_json(export)
     export.set_defaults(handler=_cmd_export)
+
+    verify = commands.add_parser(
+        "verify", help="check whether objects are where they belong",
+        description="For each object: where it is (computed in/on relations), where it "
+                    "belongs (storage places with the reason class), a verdict (correct, "
+                    "misplaced, no-rule) and, for misplaced ones, storage places in the map "
+                    "that it fits into, nearest first. Exit status 1 when any is misplaced.")
+    verify.add_argument("objects", nargs="*", metavar="OBJECT",
+                        help="objects to verify (default: every movable object)")
+    _add_map_options(verify)
+    _add_json(verify)
+    verify.set_defaults(handler=_cmd_verify)
+
+    place = commands.add_parser(
+        "place-at", help="interpret releasing an object at a pointed-at spot",
+        description="Describe the target of a release point qualitatively (in Drawer13, "
+                    "on CounterTop205), check it against the storage knowledge (warning "
+                    "when it is not a storage place for the object), check the fit, and "
+                    "derive the steps: open the container (front, handle, trajectory), "
+                    "place, close. The JSON output is a task the planner takes as a goal.")
+    place.add_argument("object", metavar="OBJECT")
+    for axis in "XYZ":
+        place.add_argument(axis.lower(), type=float, metavar=axis,
+                           help=f"release point {axis} in the map frame (metres)")
+    _add_map_options(place)
+    _add_json(place)
+    place.set_defaults(handler=_cmd_place_at)
     return parser
 
 
@@ -247,6 +274,71 @@ def _cmd_export(args: argparse.Namespace) -> int:
     path = export(kb, args.output, args.format, with_ontology=args.with_ontology)
     _emit(args, {"file": str(path), "format": args.format},
           lambda: f"wrote {path} ({args.format})")
+    return 0
+
+
+def _cmd_verify(args: argparse.Namespace) -> int:
+    from dataclasses import asdict
+
+    from homekb.kb.names import resolve
+    from homekb.kb.namespaces import short
+    from homekb.kb.verify import MISPLACED, movable_objects, verify
+
+    kb = _open(args)
+    targets = [resolve(kb, name) for name in args.objects] or movable_objects(kb)
+    verdicts = [verify(kb, obj) for obj in targets]
+
+    def text() -> str:
+        lines = []
+        for v in verdicts:
+            lines.append(f"{short(v.object)}: {v.verdict} - {v.message}")
+            if v.belongs:
+                lines.append("  belongs in: " + ", ".join(
+                    f"{short(b['place'])} (as {short(b['reason'])})" for b in v.belongs))
+            for s in v.suggestions[:3]:
+                lines.append(f"  suggest: {short(s['place'])} ({s['distance']:.2f} m away)")
+            if v.verdict == MISPLACED and not v.suggestions:
+                lines.append("  no storage place in this map fits it")
+        return "\n".join(lines) or "no objects to verify"
+
+    _emit(args, [asdict(v) for v in verdicts], text)
+    return 1 if any(v.verdict == MISPLACED for v in verdicts) else 0
+
+
+def _cmd_place_at(args: argparse.Namespace) -> int:
+    from homekb.kb.names import resolve
+    from homekb.kb.namespaces import short
+    from homekb.kb.place_at import place_at
+
+    kb = _open(args)
+    task = place_at(kb, resolve(kb, args.object), (args.x, args.y, args.z))
+
+    def text() -> str:
+        lines = [f"{short(str(task.object))} -> {task.description}"]
+        if task.storage_ok:
+            lines.append("storage: fine (" + ", ".join(short(r) for r in task.storage_reasons)
+                         + ")")
+        lines.extend(f"warning: {w}" for w in task.warnings)
+        for number, step in enumerate(task.steps, 1):
+            detail = {k: v for k, v in step.items() if k != "action" and v not in (None, [])}
+            if step["action"] == "open":
+                what = short(step["front"] or step["container"])
+                extra = f", handle {short(step['handle'])}" if step.get("handle") else ""
+                points = step.get("trajectory_points") or []
+                how = (f"along {len(points)} recorded trajectory points" if points else
+                       f"{step['kind']} joint {short(step['joint'])} to "
+                       f"{step['limits'][1]:g}")
+                lines.append(f"{number}. open {short(step['container'])}: pull {what}{extra} "
+                             f"{how}")
+            elif step["action"] == "close":
+                lines.append(f"{number}. close {short(step['container'])}")
+            else:
+                target = detail.get("container") or detail.get("surface")
+                lines.append(f"{number}. {step['action']} {short(step['object'])} "
+                             f"{short(target)}")
+        return "\n".join(lines)
+
+    _emit(args, task.to_dict(), text)
     return 0
 
 

@@ -294,6 +294,10 @@ class SpatialRelations:
         b = self._boxes
         return spatial.Box(b.centers[row].copy(), b.rotations[row].copy(), b.halves[row].copy())
 
+    def is_container(self, obj: URIRef) -> bool:
+        """Whether ``obj`` is an individual of a container class."""
+        return bool(self._containers([obj])[0])
+
     def objects(self) -> list[URIRef]:
         """The objects that take part in spatial relations."""
         self.refresh()

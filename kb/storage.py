@@ -1,0 +1,90 @@
+"""Storage places: which places an object belongs in, as KnowRob defines it.
+
+A place St is a storage place for an object (or class) Obj because of a class
+Reason when some class of St carries the restriction
+``typePrimaryFunction-StoragePlaceFor some Reason`` (Reason may be a union, whose
+members then each count) and Obj is an individual, or a subclass, of Reason.
+The rule is one SPARQL query over the KB, with values passed as bindings; the
+Prolog predicates ``storagePlaceFor/2`` and ``storagePlaceForBecause/3`` implement
+the same rule over the mirror, and the tests check that both agree.
+
+>>> from homekb.kb.store import KnowledgeBase
+>>> from homekb.kb.namespaces import KNOWROB
+>>> from rdflib import RDF
+>>> kb = KnowledgeBase()
+>>> _ = kb.tell(KNOWROB.Dishwasher1, RDF.type, KNOWROB.Dishwasher)
+>>> _ = kb.tell(KNOWROB.Cup1, RDF.type, KNOWROB.Cup)
+>>> [str(r).split('#')[1] for r in storage_reasons(kb, KNOWROB.Dishwasher1, KNOWROB.Cup1)]
+['FoodVessel']
+"""
+
+from __future__ import annotations
+
+from rdflib import OWL, RDF, RDFS, URIRef
+
+from homekb.kb import sparql
+from homekb.kb.namespaces import KNOWROB
+from homekb.kb.store import KnowledgeBase
+
+STORAGE_PROPERTY = KNOWROB["typePrimaryFunction-StoragePlaceFor"]
+
+# ?place's classes carry a storage restriction whose filler (or a union member of
+# it) is ?reason. Public so that users can run or adapt it.
+STORAGE_RULE_SPARQL = """
+SELECT DISTINCT ?place ?reason WHERE {
+  ?place a/rdfs:subClassOf* ?placeClass .
+  ?placeClass rdfs:subClassOf ?restriction .
+  ?restriction owl:onProperty knowrob:typePrimaryFunction-StoragePlaceFor ;
+               owl:someValuesFrom ?filler .
+  { ?filler owl:unionOf/rdf:rest*/rdf:first ?reason }
+  UNION
+  { FILTER(isIRI(?filler)) BIND(?filler AS ?reason) }
+  { ?object a/rdfs:subClassOf* ?reason } UNION { ?object rdfs:subClassOf* ?reason }
+}
+"""
+
+
+def storage_reasons(kb: KnowledgeBase, place: URIRef, obj: URIRef) -> list[URIRef]:
+    """The classes because of which ``place`` is a storage place for ``obj``.
+
+    ``obj`` may be an individual or a class; the answer is empty when ``place``
+    is no storage place for it.
+    """
+    rows = sparql.select(kb, STORAGE_RULE_SPARQL, {"place": place, "object": obj})
+    return sorted({row.reason for row in rows}, key=str)
+
+
+def storage_places(kb: KnowledgeBase, obj: URIRef) -> list[tuple[URIRef, URIRef]]:
+    """Every individual that is a storage place for ``obj``, with the reason: (place, class)."""
+    rows = sparql.select(kb, STORAGE_RULE_SPARQL, {"object": obj})
+    return sorted({(row.place, row.reason) for row in rows if isinstance(row.place, URIRef)},
+                  key=lambda pair: (str(pair[0]), str(pair[1])))
+
+
+def storage_classes_for(kb: KnowledgeBase, obj: URIRef) -> list[tuple[URIRef, URIRef]]:
+    """Classes of storage place that ``obj`` belongs in, with the reason: (class, reason).
+
+    Unlike :func:`storage_places` this does not need the map to have such a place.
+    """
+    query = """
+    SELECT DISTINCT ?placeClass ?reason WHERE {
+      ?placeClass rdfs:subClassOf ?restriction .
+      ?restriction owl:onProperty knowrob:typePrimaryFunction-StoragePlaceFor ;
+                   owl:someValuesFrom ?filler .
+      { ?filler owl:unionOf/rdf:rest*/rdf:first ?reason }
+      UNION
+      { FILTER(isIRI(?filler)) BIND(?filler AS ?reason) }
+      { ?object a/rdfs:subClassOf* ?reason } UNION { ?object rdfs:subClassOf* ?reason }
+      FILTER(isIRI(?placeClass))
+    }
+    """
+    rows = sparql.select(kb, query, {"object": obj})
+    return sorted({(row.placeClass, row.reason) for row in rows},
+                  key=lambda pair: (str(pair[0]), str(pair[1])))
+
+
+def is_class(kb: KnowledgeBase, term: URIRef) -> bool:
+    """Whether ``term`` is declared as a class in the KB."""
+    return ((term, RDF.type, OWL.Class) in kb.dataset
+            or (term, RDF.type, RDFS.Class) in kb.dataset
+            or (term, RDFS.subClassOf, None) in kb.dataset)

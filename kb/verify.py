@@ -1,0 +1,125 @@
+"""Placement verification: is each object where it belongs? (``homekb verify``)
+
+For an object: where it is (its computed in/on relations), where it belongs (the
+storage places for it, with the reason class), and a verdict:
+
+* ``correct``: it is in a storage place for it (or on one that is an open surface,
+  such as a shelf; also when it is in a part of such a place);
+* ``misplaced``: a storage rule covers it, but it is in none of its storage places;
+  then the suggestions are storage places of the map that it fits into, nearest
+  first;
+* ``no-rule``: no storage axiom covers its class.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+from rdflib import RDF, URIRef
+
+from homekb.kb.computables import IN, ON, relations_of
+from homekb.kb.fit import fits, object_size
+from homekb.kb.namespaces import KNOWROB, local_name
+from homekb.kb.storage import storage_classes_for, storage_places
+from homekb.kb.store import KnowledgeBase
+
+CORRECT, MISPLACED, NO_RULE = "correct", "misplaced", "no-rule"
+
+
+@dataclass
+class Verdict:
+    """The verification of one object."""
+
+    object: str
+    types: list[str]
+    located: list[dict] = field(default_factory=list)
+    belongs: list[dict] = field(default_factory=list)
+    verdict: str = NO_RULE
+    suggestions: list[dict] = field(default_factory=list)
+    message: str = ""
+
+
+def wholes(kb: KnowledgeBase, part: URIRef) -> list[URIRef]:
+    """What ``part`` is a part of, transitively (a drawer's cupboard)."""
+    found: list[URIRef] = []
+    frontier = [part]
+    while frontier:
+        current = frontier.pop()
+        for whole in kb.dataset.subjects(KNOWROB.properPhysicalParts, current):
+            if isinstance(whole, URIRef) and whole not in found:
+                found.append(whole)
+                frontier.append(whole)
+    return found
+
+
+def movable_objects(kb: KnowledgeBase) -> list[URIRef]:
+    """Objects that verification looks at by default: sized, posed things that are in or on
+    something, or that a storage rule covers, and are not parts of furniture."""
+    relations = relations_of(kb)
+    relations.refresh()
+    parts = set(kb.dataset.objects(None, KNOWROB.properPhysicalParts))
+    result = []
+    for obj in relations.objects():
+        if obj in parts or relations.is_container(obj):
+            continue
+        located = (obj, IN, None) in kb.derived or (obj, ON, None) in kb.derived
+        if located or storage_classes_for(kb, obj):
+            result.append(obj)
+    return result
+
+
+def _distance(kb: KnowledgeBase, a: URIRef, b: URIRef) -> float:
+    pa, pb = kb.pose(a), kb.pose(b)
+    if pa is None or pb is None:
+        return float("inf")
+    return float(np.linalg.norm(pa[:3, 3] - pb[:3, 3]))
+
+
+def verify(kb: KnowledgeBase, obj: URIRef) -> Verdict:
+    """Verify one object's placement against the storage knowledge."""
+    relations = relations_of(kb)
+    relations.refresh()
+    types = sorted(str(t) for t in kb.dataset.objects(obj, RDF.type))
+    verdict = Verdict(str(obj), types)
+    containers = sorted(kb.derived.objects(obj, IN), key=str)
+    supports = sorted(kb.derived.objects(obj, ON), key=str)
+    verdict.located = ([{"relation": "in", "place": str(c)} for c in containers]
+                       + [{"relation": "on", "place": str(s)} for s in supports])
+    places = storage_places(kb, obj)
+    classes = storage_classes_for(kb, obj)
+    verdict.belongs = [{"place": str(p), "reason": str(r)} for p, r in places]
+    if not classes:
+        verdict.verdict = NO_RULE
+        verdict.message = f"no storage rule covers {local_name(str(obj))}"
+        return verdict
+    allowed = {p for p, _ in places}
+    where = set(containers)
+    for c in containers:
+        where.update(wholes(kb, c))
+    for s in supports:
+        if not relations.is_container(s):
+            where.add(s)
+            where.update(wholes(kb, s))
+    good = sorted(where & allowed, key=str)
+    name = local_name(str(obj))
+    if good:
+        verdict.verdict = CORRECT
+        verdict.message = f"{name} is in its storage place {local_name(str(good[0]))}"
+        return verdict
+    verdict.verdict = MISPLACED
+    kinds = ", ".join(sorted({local_name(str(c)) for c, _ in classes}))
+    here = ", ".join(f"{e['relation']} {local_name(e['place'])}" for e in verdict.located)
+    verdict.message = f"{name} is {here or 'nowhere known'}, but belongs in a {kinds}"
+    if object_size(kb, obj) is None:
+        return verdict
+    for place in sorted(allowed, key=lambda p: (_distance(kb, obj, p), str(p))):
+        if object_size(kb, place) is None:
+            continue
+        answer = fits(kb, obj, place)
+        if answer.fits:
+            verdict.suggestions.append({"place": str(place),
+                                        "distance": round(_distance(kb, obj, place), 3),
+                                        "reason": next(str(r) for p, r in places if p == place),
+                                        "fit": answer.reason})
+    return verdict
