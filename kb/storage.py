@@ -36,9 +36,8 @@ SELECT DISTINCT ?place ?reason WHERE {
   ?placeClass rdfs:subClassOf ?restriction .
   ?restriction owl:onProperty knowrob:typePrimaryFunction-StoragePlaceFor ;
                owl:someValuesFrom ?filler .
-  { ?filler owl:unionOf/rdf:rest*/rdf:first ?reason }
-  UNION
-  { FILTER(isIRI(?filler)) BIND(?filler AS ?reason) }
+  ?filler (owl:unionOf/rdf:rest*/rdf:first)? ?reason .
+  FILTER(isIRI(?reason))
   { ?object a/rdfs:subClassOf* ?reason } UNION { ?object rdfs:subClassOf* ?reason }
 }
 """
@@ -71,9 +70,8 @@ def storage_classes_for(kb: KnowledgeBase, obj: URIRef) -> list[tuple[URIRef, UR
       ?placeClass rdfs:subClassOf ?restriction .
       ?restriction owl:onProperty knowrob:typePrimaryFunction-StoragePlaceFor ;
                    owl:someValuesFrom ?filler .
-      { ?filler owl:unionOf/rdf:rest*/rdf:first ?reason }
-      UNION
-      { FILTER(isIRI(?filler)) BIND(?filler AS ?reason) }
+      ?filler (owl:unionOf/rdf:rest*/rdf:first)? ?reason .
+      FILTER(isIRI(?reason))
       { ?object a/rdfs:subClassOf* ?reason } UNION { ?object rdfs:subClassOf* ?reason }
       FILTER(isIRI(?placeClass))
     }
