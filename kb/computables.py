@@ -39,6 +39,9 @@ CONTAINER_CLASSES = (KNOWROB.Container, KNOWROB.ContainerArtifact, KNOWROB["Box-
 # How far apart two boxes' bounds may be and still stand in a topological relation.
 _MARGIN = max(spatial.CONTAINMENT_SLACK, spatial.ON_TOLERANCE) + 1e-6
 
+#: Supports whose tops differ by less than this count as equally high (metres).
+SUPPORT_TIE = 0.01
+
 _POSE_PREDICATES = {KNOWROB.objectActedOn, KNOWROB.eventOccursAt, KNOWROB.startTime}
 
 
@@ -122,11 +125,17 @@ class SpatialRelations:
             self._set_box(obj, self._read_box(obj))
         rows = np.array([self._row[o] for o in dirty if o in self._row], dtype=int)
         wanted: set[tuple[Node, Node, Node]] = set()
+        touched = set(dirty)
         if len(rows):
+            # Neighbours too: whether a neighbour rests *directly* on something
+            # depends on all of its supports, one of which may be a dirty object.
+            first, second = self._candidate_pairs(rows)
+            rows = np.unique(np.concatenate([rows, second]))
+            touched.update(self._ids[r] for r in rows)
             first, second = self._candidate_pairs(rows)
             wanted = self._relations(first, second)
         existing = set()
-        for obj in dirty:
+        for obj in touched:
             for predicate in TOPOLOGICAL:
                 existing.update(self.kb.derived.triples((obj, predicate, None)))
                 existing.update(self.kb.derived.triples((None, predicate, obj)))
@@ -175,6 +184,7 @@ class SpatialRelations:
         inside[containers] = spatial.inside_pairs(boxes, first[containers], second[containers])
         centered = spatial.in_center_pairs(boxes, first, second) & containers
         on = spatial.on_pairs(boxes, first, second)
+        on &= _directly_on(boxes, first, second, on)
         for mask, predicate in ((inside, IN), (centered, CENTER), (on, ON)):
             for a, b in zip(first[mask], second[mask], strict=True):
                 found.add((ids[a], predicate, ids[b]))
@@ -302,6 +312,22 @@ class SpatialRelations:
         """The objects that take part in spatial relations."""
         self.refresh()
         return list(self._ids)
+
+
+def _directly_on(boxes: spatial.Boxes, upper: np.ndarray, lower: np.ndarray,
+                 on: np.ndarray) -> np.ndarray:
+    """Keep, for each upper object, only its highest supports (within ``SUPPORT_TIE``).
+
+    A cup on a 2 cm counter top also touches, within the contact tolerance, the
+    cupboard under the counter; it rests on the counter top only.
+    """
+    keep = on.copy()
+    highest: dict[int, float] = {}
+    for a, b in zip(upper[on], lower[on], strict=True):
+        highest[a] = max(highest.get(a, -np.inf), boxes.tops[b])
+    for k in np.flatnonzero(on):
+        keep[k] = boxes.tops[lower[k]] >= highest[upper[k]] - SUPPORT_TIE
+    return keep
 
 
 def relations_of(kb: KnowledgeBase) -> SpatialRelations:

@@ -18,9 +18,9 @@ from dataclasses import dataclass, field
 import numpy as np
 from rdflib import RDF, URIRef
 
-from homekb.kb.computables import IN, ON, relations_of
+from homekb.kb.computables import IN, ON, relations_of, subclasses
 from homekb.kb.fit import fits, object_size
-from homekb.kb.namespaces import KNOWROB, local_name
+from homekb.kb.namespaces import HOMEKB, KNOWROB, local_name
 from homekb.kb.storage import storage_classes_for, storage_places
 from homekb.kb.store import KnowledgeBase
 
@@ -54,19 +54,15 @@ def wholes(kb: KnowledgeBase, part: URIRef) -> list[URIRef]:
 
 
 def movable_objects(kb: KnowledgeBase) -> list[URIRef]:
-    """Objects that verification looks at by default: sized, posed things that are in or on
-    something, or that a storage rule covers, and are not parts of furniture."""
+    """The objects verification looks at by default: every individual of an everyday
+    object class (``homekb:EverydayObject`` and its subclasses) that has a size and a
+    pose and is not a part of something."""
     relations = relations_of(kb)
     relations.refresh()
+    everyday = subclasses(kb, [HOMEKB.EverydayObject])
     parts = set(kb.dataset.objects(None, KNOWROB.properPhysicalParts))
-    result = []
-    for obj in relations.objects():
-        if obj in parts or relations.is_container(obj):
-            continue
-        located = (obj, IN, None) in kb.derived or (obj, ON, None) in kb.derived
-        if located or storage_classes_for(kb, obj):
-            result.append(obj)
-    return result
+    return [obj for obj in relations.objects() if obj not in parts
+            and any(t in everyday for t in kb.dataset.objects(obj, RDF.type))]
 
 
 def _distance(kb: KnowledgeBase, a: URIRef, b: URIRef) -> float:

@@ -92,3 +92,23 @@ def test_non_containers_contain_nothing():
     relations_of(kb)
     kb.refresh()
     assert not list(kb.derived.triples((cup, IN, None)))
+
+
+def test_objects_rest_directly_on_their_highest_support_also_after_moves():
+    kb = KnowledgeBase(ontology=False)
+    cupboard = add_object(kb, "Cupboard0", KNOWROB.Container, translation(0, 0, 0.45),
+                          (0.6, 0.6, 0.9))
+    counter = add_object(kb, "Counter0", KNOWROB.CounterTop, translation(0, 0, 0.91),
+                         (0.6, 0.6, 0.02))
+    cup = add_object(kb, "Cup0", KNOWROB.Cup, translation(0, 0, 0.97), (0.08, 0.08, 0.1))
+    relations_of(kb)
+    kb.refresh()
+    assert set(kb.derived.objects(cup, ON)) == {counter}
+    kb.set_pose(counter, translation(3, 0, 0.01))
+    kb.refresh()
+    assert set(kb.derived.objects(cup, ON)) == {cupboard}
+    assert derived(kb) == fresh_relations(kb)
+    kb.set_pose(counter, translation(0, 0, 0.91))
+    kb.refresh()
+    assert set(kb.derived.objects(cup, ON)) == {counter}
+    assert derived(kb) == fresh_relations(kb)
