@@ -130,7 +130,8 @@ class SpatialRelations:
             # Neighbours too: whether a neighbour rests *directly* on something
             # depends on all of its supports, one of which may be a dirty object.
             first, second = self._candidate_pairs(rows)
-            rows = np.unique(np.concatenate([rows, second]))
+            related = [self._row[o] for o in self._related(dirty) if o in self._row]
+            rows = np.unique(np.concatenate([rows, second, np.array(related, dtype=int)]))
             touched.update(self._ids[r] for r in rows)
             first, second = self._candidate_pairs(rows)
             wanted = self._relations(first, second)
@@ -140,6 +141,15 @@ class SpatialRelations:
                 existing.update(self.kb.derived.triples((obj, predicate, None)))
                 existing.update(self.kb.derived.triples((None, predicate, obj)))
         self._apply(existing - wanted, wanted - existing)
+
+    def _related(self, objects: list[URIRef]) -> set[Node]:
+        """Objects that stand in a derived relation with any of ``objects`` now."""
+        found: set[Node] = set()
+        for obj in objects:
+            for predicate in TOPOLOGICAL:
+                found.update(self.kb.derived.objects(obj, predicate))
+                found.update(self.kb.derived.subjects(predicate, obj))
+        return found
 
     def _apply(self, removed: set, added: set) -> None:
         for s, p, o in removed:
