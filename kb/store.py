@@ -34,6 +34,7 @@ from rdflib import RDF, XSD, Dataset, Graph, Literal, URIRef
 from rdflib.term import Node
 
 from homekb.kb.errors import InputError
+from homekb.kb.export import exact_serialize
 from homekb.kb.namespaces import (
     DERIVED_GRAPH,
     HOMEKB,
@@ -216,20 +217,24 @@ class KnowledgeBase:
 
         A pose comes from the latest perception event (``objectActedOn`` the
         object, ``eventOccursAt`` a matrix with entries m00..m33, row-major),
-        ordered by its ``startTime`` time point, as in KnowRob.
+        ordered by its ``startTime`` time point, as in KnowRob. Ties are broken by
+        the event's and then the matrix's IRI, so the answer is deterministic; a
+        matrix with a missing or non-numeric entry is skipped (real maps have them).
         """
-        best: tuple[float, str] | None = None
-        best_matrix: Node | None = None
-        for event in self.dataset.subjects(KNOWROB.objectActedOn, obj):
-            matrix = self.value(event, KNOWROB.eventOccursAt)
-            if matrix is None or self.value(matrix, KNOWROB.m00) is None:
-                continue
-            key = (self._event_time(event), str(event))
-            if best is None or key > best:
-                best, best_matrix = key, matrix
-        if best_matrix is None:
-            return None
-        return self.matrix(best_matrix)
+        best: tuple[float, str, str] | None = None
+        best_values: np.ndarray | None = None
+        for event in set(self.dataset.subjects(KNOWROB.objectActedOn, obj)):
+            when = self._event_time(event)
+            for matrix in set(self.dataset.objects(event, KNOWROB.eventOccursAt)):
+                key = (when, str(event), str(matrix))
+                if best is not None and key <= best:
+                    continue
+                try:
+                    values = self.matrix(matrix)
+                except InputError:
+                    continue
+                best, best_values = key, values
+        return best_values
 
     def matrix(self, node: Node) -> np.ndarray:
         """Read a RotationMatrix3D individual into a 4x4 numpy array."""
@@ -244,10 +249,9 @@ class KnowledgeBase:
         return np.array(values, dtype=float).reshape(4, 4)
 
     def _event_time(self, event: Node) -> float:
-        point = self.value(event, KNOWROB.startTime)
-        if point is None:
-            return float("-inf")
-        return time_of(point)
+        """The event's start time; the latest when a glitch gives it several."""
+        return max((time_of(p) for p in self.dataset.objects(event, KNOWROB.startTime)),
+                   default=float("-inf"))
 
     def set_pose(self, obj: URIRef, pose: np.ndarray) -> None:
         """Give ``obj`` a new current pose (a 4x4 matrix or an (x, y, z) position).
@@ -322,7 +326,7 @@ class KnowledgeBase:
         renamed over ``path``, so a crash never leaves half a file behind.
         """
         target = Path(path)
-        data = self.dataset.serialize(format="trig")
+        data = exact_serialize(self.dataset, "trig")
         handle, temp_name = tempfile.mkstemp(prefix=f".{target.name}.", dir=target.parent or ".")
         try:
             with os.fdopen(handle, "w", encoding="utf-8") as stream:
