@@ -3,7 +3,7 @@
 By default the export holds what a map file should hold: the **map** graph (what
 was loaded and told) and the **derived** graph (computed relations), merged into
 one graph. The ontology is left out because it is homekb's (or the
-``--knowrob-owl`` file) and not part of the home; ``include_ontology=True`` adds
+``--knowrob-owl`` file) and not part of the home; ``with_ontology=True`` adds
 it, and ``graphs=`` picks any set of named graphs. TriG keeps the named graphs
 apart (that is what :meth:`KnowledgeBase.save` writes); the other formats merge
 them. ``knowrob_header=IRI`` adds an ``owl:Ontology`` node importing
@@ -96,21 +96,21 @@ def exact_serialize(graph: Graph, fmt: str) -> str:
 
 
 def export_graphs(graphs: Iterable[URIRef] | None = None,
-                  include_ontology: bool = False) -> tuple[URIRef, ...]:
+                  with_ontology: bool = False) -> tuple[URIRef, ...]:
     """The named graphs an export with these options contains."""
     chosen = tuple(graphs) if graphs is not None else DEFAULT_GRAPHS
-    if include_ontology and ONTOLOGY_GRAPH not in chosen:
+    if with_ontology and ONTOLOGY_GRAPH not in chosen:
         chosen = (ONTOLOGY_GRAPH, *chosen)
     return chosen
 
 
 def export_graph(kb: KnowledgeBase, graphs: Iterable[URIRef] | None = None,
-                 include_ontology: bool = False, knowrob_header: str | None = None) -> Graph:
+                 with_ontology: bool = False, knowrob_header: str | None = None) -> Graph:
     """The merged graph an export writes (everything but TriG), as an rdflib Graph."""
     merged = Graph()
     for prefix, namespace in PREFIXES.items():
         merged.bind(prefix, namespace)
-    for name in export_graphs(graphs, include_ontology):
+    for name in export_graphs(graphs, with_ontology):
         for triple in kb.graph(name):
             merged.add(triple)
     if knowrob_header:
@@ -121,10 +121,10 @@ def export_graph(kb: KnowledgeBase, graphs: Iterable[URIRef] | None = None,
 
 
 def serialize(kb: KnowledgeBase, fmt: str = "turtle", graphs: Iterable[URIRef] | None = None,
-              include_ontology: bool = False, knowrob_header: str | None = None) -> str:
+              with_ontology: bool = False, knowrob_header: str | None = None) -> str:
     """The export as text (see :func:`export`)."""
     rdflib_format = _format(fmt)
-    chosen = export_graphs(graphs, include_ontology)
+    chosen = export_graphs(graphs, with_ontology)
     try:
         if rdflib_format == "trig":
             dataset = Dataset()
@@ -142,14 +142,14 @@ def serialize(kb: KnowledgeBase, fmt: str = "turtle", graphs: Iterable[URIRef] |
 
 
 def export(kb: KnowledgeBase, path: str | Path, fmt: str = "turtle",
-           graphs: Iterable[URIRef] | None = None, include_ontology: bool = False,
+           graphs: Iterable[URIRef] | None = None, with_ontology: bool = False,
            knowrob_header: str | None = None) -> Path:
     """Write the KB's map and derived graphs (by default) to ``path`` in ``fmt``, atomically.
 
     ``fmt`` is one of ``turtle``/``ttl``, ``xml``/``rdfxml``/``owl``, ``nt``, ``trig``.
     Returns the path written.
     """
-    text = serialize(kb, fmt, graphs, include_ontology, knowrob_header)
+    text = serialize(kb, fmt, graphs, with_ontology, knowrob_header)
     target = Path(path)
     if not target.parent.is_dir():
         raise InputError("no such folder", source=str(target.parent))

@@ -11,8 +11,10 @@ handles one representation:
 * rooms, furniture and loose objects are ``knowrob:describedInMap`` the home's
   ``knowrob:SemanticEnvironmentMap`` individual; parts are not (as in CCRL2), so
   the map's root objects are exactly the rooms, furniture and objects;
-* furniture and objects are linked to their room by ``homekb:inRoom``; a room
-  also carries its floor outline as a WKT string, ``homekb:floorPolygon``;
+* furniture and objects are linked to their room by ``homekb:inRoom`` (given, or
+  the room whose outline holds the object's x, y, or its support's room); a room
+  with an outline carries it as a WKT string, ``homekb:floorPolygon``, and is also
+  a box (its outline's bounding box, ``height`` high) with a pose, like the rest;
 * a pose is a ``knowrob:SemanticMapPerception`` (``X_HomekbPerception``) with
   ``knowrob:objectActedOn`` X, ``knowrob:startTime`` a ``knowrob:TimePoint``
   (``timepoint_<seconds>``) and ``knowrob:eventOccursAt`` a
@@ -61,9 +63,9 @@ optional and what the default is):
       - name: Kitchen1
         class: Kitchen           # bare names are KnowRob's (knowrob:Kitchen); or homekb:LivingRoom
         label: kitchen
-        floor: [[0, 0], [4, 0], [4, 3], [0, 3]]   # outline, x y in metres; or
+        floor: [[0, 0], [4, 0], [4, 3], [0, 3]]   # optional outline, x y in metres; or
         # box: {x: [0, 4], y: [0, 3]}
-        height: 2.5              # default 2.5
+        height: 2.5              # default 2.5; with an outline, the room is also a box
 
     furniture:
       - name: Cupboard1
@@ -573,8 +575,12 @@ class _Compiler:
     # -- rooms
     def place_room(self, room: _Entity) -> None:
         keys = room.keys
-        if ("floor" in keys) == ("box" in keys):
-            raise room.y.error(f"room {room.name} needs either floor or box")
+        if "floor" in keys and "box" in keys:
+            raise keys["box"].error(f"room {room.name}: give floor or box, not both")
+        if "floor" not in keys and "box" not in keys:
+            if "height" in keys:
+                raise keys["height"].error(f"room {room.name}: a height needs a floor or box")
+            return  # a room without an outline: no pose, no size, no inference of inRoom
         if "floor" in keys:
             points = [tuple(p.numbers(f"floor point of {room.name}", 2))
                       for p in keys["floor"].sequence(f"floor of {room.name}")]
@@ -877,13 +883,13 @@ class _Compiler:
         if entity.parent is None:
             self.add(entity.iri, KNOWROB.describedInMap, self.map_iri)
         if entity.kind == "room":
-            assert entity.polygon is not None
-            ring = ", ".join(f"{x:g} {y:g}" for x, y in entity.polygon + entity.polygon[:1])
-            self.add(entity.iri, HOMEKB.floorPolygon, Literal(f"POLYGON (({ring}))"))
+            if entity.polygon is not None:
+                ring = ", ".join(f"{x:g} {y:g}" for x, y in entity.polygon + entity.polygon[:1])
+                self.add(entity.iri, HOMEKB.floorPolygon, Literal(f"POLYGON (({ring}))"))
         elif entity.room is not None:
             self.add(entity.iri, HOMEKB.inRoom, entity.room)
-        assert entity.pose is not None
-        self.emit_pose(entity.iri, entity.pose, self.timepoint)
+        if entity.pose is not None:
+            self.emit_pose(entity.iri, entity.pose, self.timepoint)
         for child in entity.children:
             self.add(entity.iri, KNOWROB.properPhysicalParts, child.iri)
             if child.joint is not None:
@@ -946,8 +952,9 @@ class _Compiler:
         self.add(trajectory, RDF.type, KNOWROB.ArmTrajectory)
         self.add(trajectory, RDF.type, OWL.NamedIndividual)
         point_iris = []
+        width = len(str(len(points)))  # Point01 .. Point12: name order is point order
         for index in range(len(points)):
-            point = self.individual(f"{name}_Point{index + 1}", keys["name"])
+            point = self.individual(f"{name}_Point{index + 1:0{width}d}", keys["name"])
             point_iris.append(point)
             self.add(trajectory, KNOWROB.pointOnTrajectory, point)
         for index, (point, position) in enumerate(zip(point_iris, points, strict=True)):

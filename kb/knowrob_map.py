@@ -243,6 +243,10 @@ def _prescan(data: bytes, source: str, file_uri: str) -> _Scan:
         nonlocal depth, base
         depth += 1
         if depth == 1:
+            if name != f"{RDF_NS} RDF":
+                raise InputError(f"not an RDF/XML document: the root element is "
+                                 f"<{name.rpartition(' ')[2]}>, not <rdf:RDF>", source=source,
+                                 line=parser.CurrentLineNumber)
             base = attrs.get(f"{XML_NS} base", base)
             return
         if depth != 2:
@@ -367,6 +371,23 @@ class _Checker:
         self.renames: dict[Node, URIRef] = {}
         self.extra: list[Triple] = []
         self.drop: set[Triple] = set()
+        index = {p: i for i, p in enumerate(MATRIX_PROPERTIES)}
+        self.entries: dict[Node, list[float | None]] = {}
+        for subject, predicate, obj in graph:
+            if predicate in index:
+                row = self.entries.setdefault(subject, [None] * 16)
+                row[index[predicate]] = _number(obj)
+
+    def matrix_of(self, node: Node) -> list[float | None] | None:
+        """This file's entries m00..m33 of ``node`` (None where missing), or None."""
+        return self.entries.get(node)
+
+    def kb_matrix_of(self, node: Node) -> list[float | None] | None:
+        """The KB's entries of ``node``, or None when the KB does not describe it."""
+        if (node, None, None) not in self.kb.map:
+            return None
+        values = [_number(self.kb.value(node, p, MAP_GRAPH)) for p in MATRIX_PROPERTIES]
+        return values if any(v is not None for v in values) else None
 
     def line(self, node: Node) -> int | None:
         return self.scan.lines.get(str(node))
@@ -505,16 +526,17 @@ class _Checker:
                               f"{local_name(str(prop))} ({', '.join(map(_name, values))}); "
                               f"the pose it gives is ambiguous", event)
             for matrix in self.graph.objects(event, KNOWROB.eventOccursAt):
-                if not _has_matrix_data(self.graph, matrix) and not _has_matrix_data(
-                        self.kb.map, matrix):
+                mine = self.matrix_of(matrix)
+                theirs = self.kb_matrix_of(matrix) if mine is None or None in mine else None
+                if mine is None and theirs is None:
                     if (matrix, KNOWROB.translation, None) in self.graph:
                         continue
                     self.warn(f"{_name(event)} is located at {_name(matrix)}, which has no "
                               f"matrix entries", event)
                     continue
-                missing = [local_name(str(p)) for p in MATRIX_PROPERTIES
-                           if _number(self.graph.value(matrix, p)) is None
-                           and _number(self.kb.value(matrix, p, MAP_GRAPH)) is None]
+                missing = [local_name(str(p)) for i, p in enumerate(MATRIX_PROPERTIES)
+                           if (mine is None or mine[i] is None)
+                           and (theirs is None or theirs[i] is None)]
                 if missing:
                     objects = ", ".join(_name(o) for o in self.graph.objects(
                         event, KNOWROB.objectActedOn))
@@ -524,13 +546,11 @@ class _Checker:
 
     def collisions(self) -> None:
         """Rename matrices and perceptions whose IRIs the KB already uses differently."""
-        for matrix in sorted({m for m in self.graph.objects(None, KNOWROB.eventOccursAt)}
-                             | {s for s, p, _ in self.graph if p in MATRIX_PROPERTIES}, key=str):
-            if not isinstance(matrix, URIRef) or not _has_matrix_data(self.kb.map, matrix):
+        for matrix in sorted(self.entries, key=str):
+            if not isinstance(matrix, URIRef):
                 continue
-            mine = [_number(self.graph.value(matrix, p)) for p in MATRIX_PROPERTIES]
-            theirs = [_number(self.kb.value(matrix, p, MAP_GRAPH)) for p in MATRIX_PROPERTIES]
-            if any(m is not None for m in mine) and mine != theirs:
+            theirs = self.kb_matrix_of(matrix)
+            if theirs is not None and self.entries[matrix] != theirs:
                 self.rename_node(matrix, "matrix")
         for event in sorted(set(self.graph.subjects(KNOWROB.objectActedOn, None)), key=str):
             if not isinstance(event, URIRef):
@@ -557,7 +577,8 @@ class _Checker:
             times = [time_of(t) for t in self.graph.objects(event, KNOWROB.startTime)]
             when = max(times, default=float("-inf"))
             for matrix in self.graph.objects(event, KNOWROB.eventOccursAt):
-                if not _has_matrix_data(self.graph, matrix, complete=True):
+                entries = self.matrix_of(matrix)
+                if entries is None or None in entries:
                     continue
                 key = (when, str(event), matrix)
                 if obj not in best or key[:2] > best[obj][:2]:
@@ -572,8 +593,7 @@ class _Checker:
                               if t not in BUILTIN_TYPES)
             if obj in joints or KNOWROB.Point3D in types or not types:
                 continue
-            values = tuple(round(float(_number(self.graph.value(matrix, p)) or 0.0), 6)
-                           for p in MATRIX_PROPERTIES)
+            values = tuple(round(float(v or 0.0), 6) for v in self.entries[matrix])
             groups[(types, values)].append(obj)
         for (_, values), objects in groups.items():
             if len(objects) > 1:
@@ -656,14 +676,6 @@ def _number(node: Node | None) -> float | None:
     except (TypeError, ValueError):
         return None
     return value if np.isfinite(value) else None
-
-
-def _has_matrix_data(graph: Graph, node: Node, complete: bool = False) -> bool:
-    present = [(node, p, None) in graph for p in MATRIX_PROPERTIES]
-    if complete:
-        return all(present) and all(_number(graph.value(node, p)) is not None
-                                    for p in MATRIX_PROPERTIES)
-    return any(present)
 
 
 def _floats(node: Node | None, count: int) -> list[float] | None:

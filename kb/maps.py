@@ -34,7 +34,7 @@ from homekb.kb.errors import InputError
 from homekb.kb.homefile import HOMES_DIR, load_home
 from homekb.kb.knowrob_map import LoadReport, load_knowrob_map, parse_error
 from homekb.kb.namespaces import DERIVED_GRAPH, KNOWROB, MAP_GRAPH, ONTOLOGY_GRAPH
-from homekb.kb.store import KnowledgeBase
+from homekb.kb.store import KnowledgeBase, told_order
 
 HOME_SUFFIXES = (".yaml", ".yml")
 OWL_SUFFIXES = (".owl", ".rdf", ".xml", ".ttl", ".nt")
@@ -107,7 +107,7 @@ def load_saved_kb(kb: KnowledgeBase, path: str | Path) -> LoadReport:
                                                           DERIVED_GRAPH)]
     with kb.transaction():
         for graph, name in graphs:
-            report.added += kb.add_triples(graph, name)
+            report.added += kb.add_triples(told_order(graph), name)
     report.maps = environment_maps(kb)
     kb.sources.append(source)
     kb.warnings.extend(report.warnings)

@@ -352,9 +352,32 @@ class KnowledgeBase:
             raise InputError(f"not a saved homekb KB: {exc}", source=str(source)) from exc
         kb = cls(ontology=False)
         for name in (ONTOLOGY_GRAPH, MAP_GRAPH, DERIVED_GRAPH):
-            kb.add_triples(loaded.graph(name), name)
+            kb.add_triples(told_order(loaded.graph(name)), name)
         kb.sources.append(str(source))
         return kb
+
+
+def told_order(graph: Graph) -> list[Triple]:
+    """A parsed graph's triples in a stable order to tell them in.
+
+    A file keeps no insertion order, but the Prolog mirror answers in the order
+    triples were told (as KnowRob does). Triples are sorted by subject and
+    predicate, and a trajectory's ``pointOnTrajectory`` points by their
+    ``homekb:pointIndex``, so a reopened KB lists them as the original did.
+    """
+    index: dict[Node, float] = {}
+    for point, value in graph.subject_objects(HOMEKB.pointIndex):
+        try:
+            index[point] = float(value)  # type: ignore[arg-type]
+        except (TypeError, ValueError):
+            continue
+
+    def key(triple: Triple) -> tuple[str, str, float, str]:
+        s, p, o = triple
+        rank = index.get(o, float("inf")) if p == KNOWROB.pointOnTrajectory else 0.0
+        return str(s), str(p), rank, str(o)
+
+    return sorted(graph, key=key)
 
 
 def time_of(point: Node) -> float:

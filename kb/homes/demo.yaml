@@ -13,6 +13,8 @@
 # Objects in their storage places: Cup67 (Drawer13), Cheese25, Butter26, Yogurt27
 # (refrigerator), Cup34 (dishwasher), DinnerPlate44, Cup46 (cupboard), DinnerFork54
 # (drawer), Cup94, Cup95 (wall cupboard), books in the shelf.
+# Things inside a container stand off its centre line, so that no rule that looks at
+# footprints takes the container to be "on" its contents.
 # Objects out of place: Cup81 and DinnerFork83 on the counter, CowsMilk-Product101
 # (milk) on the kitchen table, Cup114 on the coffee table, Book111 on the sofa.
 homekb: 1
@@ -191,16 +193,16 @@ objects:
 
   # in their storage places
   - {name: Cheese25, class: Cheese, in: Refrigerator20, at: {y: 0.15}, size: [0.10, 0.10, 0.05]}
-  - {name: Butter26, class: Butter, in: Refrigerator20, at: {y: 0.0}, size: [0.10, 0.06, 0.04]}
+  - {name: Butter26, class: Butter, in: Refrigerator20, at: {x: 0.1, y: 0.0}, size: [0.10, 0.06, 0.04]}
   - {name: Yogurt27, class: Yogurt, in: Refrigerator20, at: {y: -0.15}, size: [0.07, 0.07, 0.08]}
   - {name: Cup34, class: Cup, in: Dishwasher30, at: {y: 0.1}, size: [0.08, 0.08, 0.10]}
-  - {name: DinnerPlate44, class: DinnerPlate, in: Cupboard40, at: {x: 0.05, y: 0.12},
+  - {name: DinnerPlate44, class: DinnerPlate, in: Cupboard40, at: {x: 0.05, y: 0.14},
      size: [0.25, 0.25, 0.02]}
   - {name: BreakfastCereal45, class: BreakfastCereal, in: Cupboard40, at: {x: 0.05, y: -0.15},
      size: [0.08, 0.20, 0.30]}
   - {name: Cup46, class: Cup, in: Cupboard40, at: {x: -0.18, y: 0.12}, size: [0.08, 0.08, 0.10]}
   - {name: DinnerFork54, class: DinnerFork, in: Drawer50, at: {y: 0.10}, size: [0.20, 0.03, 0.02]}
-  - {name: Saucer65, class: Saucer, in: Drawer61, size: [0.15, 0.15, 0.02]}
+  - {name: Saucer65, class: Saucer, in: Drawer61, at: {x: 0.1, y: 0.12}, size: [0.15, 0.15, 0.02]}
   - {name: Cup94, class: Cup, in: Cupboard90, at: {y: 0.2}, size: [0.08, 0.08, 0.10]}
   - {name: Cup95, class: Cup, in: Cupboard90, at: {y: -0.2}, size: [0.08, 0.08, 0.10]}
   - {name: Book116, class: BookCopy, in: Shelf115, at: {y: 0.10}, size: [0.15, 0.03, 0.22]}

@@ -60,9 +60,9 @@ def test_ontology_is_left_out_unless_asked_for(tmp_path: Path) -> None:
     plain = reparse(export(kb, tmp_path / "plain.ttl"), "turtle")
     assert len(plain) == len(kb.map)
     assert not set(plain.subjects(RDF.type, OWL.Class))
-    full = reparse(export(kb, tmp_path / "full.ttl", include_ontology=True), "turtle")
+    full = reparse(export(kb, tmp_path / "full.ttl", with_ontology=True), "turtle")
     assert len(full) == len(kb.map) + len(kb.ontology)
-    assert isomorphic(full, export_graph(kb, include_ontology=True))
+    assert isomorphic(full, export_graph(kb, with_ontology=True))
     only_map = reparse(export(kb, tmp_path / "map.owl", "xml", graphs=[MAP_GRAPH]), "xml")
     assert isomorphic(only_map, kb.map)
     assert any(isinstance(n, BNode) for t in full for n in t) == any(

@@ -504,3 +504,24 @@ def test_interpenetrating_boxes_are_warned_about() -> None:
     triples, report = compile_home(KnowledgeBase(ontology=False), text, "clash.yaml")
     assert triples
     assert report.warnings == ["clash.yaml:2: A1 and B1 interpenetrate"]
+
+
+def test_a_room_without_outline_and_room_inference() -> None:
+    text = ("rooms:\n  - {name: Hall1, class: Kitchen}\n"
+            "  - {name: Den1, class: Kitchen, floor: [[0, 0], [2, 0], [2, 2]]}\n"
+            "furniture:\n"
+            "  - {name: Box1, class: Cupboard, pose: {x: 1.5, y: 0.4}, size: [0.4, 0.4, 0.4]}\n"
+            "  - {name: Box2, class: Cupboard, pose: {x: 0.5, y: 1.5}, size: [0.4, 0.4, 0.4]}\n"
+            "  - {name: Box3, class: Cupboard, room: Hall1, pose: {x: 9, y: 9},"
+            " size: [0.4, 0.4, 0.4]}\n"
+            "objects:\n  - {name: Cup1, class: Cup, on: Box1, size: [0.1, 0.1, 0.1]}\n")
+    kb = KnowledgeBase(ontology=False)
+    load_home_text(kb, text)
+    assert kb.pose(KNOWROB.Hall1) is None and kb.value(KNOWROB.Hall1, KNOWROB.depthOfObject) is None
+    assert (KNOWROB.Hall1, RDF.type, KNOWROB.Kitchen) in kb.map
+    assert str(kb.value(KNOWROB.Den1, HOMEKB.floorPolygon)) == "POLYGON ((0 0, 2 0, 2 2, 0 0))"
+    assert size_of(kb, KNOWROB.Den1) == (2.0, 2.0, 2.5)
+    assert kb.value(KNOWROB.Box1, HOMEKB.inRoom) == KNOWROB.Den1  # inside the triangle
+    assert kb.value(KNOWROB.Box2, HOMEKB.inRoom) is None  # outside it
+    assert kb.value(KNOWROB.Box3, HOMEKB.inRoom) == KNOWROB.Hall1
+    assert kb.value(KNOWROB.Cup1, HOMEKB.inRoom) == KNOWROB.Den1  # its support's room

@@ -454,3 +454,12 @@ def test_open_kb_with_knowrob_owl_records_it() -> None:
     kb = open_kb([KNOWROB_DATA / "test_knowrob_objects.owl"], knowrob_owl=owl)
     assert kb.sources == [str(owl), str(KNOWROB_DATA / "test_knowrob_objects.owl")]
     assert (KNOWROB.Dishwasher, RDF.type, OWL.Class) in kb.ontology
+
+
+def test_an_xml_file_that_is_not_rdf(tmp_path: Path) -> None:
+    path = tmp_path / "robot.owl"
+    path.write_text('<?xml version="1.0"?>\n<robot name="kitchen">\n  <link name="a"/>\n</robot>\n')
+    kb = KnowledgeBase(ontology=False)
+    with pytest.raises(InputError, match="root element is <robot>, not <rdf:RDF>") as caught:
+        load_knowrob_map(kb, path)
+    assert (caught.value.source, caught.value.line) == (str(path), 2)

@@ -211,3 +211,24 @@ def test_set_joint_value_checks_limits() -> None:
     with pytest.raises(InputError, match="unknown joint"):
         kb.set_joint_value(KNOWROB.NoSuchJoint, 0.1)
     assert kb.joint_value(KNOWROB.Slider17) == 0.48
+
+
+def told_points(kb: KnowledgeBase, trajectory: URIRef) -> list:
+    return [c.object for c in kb.changes.since(0)
+            if c.added and c.subject == trajectory and c.predicate == KNOWROB.pointOnTrajectory]
+
+
+def test_reopened_kb_tells_trajectory_points_in_order(tmp_path: Path) -> None:
+    """The Prolog mirror answers in told order, so a reopened KB must tell points in order."""
+    kb = demo_kb()
+    reopened = KnowledgeBase.open(kb.save(tmp_path / "demo.trig"))
+    for trajectory in (KNOWROB.ArmTrajectory1, KNOWROB.ArmTrajectory24):
+        assert told_points(reopened, trajectory) == told_points(kb, trajectory)
+        assert len(told_points(kb, trajectory)) >= 7
+    if KNOWROB_DATA.is_dir():
+        real = KnowledgeBase(ontology=False)
+        load_knowrob_maps(real, [KNOWROB_DATA / "ccrl2_semantic_map.owl",
+                                 KNOWROB_DATA / "ccrl2_semantic_map_addons.owl"])
+        again = KnowledgeBase.open(real.save(tmp_path / "ccrl2.trig"))
+        for trajectory in set(real.map.subjects(RDF.type, KNOWROB.ArmTrajectory)):
+            assert told_points(again, trajectory) == told_points(real, trajectory)
