@@ -72,6 +72,7 @@ class SpatialRelations:
         self._container = np.zeros(0, dtype=bool)
         self._warned: set[URIRef] = set()
         self._container_classes: set[Node] | None = None
+        self._parts_cache = {}
         kb.subscribe(self._on_change)
         kb.add_refresher(self.refresh)
 
@@ -98,6 +99,7 @@ class SpatialRelations:
     # ------------------------------------------------------------------ refresh
     def refresh(self) -> None:
         """Bring the derived topological relations up to date."""
+        self._parts_cache: dict[Node, set[Node]] = {}
         if self._full or len(self._dirty) > max(64, len(self._ids) // 4):
             self.recompute_all()
         elif self._dirty:
@@ -197,7 +199,23 @@ class SpatialRelations:
         on &= _directly_on(boxes, first, second, on)
         for mask, predicate in ((inside, IN), (centered, CENTER), (on, ON)):
             for a, b in zip(first[mask], second[mask], strict=True):
-                found.add((ids[a], predicate, ids[b]))
+                if predicate is ON or ids[a] not in self._parts_of(ids[b]):
+                    found.add((ids[a], predicate, ids[b]))
+        return found
+
+    def _parts_of(self, whole: URIRef) -> set[Node]:
+        """The transitive parts of ``whole``: its own front and handle are not 'in' it."""
+        cached = self._parts_cache.get(whole)
+        if cached is not None:
+            return cached
+        found: set[Node] = set()
+        frontier: list[Node] = [whole]
+        while frontier:
+            for part in self.kb.dataset.objects(frontier.pop(), KNOWROB.properPhysicalParts):
+                if part not in found:
+                    found.add(part)
+                    frontier.append(part)
+        self._parts_cache[whole] = found
         return found
 
     # ----------------------------------------------------------------- geometry

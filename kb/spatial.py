@@ -8,13 +8,18 @@ orientation handled exactly where KnowRob used axis-aligned boxes:
 relation A rel B      rule
 ====================  ===================================================================
 in-ContGeneric        every corner of A lies inside B's box grown by ``CONTAINMENT_SLACK``
-                      (5 cm) on each side, measured in B's own frame; B is a container
+                      (5 cm) on each side, measured in B's own frame, and A's centre
+                      lies inside B itself (homekb's addition: a fork lying in a drawer
+                      is not also in the drawer below it); B is a container and A is
+                      not one of B's own parts
 inCenterOf            A's centre lies inside B's box and within ``CENTER_TOLERANCE``
                       (20 cm) of B's centre along each of B's axes (KnowRob compares
                       centres only; homekb also asks that A's centre be inside B)
-on-Physical           A's centre lies over B's oriented footprint, A's centre is higher
-                      than B's, and A's lowest point is within ``ON_TOLERANCE`` (5 cm) of
-                      B's highest point (the contact test is homekb's; KnowRob has none)
+on-Physical           A's centre lies over B's oriented footprint, A's lowest point is
+                      above B's centre and within ``ON_TOLERANCE`` (5 cm) of B's highest
+                      point (the contact test is homekb's; KnowRob only asks that A's
+                      centre be higher), and of several such B only the highest count
+                      (ties within 1 cm)
 aboveOf / belowOf     A's centre lies over B's footprint and is higher than B's centre
 inFrontOf-Generally   A's centre is further along the viewpoint's x axis than B's
 behind-Generally      the converse of inFrontOf-Generally
@@ -163,7 +168,9 @@ def inside_pairs(boxes: Boxes, inner: np.ndarray, outer: np.ndarray,
     """in-ContGeneric for pairs (inner[k], outer[k]): all corners inside, with slack."""
     local = boxes.local(boxes.corners[inner], outer)
     limit = boxes.halves[outer][:, None, :] + slack + _EPS
-    return np.all(np.abs(local) <= limit, axis=(1, 2))
+    corners_in = np.all(np.abs(local) <= limit, axis=(1, 2))
+    centre = np.abs(boxes.local(boxes.centers[inner], outer))
+    return corners_in & np.all(centre <= boxes.halves[outer] + _EPS, axis=1)
 
 
 def in_center_pairs(boxes: Boxes, inner: np.ndarray, outer: np.ndarray,
@@ -189,7 +196,7 @@ def _over_footprint(boxes: Boxes, points: np.ndarray, lower: np.ndarray) -> np.n
 def on_pairs(boxes: Boxes, upper: np.ndarray, lower: np.ndarray,
              tolerance: float = ON_TOLERANCE) -> np.ndarray:
     """on-Physical for pairs (upper[k] on lower[k])."""
-    result = (boxes.centers[upper, 2] > boxes.centers[lower, 2]) & (
+    result = (boxes.bottoms[upper] >= boxes.centers[lower, 2]) & (
         np.abs(boxes.bottoms[upper] - boxes.tops[lower]) <= tolerance + _EPS)
     candidates = np.flatnonzero(result)
     if len(candidates):
