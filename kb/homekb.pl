@@ -10,6 +10,7 @@
                         computable_triple/3 hook
       homekb_maps       object_dimensions/4, map_root_objects/2,
                         map_child_objects/2, map_object_label/2
+      knowrob_storage   storagePlaceFor/2, storagePlaceForBecause/3
       homekb_user       the module user queries run in (read-only mirror)
       homekb_query      run_query/5: parse, expand, run with limits, encode
 
@@ -26,5 +27,6 @@
 :- use_module(homekb_mirror).
 :- use_module(knowrob_compat).
 :- use_module(homekb_maps).
+:- use_module(knowrob_storage).
 :- use_module(homekb_user).
 :- use_module(homekb_query).

@@ -37,6 +37,7 @@
                 rdfs_individual_of/2, owl_individual_of/2
               ]).
 :- use_module(homekb_maps).
+:- use_module(knowrob_storage).
 
 read_only(PI) :-
     throw(error(permission_error(modify, homekb_mirror, PI),

@@ -114,6 +114,9 @@ class KnowledgeBase:
         self._clock = 0.0
         self.sources: list[str] = []
         self.warnings: list[str] = []
+        from homekb.kb.computables import relations_of
+
+        relations_of(self)  # computed spatial relations, kept in the derived graph
         if ontology:
             from homekb.ontology import load_ontology
 
