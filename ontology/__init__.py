@@ -2,9 +2,26 @@
 
 ``knowrob-home.ttl`` defines, under KnowRob's IRIs, the KnowRob vocabulary homekb
 uses (classes, properties, the spatial property hierarchy, storage axioms), so that
-real KnowRob maps load unchanged. ``homekb.ttl`` holds homekb's own additions in
-its namespace. Both are Turtle because it is the OWL syntax a person can read and
-review; :func:`load_ontology` returns them as one rdflib graph.
+real KnowRob maps load unchanged: it declares every class and property the maps in
+``../shared/data`` use. ``homekb.ttl`` holds homekb's own additions in its
+namespace: the umbrella classes ``homekb:EverydayObject`` and ``homekb:Furnishing``
+with their disjointness axioms, rooms, furniture and object classes KnowRob lacks,
+storage restrictions for them, refinements of KnowRob's taxonomy, and the
+annotations used for language grounding and search priors (``skos:altLabel``,
+``homekb:typicalDepth``/``Width``/``Height``, ``homekb:mayLieDown``, the five
+``homekb:purpose*`` memberships, ``homekb:roomPurpose``). It refers only to terms
+KnowRob's own ``knowrob.owl`` defines, so it holds on top of that file too.
+
+Both are Turtle because it is the OWL syntax a person can read and review;
+:func:`load_ontology` returns them as one rdflib graph.
+
+>>> from homekb.kb.namespaces import HOMEKB, KNOWROB
+>>> from rdflib import RDFS
+>>> graph = load_ontology()
+>>> (KNOWROB.Cup, RDFS.subClassOf, KNOWROB.DrinkingVessel) in graph
+True
+>>> str(graph.value(KNOWROB.Cup, HOMEKB.typicalHeight))
+'0.09'
 """
 
 from __future__ import annotations
