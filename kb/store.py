@@ -101,7 +101,8 @@ class KnowledgeBase:
         homekb's definitions of it; homekb's additions are still loaded.
     """
 
-    def __init__(self, ontology: bool = True, knowrob_owl: str | Path | None = None) -> None:
+    def __init__(self, ontology: bool = True, knowrob_owl: str | Path | None = None,
+                 computables: bool = True) -> None:
         self.dataset = Dataset(default_union=True)
         for prefix, namespace in PREFIXES.items():
             self.dataset.bind(prefix, namespace)
@@ -112,11 +113,13 @@ class KnowledgeBase:
         self._listeners: list[Listener] = []
         self._refreshers: list[Callable[[], None]] = []
         self._clock = 0.0
+        self._latest_time: float | None = None  # the latest startTime, kept as told
         self.sources: list[str] = []
         self.warnings: list[str] = []
-        from homekb.kb.computables import relations_of
+        if computables:
+            from homekb.kb.computables import relations_of
 
-        relations_of(self)  # computed spatial relations, kept in the derived graph
+            relations_of(self)  # computed spatial relations, kept in the derived graph
         if ontology:
             from homekb.ontology import load_ontology
 
@@ -163,6 +166,9 @@ class KnowledgeBase:
             refresher()
 
     def _record(self, change: Change) -> None:
+        if change.added and change.predicate == KNOWROB.startTime and (
+                self._latest_time is not None):
+            self._latest_time = max(self._latest_time, time_of(change.object))
         self.changes.append(change)
         for listener in self._listeners:
             listener(change)
@@ -275,12 +281,18 @@ class KnowledgeBase:
         event = URIRef(f"{obj}_HomekbPerception")
         node = URIRef(f"{obj}_HomekbPose")
         stamp = self._next_time()
+        point = HOMEKB[f"timepoint_{int(stamp)}"]
         with self.transaction():
+            old_points = list(self.map.objects(event, KNOWROB.startTime))
             self.forget(event, KNOWROB.startTime, None)
+            for old in old_points:  # homekb's own time points go when nothing uses them
+                if str(old).startswith(str(HOMEKB)) and (None, None, old) not in self.map:
+                    self.forget(old, None, None)
             self.tell(event, RDF.type, KNOWROB.SemanticMapPerception)
             self.tell(event, KNOWROB.objectActedOn, obj)
             self.tell(event, KNOWROB.eventOccursAt, node)
-            self.tell(event, KNOWROB.startTime, Literal(stamp, datatype=XSD.double))
+            self.tell(point, RDF.type, KNOWROB.TimePoint)
+            self.tell(event, KNOWROB.startTime, point)
             self.tell(node, RDF.type, KNOWROB.RotationMatrix3D)
             for prop, number in zip(MATRIX_PROPERTIES, matrix.ravel(), strict=True):
                 literal = Literal(float(number), datatype=XSD.double)
@@ -289,9 +301,12 @@ class KnowledgeBase:
                     self.tell(node, prop, literal)
 
     def _next_time(self) -> float:
-        latest = max((time_of(p) for p in self.dataset.objects(None, KNOWROB.startTime)),
-                     default=0.0)
-        self._clock = max(self._clock + 1.0, latest + 1.0, float(int(time.time())))
+        if self._latest_time is None:
+            self._latest_time = max(
+                (time_of(p) for p in self.dataset.objects(None, KNOWROB.startTime)),
+                default=0.0)
+        self._clock = max(self._clock + 1.0, float(int(self._latest_time)) + 1.0,
+                          float(int(time.time())))
         return self._clock
 
     # ------------------------------------------------------------------ joints

@@ -67,8 +67,9 @@ def test_small_map_is_consistent_and_classified(private_tmp: Path) -> None:
     assert {str(HOMEKB.Furnishing), str(KNOWROB.StorageConstruct), str(KNOWROB.Place)} <= fridge
     # the pose matrix and perception that set_pose wrote are classified too
     assert str(KNOWROB.Matrix) in report.inferred_types[str(KNOWROB.Cup67) + "_HomekbPose"]
-    # homekb's own perceptions stamp startTime with a number: reported, not fatal
-    assert any("startTime" in m for m in report.messages)
+    # homekb's own perceptions point startTime at TimePoint individuals, as KnowRob's
+    # maps do, so nothing about them needs reporting
+    assert not any("startTime" in m for m in report.messages)
     assert report.seconds > 0 and report.reasoner_seconds > 0
     assert list(private_tmp.iterdir()) == []
 

@@ -31,7 +31,7 @@ POINT_NAMES = ["Point3D522", "Point3D9", "Point3D525", "Point3D100", "Point3D1"]
 
 def seed_kb() -> KnowledgeBase:
     """A KB told by hand: a slice of KnowRob's TBox and MISSION.md's seed map."""
-    kb = KnowledgeBase(ontology=False)
+    kb = KnowledgeBase(ontology=False, computables=False)  # derived facts told by hand
     onto = ONTOLOGY_GRAPH
     sub_property = [("spatiallyRelated", None), ("topologicalRelations", "spatiallyRelated"),
                     ("in-ContGeneric", "topologicalRelations"),
