@@ -8,17 +8,13 @@ printed as one line on stderr with exit status 2, never as a traceback.
 from __future__ import annotations
 
 import argparse
-import json
 import sys
-from collections.abc import Callable, Sequence
+from collections.abc import Sequence
 from typing import Any
 
 from homekb import __version__
+from homekb.cli_common import add_json, add_map_options, emit, open_kb
 from homekb.kb.errors import HomekbError
-
-MAP_HELP = ("a map to load: a built-in name (demo), a homekb home file (.yaml), a KnowRob "
-            "OWL map (.owl) or a saved KB (.trig); repeat to load several together "
-            "(default: demo)")
 
 EXAMPLES = """\
 examples:
@@ -29,17 +25,6 @@ examples:
   homekb check --map demo
   homekb export --map demo --format turtle -o demo.ttl
 """
-
-
-def _add_map_options(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("--map", "-m", dest="maps", action="append", metavar="M", help=MAP_HELP)
-    parser.add_argument("--knowrob-owl", metavar="FILE",
-                        help="use this KnowRob OWL file for KnowRob's vocabulary instead of "
-                             "homekb's own definitions of it (never fetched from the network)")
-
-
-def _add_json(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("--json", action="store_true", help="print JSON for programs")
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -65,16 +50,16 @@ def build_parser() -> argparse.ArgumentParser:
     language.add_argument("--sparql", metavar="QUERY", help="a SPARQL 1.1 query")
     query.add_argument("--limit", type=int, default=None, metavar="N",
                        help="stop after N Prolog solutions (default: all)")
-    _add_map_options(query)
-    _add_json(query)
+    add_map_options(query)
+    add_json(query)
     query.set_defaults(handler=_cmd_query)
 
     info = commands.add_parser("info", help="counts of classes, individuals and triples",
                                description="Show what the loaded KB holds: counts of classes, "
                                            "individuals and triples per graph, and each map's "
                                            "root objects.")
-    _add_map_options(info)
-    _add_json(info)
+    add_map_options(info)
+    add_json(info)
     info.set_defaults(handler=_cmd_info)
 
     check = commands.add_parser(
@@ -82,19 +67,19 @@ def build_parser() -> argparse.ArgumentParser:
         description="Run the HermiT reasoner (through owlready2) over the ontology and the "
                     "map: report consistency, the individuals at fault, and inferred types. "
                     "Exit status 1 when inconsistent.")
-    _add_map_options(check)
-    _add_json(check)
+    add_map_options(check)
+    add_json(check)
     check.set_defaults(handler=_cmd_check)
 
     export = commands.add_parser("export", help="write the KB as Turtle or RDF/XML",
                                  description="Export the loaded map (and derived facts) as "
                                              "Turtle or RDF/XML.")
-    _add_map_options(export)
+    add_map_options(export)
     export.add_argument("--format", "-f", choices=["turtle", "xml"], default="turtle")
     export.add_argument("--output", "-o", metavar="FILE", required=True, help="file to write")
     export.add_argument("--with-ontology", action="store_true",
                         help="include the ontology (TBox) in the export")
-    _add_json(export)
+    add_json(export)
     export.set_defaults(handler=_cmd_export)
 
     verify = commands.add_parser(
@@ -105,8 +90,8 @@ def build_parser() -> argparse.ArgumentParser:
                     "that it fits into, nearest first. Exit status 1 when any is misplaced.")
     verify.add_argument("objects", nargs="*", metavar="OBJECT",
                         help="objects to verify (default: every movable object)")
-    _add_map_options(verify)
-    _add_json(verify)
+    add_map_options(verify)
+    add_json(verify)
     verify.set_defaults(handler=_cmd_verify)
 
     place = commands.add_parser(
@@ -120,35 +105,33 @@ def build_parser() -> argparse.ArgumentParser:
     for axis in "XYZ":
         place.add_argument(axis.lower(), type=float, metavar=axis,
                            help=f"release point {axis} in the map frame (metres)")
-    _add_map_options(place)
-    _add_json(place)
+    add_map_options(place)
+    add_json(place)
     place.set_defaults(handler=_cmd_place_at)
+    for module in _command_modules():
+        module.register(commands)
     return parser
 
 
-def _open(args: argparse.Namespace):
-    from homekb.kb.maps import open_kb
+def _command_modules() -> list:
+    """The modules of ``homekb.commands``, each adding its subcommands."""
+    import importlib
+    import pkgutil
 
-    kb = open_kb(args.maps or ["demo"], knowrob_owl=args.knowrob_owl)
-    for warning in kb.warnings:
-        print(f"warning: {warning}", file=sys.stderr)
-    return kb
+    import homekb.commands
 
-
-def _emit(args: argparse.Namespace, data: Any, text: Callable[[], str]) -> None:
-    if args.json:
-        print(json.dumps(data, indent=2, default=str))
-    else:
-        print(text())
+    return [importlib.import_module(f"homekb.commands.{info.name}")
+            for info in sorted(pkgutil.iter_modules(homekb.commands.__path__),
+                               key=lambda i: i.name)]
 
 
 def _cmd_query(args: argparse.Namespace) -> int:
-    kb = _open(args)
+    kb = open_kb(args)
     if args.prolog is not None:
         from homekb.kb.prolog import prolog_query
 
         solutions = prolog_query(kb, args.prolog, limit=args.limit)
-        _emit(args, solutions, lambda: _format_solutions(solutions))
+        emit(args, solutions, lambda: _format_solutions(solutions))
         return 0 if solutions else 1
     from homekb.kb import sparql
 
@@ -157,7 +140,7 @@ def _cmd_query(args: argparse.Namespace) -> int:
         print(sparql.graph_text(result, "json-ld" if args.json else "turtle"))
         return 0
     table = sparql.to_json(result)
-    _emit(args, table, lambda: _format_sparql(table))
+    emit(args, table, lambda: _format_sparql(table))
     return 0
 
 
@@ -214,7 +197,7 @@ def _format_sparql(table: dict[str, Any]) -> str:
 def _cmd_info(args: argparse.Namespace) -> int:
     from homekb.kb.summary import summarize
 
-    kb = _open(args)
+    kb = open_kb(args)
     summary = summarize(kb)
 
     def text() -> str:
@@ -230,7 +213,7 @@ def _cmd_info(args: argparse.Namespace) -> int:
             lines.extend(f"  {short(r)}" for r in roots)
         return "\n".join(lines)
 
-    _emit(args, summary, text)
+    emit(args, summary, text)
     return 0
 
 
@@ -239,7 +222,7 @@ def _cmd_check(args: argparse.Namespace) -> int:
 
     from homekb.kb.owlcheck import check
 
-    kb = _open(args)
+    kb = open_kb(args)
     report = check(kb)
     data = asdict(report)
 
@@ -263,16 +246,16 @@ def _cmd_check(args: argparse.Namespace) -> int:
         lines.extend(report.messages)
         return "\n".join(lines)
 
-    _emit(args, data, text)
+    emit(args, data, text)
     return 0 if report.consistent else 1
 
 
 def _cmd_export(args: argparse.Namespace) -> int:
     from homekb.kb.export import export
 
-    kb = _open(args)
+    kb = open_kb(args)
     path = export(kb, args.output, args.format, with_ontology=args.with_ontology)
-    _emit(args, {"file": str(path), "format": args.format},
+    emit(args, {"file": str(path), "format": args.format},
           lambda: f"wrote {path} ({args.format})")
     return 0
 
@@ -284,7 +267,7 @@ def _cmd_verify(args: argparse.Namespace) -> int:
     from homekb.kb.namespaces import short
     from homekb.kb.verify import MISPLACED, movable_objects, verify
 
-    kb = _open(args)
+    kb = open_kb(args)
     targets = [resolve(kb, name) for name in args.objects] or movable_objects(kb)
     verdicts = [verify(kb, obj) for obj in targets]
 
@@ -301,7 +284,7 @@ def _cmd_verify(args: argparse.Namespace) -> int:
                 lines.append("  no storage place in this map fits it")
         return "\n".join(lines) or "no objects to verify"
 
-    _emit(args, [asdict(v) for v in verdicts], text)
+    emit(args, [asdict(v) for v in verdicts], text)
     return 1 if any(v.verdict == MISPLACED for v in verdicts) else 0
 
 
@@ -310,7 +293,7 @@ def _cmd_place_at(args: argparse.Namespace) -> int:
     from homekb.kb.namespaces import short
     from homekb.kb.place_at import place_at
 
-    kb = _open(args)
+    kb = open_kb(args)
     task = place_at(kb, resolve(kb, args.object), (args.x, args.y, args.z))
 
     def text() -> str:
@@ -338,7 +321,7 @@ def _cmd_place_at(args: argparse.Namespace) -> int:
                              f"{short(target)}")
         return "\n".join(lines)
 
-    _emit(args, task.to_dict(), text)
+    emit(args, task.to_dict(), text)
     return 0
 
 

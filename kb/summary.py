@@ -23,6 +23,7 @@ def summarize(kb: KnowledgeBase) -> dict[str, Any]:
     """
     from homekb.kb.maps import map_root_objects
 
+    kb.refresh()
     classes = {c for t in (OWL.Class, RDFS.Class) for c in kb.dataset.subjects(RDF.type, t)
                if isinstance(c, URIRef)}
     individuals = {s for s, _, t in kb.map.triples((None, RDF.type, None))

@@ -1,0 +1,1 @@
+"""Subcommands of the ``homekb`` command line, one module each with ``register(commands)``."""
