@@ -194,7 +194,7 @@ class SpatialRelations:
         containers = self._container[second]
         inside = np.zeros(len(first), dtype=bool)
         inside[containers] = spatial.inside_pairs(boxes, first[containers], second[containers])
-        centered = spatial.in_center_pairs(boxes, first, second) & containers
+        centered = spatial.in_center_pairs(boxes, first, second) & inside
         on = spatial.on_pairs(boxes, first, second)
         on &= _directly_on(boxes, first, second, on)
         for mask, predicate in ((inside, IN), (centered, CENTER), (on, ON)):
@@ -331,6 +331,11 @@ class SpatialRelations:
             return None
         b = self._boxes
         return spatial.Box(b.centers[row].copy(), b.rotations[row].copy(), b.halves[row].copy())
+
+    def boxes(self) -> spatial.Boxes:
+        """The current boxes of :meth:`objects`, in the same order (read-only)."""
+        self.refresh()
+        return self._boxes
 
     def is_container(self, obj: URIRef) -> bool:
         """Whether ``obj`` is an individual of a container class."""

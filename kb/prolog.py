@@ -617,6 +617,9 @@ class PrologMirror:
         #: What the last query printed (write/1, format/2 ...).
         self.last_output = ""
         self._writer = _QuadWriter()
+        from homekb.kb.directional import register_in_prolog
+
+        register_in_prolog(self)  # directional relations, computed on demand
 
     @property
     def engine(self) -> _Engine:

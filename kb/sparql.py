@@ -36,6 +36,11 @@ def run(kb: KnowledgeBase, text: str, bindings: Mapping[str, Node] | None = None
     if not text or not text.strip():
         raise QueryError("empty SPARQL query")
     kb.refresh()
+    from homekb.kb.directional import materialize, mentions_directional
+
+    if mentions_directional(text) or any(mentions_directional(str(v))
+                                         for v in (bindings or {}).values()):
+        materialize(kb)
     try:
         return kb.dataset.query(text, initNs=PREFIXES, initBindings=dict(bindings or {}))
     except Exception as exc:  # pyparsing and rdflib raise several types

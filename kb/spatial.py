@@ -12,9 +12,10 @@ in-ContGeneric        every corner of A lies inside B's box grown by ``CONTAINME
                       lies inside B itself (homekb's addition: a fork lying in a drawer
                       is not also in the drawer below it); B is a container and A is
                       not one of B's own parts
-inCenterOf            A's centre lies inside B's box and within ``CENTER_TOLERANCE``
-                      (20 cm) of B's centre along each of B's axes (KnowRob compares
-                      centres only; homekb also asks that A's centre be inside B)
+inCenterOf            A is in-ContGeneric B and A's centre is within
+                      ``CENTER_TOLERANCE`` (20 cm) of B's centre along each of B's axes
+                      (KnowRob compares centres only, so a cupboard would be "in the
+                      centre of" a cup standing at its middle)
 on-Physical           A's centre lies over B's oriented footprint, A's lowest point is
                       above B's centre and within ``ON_TOLERANCE`` (5 cm) of B's highest
                       point (the contact test is homekb's; KnowRob only asks that A's
@@ -251,8 +252,9 @@ def inside(inner: Box, outer: Box, slack: float = CONTAINMENT_SLACK) -> bool:
 
 
 def in_center(inner: Box, outer: Box, tolerance: float = CENTER_TOLERANCE) -> bool:
-    """inCenterOf: ``inner``'s centre is inside ``outer``, near its centre on every axis."""
-    return bool(in_center_pairs(_pair(inner, outer), _A, _B, tolerance)[0])
+    """inCenterOf: ``inner`` is inside ``outer``, its centre near ``outer``'s on every axis."""
+    boxes = _pair(inner, outer)
+    return bool(inside_pairs(boxes, _A, _B)[0] and in_center_pairs(boxes, _A, _B, tolerance)[0])
 
 
 def on_top(upper: Box, lower: Box, tolerance: float = ON_TOLERANCE) -> bool:

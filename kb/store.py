@@ -344,7 +344,13 @@ class KnowledgeBase:
         renamed over ``path``, so a crash never leaves half a file behind.
         """
         target = Path(path)
-        data = exact_serialize(self.dataset, "trig")
+        # Only the three graphs of truth: caches such as the directional graph stay out.
+        saved = Dataset()
+        for prefix, namespace in PREFIXES.items():
+            saved.bind(prefix, namespace)
+        for name in (ONTOLOGY_GRAPH, MAP_GRAPH, DERIVED_GRAPH):
+            saved.graph(name).__iadd__(self.graph(name))
+        data = exact_serialize(saved, "trig")
         handle, temp_name = tempfile.mkstemp(prefix=f".{target.name}.", dir=target.parent or ".")
         try:
             with os.fdopen(handle, "w", encoding="utf-8") as stream:
