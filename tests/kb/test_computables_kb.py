@@ -56,7 +56,8 @@ def test_knowrob_spatial_fixture_in_prolog_and_sparql(fixture_kb, relation):
 
 
 def test_fixture_negatives(fixture_kb):
-    for prop, a, b in [("in-ContGeneric", "cup1", "cupboard1"), ("on-Physical", "cup3", "cupboard1"),
+    for prop, a, b in [("in-ContGeneric", "cup1", "cupboard1"),
+                       ("on-Physical", "cup3", "cupboard1"),
                        ("inFrontOf-Generally", "cup2", "cup1"), ("toTheLeftOf", "cup1", "cup2")]:
         assert not holds_in_prolog(fixture_kb, prop, a, b, TEST)
         assert not holds_in_sparql(fixture_kb, prop, a, b, TEST)
