@@ -73,6 +73,7 @@ class SpatialRelations:
         self._warned: set[URIRef] = set()
         self._container_classes: set[Node] | None = None
         self._parts_cache = {}
+        self._joint_classes: set[Node] | None = None
         kb.subscribe(self._on_change)
         kb.add_refresher(self.refresh)
 
@@ -227,6 +228,10 @@ class SpatialRelations:
                          for o in objects], dtype=bool)
 
     def _warn(self, obj: URIRef, reason: str) -> None:
+        if self._joint_classes is None:
+            self._joint_classes = subclasses(self.kb, [KNOWROB["Joint-Physical"]])
+        if any(t in self._joint_classes for t in self.kb.dataset.objects(obj, RDF.type)):
+            return  # joints have no extent in KnowRob's maps; nothing to warn about
         if obj not in self._warned:
             self._warned.add(obj)
             self.kb.warnings.append(f"{obj}: {reason}; left out of spatial relations")

@@ -1,0 +1,120 @@
+"""Placement verification and pointed placements, on the CCRL2 kitchen and the demo home."""
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+from rdflib import Namespace
+
+from homekb.kb import spatial
+from homekb.kb.computables import IN, relations_of
+from homekb.kb.errors import InputError, UnknownTermError
+from homekb.kb.names import resolve
+from homekb.kb.namespaces import KNOWROB
+from homekb.kb.place_at import place_at
+from homekb.kb.verify import CORRECT, MISPLACED, verify
+
+DATA = Path(__file__).resolve().parents[2].parent / "shared" / "data" / "knowrob"
+OBJ = Namespace("http://knowrob.org/kb/ccrl2_map_objects.owl#")
+
+
+def ccrl2(knowrob_owl=None):
+    files = [DATA / "ccrl2_semantic_map.owl", DATA / "ccrl2_map_objects.owl"]
+    if not all(f.exists() for f in files):
+        pytest.skip(f"shared data not found in {DATA}")
+    from homekb.kb.maps import open_kb
+
+    return open_kb([str(f) for f in files], knowrob_owl=knowrob_owl)
+
+
+@pytest.mark.parametrize("vocabulary", ["homekb", "knowrob.owl"])
+def test_ccrl2_objects_verify_as_knowrob_says(vocabulary):
+    kb = ccrl2(None if vocabulary == "homekb" else str(DATA / "knowrob.owl"))
+    for name in ("milk1", "cheese1", "sausage1"):
+        verdict = verify(kb, OBJ[name])
+        assert {"relation": "in", "place": str(KNOWROB.Refrigerator67)} in verdict.located
+        assert verdict.verdict == CORRECT, name
+    buttermilk = verify(kb, OBJ.buttermilk1)
+    assert {"relation": "in", "place": str(KNOWROB.Oven19)} in buttermilk.located
+    assert buttermilk.verdict == MISPLACED
+    assert buttermilk.suggestions[0]["place"] == str(KNOWROB.Refrigerator67)
+
+
+def test_ccrl2_containment_does_not_depend_on_its_five_degree_yaw():
+    """Documents a finding: the CCRL2 poses are turned about 5 degrees, yet for its
+    objects the exact oriented rule and KnowRob's axis-aligned one find the same
+    in-ContGeneric pairs (the objects sit well inside their containers). The rotated
+    rule matters on the synthetic 45-degree cupboard in test_spatial_rules.py."""
+    kb = ccrl2()
+    relations = relations_of(kb)
+    boxes, ids = relations.boxes(), relations.objects()
+    yaws = np.degrees(np.arctan2(boxes.rotations[:, 1, 0], boxes.rotations[:, 0, 0]))
+    assert np.max(np.abs(yaws)) > 4.0
+    aligned = spatial.Boxes(boxes.centers, np.repeat(np.eye(3)[None], len(boxes), 0),
+                            boxes.halves)
+    n = len(ids)
+    inner, outer = (a.ravel() for a in np.meshgrid(np.arange(n), np.arange(n)))
+    keep = (inner != outer) & np.array([relations.is_container(ids[k]) for k in outer])
+    inner, outer = inner[keep], outer[keep]
+    hits = spatial.inside_pairs(aligned, inner, outer)
+    axis_aligned = {(ids[a], ids[b]) for a, b in zip(inner[hits], outer[hits], strict=True)
+                    if ids[a] not in relations._parts_of(ids[b])}
+    exact = set(kb.derived.subject_objects(IN))
+    assert exact == axis_aligned
+    assert (OBJ.buttermilk1, KNOWROB.Oven19) in exact
+
+
+@pytest.fixture
+def demo():
+    from homekb.kb.maps import open_kb
+
+    return open_kb(["demo"])
+
+
+def test_demo_home_verdicts(demo):
+    assert verify(demo, KNOWROB.Cup67).verdict == CORRECT
+    milk = verify(demo, resolve(demo, "CowsMilk-Product101"))
+    assert milk.verdict == MISPLACED
+    assert milk.suggestions[0]["place"] == str(KNOWROB.Refrigerator20)
+    cup = verify(demo, KNOWROB.Cup81)
+    assert cup.verdict == MISPLACED
+    assert {s["place"] for s in cup.suggestions} >= {str(KNOWROB.Dishwasher30)}
+    distances = [s["distance"] for s in cup.suggestions]
+    assert distances == sorted(distances)
+
+
+def test_cup_released_in_the_refrigerator_is_warned_about(demo):
+    fridge = relations_of(demo).box(KNOWROB.Refrigerator20)
+    task = place_at(demo, KNOWROB.Cup81, tuple(fridge.center))
+    assert task.relation == "in" and task.target == KNOWROB.Refrigerator20
+    assert task.storage_ok is False
+    assert any("not a storage place" in w for w in task.warnings)
+
+
+def test_cup_released_in_the_dishwasher_opens_places_and_closes(demo):
+    dishwasher = relations_of(demo).box(KNOWROB.Dishwasher30)
+    task = place_at(demo, KNOWROB.Cup81, tuple(dishwasher.center))
+    assert task.description == "in Dishwasher30"
+    assert task.storage_ok and task.fits and not task.warnings
+    actions = [step["action"] for step in task.steps]
+    assert actions == ["open", "place-in", "close"]
+    opening = task.steps[0]
+    assert opening["container"] == str(KNOWROB.Dishwasher30)
+    assert opening["front"] and opening["handle"] and opening["kind"] == "hinged"
+    assert task.to_dict()["steps"][1] == {"action": "place-in", "object": str(KNOWROB.Cup81),
+                                          "container": str(KNOWROB.Dishwasher30)}
+
+
+def test_release_on_a_surface_and_outside_the_map(demo):
+    counter = relations_of(demo).box(KNOWROB.CounterTop80)
+    task = place_at(demo, KNOWROB.Cup67, (counter.center[0], counter.center[1], counter.top + 0.2))
+    assert task.relation == "on" and task.target == KNOWROB.CounterTop80
+    assert [s["action"] for s in task.steps] == ["place-on"]
+    with pytest.raises(InputError, match="outside the map"):
+        place_at(demo, KNOWROB.Cup67, (100.0, 100.0, 1.0))
+
+
+def test_unknown_object_names_close_matches(demo):
+    with pytest.raises(UnknownTermError) as error:
+        resolve(demo, "Cup68")
+    assert "Cup67" in str(error.value)
