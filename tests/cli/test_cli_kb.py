@@ -44,7 +44,8 @@ def test_prolog_query_text_output(capsys):
 
 def test_sparql_json_is_the_sparql_results_format(capsys):
     status, out, _ = run(capsys, "query", "--json", "--sparql",
-                         "SELECT ?part WHERE { knowrob:Drawer13 knowrob:properPhysicalParts ?part }")
+                         "SELECT ?part WHERE "
+                         "{ knowrob:Drawer13 knowrob:properPhysicalParts ?part }")
     table = json.loads(out)
     assert status == 0 and table["head"]["vars"] == ["part"]
     parts = {b["part"]["value"] for b in table["results"]["bindings"]}
@@ -60,8 +61,9 @@ def test_info_and_sparql_on_the_ccrl2_map(capsys):
     assert len(entry["root_objects"]) == 23
     assert str(KNOWROB.CounterTop205) in entry["root_objects"]
     status, out, _ = run(capsys, "query", "--json", "--map", str(CCRL2), "--sparql",
-                         "SELECT ?d ?w ?h ?l WHERE { knowrob:CounterTop205 knowrob:depthOfObject ?d ;"
-                         " knowrob:widthOfObject ?w ; knowrob:heightOfObject ?h ; rdfs:label ?l }")
+                         "SELECT ?d ?w ?h ?l WHERE { knowrob:CounterTop205 "
+                         "knowrob:depthOfObject ?d ; knowrob:widthOfObject ?w ; "
+                         "knowrob:heightOfObject ?h ; rdfs:label ?l }")
     [row] = json.loads(out)["results"]["bindings"]
     assert float(row["d"]["value"]) == pytest.approx(2.05, abs=1e-4)
     assert float(row["w"]["value"]) == pytest.approx(0.575, abs=1e-4)
