@@ -41,6 +41,7 @@ test: setup
 
 bench: setup
 	$(BIN)/python bench/bench_kb.py
+	$(BIN)/python bench/bench_spatial.py
 
 lint: setup
 	$(BIN)/ruff check .

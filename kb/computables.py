@@ -259,36 +259,64 @@ class SpatialRelations:
         return spatial.Box.from_pose(pose, *size)
 
     def _read_all_boxes(self) -> tuple[list[URIRef], spatial.Boxes]:
-        """Every object with a size and a pose, reading all poses in one pass."""
-        latest: dict[Node, tuple[tuple[float, str], Node]] = {}
-        dataset = self.kb.dataset
-        for event, _, obj in dataset.triples((None, KNOWROB.objectActedOn, None)):
-            matrix = self.kb.value(event, KNOWROB.eventOccursAt)
-            if matrix is None or self.kb.value(matrix, KNOWROB.m00) is None:
-                continue
-            point = self.kb.value(event, KNOWROB.startTime)
-            key = (time_of(point) if point is not None else float("-inf"), str(event))
-            if obj not in latest or key > latest[obj][0]:
-                latest[obj] = (key, matrix)
-        objects, boxes = [], []
+        """Every object with a size and a pose, read column by column in a few passes.
+
+        Follows :meth:`KnowledgeBase.pose`: the latest perception by start time,
+        ties broken by event and matrix IRI, matrices with a missing entry skipped.
+        Poses and sizes are map facts, so only the map graph is read (rdflib's
+        union view over all graphs is several times slower).
+        """
+        dataset = self.kb.map
+
+        def column(predicate: Node) -> dict[Node, list[Node]]:
+            values: dict[Node, list[Node]] = {}
+            for subject, _, value in dataset.triples((None, predicate, None)):
+                values.setdefault(subject, []).append(value)
+            return values
+
+        def numbers(predicate: Node) -> dict[Node, float]:
+            values: dict[Node, float] = {}
+            for subject, _, value in dataset.triples((None, predicate, None)):
+                try:
+                    values.setdefault(subject, float(value))  # type: ignore[arg-type]
+                except (TypeError, ValueError):
+                    continue
+            return values
+
+        entries = [numbers(p) for p in MATRIX_PROPERTIES]
+        starts = column(KNOWROB.startTime)
+        occurs = column(KNOWROB.eventOccursAt)
+        latest: dict[Node, tuple[tuple[float, str, str], Node]] = {}
+        for event, objects in column(KNOWROB.objectActedOn).items():
+            when = max((time_of(p) for p in starts.get(event, ())), default=float("-inf"))
+            for matrix in occurs.get(event, ()):
+                if not all(matrix in entry for entry in entries):
+                    continue
+                key = (when, str(event), str(matrix))
+                for obj in objects:
+                    if obj not in latest or key > latest[obj][0]:
+                        latest[obj] = (key, matrix)
+        sizes = [numbers(p) for p in DIMENSIONS]
+        objects: list[URIRef] = []
+        matrices, halves = [], []
         for obj in sorted(latest, key=str):
-            if not isinstance(obj, URIRef):
+            if not isinstance(obj, URIRef) or not all(obj in size for size in sizes):
                 continue
-            size = self._dimensions(obj)
-            if size is None:
-                continue
+            size = [size[obj] for size in sizes]
             if min(size) <= 0:
                 self._warn(obj, "has a zero size")
                 continue
-            try:
-                pose = self.kb.matrix(latest[obj][1])
-            except Exception as exc:  # a malformed matrix is a data glitch, not a crash
-                self._warn(obj, f"has an unreadable pose ({exc})")
-                continue
+            node = latest[obj][1]
             objects.append(obj)
-            boxes.append(spatial.Box.from_pose(pose, *size))
-        return objects, spatial.Boxes.of(boxes) if boxes else self._boxes.__class__(
-            np.zeros((0, 3)), np.zeros((0, 3, 3)), np.zeros((0, 3)))
+            matrices.append([entry[node] for entry in entries])
+            halves.append(size)
+        if not objects:
+            return [], spatial.Boxes(np.zeros((0, 3)), np.zeros((0, 3, 3)), np.zeros((0, 3)))
+        poses = np.array(matrices, dtype=float).reshape(-1, 4, 4)
+        u, _, vt = np.linalg.svd(poses[:, :3, :3])  # nearest rotations, as Box.from_pose
+        flip = np.linalg.det(u @ vt) < 0
+        u[flip, :, -1] *= -1
+        return objects, spatial.Boxes(poses[:, :3, 3], u @ vt, np.array(halves) / 2.0)
 
     def _set_box(self, obj: URIRef, box: spatial.Box | None) -> None:
         """Insert, replace or remove one object's row in the box arrays."""
