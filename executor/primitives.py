@@ -1,0 +1,833 @@
+"""Action primitives: one call per plan step, each returning an :class:`ActionResult`.
+
+A plan-and-execute loop calls :class:`Primitives` once per step:
+``navigate(place)``, ``open(container)``, ``close(container)``, ``pick(obj)``,
+``place_in(obj, container)``, ``place_on(obj, surface)`` and ``detect(obj)``.
+Each acts only through the simulation (the base drives, the arm moves by IK and
+motors, fingers close, physics moves the rest), never writes the KB (that is
+:mod:`homekb.executor.state`'s job), and returns success, a message, and the
+simulated and wall seconds it took. Every loop is bounded by a step count, so a
+primitive always returns.
+
+* ``navigate``: a path on the occupancy grid (:mod:`navigation`), driven by the base.
+* ``open`` / ``close``: drive to a base pose in front of the handle, approach and
+  grasp it (the grasp model of :mod:`robot`), then follow the opening trajectory
+  the KB recorded (``openingTrajectory``) when there is one and the joint is
+  closed, else the joint's own motion (the prismatic axis, or the arc about the
+  hinge), to the joint limit or the wanted opening. The base follows the handle
+  (base-assisted opening) and the lift its height, so long pulls and door arcs
+  stay within the arm's reach. The drawer or door moves only because the hand
+  pulls it.
+* ``pick``: a base pose from which the object is reachable, a top-down grasp
+  whose finger yaw leaves the fingers free of neighbours (tried in pi/4 steps,
+  MISSION.md section 5), close, attach on contact, lift.
+* ``place_in`` / ``place_on``: a free spot on the container's floor (open to
+  the hand from above) or on the surface, put down, release, settle.
+* ``detect``: a camera on the robot's mast looks at where the object should be;
+  the object is detected when its body shows in the segmentation mask.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field
+
+import numpy as np
+import pybullet as p
+from rdflib import URIRef
+
+from homekb.executor.navigation import (
+    Grid,
+    base_pose_in_front,
+    occupancy,
+    path_length,
+    plan_path,
+)
+from homekb.executor.robot import (
+    ARM_FORWARD,
+    FINGER_TRAVEL,
+    FOOTPRINT_RADIUS,
+    LIFT_RANGE,
+    Robot,
+)
+from homekb.executor.transforms import gripper_rotation, planar_pose
+from homekb.executor.world import (
+    FURNITURE_GROUP,
+    HINGED,
+    OBJECT_GROUP,
+    PRISMATIC,
+    Articulation,
+    LinkRef,
+    World,
+)
+from homekb.kb.articulation import openings
+from homekb.kb.computables import relations_of
+from homekb.kb.geometry import rotation_about
+from homekb.kb.namespaces import local_name
+
+#: Horizontal distance from the arm's base to what the hand works on (metres).
+REACH = 0.55
+#: The hand works this far above the arm's base (the lift is set from it).
+WORK_HEIGHT = 0.10
+#: Default share of a joint's range that ``open`` aims for.
+OPEN_FRACTION = 0.95
+#: Handle path resolution while opening (metres of handle travel per waypoint).
+PATH_STEP = 0.01
+#: Farther than this from a manipulation pose, a primitive asks to navigate first.
+APPROACH_LIMIT = 3.0
+#: Clearance of the fingers from neighbours that a grasp yaw needs (metres).
+FINGER_CLEARANCE = 0.005
+
+
+@dataclass
+class ActionResult:
+    """What a primitive did: success, a message, simulated and wall seconds, details."""
+
+    action: str
+    args: tuple[str, ...]
+    success: bool
+    message: str
+    sim_seconds: float = 0.0
+    wall_seconds: float = 0.0
+    data: dict = field(default_factory=dict)
+
+    def __bool__(self) -> bool:
+        return self.success
+
+
+class Primitives:
+    """The action primitives on a world and its robot (see the module docstring)."""
+
+    def __init__(self, world: World, robot: Robot) -> None:
+        self.world = world
+        self.robot = robot
+        self.kb = world.kb
+        self._grid: Grid | None = None
+
+    # ----------------------------------------------------------- bookkeeping
+    def _run(self, action: str, args: Sequence[URIRef | str | float],
+             body: Callable[[], tuple[bool, str, dict]]) -> ActionResult:
+        sim0, wall0 = self.world.sim_time, time.perf_counter()
+        names = tuple(local_name(str(a)) if isinstance(a, URIRef) else str(a) for a in args)
+        try:
+            ok, message, data = body()
+        except _Failure as failure:
+            ok, message, data = False, str(failure), {}
+        return ActionResult(action, names, ok, message, self.world.sim_time - sim0,
+                            time.perf_counter() - wall0, data)
+
+    def grid(self, fresh: bool = True) -> Grid:
+        """The occupancy grid (rebuilt when ``fresh``, as furniture opens and closes)."""
+        if fresh or self._grid is None:
+            self._grid = occupancy(self.world)
+        return self._grid
+
+    # ---------------------------------------------------------------- navigate
+    def navigate(self, place: URIRef | Sequence[float], delta: float = 0.75) -> ActionResult:
+        """Drive to a base place: ``(x, y, yaw)``, or in front of a KB individual.
+
+        For furniture the pose is ``t_b = x + delta * n`` facing its front; for a
+        movable object, in front of what holds it.
+        """
+        def body() -> tuple[bool, str, dict]:
+            x, y, yaw = self.place_pose(place, delta)
+            if self.robot.grasp is None:
+                self.robot.tuck()
+            ok, message, length = self._drive_to(x, y, yaw, None, limit=math.inf)
+            return ok, message, {"path_length": length, "goal": (x, y, yaw)}
+        return self._run("navigate", (place,) if isinstance(place, URIRef) else
+                         tuple(f"{v:.2f}" for v in place), body)
+
+    def place_pose(self, place: URIRef | Sequence[float], delta: float = 0.75
+                   ) -> tuple[float, float, float]:
+        """The base pose (x, y, yaw) that ``navigate`` drives to for ``place``."""
+        if not isinstance(place, URIRef):
+            x, y, yaw = (float(v) for v in place)
+            return x, y, yaw
+        target = place
+        if target in self.world.objects:
+            support = self._support_of(target)
+            if support is None:
+                raise _Failure(f"nothing known holds {local_name(str(target))}")
+            target = support
+        box = relations_of(self.kb).box(target)
+        if box is None:
+            raise _Failure(f"{local_name(str(target))} has no pose and size in the KB")
+        pose = np.eye(4)
+        pose[:3, :3], pose[:3, 3] = box.rotation, box.center
+        x, y, yaw = base_pose_in_front(pose, 2 * box.half, delta)
+        grid = self.grid()
+        if grid.clearance_at(x, y) < FOOTPRINT_RADIUS + grid.resolution:
+            x, y = self._nearest_free(grid, x, y)
+        return x, y, yaw
+
+    def _nearest_free(self, grid: Grid, x: float, y: float) -> tuple[float, float]:
+        need = FOOTPRINT_RADIUS + grid.resolution
+        for r in np.arange(grid.resolution, 1.5, grid.resolution):
+            for a in np.linspace(0, 2 * math.pi, 24, endpoint=False):
+                cx, cy = x + r * math.cos(a), y + r * math.sin(a)
+                if grid.clearance_at(cx, cy) >= need:
+                    return cx, cy
+        raise _Failure(f"no free base pose near ({x:.2f}, {y:.2f})")
+
+    def _drive_to(self, x: float, y: float, yaw: float, lift: float | None,
+                  limit: float = APPROACH_LIMIT) -> tuple[bool, str, float]:
+        robot = self.robot
+        if math.hypot(x - robot.x, y - robot.y) < 0.01:
+            ok, message = robot.drive([], yaw=yaw, lift=lift)
+            return ok, message, 0.0
+        grid = self.grid()
+        path = plan_path(grid, (robot.x, robot.y), (x, y))
+        if path is None:
+            return False, f"no collision-free path to ({x:.2f}, {y:.2f})", 0.0
+        length = path_length(path)
+        if length > limit:
+            return False, (f"the robot is {length:.1f} m away from ({x:.2f}, {y:.2f}); "
+                           f"navigate there first"), length
+        ok, message = robot.drive(path[1:], yaw=yaw, lift=lift)
+        if ok:
+            message = f"drove {length:.2f} m to ({x:.2f}, {y:.2f})"
+        return ok, message, length
+
+    # -------------------------------------------------------- open and close
+    def open(self, container: URIRef, fraction: float = OPEN_FRACTION,
+             articulation: Articulation | None = None) -> ActionResult:
+        """Open ``container`` to ``fraction`` of its joint range by pulling its handle."""
+        def body() -> tuple[bool, str, dict]:
+            art = articulation or self._articulation(container)
+            low, high = art.limits
+            return self._actuate(art, low + fraction * (high - low), container)
+        return self._run("open", (container if articulation is None else articulation.name,),
+                         body)
+
+    def close(self, container: URIRef, articulation: Articulation | None = None
+              ) -> ActionResult:
+        """Close ``container`` by pushing its handle back to the joint's lower limit."""
+        def body() -> tuple[bool, str, dict]:
+            art = articulation or self._articulation(container)
+            return self._actuate(art, art.limits[0], container)
+        return self._run("close", (container if articulation is None else articulation.name,),
+                         body)
+
+    def open_joint(self, name: str, fraction: float = OPEN_FRACTION) -> ActionResult:
+        """Open a world articulation by name (e.g. a URDF joint no KB individual names)."""
+        art = self.world.articulations.get(name)
+        if art is None:
+            return ActionResult("open", (name,), False, f"the world has no joint {name!r}")
+        return self.open(art.container or URIRef(name), fraction, articulation=art)
+
+    def close_joint(self, name: str) -> ActionResult:
+        """Close a world articulation by name."""
+        art = self.world.articulations.get(name)
+        if art is None:
+            return ActionResult("close", (name,), False, f"the world has no joint {name!r}")
+        return self.close(art.container or URIRef(name), articulation=art)
+
+    def _articulation(self, container: URIRef) -> Articulation:
+        art = self.world.articulation_of(container)
+        if art is None:
+            raise _Failure(f"{local_name(str(container))} has no joint in the simulation")
+        if art.handle_local is None:
+            raise _Failure(f"{local_name(str(container))} has no handle to grasp")
+        return art
+
+    def _joint_frame(self, art: Articulation) -> tuple[np.ndarray, np.ndarray]:
+        """The joint's axis (world) and a point on it, at the current value."""
+        info = p.getJointInfo(art.body, art.joint, physicsClientId=self.world.client)
+        link = self.world.link_pose(LinkRef(art.body, art.joint))
+        axis = link[:3, :3] @ np.asarray(info[13], dtype=float)
+        return axis / np.linalg.norm(axis), link[:3, 3]
+
+    def _handle_path(self, art: Articulation, q0: float, q1: float
+                     ) -> tuple[list[np.ndarray], list[float]]:
+        """Handle positions from q0 to q1 and the joint value at each (joint model)."""
+        axis, pivot = self._joint_frame(art)
+        h0 = self.world.handle_world(art)
+        assert h0 is not None
+        if art.kind == PRISMATIC:
+            travel = abs(q1 - q0)
+        else:
+            radius = np.linalg.norm(np.cross(axis, h0 - pivot))
+            travel = abs(q1 - q0) * radius
+        n = max(1, int(math.ceil(travel / PATH_STEP)))
+        values = [q0 + (q1 - q0) * k / n for k in range(1, n + 1)]
+        points = [self._handle_at(art, axis, pivot, h0, q - q0) for q in values]
+        return points, values
+
+    @staticmethod
+    def _handle_at(art: Articulation, axis: np.ndarray, pivot: np.ndarray, h0: np.ndarray,
+                   dq: float) -> np.ndarray:
+        if art.kind == PRISMATIC:
+            return h0 + dq * axis
+        return pivot + rotation_about(axis, dq) @ (h0 - pivot)
+
+    def _recorded_path(self, art: Articulation, q0: float, q1: float
+                       ) -> tuple[list[np.ndarray], list[float]] | None:
+        """The KB's recorded opening trajectory as handle positions, when it applies."""
+        if art.joint_iri is None or art.container is None or q1 <= q0:
+            return None
+        if abs(q0 - art.limits[0]) > 0.01:
+            return None
+        found = [o for o in openings(self.kb, art.container) if o.joint == art.joint_iri]
+        if not found or len(found[0].trajectory_points) < 2:
+            return None
+        raw = [np.array(xyz, dtype=float) for _, xyz in found[0].trajectory_points]
+        if any(not np.all(np.isfinite(pt)) for pt in raw):
+            return None
+        axis, pivot = self._joint_frame(art)
+        h0 = self.world.handle_world(art)
+        assert h0 is not None
+        start = raw[0]
+        if np.linalg.norm(start - h0) > 0.08:  # recorded for another geometry
+            return None
+        values = []
+        for pt in raw:
+            if art.kind == PRISMATIC:
+                values.append(q0 + float((pt - start) @ axis))
+            else:
+                a = np.cross(axis, np.cross(start - pivot, axis))
+                b = np.cross(axis, np.cross(pt - pivot, axis))
+                angle = math.atan2(float(np.cross(a, b) @ axis), float(a @ b))
+                values.append(q0 + angle)
+        points, qs = [], []
+        previous = h0
+        for pt, q in zip(raw, values, strict=True):
+            q = min(q, q1)
+            pt = self._handle_at(art, axis, pivot, h0, q - q0) if q == q1 else pt
+            steps = max(1, int(math.ceil(np.linalg.norm(pt - previous) / PATH_STEP)))
+            q_prev = qs[-1] if qs else q0
+            for k in range(1, steps + 1):
+                points.append(previous + (pt - previous) * k / steps)
+                qs.append(q_prev + (q - q_prev) * k / steps)
+            previous = pt
+            if q >= q1:
+                break
+        if qs and qs[-1] < q1 - 1e-6:  # the recording stops short: go on along the joint
+            more_points, more_values = self._handle_path_from(art, axis, pivot, h0, q0,
+                                                              qs[-1], q1)
+            points += more_points
+            qs += more_values
+        return points, qs
+
+    def _handle_path_from(self, art: Articulation, axis: np.ndarray, pivot: np.ndarray,
+                          h0: np.ndarray, q0: float, qa: float, qb: float
+                          ) -> tuple[list[np.ndarray], list[float]]:
+        span = abs(qb - qa) * (1.0 if art.kind == PRISMATIC else
+                               float(np.linalg.norm(np.cross(axis, h0 - pivot))))
+        n = max(1, int(math.ceil(span / PATH_STEP)))
+        values = [qa + (qb - qa) * k / n for k in range(1, n + 1)]
+        return [self._handle_at(art, axis, pivot, h0, q - q0) for q in values], values
+
+    def _outward(self, art: Articulation, q: float | None = None) -> np.ndarray:
+        """The unit direction the handle moves in as the joint opens (at value ``q``)."""
+        axis, pivot = self._joint_frame(art)
+        if art.kind == PRISMATIC:
+            return axis
+        h = self.world.handle_world(art)
+        assert h is not None
+        if q is not None:
+            h = self._handle_at(art, axis, pivot, h, q - self.world.joint_value(art))
+        v = np.cross(axis, h - pivot)
+        return v / np.linalg.norm(v)
+
+    def _front_direction(self, art: Articulation) -> np.ndarray:
+        """Horizontal unit vector out of the closed front (where the robot stands)."""
+        out = self._outward(art, art.limits[0])
+        flat = np.array([out[0], out[1], 0.0])
+        if np.linalg.norm(flat) < 1e-6:
+            raise _Failure(f"{art.name}: cannot tell which way its front faces")
+        return flat / np.linalg.norm(flat)
+
+    def _base_for(self, point: np.ndarray, front: np.ndarray) -> tuple[float, float, float,
+                                                                       float]:
+        d = REACH + ARM_FORWARD
+        lift = float(np.clip(point[2] - WORK_HEIGHT, *LIFT_RANGE))
+        return (float(point[0] + d * front[0]), float(point[1] + d * front[1]),
+                math.atan2(-front[1], -front[0]), lift)
+
+    def _free_backup(self, base: np.ndarray, front: np.ndarray, limit: float = 1.0) -> float:
+        """How far the base can back away from a front (along ``front``) on free floor."""
+        grid = self.grid()
+        need = FOOTPRINT_RADIUS + grid.resolution
+        free = 0.0
+        for s in np.arange(0.0, limit + 1e-9, grid.resolution / 2):
+            x, y = base + s * front[:2]
+            if grid.clearance_at(float(x), float(y)) < need:
+                break
+            free = float(s)
+        return free
+
+    def _hand_rotation(self, art: Articulation, q: float, q_ref: float,
+                       rotation_ref: np.ndarray) -> np.ndarray:
+        if art.kind == PRISMATIC:
+            return rotation_ref
+        axis, _ = self._joint_frame(art)
+        return rotation_about(axis, q - q_ref) @ rotation_ref
+
+    def _actuate(self, art: Articulation, goal: float, container: URIRef
+                 ) -> tuple[bool, str, dict]:
+        world, robot = self.world, self.robot
+        name = local_name(str(container))
+        low, high = art.limits
+        span = high - low
+        q0 = world.joint_value(art)
+        tolerance = 0.03 * span
+        if abs(q0 - goal) <= tolerance:
+            return True, f"{name} is already at {q0:.3f}", {"joint": q0}
+        if robot.grasp is not None:
+            raise _Failure(f"the hand holds something; cannot grasp the handle of {name}")
+        handle = world.handle_world(art)
+        assert handle is not None
+        front = self._front_direction(art)
+        x, y, yaw, lift = self._base_for(handle, front)
+        ok, message, _ = self._drive_to(x, y, yaw, lift)
+        if not ok:
+            return False, f"cannot reach the handle of {name}: {message}", {}
+        # grasp the handle
+        outward = self._outward(art)
+        approach = -outward
+        link_pose = world.link_pose(LinkRef(art.body, art.joint))
+        bar = link_pose[:3, :3] @ art.bar_local
+        rotation = gripper_rotation(approach, np.cross(approach, bar))
+        grasp_pose = np.eye(4)
+        grasp_pose[:3, :3], grasp_pose[:3, 3] = rotation, handle
+        pre = grasp_pose.copy()
+        pre[:3, 3] = handle - 0.12 * approach
+        robot.set_fingers(2 * FINGER_TRAVEL, steps=10)
+        ok, message = robot.move_hand(pre)
+        if not ok:
+            robot.tuck()
+            return False, f"cannot reach the handle of {name}: {message}", {}
+        ok, message = robot.move_hand_linear(grasp_pose)
+        if not ok or not robot.close_on(art.body, art.joint):
+            robot.release()
+            robot.move_hand_linear(pre)
+            robot.tuck()
+            return False, f"the fingers did not close on the handle of {name}", {}
+        robot.attach(art.body, art.joint)
+        used = "joint axis" if art.kind == PRISMATIC else "hinge arc"
+        path = self._recorded_path(art, q0, goal) if goal > q0 else None
+        if path is not None:
+            used = "recorded opening trajectory"
+        else:
+            path = self._handle_path(art, q0, goal)
+        points, values = path
+        tcp_offset = robot.hand_pose()[:3, 3] - handle
+        stalled = 0
+        start_base = np.array([robot.x, robot.y])
+        backup = self._free_backup(start_base, front)
+        for point, q in zip(points, values, strict=True):
+            target = np.eye(4)
+            target[:3, :3] = self._hand_rotation(art, q, q0, rotation)
+            target[:3, 3] = point + tcp_offset
+            bx, by, byaw, blift = self._base_for(point, front)
+            # the base follows the handle, but only as far as the floor behind it is free
+            offset = np.array([bx, by]) - start_base
+            along = float(offset @ front[:2])
+            side = offset - along * front[:2]
+            along = float(np.clip(along, -0.3, backup))
+            bx, by = start_base + along * front[:2] + side
+            robot.set_base(bx, by, byaw, blift)
+            hits = robot.base_collisions()
+            if hits:
+                stalled = -1
+                break
+            solution = robot.ik(target)
+            if solution is None:
+                stalled = -2
+                break
+            robot.drive_joints(solution, max_steps=24, tolerance=0.004)
+            if np.linalg.norm(robot.hand_pose()[:3, 3] - target[:3, 3]) > 0.05:
+                stalled += 1
+                if stalled > 5:
+                    break
+            else:
+                stalled = 0
+        world.step(30)
+        reached = world.joint_value(art)
+        robot.release(steps=30)
+        retreat = robot.hand_pose()
+        retreat[:3, 3] += 0.10 * self._outward(art)
+        robot.move_hand_linear(retreat)
+        robot.tuck()
+        ok = abs(reached - goal) <= max(tolerance, 0.1 * span) if goal > q0 else \
+            reached <= low + 0.05 * span
+        why = {0: "", -1: "; the base would touch furniture", -2: "; the arm ran out of reach"}
+        message = (f"{name}: joint {q0:.3f} -> {reached:.3f} (goal {goal:.3f}, limits "
+                   f"{low:.2f}..{high:.2f}) along the {used}{why.get(stalled, '; stuck')}")
+        return ok, message, {"joint": reached, "start": q0, "goal": goal, "path": used}
+
+    # --------------------------------------------------------------------- pick
+    def pick(self, obj: URIRef) -> ActionResult:
+        """Grasp ``obj`` from above with a collision-free finger yaw, and lift it."""
+        def body() -> tuple[bool, str, dict]:
+            world, robot = self.world, self.robot
+            name = local_name(str(obj))
+            info = world.objects.get(obj)
+            if info is None:
+                raise _Failure(f"{name} is not in the simulation")
+            if robot.grasp is not None:
+                return False, "the hand already holds something", {}
+            pose = world.object_pose(obj)
+            size = np.array(info.size)
+            top = self._top_z(info.body)
+            yaw = self.grasp_yaw(obj)
+            if yaw is None:
+                return False, f"no finger yaw leaves the fingers free around {name}", {}
+            finger_axis = np.array([math.cos(yaw), math.sin(yaw), 0.0])
+            rotation = gripper_rotation((0, 0, -1), finger_axis)
+            bottom = top - size[2]
+            grasp_z = max(top - 0.03, bottom + 0.015)
+            grasp = np.eye(4)
+            grasp[:3, :3], grasp[:3, 3] = rotation, (pose[0, 3], pose[1, 3], grasp_z)
+            pre = grasp.copy()
+            pre[2, 3] = top + 0.12
+            ok, message = self._reach_from_base(pre, grasp, obj)
+            if not ok:
+                return False, f"cannot reach {name}: {message}", {}
+            robot.set_fingers(min(2 * FINGER_TRAVEL, self._width_along(info, yaw) + 0.03),
+                              steps=30)
+            ok, message = robot.move_hand(pre)
+            if ok:
+                ok, message = robot.move_hand_linear(grasp)
+            if not ok:
+                robot.tuck()
+                return False, f"approach to {name} failed: {message}", {}
+            if not robot.close_on(info.body):
+                robot.release()
+                robot.move_hand_linear(pre)
+                robot.tuck()
+                return False, f"the fingers did not close on {name}", {}
+            robot.attach(info.body)
+            z0 = world.object_pose(obj)[2, 3]
+            lift = grasp.copy()
+            lift[2, 3] = pre[2, 3] + 0.05
+            robot.move_hand_linear(lift)
+            risen = world.object_pose(obj)[2, 3] - z0
+            if risen < 0.05:
+                robot.release()
+                return False, f"{name} did not come up with the hand ({risen:.3f} m)", {}
+            return True, f"picked {name} (finger yaw {math.degrees(yaw):.0f} deg)", {
+                "yaw": yaw}
+        return self._run("pick", (obj,), body)
+
+    def _width_along(self, info, yaw: float) -> float:  # noqa: ANN001
+        pose = self.world.object_pose(info.iri)
+        axis = np.array([math.cos(yaw), math.sin(yaw), 0.0])
+        if info.shape == "cylinder":
+            return min(info.size[0], info.size[1])
+        half = np.array(info.size) / 2
+        return float(2 * np.sum(half * np.abs(pose[:3, :3].T @ axis)))
+
+    def _top_z(self, body: int) -> float:
+        return float(p.getAABB(body, physicsClientId=self.world.client)[1][2])
+
+    def grasp_yaw(self, obj: URIRef) -> float | None:
+        """The first finger yaw (object yaw + k * pi/4) whose fingers fit and touch nothing.
+
+        The fingers are two boxes beside the object along the finger axis at the
+        grasp height; a yaw is free when neither comes within ``FINGER_CLEARANCE``
+        of any other body (furniture walls, neighbouring objects).
+        """
+        world = self.world
+        info = world.objects[obj]
+        pose = world.object_pose(obj)
+        base_yaw = math.atan2(pose[1, 0], pose[0, 0])
+        top = self._top_z(info.body)
+        z = max(top - 0.03 - 0.015, top - info.size[2] + 0.01)
+        probe_col = p.createCollisionShape(p.GEOM_BOX, halfExtents=(0.012, 0.01, 0.03),
+                                           physicsClientId=world.client)
+        probes = [p.createMultiBody(0, probe_col, physicsClientId=world.client)
+                  for _ in range(2)]
+        for probe in probes:
+            p.setCollisionFilterGroupMask(probe, -1, 0, 0, physicsClientId=world.client)
+        try:
+            for k in range(4):
+                yaw = base_yaw + k * math.pi / 4
+                width = self._width_along(info, yaw)
+                if width > 2 * FINGER_TRAVEL - 0.01:
+                    continue
+                axis = np.array([math.cos(yaw), math.sin(yaw), 0.0])
+                free = True
+                for sign, probe in zip((1, -1), probes, strict=True):
+                    centre = pose[:3, 3] + sign * axis * (width / 2 + 0.02)
+                    centre[2] = z
+                    quat = p.getQuaternionFromEuler((0, 0, yaw))
+                    p.resetBasePositionAndOrientation(probe, centre.tolist(), quat,
+                                                      physicsClientId=world.client)
+                    for other in self._bodies_near(centre, 0.1):
+                        if other in (info.body, *probes) or other == self.robot.arm:
+                            continue
+                        if p.getClosestPoints(probe, other, FINGER_CLEARANCE,
+                                              physicsClientId=world.client):
+                            free = False
+                            break
+                    if not free:
+                        break
+                if free:
+                    return yaw
+            return None
+        finally:
+            for probe in probes:
+                p.removeBody(probe, physicsClientId=world.client)
+
+    def _bodies_near(self, centre: np.ndarray, radius: float) -> list[int]:
+        low = (centre - radius).tolist()
+        high = (centre + radius).tolist()
+        found = p.getOverlappingObjects(low, high, physicsClientId=self.world.client) or []
+        return sorted({body for body, _ in found})
+
+    def _reach_from_base(self, pre: np.ndarray, grasp: np.ndarray,
+                         about: URIRef | None = None) -> tuple[bool, str]:
+        """Drive to a base pose from which both hand poses are within reach."""
+        robot = self.robot
+        grid = self.grid()
+        target = grasp[:3, 3]
+        lift = float(np.clip(target[2] - 0.05, *LIFT_RANGE))
+        fronts = self._preferred_directions(about, target)
+        candidates = []
+        for direction in fronts:
+            for distance in (REACH, REACH + 0.1, REACH - 0.1, REACH + 0.2):
+                d = distance + ARM_FORWARD
+                x, y = target[0] + d * direction[0], target[1] + d * direction[1]
+                if grid.clearance_at(x, y) < FOOTPRINT_RADIUS + grid.resolution:
+                    continue
+                yaw = math.atan2(-direction[1], -direction[0])
+                arm_base = robot.arm_base_pose(x, y, yaw, lift)
+                if robot.ik(pre, arm_base=arm_base, seed=None) is None:
+                    continue
+                if robot.ik(grasp, arm_base=arm_base) is None:
+                    continue
+                candidates.append((x, y, yaw))
+                break
+            if candidates:
+                break
+        if not candidates:
+            return False, "no free base pose within reach"
+        x, y, yaw = candidates[0]
+        if robot.grasp is None:
+            robot.tuck()
+        ok, message, _ = self._drive_to(x, y, yaw, lift)
+        return ok, message
+
+    def _preferred_directions(self, about: URIRef | None, target: np.ndarray
+                              ) -> list[np.ndarray]:
+        """Directions from the target towards base poses: the holder's front first."""
+        result: list[np.ndarray] = []
+        holder = self._support_of(about) if about is not None else None
+        if holder is not None:
+            art = self.world.articulation_of(holder)
+            if art is not None and art.handle_local is not None:
+                result.append(self._front_direction(art))
+            box = relations_of(self.kb).box(holder)
+            if box is not None:
+                n = box.rotation @ np.array([-1.0, 0, 0])
+                if abs(n[2]) < 0.9:
+                    result.append(np.array([n[0], n[1], 0]) / np.linalg.norm(n[:2]))
+        to_robot = np.array([self.robot.x - target[0], self.robot.y - target[1], 0.0])
+        if np.linalg.norm(to_robot) > 1e-6:
+            result.append(to_robot / np.linalg.norm(to_robot))
+        for k in range(16):
+            a = k * math.pi / 8
+            result.append(np.array([math.cos(a), math.sin(a), 0.0]))
+        return result
+
+    def _support_of(self, obj: URIRef | None) -> URIRef | None:
+        if obj is None:
+            return None
+        from homekb.kb.computables import IN, ON
+
+        self.kb.refresh()
+        for predicate in (IN, ON):
+            holder = next(iter(self.kb.derived.objects(obj, predicate)), None)
+            if holder is not None:
+                return holder  # type: ignore[return-value]
+        return None
+
+    # -------------------------------------------------------------------- place
+    def place_in(self, obj: URIRef, container: URIRef) -> ActionResult:
+        """Put the held ``obj`` down on the floor of ``container`` (which must be open)."""
+        return self._run("place_in", (obj, container),
+                         lambda: self._place(obj, container, inside=True))
+
+    def place_on(self, obj: URIRef, surface: URIRef) -> ActionResult:
+        """Put the held ``obj`` down on top of ``surface``."""
+        return self._run("place_on", (obj, surface),
+                         lambda: self._place(obj, surface, inside=False))
+
+    def current_box(self, iri: URIRef) -> tuple[np.ndarray, np.ndarray]:
+        """The pose and size of ``iri``'s KB box as it is in the simulation now."""
+        world = self.world
+        if iri in world.box_links:
+            ref, local, size = world.box_links[iri]
+            return world.link_pose(ref) @ local, np.asarray(size, dtype=float)
+        box = relations_of(self.kb).box(iri)
+        if box is None:
+            raise _Failure(f"{local_name(str(iri))} has no box")
+        pose = np.eye(4)
+        pose[:3, :3], pose[:3, 3] = box.rotation, box.center
+        return pose, 2 * box.half
+
+    def _place(self, obj: URIRef, target: URIRef, inside: bool) -> tuple[bool, str, dict]:
+        world, robot = self.world, self.robot
+        name, where = local_name(str(obj)), local_name(str(target))
+        info = world.objects.get(obj)
+        if info is None or robot.grasp is None or robot.grasp.body != info.body:
+            return False, f"the hand does not hold {name}", {}
+        pose, size = self.current_box(target)
+        spots = self._spots(info, pose, size, inside)
+        if not spots:
+            return False, f"no free spot {'in' if inside else 'on'} {where}", {}
+        hand = robot.hand_pose()
+        held = np.linalg.inv(hand) @ world.object_pose(obj)
+        obj_half_h = info.size[2] / 2
+        tried = 0
+        for spot, floor in spots:
+            tried += 1
+            if tried > 12:
+                break
+            goal_obj = world.object_pose(obj)
+            goal_obj[:3, 3] = (spot[0], spot[1], floor + obj_half_h + 0.01)
+            down = goal_obj @ np.linalg.inv(held)
+            above = down.copy()
+            above[2, 3] += 0.12
+            ok, message = self._reach_from_base(above, down, target)
+            if not ok:
+                continue
+            ok, message = robot.move_hand(above)
+            if not ok:
+                continue
+            ok, message = robot.move_hand_linear(down)
+            robot.release(steps=60)
+            world.settle(max_steps=240)
+            robot.move_hand_linear(above)
+            robot.tuck()
+            final = world.object_pose(obj)
+            local = (np.linalg.inv(pose) @ np.append(final[:3, 3], 1.0))[:3]
+            if inside:
+                within = bool(np.all(np.abs(local) <= size / 2 + 0.01))
+            else:
+                within = bool(final[2, 3] - obj_half_h >= pose[2, 3] + size[2] / 2 - 0.03)
+            placed = f"{name} at ({final[0, 3]:.2f}, {final[1, 3]:.2f}, {final[2, 3]:.2f})"
+            if not within:
+                return False, f"{placed} is not {'in' if inside else 'on'} {where}", {}
+            return True, f"put {placed} {'in' if inside else 'on'} {where}", {
+                "position": final[:3, 3].tolist()}
+        return False, f"no reachable free spot {'in' if inside else 'on'} {where}", {}
+
+    def _spots(self, info, pose: np.ndarray, size: np.ndarray,  # noqa: ANN001
+               inside: bool) -> list[tuple[np.ndarray, float]]:
+        """Free put-down points (x, y) with the height of what they stand on, best first."""
+        world = self.world
+        radius = float(np.hypot(info.size[0], info.size[1])) / 2 + 0.03
+        half = size / 2
+        xs = np.arange(-half[0] + radius, half[0] - radius + 1e-9, 0.04)
+        ys = np.arange(-half[1] + radius, half[1] - radius + 1e-9, 0.04)
+        if len(xs) == 0 or len(ys) == 0:
+            return []
+        top_z = pose[2, 3] + half[2]
+        spots = []
+        for lx in xs:
+            for ly in ys:
+                point = pose[:3, :3] @ np.array([lx, ly, 0.0]) + pose[:3, 3]
+                start = [point[0], point[1], (top_z + 0.6) if not inside else top_z + 0.6]
+                end = [point[0], point[1], pose[2, 3] - half[2] - 0.01]
+                hit = p.rayTest(start, end, collisionFilterMask=FURNITURE_GROUP | OBJECT_GROUP,
+                                physicsClientId=world.client)[0]
+                if hit[0] < 0 or hit[0] == info.body:
+                    continue
+                floor = float(hit[3][2])
+                if hit[0] not in world.furniture:
+                    continue  # another object
+                if inside and floor > top_z - info.size[2] * 0.5:
+                    continue  # covered (a counter top above a drawer) or not the floor
+                if not inside and floor < top_z - 0.02:
+                    continue
+                if self._crowded(point, floor, info, radius):
+                    continue
+                spots.append((point, floor, lx, ly))
+        robot_xy = np.array([self.robot.x, self.robot.y])
+        spots.sort(key=lambda s: (float(np.linalg.norm(s[0][:2] - robot_xy)),
+                                  abs(s[3])))
+        return [(s[0], s[1]) for s in spots]
+
+    def _crowded(self, point: np.ndarray, floor: float, info, radius: float) -> bool:  # noqa: ANN001
+        for other in self.world.objects.values():
+            if other.body == info.body:
+                continue
+            low, high = p.getAABB(other.body, physicsClientId=self.world.client)
+            if (low[0] - radius < point[0] < high[0] + radius
+                    and low[1] - radius < point[1] < high[1] + radius
+                    and low[2] < floor + info.size[2] and high[2] > floor):
+                return True
+        return False
+
+    # ------------------------------------------------------------------- detect
+    def detect(self, obj: URIRef, width: int = 160, height: int = 120,
+               min_pixels: int = 4) -> ActionResult:
+        """Look at where ``obj`` should be; success when it shows in the segmentation mask."""
+        def body() -> tuple[bool, str, dict]:
+            world, robot = self.world, self.robot
+            name = local_name(str(obj))
+            info = world.objects.get(obj)
+            expected = self._expected_position(obj)
+            if expected is None:
+                return False, f"no idea where to look for {name}", {"visible": False}
+            if robot.grasp is None:
+                robot.tuck()
+            eye = robot.arm_base_pose()[:3, 3] + np.array([0.0, 0.0, 0.55])
+            eye[:2] = np.array([robot.x, robot.y])
+            view = p.computeViewMatrix(eye.tolist(), expected.tolist(), [0, 0, 1])
+            proj = p.computeProjectionMatrixFOV(70, width / height, 0.05, 8.0)
+            robot_bodies = (robot.arm, robot.chassis, robot.column)
+            hidden = []
+            for body_id in robot_bodies:  # the camera sits on the robot: do not see it
+                for link in range(-1, p.getNumJoints(body_id, physicsClientId=world.client)):
+                    p.changeVisualShape(body_id, link, rgbaColor=(0, 0, 0, 0),
+                                        physicsClientId=world.client)
+                hidden.append(body_id)
+            try:
+                _, _, _, _, seg = p.getCameraImage(width, height, view, proj,
+                                                   renderer=p.ER_TINY_RENDERER,
+                                                   physicsClientId=world.client)
+            finally:
+                for body_id in hidden:
+                    for link in range(-1, p.getNumJoints(body_id,
+                                                         physicsClientId=world.client)):
+                        p.changeVisualShape(body_id, link, rgbaColor=(0.7, 0.7, 0.75, 1),
+                                            physicsClientId=world.client)
+            mask = np.asarray(seg).reshape(height, width)
+            pixels = 0 if info is None else int(np.count_nonzero(mask == info.body))
+            world.step(int(0.2 / 0.0041666))  # the time a camera frame takes
+            visible = pixels >= min_pixels
+            message = (f"{name} {'seen' if visible else 'not seen'} ({pixels} pixels) looking "
+                       f"at ({expected[0]:.2f}, {expected[1]:.2f}, {expected[2]:.2f})")
+            return visible, message, {"visible": visible, "pixels": pixels}
+        return self._run("detect", (obj,), body)
+
+    def _expected_position(self, obj: URIRef) -> np.ndarray | None:
+        pose = self.kb.pose(obj)
+        if pose is not None:
+            return pose[:3, 3].copy()
+        info = self.world.objects.get(obj)
+        return None if info is None else self.world.object_pose(obj)[:3, 3]
+
+
+class _Failure(Exception):
+    """A primitive cannot go on; its message becomes the result's."""
+
+
+def base_place(world: World, furniture: URIRef, delta: float = 0.75
+               ) -> tuple[float, float, float]:
+    """The base pose in front of ``furniture`` (``t_b = x + delta * n``), from the KB box."""
+    box = relations_of(world.kb).box(furniture)
+    if box is None:
+        raise ValueError(f"{local_name(str(furniture))} has no box in the KB")
+    pose = planar_pose(0, 0, 0)
+    pose[:3, :3], pose[:3, 3] = box.rotation, box.center
+    return base_pose_in_front(pose, 2 * box.half, delta)
+
+
+__all__ = ["ActionResult", "Primitives", "base_place", "HINGED", "PRISMATIC"]
