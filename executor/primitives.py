@@ -340,12 +340,65 @@ class Primitives:
             raise _Failure(f"{art.name}: cannot tell which way its front faces")
         return flat / np.linalg.norm(flat)
 
-    def _base_for(self, point: np.ndarray, front: np.ndarray) -> tuple[float, float, float,
-                                                                       float]:
-        d = REACH + ARM_FORWARD
+    def _base_for(self, point: np.ndarray, front: np.ndarray, lateral: float = 0.0
+                  ) -> tuple[float, float, float, float]:
+        """Base pose (x, y, yaw, lift) to work on ``point``: in front, ``lateral`` aside."""
+        side = np.array([-front[1], front[0], 0.0])
+        along = math.sqrt(max((REACH + ARM_FORWARD) ** 2 - lateral ** 2, 0.04))
+        base = point + along * front + lateral * side
         lift = float(np.clip(point[2] - WORK_HEIGHT, *LIFT_RANGE))
-        return (float(point[0] + d * front[0]), float(point[1] + d * front[1]),
-                math.atan2(-front[1], -front[0]), lift)
+        yaw = math.atan2(point[1] - base[1], point[0] - base[0])
+        return float(base[0]), float(base[1]), yaw, lift
+
+    def _tracking_base(self, point: np.ndarray, front: np.ndarray, lateral: float,
+                       start: np.ndarray, backup: float) -> tuple[float, float, float, float]:
+        """The base while the hand pulls: it follows the handle as far as the floor is free."""
+        bx, by, _, lift = self._base_for(point, front, lateral)
+        offset = np.array([bx, by]) - start
+        along = float(offset @ front[:2])
+        side = offset - along * front[:2]
+        base = start + float(np.clip(along, -0.3, backup)) * front[:2] + side
+        yaw = math.atan2(point[1] - base[1], point[0] - base[0])
+        return float(base[0]), float(base[1]), yaw, lift
+
+    def _stance(self, art: Articulation, front: np.ndarray, handle: np.ndarray,
+                pre: np.ndarray, points: list[np.ndarray], values: list[float], q0: float,
+                rotation: np.ndarray) -> tuple[float, float] | None:
+        """A lateral offset (and free backing distance) from which the whole pull is in reach.
+
+        Straight in front first; then to either side, where the arm reaches
+        diagonally (a drawer opening towards a nearby table, a tray behind an
+        open dishwasher door). Checked by IK at the approach and along the path.
+        """
+        grid = self.grid()
+        need = FOOTPRINT_RADIUS + grid.resolution
+        checks = sorted({0, len(points) // 3, (2 * len(points)) // 3, len(points) - 1})
+        for lateral in (0.0, 0.25, -0.25, 0.4, -0.4, 0.55, -0.55):
+            x, y, yaw, lift = self._base_for(handle, front, lateral)
+            if grid.clearance_at(x, y) < need:
+                continue
+            start = np.array([x, y])
+            backup = self._free_backup(start, front)
+            arm = self.robot.arm_base_pose(x, y, yaw, lift)
+            if self.robot.ik(pre, arm_base=arm) is None:
+                continue
+            feasible = True
+            for k in checks if points else []:
+                bx, by, byaw, blift = self._tracking_base(points[k], front, lateral, start,
+                                                          backup)
+                if grid.clearance_at(bx, by) < need - grid.resolution:
+                    feasible = False
+                    break
+                target = np.eye(4)
+                target[:3, :3] = self._hand_rotation(art, values[k], q0, rotation)
+                target[:3, 3] = points[k]
+                if self.robot.ik(target, arm_base=self.robot.arm_base_pose(
+                        bx, by, byaw, blift)) is None:
+                    feasible = False
+                    break
+            if feasible:
+                return lateral, backup
+        return None
 
     def _free_backup(self, base: np.ndarray, front: np.ndarray, limit: float = 1.0) -> float:
         """How far the base can back away from a front (along ``front``) on free floor."""
@@ -381,11 +434,6 @@ class Primitives:
         handle = world.handle_world(art)
         assert handle is not None
         front = self._front_direction(art)
-        x, y, yaw, lift = self._base_for(handle, front)
-        ok, message, _ = self._drive_to(x, y, yaw, lift)
-        if not ok:
-            return False, f"cannot reach the handle of {name}: {message}", {}
-        # grasp the handle
         outward = self._outward(art)
         approach = -outward
         link_pose = world.link_pose(LinkRef(art.body, art.joint))
@@ -395,6 +443,22 @@ class Primitives:
         grasp_pose[:3, :3], grasp_pose[:3, 3] = rotation, handle
         pre = grasp_pose.copy()
         pre[:3, 3] = handle - 0.12 * approach
+        path = self._recorded_path(art, q0, goal) if goal > q0 else None
+        used = "joint axis" if art.kind == PRISMATIC else "hinge arc"
+        if path is not None:
+            used = "recorded opening trajectory"
+        else:
+            path = self._handle_path(art, q0, goal)
+        points, values = path
+        stance = self._stance(art, front, handle, pre, points, values, q0, rotation)
+        if stance is None:
+            return False, f"no base pose from which the arm can follow the handle of {name}", {}
+        lateral, backup = stance
+        x, y, yaw, lift = self._base_for(handle, front, lateral)
+        ok, message, _ = self._drive_to(x, y, yaw, lift)
+        if not ok:
+            return False, f"cannot reach the handle of {name}: {message}", {}
+        # grasp the handle
         robot.set_fingers(2 * FINGER_TRAVEL, steps=10)
         ok, message = robot.move_hand(pre)
         if not ok:
@@ -407,28 +471,14 @@ class Primitives:
             robot.tuck()
             return False, f"the fingers did not close on the handle of {name}", {}
         robot.attach(art.body, art.joint)
-        used = "joint axis" if art.kind == PRISMATIC else "hinge arc"
-        path = self._recorded_path(art, q0, goal) if goal > q0 else None
-        if path is not None:
-            used = "recorded opening trajectory"
-        else:
-            path = self._handle_path(art, q0, goal)
-        points, values = path
         tcp_offset = robot.hand_pose()[:3, 3] - handle
         stalled = 0
         start_base = np.array([robot.x, robot.y])
-        backup = self._free_backup(start_base, front)
         for point, q in zip(points, values, strict=True):
             target = np.eye(4)
             target[:3, :3] = self._hand_rotation(art, q, q0, rotation)
             target[:3, 3] = point + tcp_offset
-            bx, by, byaw, blift = self._base_for(point, front)
-            # the base follows the handle, but only as far as the floor behind it is free
-            offset = np.array([bx, by]) - start_base
-            along = float(offset @ front[:2])
-            side = offset - along * front[:2]
-            along = float(np.clip(along, -0.3, backup))
-            bx, by = start_base + along * front[:2] + side
+            bx, by, byaw, blift = self._tracking_base(point, front, lateral, start_base, backup)
             robot.set_base(bx, by, byaw, blift)
             hits = robot.base_collisions()
             if hits:

@@ -223,6 +223,11 @@ class World:
         pose = self.link_pose(LinkRef(articulation.body, articulation.joint))
         return pose[:3, :3] @ articulation.handle_local + pose[:3, 3]
 
+    def aabb(self, ref: LinkRef) -> tuple[np.ndarray, np.ndarray]:
+        """The axis-aligned bounds of a link's collision shapes."""
+        low, high = p.getAABB(ref.body, ref.link, physicsClientId=self.client)
+        return np.array(low), np.array(high)
+
     def set_group(self, ref: LinkRef, group: int) -> None:
         """Put a link into a collision group (see ``_MASKS``)."""
         p.setCollisionFilterGroupMask(ref.body, ref.link, group, _MASKS[group],
