@@ -137,12 +137,15 @@ class SpatialRelations:
             rows = np.unique(np.concatenate([rows, second, np.array(related, dtype=int)]))
             touched.update(self._ids[r] for r in rows)
             first, second = self._candidate_pairs(rows)
-            wanted = self._relations(first, second)
+            wanted = self._relations(first, second, on_subjects=rows)
+        # Only objects in `touched` had all their supports among the pairs, so only
+        # their on-Physical triples are replaced; in and in-centre go both ways.
         existing = set()
         for obj in touched:
             for predicate in TOPOLOGICAL:
                 existing.update(self.kb.derived.triples((obj, predicate, None)))
-                existing.update(self.kb.derived.triples((None, predicate, obj)))
+                if predicate != ON:
+                    existing.update(self.kb.derived.triples((None, predicate, obj)))
         self._apply(existing - wanted, wanted - existing)
 
     def _related(self, objects: list[URIRef]) -> set[Node]:
@@ -186,8 +189,13 @@ class SpatialRelations:
         mine = rows[which]
         return np.concatenate([mine, other]), np.concatenate([other, mine])
 
-    def _relations(self, first: np.ndarray, second: np.ndarray) -> set[tuple[Node, Node, Node]]:
-        """The relations first[k] REL second[k] that hold, as triples."""
+    def _relations(self, first: np.ndarray, second: np.ndarray,
+                   on_subjects: np.ndarray | None = None) -> set[tuple[Node, Node, Node]]:
+        """The relations first[k] REL second[k] that hold, as triples.
+
+        With ``on_subjects``, on-Physical is only reported for those upper objects
+        (the ones whose every candidate support is among the pairs).
+        """
         if len(first) == 0:
             return set()
         boxes, ids = self._boxes, self._ids
@@ -197,6 +205,8 @@ class SpatialRelations:
         inside[containers] = spatial.inside_pairs(boxes, first[containers], second[containers])
         centered = spatial.in_center_pairs(boxes, first, second) & inside
         on = spatial.on_pairs(boxes, first, second)
+        if on_subjects is not None:
+            on &= np.isin(first, on_subjects)
         on &= _directly_on(boxes, first, second, on)
         for mask, predicate in ((inside, IN), (centered, CENTER), (on, ON)):
             for a, b in zip(first[mask], second[mask], strict=True):

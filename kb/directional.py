@@ -102,6 +102,8 @@ def pairs(kb: KnowledgeBase, prop: URIRef, subject: Node | None = None,
     rule = RULES.get(URIRef(prop))
     if rule is None:
         raise KeyError(f"{prop} is not a directional relation")
+    if not kb.computables:  # a KB whose derived facts are told by hand computes nothing
+        return []
     relations = relations_of(kb)
     ids = relations.objects()
     index = {o: k for k, o in enumerate(ids)}

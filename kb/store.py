@@ -116,6 +116,7 @@ class KnowledgeBase:
         self._latest_time: float | None = None  # the latest startTime, kept as told
         self.sources: list[str] = []
         self.warnings: list[str] = []
+        self.computables = computables
         if computables:
             from homekb.kb.computables import relations_of
 

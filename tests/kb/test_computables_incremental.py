@@ -5,7 +5,7 @@ from hypothesis import strategies as st
 from rdflib import RDF, XSD, Literal
 
 from homekb.kb.computables import IN, ON, TOPOLOGICAL, SpatialRelations, relations_of
-from homekb.kb.namespaces import KNOWROB
+from homekb.kb.namespaces import KNOWROB, ONTOLOGY_GRAPH
 from homekb.kb.spatial import rotation_z, translation
 from homekb.kb.store import KnowledgeBase
 
@@ -28,6 +28,7 @@ def derived(kb):
 def fresh_relations(kb):
     """What a from-scratch computation over the same asserted facts gives."""
     other = KnowledgeBase(ontology=False)
+    other.add_triples(kb.ontology, ONTOLOGY_GRAPH)
     other.add_triples(kb.map)
     SpatialRelations(other).refresh()
     return derived(other)
@@ -112,3 +113,46 @@ def test_objects_rest_directly_on_their_highest_support_also_after_moves():
     kb.refresh()
     assert set(kb.derived.objects(cup, ON)) == {counter}
     assert derived(kb) == fresh_relations(kb)
+
+
+def demo_copy(demo_map):
+    kb = KnowledgeBase()
+    kb.add_triples(demo_map)
+    return kb
+
+
+joint_or_move = st.one_of(
+    st.tuples(st.just("joint"), st.integers(0, 20), st.floats(0.0, 1.0)),
+    st.tuples(st.just("move"), st.integers(0, 40), st.floats(0.0, 1.0)))
+
+
+@settings(max_examples=12, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(st.lists(joint_or_move, min_size=1, max_size=6))
+def test_incremental_equals_full_after_joint_and_pose_changes(changes):
+    from homekb.kb.articulation import openings, set_joint
+    from homekb.kb.maps import open_kb
+    from homekb.kb.verify import movable_objects
+
+    global _DEMO
+    if _DEMO is None:
+        _DEMO = tuple(open_kb(["demo"]).map)
+    kb = demo_copy(_DEMO)
+    kb.refresh()
+    containers = sorted({c for c in kb.map.subjects(KNOWROB.openingTrajectory, None)}, key=str)
+    joints = [o for c in containers for o in openings(kb, c)]
+    movable = movable_objects(kb)
+    for kind, index, fraction in changes:
+        if kind == "joint":
+            opening = joints[index % len(joints)]
+            low, high = opening.limits
+            set_joint(kb, opening.joint, low + fraction * (high - low))
+        else:
+            obj = movable[index % len(movable)]
+            pose = kb.pose(obj).copy()
+            pose[0, 3] += fraction - 0.5
+            kb.set_pose(obj, pose)
+    kb.refresh()
+    assert derived(kb) == fresh_relations(kb)
+
+
+_DEMO = None

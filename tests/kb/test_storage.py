@@ -46,3 +46,29 @@ def test_refrigerator_stores_perishables_not_cups():
     assert places == {KNOWROB.Drawer1, KNOWROB.Cupboard1}
     kinds = {cls for cls, _ in storage_classes_for(kb, KNOWROB.Milk1)}
     assert KNOWROB.Refrigerator in kinds and KNOWROB.Cupboard not in kinds
+
+
+def test_knowrob_object_fixture_answers_in_prolog(fixture_kb):
+    from homekb.kb.prolog import prolog_query
+
+    def ask(query, **bindings):
+        return prolog_query(fixture_kb, query, bindings=bindings)
+
+    assert len(ask("storagePlaceFor(S, O)", S=TEST.Dishwasher1, O=TEST.Cup1)) == 1
+    assert len(ask("storagePlaceFor(S, O)", S=TEST.Dishwasher1, O=TEST.Cup2)) == 1
+    assert len(ask("storagePlaceFor(S, knowrob:'FoodVessel')", S=TEST.Dishwasher1)) == 1
+    [answer] = ask("storagePlaceForBecause(S, O, R)", S=TEST.Dishwasher1, O=TEST.Cup1)
+    assert answer["R"] == str(KNOWROB.FoodVessel)
+    assert ask("storagePlaceFor(S, O)", S=TEST.Cup1, O=TEST.Dishwasher1) == []
+
+
+def test_python_and_prolog_storage_rules_agree_on_the_demo_home():
+    from homekb.kb.maps import open_kb
+    from homekb.kb.prolog import prolog_query
+
+    kb = open_kb(["demo"])
+    for obj in (KNOWROB.Cup67, KNOWROB.Cheese25, KNOWROB.DinnerFork54, KNOWROB.Book111):
+        python = {(str(p), str(r)) for p, r in storage_places(kb, obj)}
+        prolog = {(s["S"], s["R"]) for s in prolog_query(
+            kb, "storagePlaceForBecause(S, O, R)", bindings={"O": obj})}
+        assert python == prolog and python, obj
