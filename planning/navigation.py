@@ -166,19 +166,45 @@ def room_floor(kb: KnowledgeBase) -> Polygon | None:
     return unary_union(shapes) if shapes else None
 
 
-def _front(kb: KnowledgeBase, obj: URIRef) -> tuple[np.ndarray, np.ndarray] | None:
-    """(front face centre on the floor, outward normal on the floor) of ``obj``'s box."""
+def _horizontal(vector: np.ndarray) -> np.ndarray | None:
+    flat = np.asarray(vector, dtype=float)[:2]
+    norm = float(np.linalg.norm(flat))
+    return flat / norm if norm >= 0.5 * float(np.linalg.norm(vector)) and norm > 1e-9 else None
+
+
+def front_direction(kb: KnowledgeBase, obj: URIRef) -> np.ndarray | None:
+    """The outward normal of ``obj``'s front on the floor (unit x, y): its box's local -x;
+    for a box whose local -x is not horizontal (a map glitch: CCRL2's Drawer25 is turned
+    onto its side), the direction its drawer slides out, or towards its moving front."""
+    from homekb.kb.articulation import PRISMATIC, openings
+
     b = relations_of(kb).box(obj)
     if b is None:
         return None
-    normal = b.rotation @ np.array([-1.0, 0.0, 0.0])
-    flat = normal[:2]
-    norm = float(np.linalg.norm(flat))
-    if norm < 0.5:  # the box lies on its front: no front to stand at
+    normal = _horizontal(b.rotation @ np.array([-1.0, 0.0, 0.0]))
+    if normal is not None:
+        return normal
+    for opening in openings(kb, obj):
+        if opening.kind == PRISMATIC and opening.direction is not None:
+            normal = _horizontal(opening.direction)
+            if normal is not None:
+                return normal
+        front = relations_of(kb).box(opening.front) if opening.front is not None else None
+        if front is not None:
+            normal = _horizontal(front.center - b.center)
+            if normal is not None:
+                return normal
+    return None
+
+
+def _front(kb: KnowledgeBase, obj: URIRef) -> tuple[np.ndarray, np.ndarray] | None:
+    """(front face centre on the floor, outward normal on the floor) of ``obj``'s box."""
+    b = relations_of(kb).box(obj)
+    normal = front_direction(kb, obj)
+    if b is None or normal is None:
         return None
-    flat = flat / norm
-    centre = b.center[:2] + flat * float(b.half[0]) * norm
-    return centre, flat
+    extent = max(float(np.dot((corner - b.center)[:2], normal)) for corner in b.corners)
+    return b.center[:2] + normal * extent, normal
 
 
 def build_basemap(kb: KnowledgeBase, furnishings: Sequence[URIRef],

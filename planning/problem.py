@@ -72,6 +72,7 @@ from homekb.kb.verify import movable_objects, wholes
 from homekb.planning import goals as goals_module
 from homekb.planning.goals import And, Atom, Formula, Goal, Not, Or
 from homekb.planning.navigation import BaseMap, build_basemap, default_start
+from homekb.planning.solve import action_cost
 
 DOMAINS_DIR = Path(__file__).resolve().parent.parent / "domains"
 HOUSEHOLD_DOMAIN = DOMAINS_DIR / "household.pddl"
@@ -153,9 +154,75 @@ def read_pddl(domain: str | Path, problem: str | Path | None = None,
         if problem_text is None:
             return parsed
         try:
-            return PDDLReader(environment=env).parse_problem_string(domain_text, problem_text)
+            parsed = PDDLReader(environment=env).parse_problem_string(domain_text, problem_text)
         except Exception as exc:
             raise _located(exc, str(problem), problem_text) from exc
+    return integer_action_costs(parsed)
+
+
+def _integral(value: Any) -> bool:
+    try:
+        number = value.constant_value()
+    except Exception:  # not a constant
+        return False
+    return float(number) == int(number)
+
+
+def integer_action_costs(problem: Problem) -> Problem:
+    """The problem with real-typed action costs made integer where every value is a whole
+    number (PDDL's ``number`` functions read as reals; Fast Downward takes integers only).
+    The problem itself when there is nothing to change."""
+    metric = problem.quality_metrics[0] if problem.quality_metrics else None
+    if not isinstance(metric, MinimizeActionCosts):
+        return problem
+    env = problem.environment
+    em, tm = env.expression_manager, env.type_manager
+    costs = {a: metric.get_action_cost(a) for a in problem.actions}
+    real = {c.fluent() for c in costs.values()
+            if c is not None and c.is_fluent_exp() and c.fluent().type.is_real_type()}
+    constants = [c for c in costs.values() if c is not None and c.is_real_constant()]
+    if not real and not constants:
+        return problem
+    explicit = problem.explicit_initial_values
+    for fluent in real:
+        values = [v for k, v in explicit.items() if k.fluent() == fluent]
+        default = problem.fluents_defaults.get(fluent)
+        if default is not None:
+            values.append(default)
+        if not all(_integral(v) for v in values):
+            return problem
+    if not all(_integral(c) for c in constants):
+        return problem
+    mapping = {f: Fluent(f.name, tm.IntType(), f.signature, environment=env) for f in real}
+    new = Problem(problem.name, env)
+    for fluent in problem.fluents:
+        default = problem.fluents_defaults.get(fluent)
+        if fluent in mapping:
+            new.add_fluent(mapping[fluent], default_initial_value=None if default is None
+                           else em.Int(int(default.constant_value())))
+        else:
+            new.add_fluent(fluent, default_initial_value=default)
+    new.add_objects(problem.all_objects)
+    new.add_actions(problem.actions)
+    for key, value in explicit.items():
+        if key.fluent() in mapping:
+            new.set_initial_value(mapping[key.fluent()](*key.args),
+                                  em.Int(int(value.constant_value())))
+        else:
+            new.set_initial_value(key, value)
+    for goal in problem.goals:
+        new.add_goal(goal)
+    converted = {}
+    for action, cost in costs.items():
+        if cost is None:
+            continue
+        if cost.is_fluent_exp() and cost.fluent() in mapping:
+            cost = mapping[cost.fluent()](*cost.args)
+        elif cost.is_real_constant():
+            cost = em.Int(int(cost.constant_value()))
+        converted[action] = cost
+    new.add_quality_metric(MinimizeActionCosts(converted, metric.default, environment=env))
+    return new
 
 
 _METRIC_STUB = ("(define (problem stub) (:domain {name}) (:init (= (total-cost) 0)) "
@@ -274,7 +341,6 @@ class HouseholdProblem:
     def household_steps(self, plan: Any) -> list[dict[str, Any]]:
         """The plan's steps with KB IRIs and costs: ``{"action", "args", "cost"}``;
         the -counted variants show as their plain action, count arguments dropped."""
-        metric = self.problem.quality_metrics[0] if self.problem.quality_metrics else None
         steps = []
         for ai in plan.actions:
             args = []
@@ -285,22 +351,8 @@ class HouseholdProblem:
             name = ai.action.name
             if name.endswith(COUNTED):
                 name = name[: -len(COUNTED)]
-            steps.append({"action": name, "args": args, "cost": self._step_cost(metric, ai)})
+            steps.append({"action": name, "args": args, "cost": action_cost(self.problem, ai)})
         return steps
-
-    def _step_cost(self, metric: Any, ai: Any) -> float:
-        if not isinstance(metric, MinimizeActionCosts):
-            return 1.0
-        cost = metric.get_action_cost(ai.action)
-        if cost is None:
-            return 0.0
-        env = self.problem.environment
-        bound = env.substituter.substitute(
-            cost, dict(zip([env.expression_manager.ParameterExp(p)
-                            for p in ai.action.parameters], ai.actual_parameters, strict=True)))
-        if bound.is_fluent_exp():
-            bound = self.problem.initial_value(bound)
-        return float(bound.constant_value())
 
 
 # ------------------------------------------------------------------ helpers
@@ -390,7 +442,10 @@ def _places(kb: KnowledgeBase, items: set[URIRef]) -> tuple[list[URIRef], list[U
     movable = subclasses(kb, [HOMEKB.EverydayObject])
     skip = subclasses(kb, [KNOWROB["Joint-Physical"], KNOWROB.Handle, KNOWROB.Door])
     parts = set(kb.dataset.objects(None, KNOWROB.properPhysicalParts))
-    supports = {s for o in items for s in kb.derived.objects(o, ON)}
+    # a container counts as a surface too when something stands on it (not things inside
+    # a drawer that rests on the drawer below)
+    supports = {s for o in items if (o, IN, None) not in kb.derived
+                for s in kb.derived.objects(o, ON)}
     containers, surfaces = [], []
     for obj in relations.objects():
         types = set(kb.dataset.objects(obj, RDF.type))
@@ -515,8 +570,7 @@ def _robot_position(kb: KnowledgeBase, robot_at: Any,
                                                         URIRef | None]:
     """(x, y) to start from, or the furnishing whose base place the robot is at."""
     if robot_at is None:
-        robots = subclasses(kb, [KNOWROB.Robot]) if (KNOWROB.Robot, None, None) in \
-            kb.dataset else set()
+        robots = subclasses(kb, [KNOWROB.Robot])
         for robot in sorted({s for t in robots for s in kb.dataset.subjects(RDF.type, t)},
                             key=str):
             pose = kb.pose(robot)  # type: ignore[arg-type]
@@ -674,7 +728,9 @@ def build_problem(kb: KnowledgeBase, goal: Goal | str | Mapping[str, Any], *,
         closing = [Not(Atom("opened", (c,))) for c in containers
                    if c in hp.openable and not hp.is_open[c] and c not in mentioned]
         if closing:
-            formula = And((formula, *closing)) if formula is not None else And(tuple(closing))
+            head = (list(formula.args) if isinstance(formula, And) else [formula]
+                    if formula is not None else [])
+            formula = And((*head, *closing))
     hp.goal_formula = formula
     if formula is not None:
         problem.add_goal(_to_up(hp, formula))

@@ -194,6 +194,26 @@ def plan_steps(plan: SequentialPlan) -> list[dict[str, Any]]:
     return steps
 
 
+def action_cost(problem: Problem, ai: ActionInstance) -> float:
+    """The cost of one plan step under the problem's ``MinimizeActionCosts`` metric (static
+    fluents read from the initial state); 1 without such a metric."""
+    metric = problem.quality_metrics[0] if problem.quality_metrics else None
+    if not isinstance(metric, up.model.metrics.MinimizeActionCosts):
+        return 1.0
+    cost = metric.get_action_cost(ai.action)
+    if cost is None:
+        return 0.0
+    env = problem.environment
+    params = [env.expression_manager.ParameterExp(p) for p in ai.action.parameters]
+    bound = env.substituter.substitute(cost, dict(zip(params, ai.actual_parameters,
+                                                      strict=True)))
+    bound = env.simplifier.simplify(bound)
+    if not bound.is_constant():
+        bound = env.simplifier.simplify(problem.initial_value(bound) if bound.is_fluent_exp()
+                                        else bound)
+    return _as_number(bound)
+
+
 _PR_SET_CHILD_SUBREAPER = 36
 _reaper_lock = threading.Lock()
 _reaper_users = 0
