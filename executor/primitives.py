@@ -451,8 +451,9 @@ class Primitives:
             path = self._handle_path(art, q0, goal)
         points, values = path
         stance = self._stance(art, front, handle, pre, points, values, q0, rotation)
-        if stance is None:
-            return False, f"no base pose from which the arm can follow the handle of {name}", {}
+        if stance is None:  # no checked stance: straight in front, and see how far it gets
+            x, y, _, _ = self._base_for(handle, front)
+            stance = (0.0, self._free_backup(np.array([x, y]), front))
         lateral, backup = stance
         x, y, yaw, lift = self._base_for(handle, front, lateral)
         ok, message, _ = self._drive_to(x, y, yaw, lift)
