@@ -23,11 +23,11 @@ import math
 from dataclasses import dataclass, field
 
 import numpy as np
-from rdflib import URIRef
+from rdflib import RDF, URIRef
 
 from homekb.executor.world import World
 from homekb.kb.articulation import current_value, set_joint
-from homekb.kb.namespaces import HOMEKB, local_name
+from homekb.kb.namespaces import HOMEKB, KNOWROB, local_name
 
 #: Smaller changes than these are not written back (metres, radians, joint units).
 POSITION_TOLERANCE = 0.002
@@ -95,6 +95,7 @@ def read_back(world: World, refresh: bool = True) -> StateReport:
             kb.forget(ROBOT, HOLDING, None)
         elif held is not None and current != {held}:
             kb.forget(ROBOT, HOLDING, None)
+            kb.tell(ROBOT, RDF.type, KNOWROB.Robot)
             kb.tell(ROBOT, HOLDING, held)
         report.held = None if held is None else local_name(str(held))
     if refresh:
