@@ -169,6 +169,16 @@ def plan_rules(task: Task, steps: list[tuple[GroundAction, int]]) -> list[Rule]:
     return rules
 
 
+def exact_rules(task: Task, start: frozenset[Atom], steps: list[tuple[GroundAction, int]],
+                atoms: frozenset[Atom]) -> list[Rule]:
+    """The rules of a plan without regression: each step's exact state as its condition."""
+    rules, state = [], start
+    for i, (action, outcome) in enumerate(steps):
+        rules.append(Rule(PartialState(state, atoms - state), action, outcome, len(steps) - i))
+        state = action.outcomes[outcome].apply(state)
+    return rules
+
+
 def fluent_atoms(task: Task) -> frozenset[Atom]:
     """Every fluent atom that can ever be true (initial states and add effects)."""
     atoms: set[Atom] = set()
@@ -210,6 +220,7 @@ class BuildResult:
     cache_hits: int
     rounds: int
     states_expanded: int
+    connected: int = 0
     dead_ends: list[PartialState] = field(default_factory=list)
     unsolvable_initial_states: list[frozenset[Atom]] = field(default_factory=list)
     message: str = ""
@@ -220,7 +231,9 @@ class BuildResult:
                 "build_seconds": round(self.seconds, 3), "planner_calls": self.planner_calls,
                 "planner_seconds": round(self.planner_seconds, 3),
                 "cache_hits": self.cache_hits, "rounds": self.rounds,
-                "states_expanded": self.states_expanded, "dead_ends": len(self.dead_ends),
+                "states_expanded": self.states_expanded,
+                "connected_without_planner": self.connected,
+                "dead_ends": len(self.dead_ends),
                 "forbidden_pairs": len(self.policy.forbidden),
                 "unsolvable_initial_states": len(self.unsolvable_initial_states),
                 "message": self.message}
@@ -228,7 +241,8 @@ class BuildResult:
 
 def build_policy(task: Task, planner: DeterminizedPlanner | None = None, *,
                  timeout: float = 120.0, max_rounds: int = 100,
-                 max_states: int = 200_000) -> BuildResult:
+                 max_states: int = 200_000, regression: bool = True,
+                 connect: bool = True) -> BuildResult:
     """A strong-cyclic policy for ``task`` where one exists, PRP's way (see the module
     docstring). ``planner`` defaults to the all-outcome determinisation; ``timeout`` bounds
     the whole construction (each planner call gets what is left).
@@ -237,9 +251,16 @@ def build_policy(task: Task, planner: DeterminizedPlanner | None = None, *,
     the policy returned is the best effort: planned from every state without forbidding
     anything, stopping at the dead ends (it is ``not-closed``, and simulation tells how
     often it still reaches the goal).
+
+    ``regression=False`` keeps each plan step's exact state as the rule's condition instead
+    of the regressed partial state; ``connect=False`` calls the planner for every unhandled
+    state even when one action leads back into the policy (both for measuring what they
+    save).
     """
     planner = planner or DeterminizedPlanner(task, "all-outcome")
     builder = _Builder(task, planner, timeout, max_states)
+    builder.regression = regression
+    builder.connect = connect
     forbidden: list[Forbidden] = []
     policy = Policy(task)
     rounds = 0
@@ -277,7 +298,8 @@ def build_policy(task: Task, planner: DeterminizedPlanner | None = None, *,
                        planner.calls - builder.calls0,
                        planner.planner_seconds - builder.seconds0,
                        planner.cache_hits - builder.hits0, rounds, builder.expanded,
-                       list(builder.dead_ends), unsolvable, builder.message)
+                       builder.connected, list(builder.dead_ends), unsolvable,
+                       builder.message)
 
 
 class _Builder:
@@ -289,6 +311,9 @@ class _Builder:
         self.planner = planner
         self.timeout = timeout
         self.max_states = max_states
+        self.regression = True
+        self.connect = True
+        self.connected = 0
         self.started = time.monotonic()
         self.calls0, self.seconds0 = planner.calls, planner.planner_seconds
         self.hits0 = planner.cache_hits
@@ -328,6 +353,11 @@ class _Builder:
                     self.unsolvable.append(state)
                 continue
             rule = policy.rule_for(state)
+            if rule is None and self.connect:
+                rule = connecting_rule(task, policy, state)
+                if rule is not None:
+                    policy.add(rule)
+                    self.connected += 1
             if rule is None:
                 left = self.timeout - (time.monotonic() - self.started)
                 if left <= 0:
@@ -348,7 +378,11 @@ class _Builder:
                     elif learn:
                         new_forbidden = True  # its predecessors must now avoid it
                     continue
-                for new in plan_rules(task, answer.steps):
+                if self.regression:
+                    rules = plan_rules(task, answer.steps)
+                else:
+                    rules = exact_rules(task, state, answer.steps, self.atoms)
+                for new in rules:
                     policy.add(new)
                 rule = policy.rule_for(state)
                 if rule is None:  # cannot happen: the plan's first rule matches
@@ -367,6 +401,39 @@ class _Builder:
                     continue
                 queue.append(successor)
         return new_forbidden
+
+
+def connecting_rule(task: Task, policy: Policy, state: frozenset[Atom]) -> Rule | None:
+    """A rule for ``state`` whose action has an outcome that leads straight into a state the
+    policy handles (or the goal), the nearest to the goal; None when no action does.
+
+    This is the one-step case of PRP's rule that planning stops as soon as it reaches a
+    state the incumbent policy handles: after a slipped grasp, detecting the object again
+    leads back to the state before the grasp, so no planner call is needed. The rule's
+    condition is the regression of the rule it connects to.
+    """
+    goal = PartialState(task.goal_pos, task.goal_neg)
+    best: Rule | None = None
+    for action in task.applicable(state):
+        if policy.is_forbidden(state, action):
+            continue
+        for index, outcome in enumerate(action.outcomes):
+            successor = outcome.apply(state)
+            if successor == state:
+                continue
+            if task.is_goal(successor):
+                target, distance = goal, 0
+            else:
+                next_rule = policy.rule_for(successor)
+                if next_rule is None:
+                    continue
+                target, distance = next_rule.condition, next_rule.distance
+            if best is not None and distance + 1 >= best.distance:
+                continue
+            condition = regress(target, action, outcome)
+            if condition is not None and condition.matches(state):
+                best = Rule(condition, action, index, distance + 1)
+    return best
 
 
 def _overlap(a: PartialState, b: PartialState) -> bool:

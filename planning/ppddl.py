@@ -363,7 +363,7 @@ class _DomainParser:
             if key == ":requirements":
                 self.requirements_section(body)
             elif key == ":types":
-                self.types_section(body)
+                self.types_section(section, body)
             elif key == ":constants":
                 for cname, ctype, _ in self.typed_list(body, "constant", variables=False):
                     self.constants[cname] = ctype
@@ -392,10 +392,9 @@ class _DomainParser:
             self.requirements.append(req)
         self.typing = ":typing" in self.requirements
 
-    def types_section(self, body: Sequence[Node]) -> None:
+    def types_section(self, section: SList, body: Sequence[Node]) -> None:
         if not self.typing:
-            raise self.r.at(body[0] if body else Token("", 0, 0),
-                            "(:types ...) needs the :typing requirement")
+            raise self.r.at(section, "(:types ...) needs the :typing requirement")
         # declare every name first so that later parents may be referenced
         for node in body:
             text = self.symbol(node, "a type name")
@@ -421,7 +420,7 @@ class _DomainParser:
             seen, t = {child}, self.types[child]
             while t != "object":
                 if t in seen:
-                    raise self.r.at(body[0], f"type {child!r} is its own ancestor")
+                    raise self.r.at(section, f"type {child!r} is its own ancestor")
                 seen.add(t)
                 t = self.types.get(t, "object")
 

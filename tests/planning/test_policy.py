@@ -115,6 +115,9 @@ def recycle():
 def test_recycle_policy_is_strong_cyclic_and_reaches_the_goal_in_every_trial(recycle):
     task, built = recycle
     assert built.status == "solved" and built.rounds == 1 and not built.dead_ends
+    # one Fast Downward plan per initial state; every slipped grasp is connected back to the
+    # policy by detecting the object again, without the planner
+    assert built.planner_calls == 3 and built.connected >= 10
     check = classify(task, built.policy)
     assert check.policy_class == STRONG_CYCLIC
     assert check.closed and check.proper and not check.acyclic
@@ -215,6 +218,10 @@ def test_policy_avoids_a_dead_end_that_the_replanner_walks_into():
     assert set(replanned.failures) == {"planner: no-plan"}
     assert replanned.mean_actions == 1.0
     assert replanned.planner_calls == 1  # the dead end is proven without Fast Downward
+    # planning on the all-outcome determinisation makes the same optimistic choice
+    optimistic = simulate_replanning(task, DeterminizedPlanner(task, "all-outcome"),
+                                     trials=1000, seed=3)
+    assert optimistic.success_rate == replanned.success_rate
 
 
 def test_unavoidable_dead_ends_give_a_best_effort_policy_that_is_not_closed():

@@ -218,6 +218,9 @@ SMALL = """(define (domain small)
      "probabilistic effects need :probabilistic-effects"),
     (SMALL.replace(":parameters (?x)", ":parameters (?x) :duration 3"), (4, 31),
      "unexpected ':duration'"),
+    (SMALL.replace("(:predicates", "(:types thing)\n  (:predicates"), (3, 3),
+     "(:types ...) needs the :typing requirement"),
+    (SMALL.replace("(p ?x) (q))", "(p ?x) (q) (p ?y))"), (3, 27), "predicate 'p' declared twice"),
 ])
 def test_malformed_domains_name_file_line_and_column(text, where, words):
     error = error_of(text)
