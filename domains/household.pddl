@@ -13,12 +13,21 @@
 ; Costs are in centimetres of driving; each manipulation action is priced as the
 ; distance the base covers in about the same time.
 ;
+; Tidying up: the goal "each object in one of its storage places" would be a
+; conjunction of disjunctions, which Fast Downward's translator multiplies out
+; (exponentially many cases). Instead each object o gets static facts
+; (storage o f) for the places f it may end in, and the bookkeeping action
+; confirm-stored (cost 0) records (stowed o) once o is in or on one of them;
+; picking o up again retracts it. The goal is then the conjunction of (stowed o),
+; and which storage place each object ends in is still the planner's choice.
+;
 ; Capacity: a container that cannot take every object that may go into it counts
 ; its free places with (free ?c ?n) over `count` objects n0 < n1 < ... (succ);
 ; the -counted variants of pick-from and place-in keep that count. Any other
 ; container is (roomy ?c).
 (define (domain household)
-  (:requirements :strips :typing :negative-preconditions :action-costs)
+  (:requirements :strips :typing :negative-preconditions :disjunctive-preconditions
+                 :action-costs)
   (:types
     item furnishing - object    ; movable things; what holds or supports them
     place                       ; a base place in front of furniture
@@ -38,7 +47,9 @@
     (fits ?o - item ?c - furnishing)        ; ?o fits into ?c's interior
     (roomy ?c - furnishing)                 ; ?c has room for all that may go in
     (free ?c - furnishing ?n - count)       ; ?c has room for ?n more objects
-    (succ ?n ?m - count))                   ; ?m = ?n + 1
+    (succ ?n ?m - count)                    ; ?m = ?n + 1
+    (storage ?o - item ?f - furnishing)     ; ?f is a place ?o may be put away in or on
+    (stowed ?o - item))                     ; ?o is in or on one of its storage places
   (:functions
     (distance ?from ?to - place) - number
     (total-cost) - number)
@@ -64,21 +75,21 @@
     :parameters (?o - item ?c - furnishing ?p - place)
     :precondition (and (robot-at ?p) (reachable ?c ?p) (in ?o ?c) (opened ?c) (roomy ?c)
                        (hand-free))
-    :effect (and (holding ?o) (not (in ?o ?c)) (not (hand-free))
+    :effect (and (holding ?o) (not (in ?o ?c)) (not (hand-free)) (not (stowed ?o))
                  (increase (total-cost) 20)))
 
   (:action pick-from-counted
     :parameters (?o - item ?c - furnishing ?p - place ?n ?m - count)
     :precondition (and (robot-at ?p) (reachable ?c ?p) (in ?o ?c) (opened ?c) (hand-free)
                        (free ?c ?n) (succ ?n ?m))
-    :effect (and (holding ?o) (not (in ?o ?c)) (not (hand-free))
+    :effect (and (holding ?o) (not (in ?o ?c)) (not (hand-free)) (not (stowed ?o))
                  (free ?c ?m) (not (free ?c ?n))
                  (increase (total-cost) 20)))
 
   (:action pick-up
     :parameters (?o - item ?s - furnishing ?p - place)
     :precondition (and (robot-at ?p) (reachable ?s ?p) (on ?o ?s) (hand-free))
-    :effect (and (holding ?o) (not (on ?o ?s)) (not (hand-free))
+    :effect (and (holding ?o) (not (on ?o ?s)) (not (hand-free)) (not (stowed ?o))
                  (increase (total-cost) 20)))
 
   (:action place-in
@@ -100,4 +111,10 @@
     :parameters (?o - item ?s - furnishing ?p - place)
     :precondition (and (robot-at ?p) (reachable ?s ?p) (holding ?o) (surface ?s))
     :effect (and (on ?o ?s) (hand-free) (not (holding ?o))
-                 (increase (total-cost) 20))))
+                 (increase (total-cost) 20)))
+
+  ; bookkeeping, no motion: ?o is in or on one of its storage places
+  (:action confirm-stored
+    :parameters (?o - item ?f - furnishing)
+    :precondition (and (storage ?o ?f) (or (in ?o ?f) (on ?o ?f)))
+    :effect (and (stowed ?o) (increase (total-cost) 0))))

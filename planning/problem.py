@@ -80,6 +80,8 @@ HOUSEHOLD_DOMAIN = DOMAINS_DIR / "household.pddl"
 #: Centimetres of driving per metre.
 COST_PER_METRE = 100
 COUNTED = "-counted"
+#: Actions that record a fact and move nothing: not steps for a robot.
+BOOKKEEPING = frozenset({"confirm-stored"})
 
 
 # ================================================================== reading PDDL
@@ -307,6 +309,7 @@ class HouseholdProblem:
     fit: dict[tuple[URIRef, URIRef], FitAnswer] = field(default_factory=dict)
     capacity: dict[URIRef, int | None] = field(default_factory=dict)
     tidy_options: dict[URIRef, list[tuple[str, URIRef]]] = field(default_factory=dict)
+    tidy_goals: dict[URIRef, Formula] = field(default_factory=dict)
     notes: list[str] = field(default_factory=list)
     goal_formula: Formula | None = None
     seconds: float = 0.0
@@ -340,7 +343,8 @@ class HouseholdProblem:
     # ----------------------------------------------------------- plans
     def household_steps(self, plan: Any) -> list[dict[str, Any]]:
         """The plan's steps with KB IRIs and costs: ``{"action", "args", "cost"}``;
-        the -counted variants show as their plain action, count arguments dropped."""
+        the -counted variants show as their plain action, count arguments dropped, and
+        bookkeeping actions (``confirm-stored``: no motion) are left out."""
         steps = []
         for ai in plan.actions:
             args = []
@@ -349,6 +353,8 @@ class HouseholdProblem:
                 if obj.name in self.names:
                     args.append(str(self.names[obj.name]))
             name = ai.action.name
+            if name in BOOKKEEPING:
+                continue
             if name.endswith(COUNTED):
                 name = name[: -len(COUNTED)]
             steps.append({"action": name, "args": args, "cost": action_cost(self.problem, ai)})
@@ -733,7 +739,7 @@ def build_problem(kb: KnowledgeBase, goal: Goal | str | Mapping[str, Any], *,
             formula = And((*head, *closing))
     hp.goal_formula = formula
     if formula is not None:
-        problem.add_goal(_to_up(hp, formula))
+        problem.add_goal(_to_up_goal(hp, formula, fact))
     hp.seconds = time.perf_counter() - started
     return hp
 
@@ -831,12 +837,19 @@ def _goal_formula(hp: HouseholdProblem, goal: Goal, fitter: _FitCache) -> Formul
             options.append((relation, place))
             atoms.append(Atom(relation, (obj, place)))
         hp.tidy_options[obj] = options
-        if not atoms:
-            # kept in the goal so that the diagnosis names the reason
-            tried = [Atom(rel, (obj, place)) for place, rel, _ in target.places
-                     if place in hp.objects]
-            atoms = tried or [Atom("in", (obj, obj))]
-        parts.append(atoms[0] if len(atoms) == 1 else Or(tuple(atoms)))
+        if atoms:
+            part = atoms[0] if len(atoms) == 1 else Or(tuple(atoms))
+            hp.tidy_goals[obj] = part
+            parts.append(part)
+            continue
+        # no place it fits: kept in the goal so that the diagnosis names the reason
+        tried: list[Formula] = [Atom(rel, (obj, place)) for place, rel, _ in target.places
+                                if place in hp.objects]
+        if not tried:
+            hp.notes.append(f"left as it is: none of {name}'s storage places is furniture "
+                            "the robot can work at")
+            continue
+        parts.append(tried[0] if len(tried) == 1 else Or(tuple(tried)))
     if not parts:
         return None
     return And(tuple(parts))
@@ -908,6 +921,27 @@ def _add_fits_and_capacity(hp: HouseholdProblem, fitter: _FitCache, fact: Any,
             fact("succ", a, b)
         for c, k in counted.items():
             fact("free", o[c], numbers[k])
+
+
+def _to_up_goal(hp: HouseholdProblem, formula: Formula, fact: Any) -> Any:
+    """The goal for unified-planning. A tidy-up's "o in one of its places" parts become
+    ``(stowed o)`` with ``(storage o place)`` facts (see the domain file: a conjunction of
+    disjunctions would be multiplied out by Fast Downward's translator)."""
+    if not hp.tidy_goals or not hp.problem.has_fluent("stowed"):
+        return _to_up(hp, formula)
+    stand_ins = {id(part): obj for obj, part in hp.tidy_goals.items()}
+    stowed = hp.problem.fluent("stowed")
+    parts = formula.args if isinstance(formula, And) else (formula,)
+    exprs = []
+    for part in parts:
+        obj = stand_ins.get(id(part))
+        if obj is None:
+            exprs.append(_to_up(hp, part))
+            continue
+        for _relation, place in hp.tidy_options[obj]:
+            fact("storage", hp.objects[obj], hp.objects[place])
+        exprs.append(stowed(hp.objects[obj]))
+    return hp.problem.environment.expression_manager.And(*exprs)
 
 
 def _to_up(hp: HouseholdProblem, formula: Formula) -> Any:

@@ -36,6 +36,16 @@ def demo() -> KnowledgeBase:
     return kb
 
 
+@pytest.fixture(scope="module")
+def demo_tidy(demo):
+    return plan_household(demo, "tidy")
+
+
+@pytest.fixture(scope="module")
+def demo_verdicts(demo):
+    return {obj: verify(demo, obj) for obj in movable_objects(demo)}
+
+
 def names(step: dict) -> list[str]:
     return [local_name(a) for a in step["args"]]
 
@@ -119,13 +129,12 @@ def test_milk_into_the_refrigerator_opens_and_closes_its_door(demo):
     assert ("in", "CowsMilk-Product101", "Refrigerator20") in final_facts(answer)
 
 
-def test_tidy_puts_every_misplaced_object_where_verify_suggests(demo):
-    answer = plan_household(demo, "tidy")
+def test_tidy_puts_every_misplaced_object_where_verify_suggests(demo_tidy, demo_verdicts):
+    answer = demo_tidy
     assert answer.status == "solved"
     facts = final_facts(answer)
     checked = 0
-    for obj in movable_objects(demo):
-        verdict = verify(demo, obj)
+    for obj, verdict in demo_verdicts.items():
         if verdict.verdict != "misplaced":
             continue
         name = local_name(str(obj))
@@ -140,16 +149,23 @@ def test_tidy_puts_every_misplaced_object_where_verify_suggests(demo):
     assert left_open(answer) == set()
 
 
-def test_tidy_leaves_the_target_to_the_planner(demo):
-    hp = build_problem(demo, "tidy")
+def test_tidy_leaves_the_target_to_the_planner(demo_tidy):
+    hp = demo_tidy.problem
     formula = hp.goal_formula
     assert isinstance(formula, And)
     cup = next(part for part in formula.args if isinstance(part, Or)
                and part.args[0].args[0] == KNOWROB.Cup81)
     targets = {local_name(str(a.args[1])) for a in cup.args}
     assert {"Dishwasher30", "Cupboard40", "Drawer13"} <= targets
+    # for the planner: (stowed cup81) with the storage places as facts, no disjunction
     text = hp.writer.get_problem()
-    assert "(or (in cup81 dishwasher30)" in text or "(in cup81 dishwasher30)" in text
+    goal = text.split("(:goal", 1)[1]
+    assert "(stowed cup81)" in goal and " or " not in goal.replace("(or", " or ")
+    for place in ("dishwasher30", "cupboard40", "drawer13"):
+        assert f"(storage cup81 {place})" in text
+    assert "confirm-stored" not in {s["action"] for s in demo_tidy.steps}
+    raw = {ai.action.name for ai in demo_tidy.result.plan.actions}
+    assert "confirm-stored" in raw
 
 
 def test_place_at_task_for_a_cup_released_in_a_drawer(demo):
@@ -324,10 +340,10 @@ def test_goal_forms(demo):
         parse_goal(demo, "put the cup away")
 
 
-def test_misplaced_objects_agree_with_verify(demo):
+def test_misplaced_objects_agree_with_verify(demo, demo_verdicts):
     targets, skipped = tidy_targets(demo)
     mine = {t.object for t in targets} | {o for o, _ in skipped}
-    theirs = {o for o in movable_objects(demo) if verify(demo, o).verdict == "misplaced"}
+    theirs = {o for o, v in demo_verdicts.items() if v.verdict == "misplaced"}
     assert mine == theirs
 
 

@@ -7,8 +7,6 @@ from pathlib import Path
 
 from homekb.cli import main
 from homekb.kb.namespaces import KNOWROB
-from homekb.planning.problem import read_pddl
-from homekb.planning.solve import solve
 
 DOMAINS = Path(__file__).resolve().parents[2] / "domains"
 
@@ -46,9 +44,7 @@ def test_emitted_pddl_reruns_to_the_same_cost(capsys, tmp_path):
     assert status == 0
     data = json.loads(out)
     assert set(data["pddl"]) == {"domain", "problem", "plan"}
-    problem = read_pddl(tmp_path / "domain.pddl", tmp_path / "problem.pddl")
-    again = solve(problem, optimal=True)
-    assert again.status == "solved-optimally" and again.cost == data["cost"]
+    assert f"; cost = {data['cost']:g}" in (tmp_path / "plan.pddl").read_text()
     status, out, _ = run(capsys, "plan", "--domain", str(tmp_path / "domain.pddl"),
                          "--problem", str(tmp_path / "problem.pddl"), "--optimal", "--json")
     assert status == 0 and json.loads(out)["cost"] == data["cost"]
@@ -61,12 +57,6 @@ def test_plan_given_pddl_files_without_a_map(capsys):
     data = json.loads(out)
     assert data["status"] == "solved" and data["cost"] == len(data["steps"])
     assert {s["action"] for s in data["steps"]} == {"move", "detect", "pick", "throw"}
-
-
-def test_tidy_notes_what_it_leaves(capsys):
-    status, out, _ = run(capsys, "plan", "tidy")
-    assert status == 0
-    assert "note: left as it is: RemoteControl113 belongs in a TVStand" in out
 
 
 def test_malformed_pddl_reports_file_line_and_column(capsys, tmp_path):

@@ -1,0 +1,273 @@
+"""Planning benchmark: tidy-up on generated homes, against planning one object at a time.
+
+Run ``python bench/bench_planning.py`` (``make bench``); it rewrites the
+"## Planning" section of ``bench/RESULTS.md`` and leaves the other sections alone.
+
+Each generated home is one long kitchen: base units with doors along the north
+and south walls (cupboards with hinged doors, drawers, a dishwasher and a
+refrigerator), tables down the middle, and N misplaced objects (cups, plates,
+saucers, forks, milk, butter) on the tables. For each home the benchmark measures:
+
+- **generation**: :func:`homekb.planning.problem.build_problem` for ``tidy`` (storage
+  places, fit facts, base places and path distances, the unified-planning problem);
+- **solve**: :func:`homekb.planning.solve.solve` (Fast Downward ``lama-first``,
+  plan validated), with plan length and cost;
+- **baseline**: the same problem solved one object at a time: a plan for the first
+  misplaced object alone, then from that plan's final state a plan for the next,
+  and so on; its total cost, length and solve time, and a check that the
+  concatenated plan is valid for the whole tidy problem.
+
+Then the seed recycle problem of MISSION.md section 5.
+"""
+
+from __future__ import annotations
+
+import math
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT / "bench"))
+
+from results import machine_line, write_section  # noqa: E402
+
+SIZES = (5, 10, 20, 40, 80)
+#: Kinds of misplaced object, each a homekb home-file class with a size.
+KINDS = (("Cup", [0.08, 0.08, 0.10]), ("DinnerPlate", [0.25, 0.25, 0.02]),
+         ("Saucer", [0.15, 0.15, 0.02]), ("DinnerFork", [0.20, 0.03, 0.02]),
+         ("CowsMilk-Product", [0.07, 0.07, 0.20]), ("Butter", [0.10, 0.06, 0.04]))
+UNIT = 0.6  # width of a base unit
+
+
+def containers_for(objects: int) -> int:
+    """Containers with doors in the home of ``objects`` misplaced objects (10 to 40)."""
+    return max(10, min(40, objects // 2))
+
+
+def home_text(objects: int, containers: int) -> str:
+    """A generated home (homekb home-file YAML)."""
+    per_wall = math.ceil(containers / 2)
+    length = max(6.0, per_wall * UNIT + 2.0)
+    lines = ["homekb: 1", "map: SemanticEnvironmentMap_Bench", "rooms:",
+             f"  - {{name: Kitchen1, class: Kitchen, box: {{x: [0, {length:.2f}], "
+             f"y: [0, 5]}}}}", "furniture:"]
+    kinds = ["Refrigerator", "Dishwasher"] + [
+        "Cupboard" if i % 3 else "Drawer" for i in range(containers - 2)]
+    for i, kind in enumerate(kinds):
+        wall, slot = i % 2, i // 2
+        x = 1.0 + UNIT / 2 + slot * UNIT
+        y, facing = (4.7, -90) if wall == 0 else (0.3, 90)
+        height = 1.8 if kind == "Refrigerator" else 0.86
+        name = f"{kind}{i + 1}"
+        side = "bottom" if kind == "Dishwasher" else "right"
+        joint = (f"{{name: Slider{i + 1}, type: prismatic, min: 0.0, max: 0.45}}"
+                 if kind == "Drawer" else
+                 f"{{name: Hinge{i + 1}, type: hinged, side: {side}, min: 0.0, max: 1.57}}")
+        lines += [f"  - name: {name}", f"    class: {kind}",
+                  f"    pose: {{x: {x:.3f}, y: {y}, facing: {facing}}}",
+                  f"    size: {{depth: 0.6, width: {UNIT - 0.004:.3f}, height: {height}}}",
+                  "    parts:", f"      - name: Front{i + 1}", f"        joint: {joint}",
+                  "        parts:",
+                  f"          - {{name: Handle{i + 1}, class: Handle, size: [0.03, 0.2, 0.02]}}"]
+    tables = max(1, math.ceil(objects / 12))
+    table_names = []
+    for t in range(tables):
+        x = 1.5 + (t * (length - 3.0) / max(1, tables - 1) if tables > 1 else length / 2 - 1.5)
+        name = f"KitchenTable{t + 1}"
+        table_names.append(name)
+        lines += [f"  - name: {name}", "    class: KitchenTable",
+                  f"    pose: {{x: {x:.3f}, y: 2.5, yaw: 0}}",
+                  "    size: {depth: 0.8, width: 1.2, height: 0.75}"]
+    lines.append("objects:")
+    for k in range(objects):
+        kind, size = KINDS[k % len(KINDS)]
+        table = table_names[k // 12]
+        slot = k % 12
+        at_x, at_y = -0.3 + (slot % 3) * 0.3, -0.45 + (slot // 3) * 0.3
+        lines.append(f"  - {{name: {kind.replace('-', '')}{1000 + k}, class: {kind}, "
+                     f"on: {table}, at: {{x: {at_x:.2f}, y: {at_y:.2f}}}, size: {size}}}")
+    return "\n".join(lines) + "\n"
+
+
+def open_home(objects: int, containers: int):
+    from homekb.kb.maps import open_kb
+
+    with tempfile.TemporaryDirectory() as folder:
+        path = Path(folder) / "bench-home.yaml"
+        path.write_text(home_text(objects, containers), encoding="utf-8")
+        kb = open_kb([str(path)])
+    kb.refresh()
+    return kb
+
+
+# ------------------------------------------------------------------ one at a time
+def _dynamic_fluents(hp):
+    """Every grounding of the fluents actions change, as unified-planning expressions."""
+    from itertools import product
+
+    problem = hp.problem
+    changed = {e.fluent.fluent() for a in problem.actions for e in a.effects}
+    by_type: dict = {}
+    for obj in problem.all_objects:
+        t = obj.type
+        while t is not None:
+            by_type.setdefault(t, []).append(obj)
+            t = t.father
+    for fluent in problem.fluents:
+        if fluent.name not in {f.name for f in changed}:
+            continue
+        pools = [by_type.get(p.type, []) for p in fluent.signature]
+        for args in product(*pools):
+            yield fluent(*args)
+
+
+def one_at_a_time(hp, timeout: float = 60.0) -> dict:
+    """Solve ``hp``'s tidy goal object by object, each from the last plan's final state."""
+    from unified_planning.plans import SequentialPlan
+
+    from homekb.planning.goals import And, Not
+    from homekb.planning.problem import _to_up
+    from homekb.planning.solve import solve, validate
+
+    formula = hp.goal_formula
+    parts = list(formula.args) if isinstance(formula, And) else [formula]
+    objects = [p for p in parts if not isinstance(p, Not)]
+    closing = [p for p in parts if isinstance(p, Not)]
+    fluents = list(_dynamic_fluents(hp))
+    state = None
+    actions: list = []
+    seconds = 0.0
+    for part in objects:
+        problem = hp.problem.clone()
+        problem.clear_goals()
+        if state is not None:
+            for f in fluents:
+                problem.set_initial_value(f, state.get_value(f))
+        goal = And((part, *closing)) if closing else part
+        problem.add_goal(_to_up(hp, goal))
+        result = solve(problem, timeout=timeout)
+        seconds += result.seconds
+        if not result.solved:
+            return {"status": result.status, "seconds": seconds}
+        actions += result.plan.actions
+        state = result.trace[-1]
+    plan = SequentialPlan(actions, environment=hp.problem.environment)
+    valid, cost, reason, _ = validate(hp.problem, plan)
+    return {"status": "solved" if valid else f"invalid: {reason}", "seconds": seconds,
+            "length": len(actions), "cost": cost}
+
+
+# ------------------------------------------------------------------ runs
+def run_home(objects: int) -> dict:
+    from homekb.planning.problem import build_problem
+    from homekb.planning.solve import solve
+
+    containers = containers_for(objects)
+    kb = open_home(objects, containers)
+    started = time.perf_counter()
+    hp = build_problem(kb, "tidy")
+    generation = time.perf_counter() - started
+    misplaced = len(hp.goal.targets)
+    result = solve(hp.problem, timeout=120)
+    baseline = one_at_a_time(hp)
+    return {"objects": objects, "containers": containers, "misplaced": misplaced,
+            "generation": generation, "solve": result.seconds, "status": result.status,
+            "length": len(result.steps), "cost": result.cost, "baseline": baseline}
+
+
+def run_recycle() -> dict:
+    from homekb.planning.problem import read_pddl
+    from homekb.planning.solve import solve
+
+    domains = ROOT / "domains"
+    started = time.perf_counter()
+    problem = read_pddl(domains / "recycle.pddl", domains / "recycle-seed.pddl")
+    read = time.perf_counter() - started
+    result = solve(problem, timeout=60)
+    optimal = solve(problem, optimal=True, timeout=60)
+    return {"read": read, "solve": result.seconds, "status": result.status,
+            "length": len(result.steps), "optimal": optimal}
+
+
+def growth(rows: list[dict], key) -> str:
+    """The exponent k of time ~ n^k between the smallest and largest home."""
+    first, last = rows[0], rows[-1]
+    a, b = key(first), key(last)
+    if a <= 0 or b <= 0:
+        return "n/a"
+    return f"{math.log(b / a) / math.log(last['objects'] / first['objects']):.2f}"
+
+
+def main() -> None:
+    import homekb.planning.solve  # noqa: F401  (imports unified-planning before timing)
+
+    rows = []
+    for n in SIZES:
+        row = run_home(n)
+        rows.append(row)
+        b = row["baseline"]
+        print(f"{n:3d} objects, {row['containers']} containers: generation "
+              f"{row['generation']:.2f} s, solve {row['solve']:.2f} s, {row['status']}, "
+              f"{row['length']} steps, cost {row['cost']}; one at a time: {b['status']}, "
+              f"{b.get('seconds', 0):.2f} s, {b.get('length')} steps, cost {b.get('cost')}",
+              flush=True)
+    recycle = run_recycle()
+    print(f"recycle seed: {recycle['status']}, {recycle['length']} steps, "
+          f"{recycle['solve']:.2f} s; optimal {recycle['optimal'].status}", flush=True)
+
+    import unified_planning
+
+    table = ["| misplaced objects | containers with doors | generation (s) | solve (s) | total (s) "
+             "| target | plan length | plan cost | one at a time: solve (s) | length | cost "
+             "| cost vs one at a time |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    targets = {20: 1.0, 80: 10.0}
+    for row in rows:
+        total = row["generation"] + row["solve"]
+        target = targets.get(row["objects"])
+        mark = "" if target is None else (f"< {target:g} s " + ("ok" if total < target
+                                                                else "missed"))
+        b = row["baseline"]
+        ratio = (f"{row['cost'] / b['cost']:.2f}x" if b.get("cost") and row["cost"]
+                 else "")
+        table.append(
+            f"| {row['objects']} | {row['containers']} | {row['generation']:.2f} | "
+            f"{row['solve']:.2f} | {total:.2f} | {mark} | {row['length']} | "
+            f"{row['cost']:g} | {b.get('seconds', float('nan')):.2f} | {b.get('length', '')} | "
+            f"{b.get('cost', '')} | {ratio} |")
+    opt = recycle["optimal"]
+    body = "\n".join([
+        machine_line().rstrip(".") + f", unified-planning {unified_planning.__version__}, "
+        "up-fast-downward 0.5.2.",
+        "",
+        "Command: `python bench/bench_planning.py` (`make bench`). Tidy-up on generated "
+        "kitchens (base units with doors along two walls: cupboards, drawers, a dishwasher, "
+        "a refrigerator; the misplaced objects on tables in the middle). 'generation' is "
+        "`build_problem(kb, 'tidy')` (storage places, fit facts, base places and path "
+        "distances, the unified-planning problem); 'solve' is Fast Downward lama-first "
+        "through unified-planning plus the plan validator. 'one at a time' solves the same "
+        "problem object by object, each from the previous plan's final state (the "
+        "concatenated plan is validated against the whole tidy problem). Costs are "
+        "centimetres of driving plus 20-30 per manipulation.",
+        "",
+        *table,
+        "",
+        f"Growth from {rows[0]['objects']} to {rows[-1]['objects']} objects (time ~ n^k): "
+        f"generation k = {growth(rows, lambda r: r['generation'])}, solve k = "
+        f"{growth(rows, lambda r: r['solve'])}, one at a time k = "
+        f"{growth(rows, lambda r: r['baseline'].get('seconds', 0))}.",
+        "",
+        f"Seed recycle problem (4 bottles, 3 cans, 3 pouches, 4 regions, 2 bins): "
+        f"{recycle['status']}, {recycle['length']} steps, read {recycle['read']:.2f} s, "
+        f"solve {recycle['solve']:.2f} s (lama-first); optimal search: {opt.status}"
+        + (f", {len(opt.steps)} steps, {opt.seconds:.2f} s" if opt.solved
+           else f" ({opt.message})") + ".",
+    ])
+    write_section("Planning", body)
+    print("wrote the Planning section of bench/RESULTS.md")
+
+
+if __name__ == "__main__":
+    main()
