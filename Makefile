@@ -20,6 +20,10 @@ system-deps:
 		echo "installing Java (for the HermiT reasoner) with apt"; \
 		$(SUDO) apt-get update -qq && DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -qq default-jre-headless; \
 	fi
+	@if [ ! -f /usr/share/wordnet/index.noun ]; then \
+		echo "installing WordNet (wordnet-base, for language grounding) with apt"; \
+		$(SUDO) apt-get update -qq && DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -qq --no-install-recommends wordnet-base; \
+	fi
 
 $(STAMP): pyproject.toml
 	@test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)

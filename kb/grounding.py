@@ -1,0 +1,855 @@
+"""Open-vocabulary grounding: English noun phrases to ontology classes and map individuals.
+
+:func:`ground` turns a phrase ("the coffee mug", "knives", "a golf ball", "frisbee")
+into ranked ontology classes, each with a confidence in (0, 1] and the reason it was
+chosen; :func:`ground_individual` turns a phrase that names a thing in the map ("the
+red cup", "the top drawer left of the sink", "the cup in the dishwasher") into ranked
+individuals. A parser calls them with the noun phrases it found; nothing here builds
+a query from the text.
+
+Where the words come from, best first:
+
+1. the ontology's names: ``rdfs:label`` (confidence 1.0), ``skos:altLabel`` (0.95)
+   and, for classes without labels, the class's local name split into words (0.9);
+   several classes sharing a name each keep their own entry;
+2. plurals and other inflections, through WordNet's exception list and detachment
+   rules (``knives`` -> ``knife``; x0.95), or simple English rules without WordNet;
+3. compound nouns: English compounds put the head last, so the longest final run of
+   words that the ontology names is the head ("water bottle", "golf ball" -> "ball");
+   each extra noun in front costs x0.85, each adjective of colour, size, state or
+   position ("red", "top", "empty") x0.98. A multi-word name that matches whole also
+   lists its head noun's classes, lower (x0.75), as alternatives;
+4. WordNet (:mod:`homekb.kb.wordnet`), for words the ontology lacks: the word's
+   noun senses for physical things (artifacts, food, objects, plants, substances),
+   their synonyms (x0.85) and hypernyms, d steps up (x0.85 * 0.8^d), sense k of the
+   word weighted 1 / (1 + k/2); very general synsets ("artifact", "device",
+   "container", ...) are skipped, since every household thing is one;
+5. when nothing names the head, a noun in front of it that the ontology knows gives
+   an *associated* class, not a kind (a "toothbrush holder" goes with toothbrushes;
+   x0.35), and a close spelling a weak guess (at most 0.45).
+
+A phrase nothing matches gets an empty list; :func:`ground_or_fail` turns that into an
+:class:`UnknownTermError` with the closest names. Nothing is ever returned without
+its reason.
+
+>>> from homekb.kb.store import KnowledgeBase
+>>> kb = KnowledgeBase()
+>>> best = ground(kb, "the coffee mugs")[0]
+>>> best.cls.split("#")[1], best.confidence
+('DrinkingMug', 0.95)
+"""
+
+from __future__ import annotations
+
+import difflib
+import re
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass, field
+from typing import NamedTuple
+
+import numpy as np
+from rdflib import OWL, RDF, RDFS, Literal, URIRef
+from rdflib.namespace import SKOS
+from rdflib.term import Node
+
+from homekb.kb.errors import InputError, UnknownTermError
+from homekb.kb.namespaces import HOMEKB, KNOWROB, local_name, short
+from homekb.kb.store import KnowledgeBase
+from homekb.kb.wordnet import WordNet, default_wordnet
+
+# ----------------------------------------------------------------- confidences
+LABEL, ALT_LABEL, LOCAL_NAME = 1.0, 0.95, 0.9
+INFLECTED = 0.95
+MODIFIER_NOUN, MODIFIER_ADJECTIVE = 0.85, 0.98
+HEAD_OF_NAME = 0.75
+WORDNET_SYNONYM, WORDNET_STEP = 0.85, 0.8
+ASSOCIATED = 0.35
+SPELLING = 0.45
+OTHER_SENSE = 0.5
+#: A WordNet reading weaker than this also asks what the nouns in front name.
+WEAK = 0.4
+#: Readings under this share of the best one's confidence are dropped.
+RELATIVE_CUTOFF = 0.4
+
+#: Roots for the ``within`` argument of :func:`ground`.
+OBJECTS = (HOMEKB.EverydayObject,)
+FURNITURE = (HOMEKB.Furnishing,)
+ROOMS = (KNOWROB.RoomInAConstruction,)
+
+DETERMINERS = frozenset("""a an the my your our his her their its this that these those some
+any all every each another me us them one please""".split())
+ATTRIBUTES = frozenset("""red green blue yellow black white grey gray brown pink purple violet
+silver golden beige turquoise big small large little tiny huge tall short long wide narrow
+empty full clean dirty open closed opened new old wet dry broken used hot cold warm fresh
+top bottom upper lower middle left right front back leftmost rightmost topmost highest
+lowest nearest closest farthest furthest far near first second third last other
+favourite favorite""".split())
+POSITION_WORDS = {
+    "top": ("z", 1), "upper": ("z", 1), "topmost": ("z", 1), "highest": ("z", 1),
+    "bottom": ("z", -1), "lower": ("z", -1), "lowest": ("z", -1),
+    "left": ("y", 1), "leftmost": ("y", 1), "right": ("y", -1), "rightmost": ("y", -1),
+    "front": ("x", 1), "back": ("x", -1),
+}
+#: Words before "of" that measure or hold what follows ("a cup of tea" is tea).
+MEASURES = frozenset("""cup mug glass bottle can tin box bag pack packet jar bowl plate piece
+slice carton pair set bunch loaf bar tube roll sheet stack pile handful bit kind sort type
+deck""".split())
+COLOURS = {
+    "red": (1, 0, 0), "green": (0, 0.6, 0), "blue": (0, 0, 1), "yellow": (1, 1, 0),
+    "black": (0, 0, 0), "white": (1, 1, 1), "grey": (0.5, 0.5, 0.5), "gray": (0.5, 0.5, 0.5),
+    "brown": (0.55, 0.35, 0.15), "pink": (1, 0.6, 0.75), "purple": (0.5, 0, 0.5),
+    "violet": (0.5, 0, 0.5), "orange": (1, 0.55, 0), "silver": (0.75, 0.75, 0.75),
+    "golden": (0.85, 0.65, 0.1), "beige": (0.9, 0.85, 0.7), "turquoise": (0.25, 0.88, 0.82),
+}
+#: WordNet synsets too general to name a class by ("every household thing is an artifact").
+GENERIC_SYNSETS = frozenset("""entity physical_entity abstraction object whole artifact
+instrumentality matter thing unit part device container covering structure equipment
+material commodity article substance implement living_thing organism causal_agent
+merchandise consumer_goods durables""".split())
+
+# Relations a phrase may state about its landmark, longest first.
+RELATION_WORDS: tuple[tuple[tuple[str, ...], str], ...] = (
+    (("to", "the", "left", "of"), "left"), (("on", "the", "left", "of"), "left"),
+    (("to", "the", "right", "of"), "right"), (("on", "the", "right", "of"), "right"),
+    (("in", "front", "of"), "front"), (("on", "top", "of"), "on"), (("next", "to"), "side"),
+    (("close", "to"), "near"), (("inside", "of"), "in"), (("left", "of"), "left"),
+    (("right", "of"), "right"), (("inside",), "in"), (("in",), "in"), (("into",), "in"),
+    (("on",), "on"), (("onto",), "on"), (("under",), "below"), (("underneath",), "below"),
+    (("below",), "below"), (("beneath",), "below"), (("above",), "above"),
+    (("over",), "above"), (("behind",), "behind"), (("beside",), "side"),
+    (("by",), "side"), (("near",), "near"), (("at",), "near"),
+)
+
+
+class Grounding(NamedTuple):
+    """One reading of a phrase: a class, how sure, and why."""
+
+    cls: URIRef
+    confidence: float
+    reason: str
+
+
+class IndividualCandidate(NamedTuple):
+    """One map individual a phrase may mean."""
+
+    iri: URIRef
+    confidence: float
+    reason: str
+    cls: URIRef | None
+
+
+@dataclass
+class Analysis:
+    """What :func:`analyse` found in a phrase."""
+
+    text: str
+    words: list[str]
+    head: list[str] = field(default_factory=list)
+    modifiers: list[str] = field(default_factory=list)
+    attributes: list[str] = field(default_factory=list)
+    relation: str | None = None
+    landmark: str | None = None
+    groundings: list[Grounding] = field(default_factory=list)
+    note: str = ""
+
+    def to_dict(self) -> dict:
+        """JSON-ready form."""
+        return {"text": self.text, "head": " ".join(self.head), "modifiers": self.modifiers,
+                "attributes": self.attributes, "relation": self.relation,
+                "landmark": self.landmark, "note": self.note,
+                "classes": [{"class": str(g.cls), "confidence": g.confidence,
+                             "reason": g.reason} for g in self.groundings]}
+
+
+# ------------------------------------------------------------------- words
+def words_of(text: str) -> list[str]:
+    """Lower-case word tokens of ``text`` (possessive 's dropped, _ and - split words)."""
+    text = text.lower().replace("\u2019", "'")
+    text = re.sub(r"'s\b", "", text)
+    return re.findall(r"[a-z0-9]+", text.replace("'", ""))
+
+
+def _rule_singular(word: str) -> str:
+    if len(word) <= 3 or word.endswith(("ss", "us", "is")):
+        return word
+    for suffix, ending in (("ies", "y"), ("ves", "fe"), ("ches", "ch"), ("shes", "sh"),
+                           ("xes", "x"), ("ses", "s"), ("men", "man"), ("s", "")):
+        if word.endswith(suffix):
+            return word[: len(word) - len(suffix)] + ending
+    return word
+
+
+class Lexicon:
+    """The ontology's names of its classes, indexed by their words and their lemmas."""
+
+    def __init__(self, kb: KnowledgeBase, wordnet: WordNet | None) -> None:
+        self.wordnet = wordnet
+        self._lemma_cache: dict[str, str] = {}
+        graph = kb.ontology
+        self.parents: dict[URIRef, set[URIRef]] = {}
+        self.children: dict[URIRef, set[URIRef]] = {}
+        for sub, sup in graph.subject_objects(RDFS.subClassOf):
+            if isinstance(sub, URIRef) and isinstance(sup, URIRef):
+                self.parents.setdefault(sub, set()).add(sup)
+                self.children.setdefault(sup, set()).add(sub)
+        classes = {c for c in graph.subjects(RDF.type, OWL.Class) if isinstance(c, URIRef)}
+        classes |= set(self.parents) | {c for c in graph.subjects(RDF.type, RDFS.Class)
+                                        if isinstance(c, URIRef)}
+        self.classes = classes
+        self.names: dict[URIRef, str] = {}
+        self.surface: dict[str, list[tuple[URIRef, float, str, str]]] = {}
+        self.lemmatized: dict[str, list[tuple[URIRef, float, str, str]]] = {}
+        for cls in sorted(classes, key=str):
+            labels = [str(x) for x in graph.objects(cls, RDFS.label) if isinstance(x, Literal)]
+            alts = [str(x) for x in graph.objects(cls, SKOS.altLabel) if isinstance(x, Literal)]
+            self.names[cls] = labels[0] if labels else _split_name(local_name(str(cls)))
+            entries = [(text, LABEL, "label") for text in labels]
+            entries += [(text, ALT_LABEL, "other name") for text in alts]
+            if not labels:
+                entries.append((_split_name(local_name(str(cls))), LOCAL_NAME, "name"))
+            for text, weight, kind in entries:
+                tokens = words_of(text.split("(")[0])
+                if not tokens:
+                    continue
+                entry = (cls, weight, kind, text)
+                self._add(self.surface, " ".join(tokens), entry)
+                self._add(self.lemmatized, self.lemma_key(tokens), entry)
+        self.keys = sorted(self.surface)
+        self.class_keys: dict[URIRef, list[str]] = {}
+        for key, bucket in self.surface.items():
+            for cls, *_ in bucket:
+                self.class_keys.setdefault(cls, []).append(key)
+        self._anchors: dict[int, list[tuple[URIRef, float, str, str]]] | None = None
+        self._descendants: dict[tuple[URIRef, ...], frozenset[URIRef]] = {}
+        self._ancestors: dict[URIRef, frozenset[URIRef]] = {}
+
+    @staticmethod
+    def _add(index: dict, key: str, entry: tuple) -> None:
+        bucket = index.setdefault(key, [])
+        if entry not in bucket:
+            bucket.append(entry)
+
+    def lemma(self, word: str) -> str:
+        """The singular (base) form of a noun, WordNet's when it is installed."""
+        cached = self._lemma_cache.get(word)
+        if cached is not None:
+            return cached
+        result = word
+        if self.wordnet is not None:
+            forms = self.wordnet.base_forms(word)
+            others = [f for f in forms if f != word]
+            if others and (word not in forms or word.endswith("s")):
+                result = others[0]
+            elif not forms:
+                result = _rule_singular(word)
+        else:
+            result = _rule_singular(word)
+        self._lemma_cache[word] = result
+        return result
+
+    def lemma_key(self, tokens: Sequence[str]) -> str:
+        """The words of a name with each reduced to its base form."""
+        return " ".join(self.lemma(t) for t in tokens)
+
+    def lookup(self, tokens: Sequence[str]) -> list[tuple[URIRef, float, str, str, bool]]:
+        """Entries naming exactly these words: (class, weight, kind, name, inflected)."""
+        key = " ".join(tokens)
+        found = [(c, w, k, t, False) for c, w, k, t in self.surface.get(key, [])]
+        lemma_key = self.lemma_key(tokens)
+        if lemma_key != key or not found:
+            seen = {f[0] for f in found}
+            found += [(c, w, k, t, lemma_key != key) for c, w, k, t in
+                      self.lemmatized.get(lemma_key, []) if c not in seen]
+        return found
+
+    def anchors(self) -> dict[int, list[tuple[URIRef, float, str, str]]]:
+        """WordNet synsets the ontology's names stand for: offset -> (class, weight, kind,
+        name).
+
+        A name with several senses is anchored at the sense whose hypernyms share the
+        most words with the names of the class's superclasses and direct subclasses
+        ("plate" under "food vessel", "tableware", "dish" is the dish, not the sheet of
+        metal), ties going to the more frequent sense; its other senses count at
+        ``OTHER_SENSE / (1 + rank / 2)``. Built on first use.
+        """
+        if self._anchors is not None:
+            return self._anchors
+        anchors: dict[int, list] = {}
+        wn = self.wordnet
+        if wn is not None:
+            for key, entries in self.surface.items():
+                tokens = key.split()
+                offsets = list(wn.offsets("_".join(tokens)))
+                if not offsets and tokens:
+                    for base in wn.base_forms(tokens[-1]):
+                        offsets = list(wn.offsets("_".join([*tokens[:-1], base])))
+                        if offsets:
+                            break
+                offsets = [o for o in offsets if wn.synset(o).physical]
+                if not offsets:
+                    continue
+                for cls, weight, kind, name in entries:
+                    if kind == "name":
+                        continue
+                    context = self._context_words(cls) - set(tokens)
+                    best, best_overlap = offsets[0], 0
+                    if len(offsets) > 1 and context:
+                        for offset in offsets:
+                            words = {part for o in wn.hypernym_closure(offset)
+                                     for w in wn.synset(o).words for part in w.split("_")}
+                            overlap = len((words - GENERIC_SYNSETS) & context)
+                            if overlap > best_overlap:
+                                best, best_overlap = offset, overlap
+                    for rank, offset in enumerate(offsets):
+                        # the sense that fits the class fully; the others weakly
+                        share = 1.0 if offset == best else OTHER_SENSE / (1.0 + rank / 2.0)
+                        bucket = anchors.setdefault(offset, [])
+                        if all(e[0] != cls for e in bucket):
+                            bucket.append((cls, weight * share, kind, name))
+        self._anchors = anchors
+        return anchors
+
+    def _context_words(self, cls: URIRef) -> set[str]:
+        related = (self.ancestors(cls) - {cls}) | self.children.get(cls, set())
+        words: set[str] = set()
+        for other in related:
+            for key in self.class_keys.get(other, ()):
+                for token in key.split():
+                    words.add(token)
+                    words.add(self.lemma(token))
+        return words - GENERIC_SYNSETS
+
+    def descendants(self, roots: Iterable[URIRef]) -> frozenset[URIRef]:
+        """The roots and all their subclasses."""
+        key = tuple(sorted(roots, key=str))
+        cached = self._descendants.get(key)
+        if cached is None:
+            found = set(key)
+            frontier = list(key)
+            while frontier:
+                for child in self.children.get(frontier.pop(), ()):
+                    if child not in found:
+                        found.add(child)
+                        frontier.append(child)
+            cached = frozenset(found)
+            self._descendants[key] = cached
+        return cached
+
+    def ancestors(self, cls: URIRef) -> frozenset[URIRef]:
+        """The class and all its superclasses."""
+        cached = self._ancestors.get(cls)
+        if cached is None:
+            found = {cls}
+            frontier = [cls]
+            while frontier:
+                for parent in self.parents.get(frontier.pop(), ()):
+                    if parent not in found:
+                        found.add(parent)
+                        frontier.append(parent)
+            cached = frozenset(found)
+            self._ancestors[cls] = cached
+        return cached
+
+    def name(self, cls: URIRef) -> str:
+        """The class's label (or its local name in words)."""
+        return self.names.get(cls) or _split_name(local_name(str(cls)))
+
+
+def _split_name(name: str) -> str:
+    name = name.split("-")[0]
+    return re.sub(r"(?<=[a-z0-9])(?=[A-Z])", " ", name).lower()
+
+
+def lexicon(kb: KnowledgeBase, wordnet: WordNet | None | bool = True) -> Lexicon:
+    """The KB's lexicon, built once per state of its ontology.
+
+    ``wordnet=True`` uses the installed WordNet when there is one; ``False`` or
+    ``None`` grounds from the ontology alone; a :class:`WordNet` uses that one.
+    """
+    source = default_wordnet() if wordnet is True else (wordnet or None)
+    stamp = (len(kb.ontology), id(source))
+    cache = getattr(kb, "_homekb_lexicons", None)
+    if cache is None:
+        cache = {}
+        kb._homekb_lexicons = cache  # type: ignore[attr-defined]
+    built = cache.get(stamp)
+    if built is None:
+        cache.clear()
+        built = Lexicon(kb, source)
+        cache[stamp] = built
+    return built
+
+
+# -------------------------------------------------------------- phrase parts
+def _strip_determiners(words: list[str]) -> list[str]:
+    start = 0
+    while start < len(words) and words[start] in DETERMINERS:
+        start += 1
+    return words[start:]
+
+
+def split_relation(words: Sequence[str]) -> tuple[list[str], str | None, list[str]]:
+    """``words`` split at the first spatial preposition: (target, relation, landmark)."""
+    for i in range(1, len(words)):
+        for pattern, relation in RELATION_WORDS:
+            if tuple(words[i:i + len(pattern)]) == pattern and len(words) > i + len(pattern):
+                return list(words[:i]), relation, list(words[i + len(pattern):])
+    return list(words), None, []
+
+
+class _Candidates:
+    """Classes found so far, each with its best confidence and reason."""
+
+    def __init__(self, allowed: frozenset[URIRef] | None) -> None:
+        self.allowed = allowed
+        self.best: dict[URIRef, tuple[float, str]] = {}
+
+    def add(self, cls: URIRef, confidence: float, reason: str) -> None:
+        if self.allowed is not None and cls not in self.allowed:
+            return
+        confidence = round(min(1.0, confidence), 3)
+        old = self.best.get(cls)
+        if old is None or confidence > old[0]:
+            self.best[cls] = (confidence, reason)
+
+    def ranked(self) -> list[Grounding]:
+        if not self.best:
+            return []
+        floor = RELATIVE_CUTOFF * max(conf for conf, _ in self.best.values())
+        return [Grounding(c, conf, why) for c, (conf, why) in
+                sorted(self.best.items(), key=lambda kv: (-kv[1][0], str(kv[0])))
+                if conf >= floor]
+
+    def __bool__(self) -> bool:
+        return bool(self.best)
+
+
+def _entry_reason(kind: str, name: str, cls: URIRef, inflected: bool, words: str) -> str:
+    what = {"label": "label", "other name": "other name (skos:altLabel)",
+            "name": "class name"}[kind]
+    base = f"{what} '{name}' of {short(str(cls))}"
+    return f"'{words}' is an inflected form: {base}" if inflected else base
+
+
+def _lexicon_matches(lex: Lexicon, tokens: list[str], found: _Candidates,
+                     scale: float, context: str = "") -> bool:
+    hits = lex.lookup(tokens)
+    for cls, weight, kind, name, inflected in hits:
+        confidence = weight * scale * (INFLECTED if inflected else 1.0)
+        found.add(cls, confidence, context + _entry_reason(kind, name, cls, inflected,
+                                                           " ".join(tokens)))
+    return bool(hits)
+
+
+def _modifier_factor(modifiers: Sequence[str]) -> float:
+    factor = 1.0
+    for word in modifiers:
+        factor *= MODIFIER_ADJECTIVE if word in ATTRIBUTES else MODIFIER_NOUN
+    return factor
+
+
+def _wordnet_matches(lex: Lexicon, tokens: list[str], found: _Candidates, scale: float,
+                     phrase: str) -> bool:
+    """Classes for ``tokens`` through WordNet: the synsets of the word for physical
+    things and their hypernyms, mapped to the classes anchored at them."""
+    wn = lex.wordnet
+    if wn is None:
+        return False
+    offsets = list(wn.offsets("_".join(tokens)))
+    if not offsets:
+        for base in wn.base_forms(tokens[-1]):
+            offsets = list(wn.offsets("_".join([*tokens[:-1], base])))
+            if offsets:
+                break
+    anchors = lex.anchors()
+    matched = False
+    for rank, offset in enumerate(offsets):
+        sense = wn.synset(offset)
+        if not sense.physical:
+            continue
+        sense_weight = 1.0 / (1.0 + rank / 2.0)
+        for ancestor, depth in sorted(wn.hypernym_closure(offset).items(),
+                                      key=lambda kv: kv[1]):
+            synset = wn.synset(ancestor)
+            if synset.words[0] in GENERIC_SYNSETS:
+                continue
+            confidence = WORDNET_SYNONYM * WORDNET_STEP ** depth * sense_weight
+            for cls, weight, kind, name in anchors.get(ancestor, ()):
+                word = synset.words[0].replace("_", " ")
+                if depth == 0:
+                    how = f"WordNet: '{phrase}' means the same as '{name}'"
+                else:
+                    step = "step" if depth == 1 else "steps"
+                    how = (f"WordNet: '{phrase}' ({sense.gloss.split(';')[0]}) is a kind "
+                           f"of '{word}' ({depth} {step} up)")
+                found.add(cls, confidence * scale * weight,
+                          f"{how}, the {'label' if kind == 'label' else 'other name'} "
+                          f"'{name}' of {short(str(cls))}")
+                matched = True
+    return matched
+
+
+def _wordnet_synonym_swaps(lex: Lexicon, head: list[str], modifiers: list[str],
+                           found: _Candidates, scale: float) -> None:
+    """Replace a modifier by a WordNet synonym and look the whole name up again
+    ("television room" -> "tv room")."""
+    wn = lex.wordnet
+    if wn is None or not modifiers:
+        return
+    for i, word in enumerate(modifiers):
+        for sense in wn.synsets(word)[:3]:
+            if not sense.physical:
+                continue
+            for synonym in sense.words:
+                if synonym == word:
+                    continue
+                swapped = [*modifiers[:i], *synonym.split("_"), *modifiers[i + 1:], *head]
+                _lexicon_matches(lex, swapped, found, scale * WORDNET_SYNONYM,
+                                 f"WordNet: '{word}' is a synonym of "
+                                 f"'{synonym.replace('_', ' ')}'; ")
+
+
+def analyse(kb: KnowledgeBase, phrase: str, within: Iterable[URIRef] | None = None,
+            *, wordnet: WordNet | None | bool = True, limit: int = 6) -> Analysis:
+    """Take a noun phrase apart and ground it (see the module docstring for the rules).
+
+    ``within`` limits the answer to subclasses of these roots (:data:`OBJECTS`,
+    :data:`FURNITURE`, :data:`ROOMS`, or any classes).
+    """
+    lex = lexicon(kb, wordnet)
+    allowed = lex.descendants(within) if within is not None else None
+    words = _strip_determiners(words_of(phrase))
+    analysis = Analysis(text=phrase, words=words)
+    if not words:
+        analysis.note = "no words to ground"
+        return analysis
+    target, relation, landmark = split_relation(words)
+    if relation is not None:
+        analysis.relation, analysis.landmark = relation, " ".join(landmark)
+    found = _Candidates(allowed)
+    _ground_words(lex, target, found, analysis)
+    analysis.groundings = found.ranked()[:limit]
+    if not analysis.groundings and not analysis.note:
+        analysis.note = _unknown_note(lex, target)
+    return analysis
+
+
+def _ground_words(lex: Lexicon, words: list[str], found: _Candidates,
+                  analysis: Analysis) -> None:
+    phrase = " ".join(words)
+    # "a cup of tea" is tea; "the handle of the door" is a handle
+    if "of" in words[1:-1] and not lex.lookup(words):
+        at = words.index("of")
+        first, second = _strip_determiners(words[:at]), _strip_determiners(words[at + 1:])
+        inner = Analysis(text=phrase, words=words)
+        if first and second and first[-1] in MEASURES:
+            _ground_words(lex, second, found, inner)
+            analysis.head, analysis.modifiers = inner.head, inner.modifiers
+            analysis.attributes = inner.attributes
+            container = _Candidates(found.allowed)
+            _ground_words(lex, first, container, Analysis(text=phrase, words=first))
+            for g in container.ranked()[:2]:
+                found.add(g.cls, g.confidence * 0.7, f"what holds it ('{' '.join(first)}'): "
+                          + g.reason)
+            return
+        if first:
+            words = first
+            phrase = " ".join(words)
+    # the longest final run of words the ontology names is the head
+    for start in range(len(words)):
+        head, modifiers = words[start:], words[:start]
+        scale = _modifier_factor(modifiers)
+        context = ""
+        if modifiers:
+            context = f"head noun '{' '.join(head)}' of '{phrase}': "
+        if _lexicon_matches(lex, head, found, scale, context):
+            analysis.head, analysis.modifiers = head, [w for w in modifiers
+                                                       if w not in ATTRIBUTES]
+            analysis.attributes = [w for w in modifiers if w in ATTRIBUTES]
+            if modifiers:
+                content = [w for w in modifiers if w not in ATTRIBUTES]
+                if content:
+                    _wordnet_matches(lex, [*content, *head], found, 1.0, phrase)
+                    _wordnet_synonym_swaps(lex, head, content, found, 1.0)
+            elif len(head) > 1:
+                # a multi-word name also names a kind of its head noun
+                for sub in range(1, len(head)):
+                    inner = _Candidates(found.allowed)
+                    if _lexicon_matches(lex, head[sub:], inner, HEAD_OF_NAME,
+                                        f"head noun '{' '.join(head[sub:])}' of "
+                                        f"'{phrase}': "):
+                        for g in inner.ranked():
+                            found.add(g.cls, g.confidence, g.reason)
+                        break
+            return
+    # "soap bar" is a "bar of soap"; "key chain" a "keychain"
+    if len(words) >= 2:
+        content = [w for w in words if w not in ATTRIBUTES] or words
+        variants = [([content[-1], "of", *content[:-1]], "'{0}' read as '{1}'"),
+                    (["".join(content)], "'{0}' written as one word, '{1}'")]
+        matched = False
+        for variant, how in variants:
+            matched |= _lexicon_matches(lex, variant, found, INFLECTED,
+                                        how.format(phrase, " ".join(variant)) + ": ")
+        if matched:
+            analysis.head, analysis.modifiers = content, []
+            analysis.attributes = [w for w in words if w in ATTRIBUTES]
+            return
+    # no ontology name: WordNet, on the longest final run WordNet knows
+    attributes = [w for w in words if w in ATTRIBUTES]
+    content = [w for w in words if w not in ATTRIBUTES] or words
+    for start in range(len(content)):
+        head, modifiers = content[start:], content[:start]
+        if _wordnet_matches(lex, head, found, _modifier_factor(modifiers), phrase):
+            analysis.head, analysis.modifiers, analysis.attributes = head, modifiers, attributes
+            _wordnet_synonym_swaps(lex, head, modifiers, found, 1.0)
+            if max(conf for conf, _ in found.best.values()) >= WEAK or len(content) < 2:
+                return
+            break  # a weak reading: what the nouns in front name may say more
+        if lex.wordnet is not None and lex.wordnet.offsets("_".join(head)):
+            break  # WordNet knows the longer name: its head's other senses do not apply
+    # an associated class from a noun in front of an unknown head
+    for i in range(len(content) - 1):
+        inner = _Candidates(found.allowed)
+        modifier = content[i:len(content) - 1]
+        for start in range(len(modifier)):
+            if _lexicon_matches(lex, modifier[start:], inner, ASSOCIATED,
+                                f"associated, not a kind: '{phrase}' names something for or "
+                                f"of a '{' '.join(modifier[start:])}'; "):
+                break
+        if inner:
+            for g in inner.ranked():
+                found.add(g.cls, g.confidence, g.reason)
+            if not analysis.head:
+                analysis.head, analysis.modifiers = [content[-1]], modifier
+                analysis.note = (f"no class is a kind of '{content[-1]}'"
+                                 + ("" if lex.wordnet is not None else
+                                    " (WordNet is not installed)"))
+            return
+    if found:
+        return
+    # a close spelling
+    key = " ".join(content)
+    for close in difflib.get_close_matches(key, lex.keys, n=3, cutoff=0.8):
+        ratio = difflib.SequenceMatcher(None, key, close).ratio()
+        for cls, _weight, kind, name in lex.surface[close]:
+            found.add(cls, SPELLING * ratio, f"spelled like the {kind} '{name}' of "
+                                             f"{short(str(cls))} (a guess)")
+    if found:
+        analysis.note = f"no name matches '{key}'; close spellings only"
+
+
+def _unknown_note(lex: Lexicon, words: list[str]) -> str:
+    text = " ".join(words)
+    wn = lex.wordnet
+    if wn is None:
+        return f"no class is named '{text}' (WordNet is not installed for other words)"
+    senses = wn.synsets("_".join(words)) or [s for b in wn.base_forms(words[-1])
+                                             for s in wn.synsets(b)]
+    if senses:
+        return (f"WordNet knows '{text}' ({senses[0].gloss.split(';')[0]}), but no class of "
+                f"the ontology is a kind of it that a home has")
+    return f"neither the ontology nor WordNet knows '{text}'"
+
+
+def ground(kb: KnowledgeBase, phrase: str, within: Iterable[URIRef] | None = None, *,
+           wordnet: WordNet | None | bool = True, limit: int = 6) -> list[Grounding]:
+    """The classes ``phrase`` may name, best first: (class IRI, confidence, reason).
+
+    Empty when nothing names it (see :func:`analyse` for why). ``within`` limits the
+    classes to subclasses of the given roots.
+    """
+    return analyse(kb, phrase, within, wordnet=wordnet, limit=limit).groundings
+
+
+def ground_or_fail(kb: KnowledgeBase, phrase: str, within: Iterable[URIRef] | None = None,
+                   *, kind: str = "object", wordnet: WordNet | None | bool = True,
+                   limit: int = 6) -> list[Grounding]:
+    """Like :func:`ground`, but an empty or unknown phrase raises a one-line error."""
+    if not words_of(phrase):
+        raise InputError(f"empty {kind} name {phrase!r}: nothing to ground")
+    analysis = analyse(kb, phrase, within, wordnet=wordnet, limit=limit)
+    if analysis.groundings:
+        return analysis.groundings
+    lex = lexicon(kb, wordnet)
+    allowed = lex.descendants(within) if within is not None else None
+    keys = [k for k in lex.keys if allowed is None
+            or any(e[0] in allowed for e in lex.surface[k])]
+    close = difflib.get_close_matches(" ".join(analysis.words), keys, n=4, cutoff=0.6)
+    error = UnknownTermError(phrase, close, kind=kind)
+    error.args = (f"{error.args[0]}: {analysis.note}",)
+    raise error
+
+
+# --------------------------------------------------------------- individuals
+_RELATION_PROPERTIES = {
+    "left": KNOWROB.toTheLeftOf, "right": KNOWROB.toTheRightOf,
+    "front": KNOWROB["inFrontOf-Generally"], "behind": KNOWROB["behind-Generally"],
+    "above": KNOWROB.aboveOf, "below": KNOWROB.belowOf, "side": KNOWROB.toTheSideOf,
+    "near": HOMEKB.near,
+}
+
+
+def _individual_label_matches(kb: KnowledgeBase, lex: Lexicon, words: list[str]
+                              ) -> dict[URIRef, tuple[float, str]]:
+    key = " ".join(words)
+    lemma_key = lex.lemma_key(words)
+    found: dict[URIRef, tuple[float, str]] = {}
+    for subject, label in kb.map.subject_objects(RDFS.label):
+        if not isinstance(subject, URIRef) or not isinstance(label, Literal):
+            continue
+        tokens = words_of(str(label))
+        if " ".join(tokens) == key:
+            found[subject] = (1.0, f"its label is '{label}'")
+        elif tokens and lex.lemma_key(tokens) == lemma_key:
+            found[subject] = (INFLECTED, f"its label is '{label}'")
+    compact = "".join(words)
+    for subject in kb.map.subjects(RDF.type, None):
+        if isinstance(subject, URIRef) and local_name(str(subject)).lower() == compact:
+            found[subject] = (1.0, f"its name is {local_name(str(subject))}")
+    return found
+
+
+def _types(kb: KnowledgeBase, iri: URIRef) -> list[URIRef]:
+    return sorted((t for t in kb.map.objects(iri, RDF.type) if isinstance(t, URIRef)), key=str)
+
+
+def _colour_of(kb: KnowledgeBase, iri: URIRef) -> tuple[float, ...] | None:
+    value = kb.dataset.value(iri, KNOWROB.mainColorOfObject)
+    if value is None:
+        return None
+    try:
+        numbers = [float(x) for x in str(value).replace(",", " ").split()]
+    except ValueError:
+        return None
+    return tuple(numbers[:3]) if len(numbers) >= 3 else None
+
+
+def _nearest_colour(rgb: tuple[float, ...]) -> str:
+    return min(COLOURS, key=lambda name: sum((a - b) ** 2 for a, b in
+                                             zip(COLOURS[name], rgb, strict=False)))
+
+
+def _holds(kb: KnowledgeBase, relation: str, subject: URIRef, landmark: URIRef,
+           viewpoint: np.ndarray | None) -> bool:
+    from homekb.kb.computables import IN, ON
+    from homekb.kb.verify import wholes
+
+    if relation in ("in", "on"):
+        if (subject, HOMEKB.inRoom, landmark) in kb.dataset:
+            return True
+        props = (IN,) if relation == "in" else (ON, IN)
+        for prop in props:
+            for place in kb.dataset.objects(subject, prop):
+                if place == landmark or (isinstance(place, URIRef)
+                                         and landmark in wholes(kb, place)):
+                    return True
+        return False
+    from homekb.kb.directional import pairs
+
+    prop = _RELATION_PROPERTIES[relation]
+    return bool(pairs(kb, prop, subject, landmark, viewpoint))
+
+
+def ground_individual(kb: KnowledgeBase, phrase: str, viewpoint: np.ndarray | None = None,
+                      *, wordnet: WordNet | None | bool = True, limit: int = 8
+                      ) -> list[IndividualCandidate]:
+    """The map individuals ``phrase`` may mean, best first.
+
+    Individuals match by their ``rdfs:label`` or name (confidence 1.0) or by their
+    class (the class's grounding confidence). Attributes narrow them down: a colour
+    compares with ``knowrob:mainColorOfObject``; "top", "bottom", "left", "right",
+    "front" and "back" pick the extreme one along z or the viewpoint's y or x (the
+    others stay, at half confidence). A stated relation ("in the dishwasher", "left of
+    the sink", "on the counter") must hold, by the computed in/on relations (and
+    ``homekb:inRoom`` for rooms) or :func:`homekb.kb.directional.pairs` with the
+    ``viewpoint``; individuals for which it does not hold are left out.
+    """
+    from homekb.kb.computables import relations_of
+
+    lex = lexicon(kb, wordnet)
+    words = _strip_determiners(words_of(phrase))
+    if not words:
+        return []
+    target, relation, landmark_words = split_relation(words)
+    labelled = _individual_label_matches(kb, lex, target)
+    candidates: dict[URIRef, tuple[float, str, URIRef | None]] = {
+        iri: (conf, why, (_types(kb, iri) or [None])[0]) for iri, (conf, why) in labelled.items()}
+    analysis = analyse(kb, " ".join(target), wordnet=wordnet, limit=12)
+    attributes = list(analysis.attributes)
+    if not labelled:
+        for grounding in analysis.groundings:
+            members = lex.descendants([grounding.cls])
+            for member in sorted(members, key=str):
+                for iri in kb.map.subjects(RDF.type, member):
+                    if not isinstance(iri, URIRef) or iri in candidates:
+                        continue
+                    candidates[iri] = (grounding.confidence,
+                                       f"a {lex.name(member)} ({short(str(member))}); "
+                                       f"{grounding.reason}", member)
+    if not candidates:
+        return []
+    relations_of(kb).refresh()
+    # colours
+    for word in attributes:
+        if word not in COLOURS:
+            continue
+        for iri, (conf, why, cls) in list(candidates.items()):
+            rgb = _colour_of(kb, iri)
+            if rgb is None:
+                candidates[iri] = (conf * 0.7, why + f"; its colour is not known ({word}?)", cls)
+            elif _nearest_colour(rgb) == word:
+                candidates[iri] = (conf, why + f"; it is {word}", cls)
+            else:
+                candidates[iri] = (conf * 0.3, why + f"; it is {_nearest_colour(rgb)}, "
+                                                     f"not {word}", cls)
+    # a stated relation must hold
+    if relation is not None:
+        landmarks = ground_individual(kb, " ".join(landmark_words), viewpoint,
+                                      wordnet=wordnet, limit=limit)
+        if landmarks:
+            top = landmarks[0].confidence
+            landmarks = [lm for lm in landmarks if lm.confidence >= 0.5 * top]
+        kept: dict[URIRef, tuple[float, str, URIRef | None]] = {}
+        for iri, (conf, why, cls) in candidates.items():
+            for lm in landmarks:
+                if lm.iri != iri and _holds(kb, relation, iri, lm.iri, viewpoint):
+                    kept[iri] = (conf * lm.confidence,
+                                 why + f"; {relation} {short(str(lm.iri))}", cls)
+                    break
+        candidates = kept
+    # positions: the extreme one along an axis
+    for word in attributes:
+        if word not in POSITION_WORDS or len(candidates) < 2:
+            continue
+        axis, sign = POSITION_WORDS[word]
+        coords = {}
+        inverse = np.linalg.inv(viewpoint) if viewpoint is not None else np.eye(4)
+        for iri in candidates:
+            pose = kb.pose(iri)
+            if pose is not None:
+                coords[iri] = (inverse @ pose[:, 3])["xyz".index(axis)] * sign
+        if not coords:
+            continue
+        chosen = max(coords, key=lambda i: (coords[i], str(i)))
+        for iri, (conf, why, cls) in list(candidates.items()):
+            if iri == chosen:
+                candidates[iri] = (conf, why + f"; the {word}most" if word in ("left", "right")
+                                   else why + f"; the {word} one", cls)
+            else:
+                candidates[iri] = (conf * 0.5, why + f"; not the {word} one", cls)
+    ranked = sorted(candidates.items(), key=lambda kv: (-kv[1][0], str(kv[0])))
+    return [IndividualCandidate(iri, round(conf, 3), why, cls)
+            for iri, (conf, why, cls) in ranked[:limit]]
+
+
+def is_a(kb: KnowledgeBase, cls: Node, ancestor: Node) -> bool:
+    """Whether ``cls`` is ``ancestor`` or one of its subclasses (by the lexicon's taxonomy)."""
+    if not isinstance(cls, URIRef) or not isinstance(ancestor, URIRef):
+        return False
+    return ancestor in lexicon(kb).ancestors(cls)
+
+
+__all__ = ["ALT_LABEL", "Analysis", "FURNITURE", "Grounding", "IndividualCandidate", "LABEL",
+           "Lexicon", "OBJECTS", "ROOMS", "analyse", "ground", "ground_individual",
+           "ground_or_fail", "is_a", "lexicon", "split_relation", "words_of"]

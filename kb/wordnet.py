@@ -1,0 +1,228 @@
+"""A small reader for the WordNet 3.0 noun database on disk (Debian's ``wordnet-base``).
+
+homekb uses WordNet as its broader lexicon: words the ontology has no label for are
+looked up here and walked up their hypernyms ("frisbee" is a kind of "plaything",
+which is a label of ``knowrob:Toy``). The reader works the way WordNet's own C
+library does: a binary search over the sorted ``index.noun`` file for a lemma, and a
+seek to a byte offset in ``data.noun`` for a synset. Nothing is loaded up front
+except the 38 kB exception list, so opening costs well under a millisecond and a
+lookup a fraction of one.
+
+Why not nltk: its ``WordNetCorpusReader`` pointed at ``/usr/share/wordnet`` fails
+twice on Debian's package: the package ships no ``lexnames`` file, and the reader's
+``map_wn`` compares the version "3.0" with the string "wordnet" and so always tries
+to load a second WordNet through nltk's lazy loader, which only searches nltk's own
+data path. Working around both (a shadow directory with a written ``lexnames`` and a
+subclass) costs 2.1 s and ~100 MB at start-up to load every index into memory;
+homekb needs nouns only, on demand.
+
+The database is found at ``$HOMEKB_WORDNET``, ``/usr/share/wordnet`` (Debian and
+Ubuntu) or ``/usr/local/share/wordnet``; :func:`default_wordnet` returns ``None``
+when none is installed, and callers then work from the ontology alone.
+
+>>> wn = default_wordnet()
+>>> wn is None or "plaything" in {w for s in wn.hypernym_closure(wn.synsets("frisbee")[0].offset)
+...                               for w in wn.synset(s).words}
+True
+"""
+
+from __future__ import annotations
+
+import mmap
+import os
+from dataclasses import dataclass
+from functools import lru_cache
+from pathlib import Path
+
+SEARCH_PATHS = ("/usr/share/wordnet", "/usr/local/share/wordnet", "/usr/share/wordnet/dict")
+
+#: WordNet lexicographer files of nouns for physical things (wndb(5WN), lexnames).
+PHYSICAL_LEXFILES = {
+    3: "noun.Tops", 6: "noun.artifact", 13: "noun.food", 15: "noun.location",
+    17: "noun.object", 20: "noun.plant", 21: "noun.possession", 27: "noun.substance",
+}
+
+# WordNet's detachment rules for nouns (morph.c).
+_NOUN_SUFFIXES = (("s", ""), ("ses", "s"), ("xes", "x"), ("zes", "z"), ("ches", "ch"),
+                  ("shes", "sh"), ("men", "man"), ("ies", "y"))
+
+
+@dataclass(frozen=True)
+class Synset:
+    """One noun synset: its byte offset (its id), lexicographer file, words and gloss."""
+
+    offset: int
+    lexfile: int
+    words: tuple[str, ...]
+    hypernyms: tuple[int, ...]
+    gloss: str
+
+    @property
+    def name(self) -> str:
+        """A readable id such as ``mug.n@03797390``."""
+        return f"{self.words[0]}.n@{self.offset:08d}"
+
+    @property
+    def physical(self) -> bool:
+        """Whether the synset names a physical thing (artifact, food, object, ...)."""
+        return self.lexfile in PHYSICAL_LEXFILES
+
+
+class WordNet:
+    """WordNet's noun database in a directory, read on demand."""
+
+    def __init__(self, root: str | Path) -> None:
+        self.root = Path(root)
+        index, data = self.root / "index.noun", self.root / "data.noun"
+        if not index.is_file() or not data.is_file():
+            raise FileNotFoundError(f"no WordNet noun database in {self.root}")
+        self._index_file = open(index, "rb")  # noqa: SIM115 - kept open for the mmap
+        self._data_file = open(data, "rb")  # noqa: SIM115
+        self._index = mmap.mmap(self._index_file.fileno(), 0, access=mmap.ACCESS_READ)
+        self._data = mmap.mmap(self._data_file.fileno(), 0, access=mmap.ACCESS_READ)
+        self._exceptions: dict[str, list[str]] | None = None
+        self._synsets: dict[int, Synset] = {}
+        self._lookups: dict[str, tuple[int, ...]] = {}
+
+    # ------------------------------------------------------------------ index
+    def _index_line(self, lemma: str) -> bytes | None:
+        key = lemma.encode("utf-8")
+        index = self._index
+        lo, hi = 0, len(index)
+        while lo < hi:
+            mid = (lo + hi) // 2
+            start = index.rfind(b"\n", 0, mid) + 1
+            end = index.find(b"\n", start)
+            if end < 0:
+                end = len(index)
+            line = index[start:end]
+            word = b"" if line.startswith(b" ") else line.split(b" ", 1)[0]
+            if word == key:
+                return line
+            if word < key:
+                lo = end + 1
+            else:
+                hi = start
+        return None
+
+    def offsets(self, lemma: str) -> tuple[int, ...]:
+        """The noun synsets of an exact lemma (``tennis_ball``), most frequent sense first."""
+        key = lemma.strip().lower().replace(" ", "_")
+        cached = self._lookups.get(key)
+        if cached is not None:
+            return cached
+        line = self._index_line(key) if key else None
+        found: tuple[int, ...] = ()
+        if line is not None:
+            fields = line.decode("utf-8").split()
+            synset_count, pointer_count = int(fields[2]), int(fields[3])
+            first = 4 + pointer_count + 2
+            found = tuple(int(x) for x in fields[first:first + synset_count])
+        self._lookups[key] = found
+        return found
+
+    def has(self, lemma: str) -> bool:
+        """Whether ``lemma`` is a noun in WordNet."""
+        return bool(self.offsets(lemma))
+
+    # ------------------------------------------------------------------- data
+    def synset(self, offset: int) -> Synset:
+        """The synset at a byte offset of ``data.noun``."""
+        cached = self._synsets.get(offset)
+        if cached is not None:
+            return cached
+        end = self._data.find(b"\n", offset)
+        line = self._data[offset:end if end >= 0 else len(self._data)].decode("utf-8")
+        body, _, gloss = line.partition(" | ")
+        fields = body.split()
+        lexfile = int(fields[1])
+        word_count = int(fields[3], 16)
+        words = tuple(fields[4 + 2 * i].lower().split("(")[0] for i in range(word_count))
+        at = 4 + 2 * word_count
+        pointer_count = int(fields[at])
+        hypernyms = []
+        for i in range(pointer_count):
+            symbol, target, pos = fields[at + 1 + 4 * i: at + 4 + 4 * i]
+            if symbol in ("@", "@i") and pos == "n":
+                hypernyms.append(int(target))
+        synset = Synset(offset, lexfile, words, tuple(hypernyms), gloss.strip())
+        self._synsets[offset] = synset
+        return synset
+
+    def synsets(self, lemma: str) -> list[Synset]:
+        """The noun synsets of ``lemma`` (exact form), most frequent first."""
+        return [self.synset(o) for o in self.offsets(lemma)]
+
+    def hypernym_closure(self, offset: int, max_depth: int = 12) -> dict[int, int]:
+        """Every hypernym of a synset with its distance in steps (the synset itself at 0)."""
+        depths = {offset: 0}
+        frontier = [offset]
+        for depth in range(1, max_depth + 1):
+            following = []
+            for current in frontier:
+                for parent in self.synset(current).hypernyms:
+                    if parent not in depths:
+                        depths[parent] = depth
+                        following.append(parent)
+            if not following:
+                break
+            frontier = following
+        return depths
+
+    # -------------------------------------------------------------- morphology
+    def _exception_map(self) -> dict[str, list[str]]:
+        if self._exceptions is None:
+            exceptions: dict[str, list[str]] = {}
+            path = self.root / "noun.exc"
+            if path.is_file():
+                for line in path.read_text(encoding="utf-8").splitlines():
+                    parts = line.split()
+                    if len(parts) >= 2:
+                        exceptions[parts[0]] = parts[1:]
+            self._exceptions = exceptions
+        return self._exceptions
+
+    def base_forms(self, word: str) -> list[str]:
+        """WordNet's noun base forms of ``word`` (``knives`` -> ``knife``), itself first
+        when it is a noun; empty when WordNet has none."""
+        word = word.lower()
+        forms: list[str] = []
+        if self.has(word):
+            forms.append(word)
+        for base in self._exception_map().get(word, []):
+            if base not in forms:
+                forms.append(base)
+        for suffix, ending in _NOUN_SUFFIXES:
+            if word.endswith(suffix) and len(word) > len(suffix) + 1:
+                base = word[: len(word) - len(suffix)] + ending
+                if base not in forms and self.has(base):
+                    forms.append(base)
+        return forms
+
+    def close(self) -> None:
+        """Release the files."""
+        self._index.close()
+        self._data.close()
+        self._index_file.close()
+        self._data_file.close()
+
+
+def find_database() -> Path | None:
+    """The first directory with WordNet's noun database, or ``None``."""
+    candidates = [os.environ["HOMEKB_WORDNET"]] if os.environ.get("HOMEKB_WORDNET") else []
+    candidates += list(SEARCH_PATHS)
+    for candidate in candidates:
+        path = Path(candidate)
+        if (path / "index.noun").is_file() and (path / "data.noun").is_file():
+            return path
+    return None
+
+
+@lru_cache(maxsize=1)
+def default_wordnet() -> WordNet | None:
+    """The installed WordNet (shared by the process), or ``None`` when there is none."""
+    root = find_database()
+    return WordNet(root) if root is not None else None
+
+
+__all__ = ["PHYSICAL_LEXFILES", "Synset", "WordNet", "default_wordnet", "find_database"]
