@@ -12,6 +12,12 @@ Downward through unified-planning's ``up-fast-downward`` engine:
   timeout (which kills the planner's process group if it overruns, for
   example in the translator). Either way :func:`solve` returns ``timeout`` and
   leaves no planner process behind;
+- the translator's ``output.sas`` is written into the planner's own temporary
+  directory (``--sas-file``), not the current directory, so that planners run
+  by processes sharing a working directory never read each other's translation
+  (and a killed planner leaves no file behind); calls from threads of one
+  process are serialised (unified-planning's shared environment is not
+  thread-safe);
 - every plan is checked with unified-planning's ``SequentialPlanValidator``
   against the problem before it is returned; its cost is the validator's
   evaluation of the problem's quality metric (the plan length when the problem
@@ -102,7 +108,25 @@ class SolveResult:
                 "seconds": round(self.seconds, 3), "message": self.message}
 
 
-class _OptimalFastDownward(FastDownwardOptimalPDDLPlanner):
+class _SasFileInTempDir:
+    """Mixin for the Fast Downward engines: ``--sas-file`` beside the plan file.
+
+    unified-planning writes the domain, problem and plan files into a fresh
+    temporary directory per call; Fast Downward's driver writes the translator
+    output to ``output.sas`` in the *current* directory unless told otherwise, so
+    two calls from the same directory would overwrite each other's file.
+    """
+
+    def _base_cmd(self, plan_filename: str) -> list[str]:
+        cmd = super()._base_cmd(plan_filename)  # type: ignore[misc]
+        return [*cmd, "--sas-file", os.path.join(os.path.dirname(plan_filename), "output.sas")]
+
+
+class _SatisficingFastDownward(_SasFileInTempDir, FastDownwardPDDLPlanner):
+    """Fast Downward's satisficing engine, translating into its temporary directory."""
+
+
+class _OptimalFastDownward(_SasFileInTempDir, FastDownwardOptimalPDDLPlanner):
     """Fast Downward's optimal engine with a search time limit.
 
     The packaged optimal engine (``fast-downward-opt``) takes no time limit;
@@ -284,8 +308,16 @@ def _no_process_left_behind() -> Iterator[None]:
                     _prctl_subreaper(False)
 
 
+#: unified-planning's shared environment memoises walks in plain dicts that threads would
+#: share: one planner call (with its validation) at a time per process.
+_solve_lock = threading.RLock()
+
+
 def solve(problem: Problem, *, optimal: bool = False, timeout: float = 30.0) -> SolveResult:
     """Solve ``problem`` with Fast Downward and validate the plan.
+
+    Calls from several threads are serialised (see ``_solve_lock``); calls from
+    several processes run in parallel (each translates in its own directory).
 
     Parameters
     ----------
@@ -304,6 +336,11 @@ def solve(problem: Problem, *, optimal: bool = False, timeout: float = 30.0) -> 
         never raises for a problem the planner cannot handle: that is ``error`` with
         the planner's message.
     """
+    with _solve_lock:
+        return _solve(problem, optimal, timeout)
+
+
+def _solve(problem: Problem, optimal: bool, timeout: float) -> SolveResult:
     start = time.monotonic()
 
     def done(status: str, message: str = "", **kw: Any) -> SolveResult:
@@ -317,8 +354,8 @@ def solve(problem: Problem, *, optimal: bool = False, timeout: float = 30.0) -> 
     if optimal:
         engine: Any = _OptimalFastDownward(search_time_limit=search_limit)
     else:
-        engine = FastDownwardPDDLPlanner(fast_downward_alias=SATISFICING_ALIAS,
-                                         fast_downward_search_time_limit=search_limit)
+        engine = _SatisficingFastDownward(fast_downward_alias=SATISFICING_ALIAS,
+                                          fast_downward_search_time_limit=search_limit)
     try:
         with warnings.catch_warnings():
             warnings.simplefilter("ignore")
