@@ -1,0 +1,587 @@
+"""Object search strategies: where to look, in which order, and what opening is worth it.
+
+A search runs on a :class:`SearchProblem`: the places of a home
+(:class:`~homekb.planning.search_space.SearchSpace`), the targets' priors over them
+(:class:`~homekb.planning.priors.PriorModel`), what the scene graph remembers (where
+each target was last seen) and the fit of each target into each closed container.
+
+A strategy is a generator: it yields :class:`Step` s (a place and ``inspect`` or
+``open``) and is sent back the set of targets found so far, so it can change course
+(the multi-object heuristic drops to single-object search once one is found). Run
+it against a model world with :func:`simulate`, or with nothing found to list a
+plan (:func:`plan_steps`). The strategies of MISSION.md:
+
+* :func:`staged` (section 2, Stretch-Compose): (1) *spatial*: the last-seen place
+  (the closest if several), inspecting its whole open volume, or opening it if it is
+  a closed container; (2) *semantic*: furniture units ranked by the target's prior,
+  visited in order, ``BATCH`` at a time, inspecting what is open; (3)
+  *semantic-geometric*: then the concealed spaces of the visited units, but only those
+  the target fits into (:func:`homekb.kb.fit.fits` for a known object, else
+  :func:`~homekb.kb.fit.orientation_that_fits` on the class's typical size and the
+  free volume), by prior. ``geometric=False`` is the semantic-only baseline (every
+  concealed space of a visited unit, in the same order);
+* :func:`room_first` (section 3): the room with the largest summed prior first, its
+  places by the trade-off ``Dist / P``, then the next room;
+* :func:`multi_object` (section 4): greedy on ``H(L) = Dist(A, L) / (alpha P(T1|L) + beta
+  P(T2|L))``, priors renormalised over the places not yet looked at, a found target's
+  term dropped (single-object search from then on); with ``mode="region"`` it drives
+  to observable regions instead of base places. ``Dist`` is the path length; for a
+  closed container, which the papers' landmarks never are, the extra time of opening
+  it is added in metres at the robot's speed (:func:`effort`).
+
+Every strategy looks at the last-seen place first when the scene graph has one (the
+spatial stage is a property of the map, not of the ordering), skips closed
+containers none of the remaining targets fits into until everything else was seen,
+and then looks there too (a typical size can be wrong), so every strategy is
+complete. Baselines are in :mod:`homekb.planning.baselines`.
+
+:func:`ptpo_position` is the post-task position optimisation of section 4.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable, Generator, Iterable, Sequence
+from dataclasses import dataclass, field
+
+import numpy as np
+from rdflib import URIRef
+
+from homekb.kb.computables import IN, relations_of
+from homekb.kb.fit import FILL_LIMIT, WALL_CLEARANCE, fits, object_size, orientation_that_fits
+from homekb.kb.namespaces import local_name
+from homekb.kb.observe import not_seen
+from homekb.kb.scene_graph import scene_graph
+from homekb.planning.priors import D_MIN, PriorModel, Target
+from homekb.planning.search_space import BASE, INSPECT, OPEN, REGION, SearchSpace
+
+#: Furniture units visited per round of the semantic stage (the paper's top 3).
+BATCH = 3
+#: The belief a target is still where it was last seen (for expected costs only).
+LAST_SEEN_WEIGHT = 0.5
+
+SPATIAL, SEMANTIC, GEOMETRIC, SWEEP = "spatial", "semantic", "semantic-geometric", "sweep"
+
+Strategy = Callable[["SearchProblem"], Generator["Step", set[int], None]]
+
+
+@dataclass(frozen=True)
+class Step:
+    """One action of a search: at a place, ``inspect`` or ``open``; the stage it belongs to."""
+
+    place: int
+    landmark: URIRef
+    action: str
+    stage: str
+    note: str = ""
+
+
+@dataclass
+class SearchProblem:
+    """Everything a strategy needs (see the module docstring); build with :func:`problem`."""
+
+    space: SearchSpace
+    model: PriorModel
+    targets: list[Target]
+    priors: np.ndarray          # (targets, places), each row sums to 1
+    weights: np.ndarray         # priority weights alpha, beta, ...
+    start: tuple[float, float]
+    memory: list[int | None]    # last-seen place per target
+    fit: np.ndarray             # (targets, places): may the target be there?
+    fit_reason: list[list[str]]
+    mode: str = BASE
+
+    @property
+    def n(self) -> int:
+        return len(self.space.places)
+
+    def arrive(self, place: int, position: Sequence[float], action: str
+               ) -> tuple[float, tuple[float, float]]:
+        """Path length from ``position`` to act at ``place``, and where the robot stops."""
+        mode = self.mode if action == INSPECT else BASE
+        dist, points = self.space.distances_from(position, mode)
+        point = points[place]
+        if not np.all(np.isfinite(point)):
+            return math.inf, (float(position[0]), float(position[1]))
+        return float(dist[place]), (float(point[0]), float(point[1]))
+
+    def action(self, place: int) -> str:
+        return self.space.places[place].action
+
+
+def _fits_hypothetical(kb, target: Target, container: URIRef) -> tuple[bool, str]:
+    """Whether a target of the class's typical size fits the container now."""
+    if target.size is None:
+        return True, "no size known: cannot rule it out"
+    size = object_size(kb, container)
+    if size is None:
+        return True, "container has no size"
+    interior = tuple(max(0.0, v - WALL_CLEARANCE) for v in size)
+    orientation = orientation_that_fits(target.size, interior, target.may_lie)
+    if orientation is None:
+        return False, (f"{target.name()} ({' x '.join(f'{v:.2f}' for v in target.size)} m) "
+                       f"does not fit {local_name(str(container))}'s interior "
+                       f"({' x '.join(f'{v:.2f}' for v in interior)} m)")
+    used = 0.0
+    for inner in kb.derived.subjects(IN, container):
+        inner_size = object_size(kb, inner)
+        if inner_size is not None:
+            used += inner_size[0] * inner_size[1] * inner_size[2]
+    free = FILL_LIMIT * interior[0] * interior[1] * interior[2] - used
+    volume = target.size[0] * target.size[1] * target.size[2]
+    if volume > free:
+        return False, f"{local_name(str(container))} has {max(free, 0) * 1000:.1f} l free"
+    return True, f"fits {orientation}"
+
+
+def fit_table(space: SearchSpace, targets: Sequence[Target]) -> tuple[np.ndarray, list[list[str]]]:
+    """(targets, places) booleans: inspect places always; a closed container when the
+    target fits into it (the fit test of :mod:`homekb.kb.fit`), with the reasons."""
+    kb = space.kb
+    relations_of(kb).refresh()
+    table = np.ones((len(targets), len(space.places)), dtype=bool)
+    reasons = [["" for _ in space.places] for _ in targets]
+    for t, target in enumerate(targets):
+        for place in space.places:
+            if place.action != OPEN:
+                continue
+            if target.instance is not None and target.size is not None:
+                answer = fits(kb, target.instance, place.landmark)
+                ok, why = answer.fits, answer.reason
+            else:
+                ok, why = _fits_hypothetical(kb, target, place.landmark)
+            table[t, place.index] = ok
+            reasons[t][place.index] = why
+    return table, reasons
+
+
+def last_seen_place(space: SearchSpace, target: Target, start: Sequence[float]
+                    ) -> int | None:
+    """The place where the scene graph last saw the target (the closest of its instances
+    for a class), skipping places where it was recorded as not seen."""
+    sg = scene_graph(space.kb)
+    if target.instance is not None:
+        instances = [target.instance]
+    elif target.cls is not None:
+        instances = sg.instances_of(target.cls)
+    else:
+        return None
+    best, best_d = None, math.inf
+    dist, _ = space.distances_from(start, BASE)
+    for inst in instances:
+        if inst not in sg.graph:
+            continue
+        landmark = sg.landmark_of(inst)
+        if landmark is None or landmark not in space.index:
+            continue
+        if landmark in set(not_seen(space.kb, inst)):
+            continue
+        i = space.index[landmark]
+        if dist[i] < best_d - 1e-9:
+            best, best_d = i, float(dist[i])
+    return best
+
+
+def problem(space: SearchSpace, model: PriorModel, targets: Sequence[str | URIRef | Target],
+            weights: Sequence[float] | None = None, start: Sequence[float] | None = None,
+            memory: bool | Sequence[int | None] = True, mode: str = BASE) -> SearchProblem:
+    """A :class:`SearchProblem` for the targets (phrases, classes, individuals).
+
+    ``weights``: the priority of each target (alpha, beta; default equal). ``memory``:
+    True to take last-seen places from the scene graph, False for none, or one place
+    index (or None) per target. ``mode``: ``base`` or ``region`` (observable regions).
+    """
+    resolved = [model.target(t) for t in targets]
+    if not resolved:
+        raise ValueError("a search needs at least one target")
+    if model.landmarks != [p.landmark for p in space.places]:
+        raise ValueError("the prior model and the search space describe different homes")
+    priors = np.array([model.prior(t).values for t in resolved]).reshape(len(resolved), -1)
+    w = np.ones(len(resolved)) if weights is None else np.asarray(weights, dtype=float)
+    if len(w) != len(resolved) or np.any(w < 0) or not np.any(w > 0):
+        raise ValueError("give one non-negative priority weight per target, not all zero")
+    origin = tuple(float(v) for v in (start if start is not None else space.start()))
+    if memory is True:
+        remembered = [last_seen_place(space, t, origin) for t in resolved]
+    elif memory is False:
+        remembered = [None] * len(resolved)
+    else:
+        remembered = list(memory)
+    table, reasons = fit_table(space, resolved)
+    return SearchProblem(space, model, resolved, priors, w, origin, remembered, table,
+                         reasons, mode)
+
+
+# ------------------------------------------------------------ strategy helpers
+class _Walker:
+    """Shared state of a running strategy: position, visited places, found targets."""
+
+    def __init__(self, prob: SearchProblem) -> None:
+        self.p = prob
+        self.position = prob.start
+        self.visited: set[int] = set()
+        self.found: set[int] = set()
+
+    @property
+    def remaining(self) -> list[int]:
+        return [t for t in range(len(self.p.targets)) if t not in self.found]
+
+    @property
+    def done(self) -> bool:
+        return not self.remaining
+
+    def step(self, place: int, stage: str, note: str = ""
+             ) -> Generator[Step, set[int], None]:
+        """Yield one step, then move the walker there and take in what was found."""
+        action = self.p.action(place)
+        found = yield Step(place, self.p.space.places[place].landmark, action, stage, note)
+        _, self.position = self.p.arrive(place, self.position, action)
+        self.visited.add(place)
+        if found:
+            self.found |= set(found)
+
+    def candidate(self, place: int) -> bool:
+        """Not yet visited, and (a closed container) some remaining target fits it."""
+        return place not in self.visited and any(self.p.fit[t, place] for t in self.remaining)
+
+    def posterior(self, t: int) -> np.ndarray:
+        """Target ``t``'s prior renormalised over the places not yet looked at."""
+        values = self.p.priors[t].copy()
+        values[list(self.visited)] = 0.0
+        total = values.sum()
+        return values / total if total > 0 else values
+
+    def combined(self) -> np.ndarray:
+        """The weighted posterior of the remaining targets."""
+        rem = self.remaining
+        total = np.zeros(self.p.n)
+        for t in rem:
+            total += self.p.weights[t] * self.posterior(t)
+        return total
+
+    def distances(self) -> np.ndarray:
+        """Path length from here to every place, approached as its action needs."""
+        base, _ = self.p.space.distances_from(self.position, BASE)
+        if self.p.mode == REGION:
+            region, _ = self.p.space.distances_from(self.position, REGION)
+            inspect = np.array([pl.action == INSPECT for pl in self.p.space.places])
+            return np.where(inspect, region, base)
+        return base
+
+    def memory_steps(self) -> Generator[Step, set[int], None]:
+        """The spatial stage: each remaining target's last-seen place."""
+        for t in list(self.remaining):
+            place = self.p.memory[t]
+            if place is None or place in self.visited or t in self.found:
+                continue
+            yield from self.step(place, SPATIAL, f"last seen: {self.p.targets[t].name()}")
+
+    def sweep(self) -> Generator[Step, set[int], None]:
+        """Whatever is left, nearest first (containers no remaining target fits last)."""
+        while not self.done:
+            left = [i for i in range(self.p.n) if i not in self.visited]
+            if not left:
+                return
+            d = self.distances()
+            fitting = [i for i in left if self.candidate(i)]
+            pool = fitting or left
+            nxt = min(pool, key=lambda i: (d[i], i))
+            yield from self.step(nxt, SWEEP, "" if fitting else "does not fit: last resort")
+
+
+# ------------------------------------------------------------------ strategies
+def staged(prob: SearchProblem, geometric: bool = True, batch: int = BATCH
+           ) -> Generator[Step, set[int], None]:
+    """Section 2's three stages (see the module docstring)."""
+    walker = _Walker(prob)
+    yield from walker.memory_steps()
+    space = prob.space
+    units = list(space.units)
+    prior = prob.weights @ prob.priors / prob.weights.sum()
+    start_d, _ = space.distances_from(prob.start, BASE)
+    score = {u: float(sum(prior[i] for i in space.units[u])) for u in units}
+    order = sorted(units, key=lambda u: (-score[u], min(start_d[i] for i in space.units[u]),
+                                         str(u)))
+    for k in range(0, len(order), batch):
+        if walker.done:
+            return
+        group = order[k:k + batch]
+        for unit in group:  # stage 2: what is open
+            for i in sorted(space.units[unit], key=lambda i: (-prior[i], i)):
+                if walker.done:
+                    return
+                if space.places[i].action == INSPECT and i not in walker.visited:
+                    yield from walker.step(i, SEMANTIC)
+        for unit in group:  # stage 3: concealed spaces it fits into
+            for i in sorted(space.units[unit], key=lambda i: (-prior[i], i)):
+                if walker.done:
+                    return
+                if space.places[i].action != OPEN or i in walker.visited:
+                    continue
+                if geometric and not walker.candidate(i):
+                    continue
+                yield from walker.step(i, GEOMETRIC if geometric else SEMANTIC)
+    yield from walker.sweep()
+
+
+def semantic_only(prob: SearchProblem) -> Generator[Step, set[int], None]:
+    """The semantic-only baseline: :func:`staged` without geometric pruning."""
+    return staged(prob, geometric=False)
+
+
+def effort(prob: SearchProblem, distances: np.ndarray) -> np.ndarray:
+    """The ``Dist`` of the trade-off heuristics: path length to each place plus, for a
+    closed container, the extra time of opening it over looking, in metres at the
+    robot's speed. With only visible landmarks (the papers' setting) it is the path
+    length itself."""
+    cost = prob.space.cost
+    extra = np.array([(cost.open - cost.inspect) * cost.speed if p.action == OPEN else 0.0
+                      for p in prob.space.places])
+    return distances + extra
+
+
+def _greedy_tradeoff(walker: _Walker, allowed: Iterable[int] | None = None
+                     ) -> int | None:
+    """The candidate place minimising ``Dist / (sum_t w_t P_t)`` (zero prior: last, nearest),
+    ``Dist`` being :func:`effort`."""
+    pool = [i for i in (allowed if allowed is not None else range(walker.p.n))
+            if walker.candidate(i)]
+    if not pool:
+        return None
+    d = effort(walker.p, walker.distances())
+    combined = walker.combined()
+    best = min(pool, key=lambda i: (0 if combined[i] > 0 else 1,
+                                    max(d[i], 1e-6) / combined[i] if combined[i] > 0 else d[i],
+                                    i))
+    return best
+
+
+def multi_object(prob: SearchProblem) -> Generator[Step, set[int], None]:
+    """Section 4's heuristic ``H = Dist / (alpha P1 + beta P2)``, greedy, dropping found
+    targets' terms."""
+    walker = _Walker(prob)
+    yield from walker.memory_steps()
+    while not walker.done:
+        nxt = _greedy_tradeoff(walker)
+        if nxt is None:
+            break
+        yield from walker.step(nxt, SEMANTIC)
+    yield from walker.sweep()
+
+
+def room_first(prob: SearchProblem) -> Generator[Step, set[int], None]:
+    """Section 3: rooms by summed prior, within a room by ``Dist / P``."""
+    walker = _Walker(prob)
+    yield from walker.memory_steps()
+    space = prob.space
+    rooms = sorted({p.room for p in space.places}, key=str)
+    while not walker.done:
+        combined = walker.combined()
+        mass = {r: sum(combined[p.index] for p in space.places
+                       if p.room == r and walker.candidate(p.index)) for r in rooms}
+        open_rooms = [r for r in rooms if any(walker.candidate(p.index) for p in space.places
+                                              if p.room == r)]
+        if not open_rooms:
+            break
+        room = max(open_rooms, key=lambda r: (mass[r], str(r)))
+        members = [p.index for p in space.places if p.room == room]
+        while not walker.done:
+            nxt = _greedy_tradeoff(walker, members)
+            if nxt is None:
+                break
+            yield from walker.step(nxt, SEMANTIC, f"room {local_name(str(room))}")
+    yield from walker.sweep()
+
+
+STRATEGIES: dict[str, Strategy] = {
+    "staged": staged,
+    "semantic-only": semantic_only,
+    "room-first": room_first,
+    "multi-object": multi_object,
+}
+
+
+# -------------------------------------------------------------- running them
+@dataclass
+class Outcome:
+    """A simulated search: what was done, how far and how long, what was found when."""
+
+    steps: list[Step] = field(default_factory=list)
+    found_at: list[int | None] = field(default_factory=list)   # step index per target
+    distance: float = 0.0
+    time: float = 0.0
+    opened: int = 0
+    inspected: int = 0
+    distance_when_found: list[float | None] = field(default_factory=list)
+    time_when_found: list[float | None] = field(default_factory=list)
+    end: tuple[float, float] = (0.0, 0.0)
+    rooms: list[URIRef | None] = field(default_factory=list)
+
+    @property
+    def success(self) -> bool:
+        return all(f is not None for f in self.found_at)
+
+    @property
+    def landmarks(self) -> int:
+        """Distinct landmarks acted at."""
+        return len({s.landmark for s in self.steps})
+
+    def room_transitions(self) -> int:
+        """How often the robot passed from one room to another between its steps."""
+        return sum(1 for a, b in zip(self.rooms, self.rooms[1:], strict=False) if a != b)
+
+
+def simulate(prob: SearchProblem, strategy: Strategy, truth: Sequence[int | None],
+             max_steps: int | None = None) -> Outcome:
+    """Run ``strategy`` in a world where target ``t`` is at place ``truth[t]``.
+
+    A target is found when the robot does that place's action there (inspect an open
+    place, open a closed container). Driving follows the problem's approach mode;
+    time follows the space's cost model.
+    """
+    space = prob.space
+    cost = space.cost
+    outcome = Outcome(found_at=[None] * len(prob.targets),
+                      distance_when_found=[None] * len(prob.targets),
+                      time_when_found=[None] * len(prob.targets))
+    position = prob.start
+    outcome.rooms.append(space.room_at(position))
+    generator = strategy(prob)
+    found: set[int] = set()
+    limit = max_steps if max_steps is not None else 4 * len(space.places) + 8
+    try:
+        step = next(generator)
+        while True:
+            travel, position = prob.arrive(step.place, position, step.action)
+            if not math.isfinite(travel):
+                travel = 0.0
+            outcome.distance += travel
+            outcome.time += cost.travel(travel) + cost.action(step.action)
+            if step.action == OPEN:
+                outcome.opened += 1
+            else:
+                outcome.inspected += 1
+            outcome.steps.append(step)
+            outcome.rooms.append(space.room_at(position))
+            for t, where in enumerate(truth):
+                if t not in found and where == step.place:
+                    found.add(t)
+                    outcome.found_at[t] = len(outcome.steps) - 1
+                    outcome.distance_when_found[t] = outcome.distance
+                    outcome.time_when_found[t] = outcome.time
+            if len(found) == len(prob.targets) or len(outcome.steps) >= limit:
+                break
+            step = generator.send(set(found))
+    except StopIteration:
+        pass
+    outcome.end = (float(position[0]), float(position[1]))
+    return outcome
+
+
+def plan_steps(prob: SearchProblem, strategy: Strategy) -> list[tuple[Step, float, float]]:
+    """The strategy's plan when nothing is found: (step, metres driven, seconds)."""
+    cost = prob.space.cost
+    position = prob.start
+    steps = []
+    generator = strategy(prob)
+    seen: set[int] = set()
+    try:
+        step = next(generator)
+        while len(steps) < 4 * prob.n + 8:
+            travel, position = prob.arrive(step.place, position, step.action)
+            travel = travel if math.isfinite(travel) else 0.0
+            steps.append((step, travel, cost.travel(travel) + cost.action(step.action)))
+            seen.add(step.place)
+            step = generator.send(set())
+    except StopIteration:
+        pass
+    return steps
+
+
+def belief(prob: SearchProblem, t: int) -> np.ndarray:
+    """Where target ``t`` may be: its prior, with ``LAST_SEEN_WEIGHT`` on its last-seen place."""
+    values = prob.priors[t].copy()
+    place = prob.memory[t]
+    if place is not None:
+        values = (1 - LAST_SEEN_WEIGHT) * values
+        values[place] += LAST_SEEN_WEIGHT
+    return values
+
+
+def expected_cost(prob: SearchProblem, plan: Sequence[tuple[Step, float, float]]) -> float:
+    """Expected seconds until every target is found, following ``plan`` (targets
+    independent): ``sum_k cost_k * P(not all found before step k)``."""
+    beliefs = [belief(prob, t) for t in range(len(prob.targets))]
+    found_by = np.ones(len(prob.targets))  # P(t not yet found)
+    total = 0.0
+    for step, _, seconds in plan:
+        not_all = 1.0 - float(np.prod(1.0 - found_by))
+        total += seconds * not_all
+        for t, b in enumerate(beliefs):
+            found_by[t] = max(0.0, found_by[t] - b[step.place])
+    return total
+
+
+# ------------------------------------------------------------------------ PTPO
+@dataclass
+class Waypoint:
+    """A candidate waiting position with its utility."""
+
+    xy: tuple[float, float]
+    utility: float
+    room: URIRef | None
+
+
+def ptpo_position(space: SearchSpace, landmark_weights: np.ndarray,
+                  agent: Sequence[float] | None = None, reading: str = "landmark",
+                  candidates: Sequence[Sequence[float]] | None = None) -> Waypoint:
+    """Section 4's post-task position: the candidate Q maximising
+
+    ``U(Q) = sum_R sum_{L in R} w_L / Dist(., .) * 2^-delta(R, R_Q)``, ``w_L = sum_T P_env(T|L)``.
+
+    ``reading="landmark"`` (default) takes the distance from Q to each landmark L (the
+    double sum then weighs nearby likely landmarks); ``reading="agent"`` takes the
+    formula's ``Dist(A, Q)`` literally, from the agent's position ``agent`` to Q.
+    Distances under ``D_MIN`` count as ``D_MIN``. ``delta`` counts room transitions.
+    Candidates default to every place's base place and the free point nearest each
+    room's centre.
+    """
+    w = np.asarray(landmark_weights, dtype=float)
+    if candidates is None:
+        points = [p.base for p in space.places]
+        for room in space.env.rooms:
+            centre = space.env.graph.nodes[room]["xy"]
+            points.append(tuple(space.grid.xy[space.grid.cell(centre)]))
+    else:
+        points = [tuple(float(v) for v in c[:2]) for c in candidates]
+    rooms_of_places = [p.room for p in space.places]
+    if reading == "agent" and agent is None:
+        raise ValueError("the agent reading needs the agent's position")
+    agent_d = space.grid.from_cell(space.grid.cell(agent)) if reading == "agent" else None
+    best: Waypoint | None = None
+    seen_cells = set()
+    for q in points:
+        cell = space.grid.cell(q)
+        if cell in seen_cells:
+            continue
+        seen_cells.add(cell)
+        q_room = space.room_at(space.grid.xy[cell])
+        decay = np.array([2.0 ** -space.room_steps(r, q_room) for r in rooms_of_places])
+        if reading == "agent":
+            d = max(float(agent_d[cell]), D_MIN)
+            utility = float(np.sum(w * decay)) / d
+        else:
+            dist, _ = space.distances_from(space.grid.xy[cell], BASE)
+            utility = float(np.sum(w * decay / np.maximum(dist, D_MIN)))
+        xy = (float(space.grid.xy[cell][0]), float(space.grid.xy[cell][1]))
+        if best is None or utility > best.utility + 1e-12:
+            best = Waypoint(xy, utility, q_room)
+    if best is None:
+        raise ValueError("no candidate position")
+    return best
+
+
+__all__ = ["BATCH", "LAST_SEEN_WEIGHT", "Outcome", "STRATEGIES", "SearchProblem", "Step",
+           "Waypoint", "belief", "expected_cost", "fit_table", "last_seen_place",
+           "effort", "multi_object", "plan_steps", "problem", "ptpo_position", "room_first",
+           "semantic_only", "simulate", "staged"]
