@@ -36,6 +36,9 @@ from homekb.kb.namespaces import KNOWROB, MAP_GRAPH
 from homekb.kb.prolog import PrologMirror
 from homekb.kb.store import KnowledgeBase
 
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from results import write_section  # noqa: E402
+
 ROOT = Path(__file__).resolve().parents[1]
 RESULTS = ROOT / "bench" / "RESULTS.md"
 DATA = ROOT.parent / "shared" / "data" / "knowrob"
@@ -210,34 +213,12 @@ def table(rows: list[Row]) -> str:
     return "\n".join(lines)
 
 
-def write_results(text: str) -> None:
-    """Replace (or add) the Knowledge base section of RESULTS.md, keeping the others."""
-    old = RESULTS.read_text(encoding="utf-8") if RESULTS.is_file() else "# Benchmark results\n"
-    lines = old.splitlines()
-    start = next((i for i, line in enumerate(lines) if line.strip() == SECTION), None)
-    if start is None:
-        kept_before, kept_after = lines, []
-    else:
-        end = next((i for i in range(start + 1, len(lines)) if lines[i].startswith("## ")),
-                   len(lines))
-        kept_before, kept_after = lines[:start], lines[end:]
-    while kept_before and not kept_before[-1].strip():
-        kept_before.pop()
-    body = kept_before + ["", *text.rstrip().splitlines()]
-    if kept_after:
-        body += ["", *kept_after]
-    temp = RESULTS.with_suffix(".md.tmp")
-    temp.write_text("\n".join(body) + "\n", encoding="utf-8")
-    os.replace(temp, RESULTS)
-
-
 def main() -> int:
     rows = bench_ccrl2() + bench_synthetic()
     where = machine()
     print(f"homekb knowledge-base benchmark -- {where}")
     print(table(rows))
     section = "\n".join([
-        SECTION, "",
         f"Machine: {where}.", "",
         "Command: `python bench/bench_kb.py` (`make bench`). Prolog queries go through the "
         "whole runner (sync check, parse, rdf_meta expansion, time limit, JSON answer); the "
@@ -245,7 +226,7 @@ def main() -> int:
         "triples.", "",
         table(rows), "",
     ])
-    write_results(section)
+    write_section(SECTION.removeprefix("## "), section)
     print(f"wrote {RESULTS.relative_to(ROOT)}")
     return 0 if all(row.verdict != "MISSED" for row in rows) else 1
 

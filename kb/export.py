@@ -150,6 +150,12 @@ def export(kb: KnowledgeBase, path: str | Path, fmt: str = "turtle",
     Returns the path written.
     """
     text = serialize(kb, fmt, graphs, with_ontology, knowrob_header)
+    return atomic_write(path, text)
+
+
+def atomic_write(path: str | Path, text: str) -> Path:
+    """Write ``text`` to a temporary file beside ``path``, then rename it over ``path``,
+    so that a crash never leaves half a file behind."""
     target = Path(path)
     if not target.parent.is_dir():
         raise InputError("no such folder", source=str(target.parent))

@@ -28,19 +28,23 @@ from homekb.kb.store import KnowledgeBase
 
 STORAGE_PROPERTY = KNOWROB["typePrimaryFunction-StoragePlaceFor"]
 
-# ?place's classes carry a storage restriction whose filler (or a union member of
-# it) is ?reason. Public so that users can run or adapt it.
-STORAGE_RULE_SPARQL = """
-SELECT DISTINCT ?place ?reason WHERE {
-  ?place a/rdfs:subClassOf* ?placeClass .
+# ?placeClass carries a storage restriction whose filler (or a union member of it) is
+# ?reason, a class that ?object is an individual or a subclass of.
+_RESTRICTION = """
   ?placeClass rdfs:subClassOf ?restriction .
   ?restriction owl:onProperty knowrob:typePrimaryFunction-StoragePlaceFor ;
                owl:someValuesFrom ?filler .
   ?filler (owl:unionOf/rdf:rest*/rdf:first)? ?reason .
   FILTER(isIRI(?reason))
   { ?object a/rdfs:subClassOf* ?reason } UNION { ?object rdfs:subClassOf* ?reason }
-}
 """
+
+#: The storage rule over individuals, public so that users can run or adapt it.
+STORAGE_RULE_SPARQL = ("SELECT DISTINCT ?place ?reason WHERE {\n"
+                       "  ?place a/rdfs:subClassOf* ?placeClass ." + _RESTRICTION + "}")
+
+_STORAGE_CLASSES_SPARQL = ("SELECT DISTINCT ?placeClass ?reason WHERE {" + _RESTRICTION
+                           + "  FILTER(isIRI(?placeClass))\n}")
 
 
 def storage_reasons(kb: KnowledgeBase, place: URIRef, obj: URIRef) -> list[URIRef]:
@@ -65,18 +69,7 @@ def storage_classes_for(kb: KnowledgeBase, obj: URIRef) -> list[tuple[URIRef, UR
 
     Unlike :func:`storage_places` this does not need the map to have such a place.
     """
-    query = """
-    SELECT DISTINCT ?placeClass ?reason WHERE {
-      ?placeClass rdfs:subClassOf ?restriction .
-      ?restriction owl:onProperty knowrob:typePrimaryFunction-StoragePlaceFor ;
-                   owl:someValuesFrom ?filler .
-      ?filler (owl:unionOf/rdf:rest*/rdf:first)? ?reason .
-      FILTER(isIRI(?reason))
-      { ?object a/rdfs:subClassOf* ?reason } UNION { ?object rdfs:subClassOf* ?reason }
-      FILTER(isIRI(?placeClass))
-    }
-    """
-    rows = sparql.select(kb, query, {"object": obj})
+    rows = sparql.select(kb, _STORAGE_CLASSES_SPARQL, {"object": obj})
     return sorted({(row.placeClass, row.reason) for row in rows},
                   key=lambda pair: (str(pair[0]), str(pair[1])))
 

@@ -21,8 +21,6 @@ True
 
 from __future__ import annotations
 
-import os
-import tempfile
 import time
 from collections.abc import Callable, Iterable, Iterator
 from contextlib import contextmanager
@@ -34,7 +32,7 @@ from rdflib import RDF, XSD, Dataset, Graph, Literal, URIRef
 from rdflib.term import Node
 
 from homekb.kb.errors import InputError
-from homekb.kb.export import exact_serialize
+from homekb.kb.export import atomic_write, exact_serialize
 from homekb.kb.namespaces import (
     DERIVED_GRAPH,
     HOMEKB,
@@ -351,18 +349,7 @@ class KnowledgeBase:
             saved.bind(prefix, namespace)
         for name in (ONTOLOGY_GRAPH, MAP_GRAPH, DERIVED_GRAPH):
             saved.graph(name).__iadd__(self.graph(name))
-        data = exact_serialize(saved, "trig")
-        handle, temp_name = tempfile.mkstemp(prefix=f".{target.name}.", dir=target.parent or ".")
-        try:
-            with os.fdopen(handle, "w", encoding="utf-8") as stream:
-                stream.write(data)
-                stream.flush()
-                os.fsync(stream.fileno())
-            os.replace(temp_name, target)
-        except BaseException:
-            Path(temp_name).unlink(missing_ok=True)
-            raise
-        return target
+        return atomic_write(target, exact_serialize(saved, "trig"))
 
     @classmethod
     def open(cls, path: str | Path) -> KnowledgeBase:

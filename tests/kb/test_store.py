@@ -98,7 +98,7 @@ def test_save_is_atomic_and_leaves_no_temp_file(tmp_path: Path,
     def broken_replace(*_: object) -> None:
         raise OSError("disk full")
 
-    monkeypatch.setattr("homekb.kb.store.os.replace", broken_replace)
+    monkeypatch.setattr("homekb.kb.export.os.replace", broken_replace)
     with pytest.raises(OSError):
         kb.save(target)
     assert target.read_text() == "old contents"
