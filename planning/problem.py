@@ -41,14 +41,14 @@ import math
 import re
 import time
 import warnings
-from collections.abc import Mapping, Sequence
+from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
 from functools import lru_cache
 from pathlib import Path
 from typing import Any
 
 import unified_planning as up
-from rdflib import OWL, RDF, RDFS, URIRef
+from rdflib import OWL, RDF, RDFS, Literal, URIRef
 from unified_planning.environment import Environment
 from unified_planning.io import PDDLReader, PDDLWriter
 from unified_planning.model import Fluent, Object, Problem
@@ -80,6 +80,10 @@ HOUSEHOLD_DOMAIN = DOMAINS_DIR / "household.pddl"
 #: Centimetres of driving per metre.
 COST_PER_METRE = 100
 COUNTED = "-counted"
+#: ``(joint homekb:stuck true)``: the executor found the joint does not move (a stuck
+#: drawer); a container that opens only through stuck joints is not ``openable``.
+STUCK = HOMEKB.stuck
+TRUE_LITERAL = Literal(True)
 #: Actions that record a fact and move nothing: not steps for a robot.
 BOOKKEEPING = frozenset({"confirm-stored"})
 
@@ -368,11 +372,10 @@ def _asserted_types(kb: KnowledgeBase, obj: URIRef) -> list[URIRef]:
 
 
 class _TypeTree:
-    """PDDL types from the ontology: shortest superclass paths to a root, flattened."""
+    """The ontology's class hierarchy as the type builder reads it (superclasses cached)."""
 
-    def __init__(self, kb: KnowledgeBase, roots: Mapping[URIRef, str]) -> None:
+    def __init__(self, kb: KnowledgeBase) -> None:
         self.kb = kb
-        self.roots = dict(roots)
         self._parents: dict[URIRef, list[URIRef]] = {}
 
     def parents(self, cls: URIRef) -> list[URIRef]:
@@ -411,15 +414,14 @@ def _flatten(chains: Mapping[URIRef, tuple[list[URIRef], str]]) -> dict[URIRef, 
     used by an object or where chains branch, else the root type name."""
     used = set(chains)
     children: dict[URIRef | str, set] = {}
-    for cls, (chain, root) in chains.items():
+    for chain, root in chains.values():
         nodes: list[URIRef | str] = [*chain, root]
         for child, parent in zip(nodes, nodes[1:], strict=False):
             children.setdefault(parent, set()).add(child)
-        del cls
     roots = {root for _, root in chains.values()}
     keep = used | {c for c, kids in children.items() if len(kids) >= 2 and c not in roots}
     parents: dict[URIRef, URIRef | str] = {}
-    for _cls, (chain, root) in chains.items():
+    for chain, root in chains.values():
         kept = [c for c in chain if c in keep]
         for child, parent in zip(kept, [*kept[1:], root], strict=True):
             parents.setdefault(child, parent)
@@ -560,7 +562,10 @@ def _usable_opening(kb: KnowledgeBase, container: URIRef) -> tuple[bool, str]:
     reasons = []
     for opening in found:
         low, high = opening.limits
-        if high <= low:
+        if (opening.joint, STUCK, TRUE_LITERAL) in kb.dataset:
+            reasons.append(f"joint {local_name(str(opening.joint))} is stuck (it did not "
+                           "move when the robot pulled it)")
+        elif high <= low:
             reasons.append(f"joint {local_name(str(opening.joint))} has no range "
                            f"(limits {low:g} .. {high:g})")
         elif opening.front is None and opening.handle is None:
@@ -597,7 +602,8 @@ def _robot_position(kb: KnowledgeBase, robot_at: Any,
 
 def build_problem(kb: KnowledgeBase, goal: Goal | str | Mapping[str, Any], *,
                   robot_at: Any = None, domain: str | Path = HOUSEHOLD_DOMAIN,
-                  leave_closed: bool = True) -> HouseholdProblem:
+                  leave_closed: bool = True,
+                  keep_closed: Iterable[URIRef] = ()) -> HouseholdProblem:
     """The household planning problem for ``goal`` in the KB's current state.
 
     Parameters
@@ -614,6 +620,10 @@ def build_problem(kb: KnowledgeBase, goal: Goal | str | Mapping[str, Any], *,
         the household domain file (a variant with the same predicates may be given).
     leave_closed:
         require every container that starts closed to end closed.
+    keep_closed:
+        containers that must end closed although they are open now (with
+        ``leave_closed``; the executor names those it opened on the way when it
+        replans from the middle of a plan).
     """
     started = time.perf_counter()
     kb.refresh()
@@ -641,7 +651,7 @@ def build_problem(kb: KnowledgeBase, goal: Goal | str | Mapping[str, Any], *,
     hp = HouseholdProblem(problem, goal, kb, items, containers, surfaces, basemap)
 
     # ---------------------------------------------------------------- types
-    tree = _TypeTree(kb, {})
+    tree = _TypeTree(kb)
     chains: dict[URIRef, tuple[list[URIRef], str]] = {}
     primary: dict[URIRef, URIRef | None] = {}
     for obj in [*items, *furnishings]:
@@ -731,8 +741,10 @@ def build_problem(kb: KnowledgeBase, goal: Goal | str | Mapping[str, Any], *,
                                                                                   count_t, env))
     if leave_closed:
         mentioned = {a.args[0] for a in _atoms(formula) if a.predicate == "opened"}
+        keep = set(keep_closed)
         closing = [Not(Atom("opened", (c,))) for c in containers
-                   if c in hp.openable and not hp.is_open[c] and c not in mentioned]
+                   if c in hp.openable and (not hp.is_open[c] or c in keep)
+                   and c not in mentioned]
         if closing:
             head = (list(formula.args) if isinstance(formula, And) else [formula]
                     if formula is not None else [])

@@ -58,6 +58,7 @@ from unified_planning.engines import PDDLPlanner, SequentialPlanValidator
 from unified_planning.engines import PlanGenerationResultStatus as Status
 from unified_planning.engines.results import LogLevel, ValidationResultStatus
 from unified_planning.model import InstantaneousAction, Problem
+from unified_planning.model.state import UPState
 from unified_planning.plans import ActionInstance, SequentialPlan
 from up_fast_downward.fast_downward import (
     FastDownwardMixin,
@@ -186,6 +187,28 @@ def _log_tail(result: Any, limit: int = 400) -> str:
     return text[-limit:]
 
 
+_chain_lock = threading.Lock()
+
+
+@contextlib.contextmanager
+def _long_state_chains(steps: int) -> Iterator[None]:
+    """Let the validator's states chain up to ``steps`` ancestors before condensing.
+
+    unified-planning's ``UPState`` stores each state as changes over its parent and,
+    every ``MAX_ANCESTORS`` (20) steps, copies every non-default value into a fresh
+    state: for a home's problem, tens of thousands of static facts (distances, fits)
+    at every 20th step of a long plan, most of the validation time. A longer chain
+    changes no answer, only when states are condensed.
+    """
+    with _chain_lock:
+        before = UPState.MAX_ANCESTORS
+        UPState.MAX_ANCESTORS = max(before or 20, steps + 1)
+        try:
+            yield
+        finally:
+            UPState.MAX_ANCESTORS = before
+
+
 def validate(problem: Problem, plan: SequentialPlan) -> tuple[bool, float | None, str, list | None]:
     """Check ``plan`` with unified-planning's ``SequentialPlanValidator``.
 
@@ -194,7 +217,7 @@ def validate(problem: Problem, plan: SequentialPlan) -> tuple[bool, float | None
     validator's message when the plan is invalid, the trace the states the plan passes.
     """
     validator = SequentialPlanValidator(environment=problem.environment)
-    with warnings.catch_warnings():
+    with warnings.catch_warnings(), _long_state_chains(len(plan.actions)):
         warnings.simplefilter("ignore")
         checked = validator.validate(problem, plan)
     if checked.status != ValidationResultStatus.VALID:
