@@ -12,6 +12,8 @@ saucers, forks, milk, butter) on the tables. For each home the benchmark measure
   places, fit facts, base places and path distances, the unified-planning problem);
 - **solve**: :func:`homekb.planning.solve.solve` (Fast Downward ``lama-first``,
   plan validated), with plan length and cost;
+- **anytime**: the same problem with Fast Downward's anytime LAMA for 10 s, its
+  cheapest plan's cost;
 - **baseline**: the same problem solved one object at a time: a plan for the first
   misplaced object alone, then from that plan's final state a plan for the next,
   and so on; its total cost, length and solve time, and a check that the
@@ -39,6 +41,8 @@ KINDS = (("Cup", [0.08, 0.08, 0.10]), ("DinnerPlate", [0.25, 0.25, 0.02]),
          ("Saucer", [0.15, 0.15, 0.02]), ("DinnerFork", [0.20, 0.03, 0.02]),
          ("CowsMilk-Product", [0.07, 0.07, 0.20]), ("Butter", [0.10, 0.06, 0.04]))
 UNIT = 0.6  # width of a base unit
+#: The time budget of the anytime (plan-improving) run.
+ANYTIME_SECONDS = 10.0
 
 
 def containers_for(objects: int) -> int:
@@ -127,15 +131,14 @@ def one_at_a_time(hp, timeout: float = 60.0) -> dict:
     """Solve ``hp``'s tidy goal object by object, each from the last plan's final state."""
     from unified_planning.plans import SequentialPlan
 
-    from homekb.planning.goals import And, Not
-    from homekb.planning.problem import _to_up
     from homekb.planning.solve import solve, validate
 
-    formula = hp.goal_formula
-    parts = list(formula.args) if isinstance(formula, And) else [formula]
-    objects = [p for p in parts if not isinstance(p, Not)]
-    closing = [p for p in parts if isinstance(p, Not)]
+    problem_goal = hp.problem.goals[0]
+    parts = list(problem_goal.args) if problem_goal.is_and() else [problem_goal]
+    objects = [p for p in parts if not p.is_not()]  # (stowed o), one per misplaced object
+    closing = [p for p in parts if p.is_not()]      # containers closed at the end
     fluents = list(_dynamic_fluents(hp))
+    em = hp.problem.environment.expression_manager
     state = None
     actions: list = []
     seconds = 0.0
@@ -145,8 +148,7 @@ def one_at_a_time(hp, timeout: float = 60.0) -> dict:
         if state is not None:
             for f in fluents:
                 problem.set_initial_value(f, state.get_value(f))
-        goal = And((part, *closing)) if closing else part
-        problem.add_goal(_to_up(hp, goal))
+        problem.add_goal(em.And(part, *closing))
         result = solve(problem, timeout=timeout)
         seconds += result.seconds
         if not result.solved:
@@ -171,10 +173,12 @@ def run_home(objects: int) -> dict:
     generation = time.perf_counter() - started
     misplaced = len(hp.goal.targets)
     result = solve(hp.problem, timeout=120)
+    improved = solve(hp.problem, anytime=True, timeout=ANYTIME_SECONDS)
     baseline = one_at_a_time(hp)
     return {"objects": objects, "containers": containers, "misplaced": misplaced,
             "generation": generation, "solve": result.seconds, "status": result.status,
-            "length": len(result.steps), "cost": result.cost, "baseline": baseline}
+            "length": len(result.steps), "cost": result.cost, "baseline": baseline,
+            "anytime": improved}
 
 
 def run_recycle() -> dict:
@@ -189,6 +193,13 @@ def run_recycle() -> dict:
     optimal = solve(problem, optimal=True, timeout=60)
     return {"read": read, "solve": result.seconds, "status": result.status,
             "length": len(result.steps), "optimal": optimal}
+
+
+def _anytime(row: dict) -> str:
+    result = row["anytime"]
+    if not result.solved:
+        return result.status
+    return f"{result.cost:g}"
 
 
 def growth(rows: list[dict], key) -> str:
@@ -221,8 +232,8 @@ def main() -> None:
 
     table = ["| misplaced objects | containers with doors | generation (s) | solve (s) | total (s) "
              "| target | plan length | plan cost | one at a time: solve (s) | length | cost "
-             "| cost vs one at a time |",
-             "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+             "| cost vs one at a time | anytime cost (10 s) |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     targets = {20: 1.0, 80: 10.0}
     for row in rows:
         total = row["generation"] + row["solve"]
@@ -236,7 +247,7 @@ def main() -> None:
             f"| {row['objects']} | {row['containers']} | {row['generation']:.2f} | "
             f"{row['solve']:.2f} | {total:.2f} | {mark} | {row['length']} | "
             f"{row['cost']:g} | {b.get('seconds', float('nan')):.2f} | {b.get('length', '')} | "
-            f"{b.get('cost', '')} | {ratio} |")
+            f"{b.get('cost', '')} | {ratio} | {_anytime(row)} |")
     opt = recycle["optimal"]
     body = "\n".join([
         machine_line().rstrip(".") + f", unified-planning {unified_planning.__version__}, "
@@ -249,8 +260,10 @@ def main() -> None:
         "distances, the unified-planning problem); 'solve' is Fast Downward lama-first "
         "through unified-planning plus the plan validator. 'one at a time' solves the same "
         "problem object by object, each from the previous plan's final state (the "
-        "concatenated plan is validated against the whole tidy problem). Costs are "
-        "centimetres of driving plus 20-30 per manipulation.",
+        "concatenated plan is validated against the whole tidy problem). 'anytime' is the "
+        "same problem with `solve(..., anytime=True, timeout=10)`: Fast Downward's "
+        "seq-sat-lama-2011, which minds action costs, improving its plan for 10 s. Costs "
+        "are centimetres of driving plus 20-30 per manipulation.",
         "",
         *table,
         "",

@@ -71,7 +71,8 @@ class HouseholdPlan:
 
 def plan_household(kb: KnowledgeBase, goal: Goal | str | Mapping[str, Any], *,
                    optimal: bool = False, timeout: float = 30.0, robot_at: Any = None,
-                   domain: str | Path = HOUSEHOLD_DOMAIN) -> HouseholdPlan:
+                   domain: str | Path = HOUSEHOLD_DOMAIN, anytime: bool = False
+                   ) -> HouseholdPlan:
     """Plan ``goal`` (any form :func:`homekb.planning.goals.parse_goal` takes) in the
     KB's current state; see :func:`homekb.planning.problem.build_problem` for
     ``robot_at`` and ``domain``, :func:`homekb.planning.solve.solve` for the rest."""
@@ -86,7 +87,7 @@ def plan_household(kb: KnowledgeBase, goal: Goal | str | Mapping[str, Any], *,
     if not hp.problem.goals:
         return HouseholdPlan("solved", cost=0.0, message="nothing to do: the goal holds",
                              notes=list(hp.notes), generation_seconds=generation, problem=hp)
-    result = solve(hp.problem, optimal=optimal, timeout=timeout)
+    result = solve(hp.problem, optimal=optimal, timeout=timeout, anytime=anytime)
     steps = hp.household_steps(result.plan) if result.plan is not None else []
     return HouseholdPlan(result.status, steps, result.cost, result.message,
                          notes=list(hp.notes), generation_seconds=generation,
@@ -115,10 +116,11 @@ def emit_pddl(problem: Problem, directory: str | Path, result: SolveResult | Non
 
 
 def plan_pddl_files(domain: str | Path, problem: str | Path, *, optimal: bool = False,
-                    timeout: float = 30.0) -> tuple[Problem, SolveResult]:
+                    timeout: float = 30.0, anytime: bool = False
+                    ) -> tuple[Problem, SolveResult]:
     """Read a PDDL domain and problem (errors name file, line and column) and solve it."""
     parsed = read_pddl(domain, problem)
-    return parsed, solve(parsed, optimal=optimal, timeout=timeout)
+    return parsed, solve(parsed, optimal=optimal, timeout=timeout, anytime=anytime)
 
 
 def describe_step(step: dict[str, Any]) -> str:

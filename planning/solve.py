@@ -68,6 +68,8 @@ from up_fast_downward.fast_downward import (
 
 #: Fast Downward's configuration for satisficing plans.
 SATISFICING_ALIAS = "lama-first"
+#: Fast Downward's anytime configuration (plans of decreasing cost).
+ANYTIME_ALIAS = "seq-sat-lama-2011"
 #: The search of Fast Downward's ``seq-opt-lmcut`` alias (A* with LM-cut).
 OPTIMAL_SEARCH = "astar(lmcut())"
 
@@ -336,7 +338,8 @@ def _no_process_left_behind() -> Iterator[None]:
 _solve_lock = threading.RLock()
 
 
-def solve(problem: Problem, *, optimal: bool = False, timeout: float = 30.0) -> SolveResult:
+def solve(problem: Problem, *, optimal: bool = False, timeout: float = 30.0,
+          anytime: bool = False) -> SolveResult:
     """Solve ``problem`` with Fast Downward and validate the plan.
 
     Calls from several threads are serialised (see ``_solve_lock``); calls from
@@ -352,6 +355,12 @@ def solve(problem: Problem, *, optimal: bool = False, timeout: float = 30.0) -> 
     timeout:
         seconds; both Fast Downward's search time limit (rounded up to whole seconds,
         as Fast Downward takes it) and unified-planning's solve timeout.
+    anytime:
+        (satisficing only) keep improving the plan with Fast Downward's anytime LAMA
+        (``seq-sat-lama-2011``, which takes action costs into account; through
+        unified-planning's anytime interface, the only way its several plan files are
+        read) until ``timeout``, and return the cheapest plan found; the call then takes
+        the whole timeout unless the search space is exhausted first.
 
     Returns
     -------
@@ -360,10 +369,11 @@ def solve(problem: Problem, *, optimal: bool = False, timeout: float = 30.0) -> 
         the planner's message.
     """
     with _solve_lock:
-        return _solve(problem, optimal, timeout)
+        return _solve(problem, optimal, timeout, anytime and not optimal)
 
 
-def _solve(problem: Problem, optimal: bool, timeout: float) -> SolveResult:
+def _solve(problem: Problem, optimal: bool, timeout: float, anytime: bool = False
+           ) -> SolveResult:
     start = time.monotonic()
 
     def done(status: str, message: str = "", **kw: Any) -> SolveResult:
@@ -376,6 +386,9 @@ def _solve(problem: Problem, optimal: bool, timeout: float) -> SolveResult:
     pruned = _without_effectless_actions(problem)
     if optimal:
         engine: Any = _OptimalFastDownward(search_time_limit=search_limit)
+    elif anytime:
+        engine = _SatisficingFastDownward(fast_downward_anytime_alias=ANYTIME_ALIAS,
+                                          fast_downward_search_time_limit=search_limit)
     else:
         engine = _SatisficingFastDownward(fast_downward_alias=SATISFICING_ALIAS,
                                           fast_downward_search_time_limit=search_limit)
@@ -387,13 +400,19 @@ def _solve(problem: Problem, optimal: bool, timeout: float) -> SolveResult:
                 return done("error", f"Fast Downward cannot plan for this problem "
                                      f"(unsupported features: {_unsupported(engine, pruned)})")
             with _no_process_left_behind():
-                result = engine.solve(pruned, timeout=timeout)
+                if anytime:
+                    result = _best_of(engine.get_solutions(pruned, timeout=timeout))
+                else:
+                    result = engine.solve(pruned, timeout=timeout)
     except up.exceptions.UPException as exc:
         return done("error", f"{type(exc).__name__}: {exc}")
     finally:
         engine.destroy()
 
     status = result.status
+    if anytime and result.plan is not None and status in (Status.TIMEOUT,
+                                                          Status.INTERMEDIATE):
+        status = Status.SOLVED_SATISFICING  # the best plan found in the time given
     if status == Status.TIMEOUT:
         return done("timeout", f"no plan within {timeout:g} s")
     if status in (Status.UNSOLVABLE_PROVEN, Status.UNSOLVABLE_INCOMPLETELY):
@@ -411,6 +430,18 @@ def _solve(problem: Problem, optimal: bool, timeout: float) -> SolveResult:
     # problem has none (the engine then reports SOLVED_SATISFICING all the same).
     solved = "solved-optimally" if optimal else "solved"
     return done(solved, plan=plan, cost=cost, steps=plan_steps(plan), trace=trace)
+
+
+def _best_of(results: Iterator[Any]) -> Any:
+    """The last result of an anytime run, carrying the last (cheapest) plan found."""
+    best_plan, last = None, None
+    for result in results:
+        last = result
+        if result.plan is not None:
+            best_plan = result.plan
+    if last is not None and last.plan is None and best_plan is not None:
+        last.plan = best_plan
+    return last
 
 
 def _unsupported(engine: Any, problem: Problem) -> str:

@@ -11,6 +11,7 @@ bad input or a planner error.
 from __future__ import annotations
 
 import argparse
+import textwrap
 from typing import Any
 
 from homekb.cli_common import add_json, add_map_options, emit, open_kb
@@ -26,6 +27,16 @@ examples:
 """
 
 
+DESCRIPTION = ("Build a planning problem from the KB's current state for GOAL (a formula "
+               "with KB names, a place-at task, or tidy), find out first whether something "
+               "makes it unreachable (an object that fits no allowed place, a container that "
+               "cannot be opened, an unreachable place), solve it with Fast Downward "
+               "(lama-first; A* with LM-cut with --optimal) and check the plan with "
+               "unified-planning's validator. Costs are centimetres of driving; manipulation "
+               "actions cost 20-30. With --problem, plan a PDDL domain and problem without a "
+               "map.")
+
+
 class PlanningFailed(HomekbError):
     """The planner failed (not a missing plan): printed as one line, exit status 2."""
 
@@ -35,14 +46,7 @@ def register(commands: Any) -> None:
     parser = commands.add_parser(
         "plan", help="plan a goal in a home (or a PDDL problem) with Fast Downward",
         formatter_class=argparse.RawDescriptionHelpFormatter, epilog=EXAMPLES,
-        description="Build a planning problem from the KB's current state for GOAL (a "
-                    "formula with KB names, a place-at task, or tidy), find out first "
-                    "whether something makes it unreachable (an object that fits no "
-                    "allowed place, a container that cannot be opened, an unreachable "
-                    "place), solve it with Fast Downward (lama-first; A* with LM-cut with "
-                    "--optimal) and check the plan with unified-planning's validator. "
-                    "Costs are centimetres of driving; manipulation actions cost 20-30. "
-                    "With --problem, plan a PDDL domain and problem without a map.")
+        description=textwrap.fill(DESCRIPTION, 79))
     parser.add_argument("goal", nargs="?", metavar="GOAL",
                         help="'(in Cup67 Dishwasher30)', a place-at task (JSON or .json "
                              "file), or 'tidy'")
@@ -56,6 +60,9 @@ def register(commands: Any) -> None:
                              "or map x,y (default: the middle of the rooms)")
     parser.add_argument("--optimal", action="store_true",
                         help="an optimal plan (A* with LM-cut) instead of lama-first")
+    parser.add_argument("--anytime", action="store_true",
+                        help="keep improving the plan (Fast Downward's anytime LAMA, which "
+                             "minds costs) until --timeout, and give the cheapest")
     parser.add_argument("--timeout", type=float, default=30.0, metavar="S",
                         help="seconds the planner may take (default: 30)")
     parser.add_argument("--emit-pddl", default=None, metavar="DIR",
@@ -78,6 +85,8 @@ def _robot_at(text: str | None) -> Any:
 
 def run(args: argparse.Namespace) -> int:
     """Plan and print; the exit status says whether there is a plan."""
+    if args.anytime and args.optimal:
+        raise InputError("--anytime improves satisficing plans: not with --optimal")
     if args.timeout <= 0:
         raise InputError(f"--timeout must be positive, got {args.timeout:g}")
     if args.problem is not None:
@@ -110,7 +119,8 @@ def _run_goal(args: argparse.Namespace) -> int:
                          "--problem FILE")
     kb = open_kb(args)
     answer = plan_household(kb, args.goal, optimal=args.optimal, timeout=args.timeout,
-                            robot_at=_robot_at(args.robot_at), domain=domain)
+                            robot_at=_robot_at(args.robot_at), domain=domain,
+                            anytime=args.anytime)
     written: dict[str, Any] = {}
     if args.emit_pddl and answer.problem is not None:
         hp = answer.problem
@@ -125,7 +135,9 @@ def _run_goal(args: argparse.Namespace) -> int:
         head = f"{answer.status}"
         if answer.steps:
             head += f": {len(answer.steps)} steps, cost {answer.cost:g}"
-        head += (f" ({'A* with LM-cut' if args.optimal else 'lama-first'}; "
+        search = ("A* with LM-cut" if args.optimal else
+                  "anytime LAMA" if args.anytime else "lama-first")
+        head += (f" ({search}; "
                  f"{answer.generation_seconds:.2f} s to build, "
                  f"{answer.solve_seconds:.2f} s to solve)")
         lines = [head]
@@ -150,7 +162,7 @@ def _run_files(args: argparse.Namespace) -> int:
     if args.domain is None:
         raise InputError("--problem needs --domain (a name such as recycle, or a file)")
     problem, result = plan_pddl_files(args.domain, args.problem, optimal=args.optimal,
-                                      timeout=args.timeout)
+                                      timeout=args.timeout, anytime=args.anytime)
     written = emit_pddl(problem, args.emit_pddl, result) if args.emit_pddl else {}
     if result.status == "error":
         raise PlanningFailed(f"planner error: {result.message}")

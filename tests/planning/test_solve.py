@@ -46,8 +46,18 @@ def chain_problem(length: int, *, idle_action: bool = False, reachable: bool = T
     return problem
 
 
+def _parent(pid: int) -> int:
+    try:
+        stat = Path(f"/proc/{pid}/stat").read_text()
+    except OSError:
+        return 0
+    return int(stat[stat.rindex(")") + 2:].split()[1])
+
+
 def downward_processes() -> set[int]:
-    """Pids of running (or zombie) Fast Downward processes on this machine."""
+    """Pids of Fast Downward processes (running or zombie) that this test process started
+    or that were orphaned (their parent is init): not other programs' planners."""
+    me = os.getpid()
     found = set()
     for entry in os.listdir("/proc"):
         if not entry.isdigit():
@@ -57,7 +67,13 @@ def downward_processes() -> set[int]:
             comm = Path(f"/proc/{entry}/comm").read_text().strip()
         except OSError:
             continue
-        if comm == "downward" or b"fast-downward.py" in cmdline:
+        if comm != "downward" and b"fast-downward.py" not in cmdline:
+            continue
+        pid, chain = int(entry), []
+        while pid > 1 and len(chain) < 64:
+            pid = _parent(pid)
+            chain.append(pid)
+        if me in chain or chain[:1] == [1]:
             found.add(int(entry))
     return found
 
@@ -127,3 +143,14 @@ def test_no_time_is_a_timeout(timeout):
 
 def test_statuses_are_the_documented_ones():
     assert STATUSES == ("solved", "solved-optimally", "no-plan", "timeout", "error")
+
+
+def test_anytime_search_improves_within_the_timeout_and_cleans_up():
+    before = downward_processes()
+    problem = read_pddl(DOMAINS / "recycle.pddl", DOMAINS / "recycle-seed.pddl")
+    first = solve(problem, timeout=20)
+    better = solve(problem, anytime=True, timeout=3)
+    assert better.status == "solved" and better.cost <= first.cost
+    assert better.seconds < 8
+    time.sleep(0.2)
+    assert downward_processes() - before == set()
