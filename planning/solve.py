@@ -29,12 +29,11 @@ refers to the caller's own actions.
 
 Example::
 
-    >>> from unified_planning.io import PDDLReader
-    >>> problem = PDDLReader().parse_problem("domains/recycle.pddl",
-    ...                                      "domains/recycle-seed.pddl")
+    >>> from homekb.planning.problem import read_pddl
+    >>> problem = read_pddl("recycle", "domains/recycle-seed.pddl")
     >>> result = solve(problem, timeout=10)
-    >>> result.status, result.steps[0]["action"]        # doctest: +SKIP
-    ('solved', 'detect')
+    >>> result.status, len(result.steps), result.steps[0]["action"]
+    ('solved', 50, 'detect')
 """
 
 from __future__ import annotations
