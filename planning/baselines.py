@@ -73,8 +73,8 @@ def tour(prob: SearchProblem, places: list[int], origin: tuple[float, float]) ->
         return list(places)
     space = prob.space
     graph = nx.Graph()
-    from_origin, _ = space.distances_from(origin, BASE)
-    rows = {i: space.distances_from(space.places[i].base, BASE)[0] for i in places}
+    from_origin = space.distances_to(origin, BASE)
+    rows = {i: space.distances_to(space.places[i].base, BASE) for i in places}
     for a in places:
         graph.add_edge(START, a, weight=float(from_origin[a]))
         for b in places:
@@ -82,10 +82,13 @@ def tour(prob: SearchProblem, places: list[int], origin: tuple[float, float]) ->
                 graph.add_edge(a, b, weight=float((rows[a][b] + rows[b][a]) / 2))
     cycle = approximation.traveling_salesman_problem(graph, weight="weight", cycle=True,
                                                      method=approximation.christofides)
-    if cycle[0] == cycle[-1]:
-        cycle = cycle[:-1]
     k = cycle.index(START)
-    rotated = cycle[k + 1:] + cycle[:k]
+    seen: set = {START}
+    rotated = []
+    for node in cycle[k + 1:] + cycle[:k]:  # networkx expands the metric closure's
+        if node not in seen:                # shortcuts into paths: keep first visits
+            seen.add(node)
+            rotated.append(node)
 
     def length(order: list[int]) -> float:
         total = graph[START][order[0]]["weight"]

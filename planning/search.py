@@ -90,6 +90,7 @@ class SearchProblem:
     fit: np.ndarray             # (targets, places): may the target be there?
     fit_reason: list[list[str]]
     mode: str = BASE
+    allowed: np.ndarray | None = None   # (places,): where the search may look at all
 
     @property
     def n(self) -> int:
@@ -99,21 +100,33 @@ class SearchProblem:
                ) -> tuple[float, tuple[float, float]]:
         """Path length from ``position`` to act at ``place``, and where the robot stops."""
         mode = self.mode if action == INSPECT else BASE
-        dist, points = self.space.distances_from(position, mode)
-        point = points[place]
-        if not np.all(np.isfinite(point)):
+        length, point = self.space.arrival(position, place, mode)
+        if point is None:
             return math.inf, (float(position[0]), float(position[1]))
-        return float(dist[place]), (float(point[0]), float(point[1]))
+        return length, point
 
     def action(self, place: int) -> str:
         return self.space.places[place].action
 
 
-def _fits_hypothetical(kb, target: Target, container: URIRef) -> tuple[bool, str]:
-    """Whether a target of the class's typical size fits the container now."""
+def _contents(kb) -> dict[URIRef, list[tuple[URIRef, float]]]:
+    """What each container holds now (``in-ContGeneric``), with the volumes."""
+    relations_of(kb).refresh()
+    found: dict[URIRef, list[tuple[URIRef, float]]] = {}
+    for inner, container in kb.derived.subject_objects(IN):
+        size = object_size(kb, inner)
+        if size is not None:
+            found.setdefault(container, []).append((inner, size[0] * size[1] * size[2]))
+    return found
+
+
+def _fits_hypothetical(target: Target, container: URIRef, size: Sequence[float] | None,
+                       contents: list[tuple[URIRef, float]],
+                       ignore: frozenset[URIRef] = frozenset()) -> tuple[bool, str]:
+    """Whether a target of the class's typical size fits the container (of ``size``, with
+    ``contents``) now; objects in ``ignore`` are taken to be elsewhere."""
     if target.size is None:
         return True, "no size known: cannot rule it out"
-    size = object_size(kb, container)
     if size is None:
         return True, "container has no size"
     interior = tuple(max(0.0, v - WALL_CLEARANCE) for v in size)
@@ -122,11 +135,7 @@ def _fits_hypothetical(kb, target: Target, container: URIRef) -> tuple[bool, str
         return False, (f"{target.name()} ({' x '.join(f'{v:.2f}' for v in target.size)} m) "
                        f"does not fit {local_name(str(container))}'s interior "
                        f"({' x '.join(f'{v:.2f}' for v in interior)} m)")
-    used = 0.0
-    for inner in kb.derived.subjects(IN, container):
-        inner_size = object_size(kb, inner)
-        if inner_size is not None:
-            used += inner_size[0] * inner_size[1] * inner_size[2]
+    used = sum(v for obj, v in contents if obj not in ignore)
     free = FILL_LIMIT * interior[0] * interior[1] * interior[2] - used
     volume = target.size[0] * target.size[1] * target.size[2]
     if volume > free:
@@ -134,11 +143,14 @@ def _fits_hypothetical(kb, target: Target, container: URIRef) -> tuple[bool, str
     return True, f"fits {orientation}"
 
 
-def fit_table(space: SearchSpace, targets: Sequence[Target]) -> tuple[np.ndarray, list[list[str]]]:
+def fit_table(space: SearchSpace, targets: Sequence[Target],
+              ignore: Iterable[URIRef] = ()) -> tuple[np.ndarray, list[list[str]]]:
     """(targets, places) booleans: inspect places always; a closed container when the
-    target fits into it (the fit test of :mod:`homekb.kb.fit`), with the reasons."""
+    target fits into it (the fit test of :mod:`homekb.kb.fit`), with the reasons.
+    Objects in ``ignore`` are taken to be absent from the map."""
+    ignored = frozenset(ignore)
     kb = space.kb
-    relations_of(kb).refresh()
+    contents = _contents(kb)
     table = np.ones((len(targets), len(space.places)), dtype=bool)
     reasons = [["" for _ in space.places] for _ in targets]
     for t, target in enumerate(targets):
@@ -149,7 +161,8 @@ def fit_table(space: SearchSpace, targets: Sequence[Target]) -> tuple[np.ndarray
                 answer = fits(kb, target.instance, place.landmark)
                 ok, why = answer.fits, answer.reason
             else:
-                ok, why = _fits_hypothetical(kb, target, place.landmark)
+                ok, why = _fits_hypothetical(target, place.landmark, place.interior,
+                                             contents.get(place.landmark, []), ignored)
             table[t, place.index] = ok
             reasons[t][place.index] = why
     return table, reasons
@@ -167,7 +180,7 @@ def last_seen_place(space: SearchSpace, target: Target, start: Sequence[float]
     else:
         return None
     best, best_d = None, math.inf
-    dist, _ = space.distances_from(start, BASE)
+    dist = space.distances_to(start, BASE)
     for inst in instances:
         if inst not in sg.graph:
             continue
@@ -184,12 +197,16 @@ def last_seen_place(space: SearchSpace, target: Target, start: Sequence[float]
 
 def problem(space: SearchSpace, model: PriorModel, targets: Sequence[str | URIRef | Target],
             weights: Sequence[float] | None = None, start: Sequence[float] | None = None,
-            memory: bool | Sequence[int | None] = True, mode: str = BASE) -> SearchProblem:
+            memory: bool | Sequence[int | None] = True, mode: str = BASE,
+            ignore: Iterable[URIRef] = (), places: Iterable[int] | None = None
+            ) -> SearchProblem:
     """A :class:`SearchProblem` for the targets (phrases, classes, individuals).
 
     ``weights``: the priority of each target (alpha, beta; default equal). ``memory``:
     True to take last-seen places from the scene graph, False for none, or one place
     index (or None) per target. ``mode``: ``base`` or ``region`` (observable regions).
+    ``ignore``: map objects to treat as absent (they take no room in containers).
+    ``places``: look only at these places (priors renormalised over them).
     """
     resolved = [model.target(t) for t in targets]
     if not resolved:
@@ -207,9 +224,17 @@ def problem(space: SearchSpace, model: PriorModel, targets: Sequence[str | URIRe
         remembered = [None] * len(resolved)
     else:
         remembered = list(memory)
-    table, reasons = fit_table(space, resolved)
+    table, reasons = fit_table(space, resolved, ignore)
+    allowed = None
+    if places is not None:
+        allowed = np.zeros(len(space.places), dtype=bool)
+        allowed[list(places)] = True
+        priors = priors * allowed
+        sums = priors.sum(axis=1, keepdims=True)
+        priors = np.divide(priors, sums, out=np.zeros_like(priors), where=sums > 0)
+        remembered = [m if m is not None and allowed[m] else None for m in remembered]
     return SearchProblem(space, model, resolved, priors, w, origin, remembered, table,
-                         reasons, mode)
+                         reasons, mode, allowed)
 
 
 # ------------------------------------------------------------ strategy helpers
@@ -221,6 +246,13 @@ class _Walker:
         self.position = prob.start
         self.visited: set[int] = set()
         self.found: set[int] = set()
+        space = prob.space
+        self._seen = np.zeros(prob.n, dtype=bool)
+        self._open = np.array([pl.reachable for pl in space.places], dtype=bool)
+        if prob.allowed is not None:
+            self._open &= prob.allowed
+        self._inspect = np.array([pl.action == INSPECT for pl in space.places], dtype=bool)
+        self._mask: np.ndarray | None = None
 
     @property
     def remaining(self) -> list[int]:
@@ -228,7 +260,7 @@ class _Walker:
 
     @property
     def done(self) -> bool:
-        return not self.remaining
+        return len(self.found) >= len(self.p.targets)
 
     def step(self, place: int, stage: str, note: str = ""
              ) -> Generator[Step, set[int], None]:
@@ -237,35 +269,47 @@ class _Walker:
         found = yield Step(place, self.p.space.places[place].landmark, action, stage, note)
         _, self.position = self.p.arrive(place, self.position, action)
         self.visited.add(place)
+        self._seen[place] = True
+        self._mask = None
         if found:
             self.found |= set(found)
 
+    def candidates(self) -> np.ndarray:
+        """Places that are reachable, allowed, not yet visited, and (closed containers)
+        fit some remaining target (a boolean array)."""
+        if self._mask is None:
+            rem = self.remaining
+            fits_any = self.p.fit[rem].any(axis=0) if rem else np.zeros(self.p.n, dtype=bool)
+            self._mask = self._open & ~self._seen & fits_any
+        return self._mask
+
     def candidate(self, place: int) -> bool:
-        """Not yet visited, and (a closed container) some remaining target fits it."""
-        return place not in self.visited and any(self.p.fit[t, place] for t in self.remaining)
+        """Whether ``place`` is one of :meth:`candidates`."""
+        return bool(self.candidates()[place])
+
+    def left(self) -> np.ndarray:
+        """Reachable, allowed places not yet visited (fitting or not)."""
+        return self._open & ~self._seen
 
     def posterior(self, t: int) -> np.ndarray:
         """Target ``t``'s prior renormalised over the places not yet looked at."""
-        values = self.p.priors[t].copy()
-        values[list(self.visited)] = 0.0
+        values = np.where(self._seen, 0.0, self.p.priors[t])
         total = values.sum()
         return values / total if total > 0 else values
 
     def combined(self) -> np.ndarray:
         """The weighted posterior of the remaining targets."""
-        rem = self.remaining
         total = np.zeros(self.p.n)
-        for t in rem:
+        for t in self.remaining:
             total += self.p.weights[t] * self.posterior(t)
         return total
 
     def distances(self) -> np.ndarray:
         """Path length from here to every place, approached as its action needs."""
-        base, _ = self.p.space.distances_from(self.position, BASE)
+        base = self.p.space.distances_to(self.position, BASE)
         if self.p.mode == REGION:
-            region, _ = self.p.space.distances_from(self.position, REGION)
-            inspect = np.array([pl.action == INSPECT for pl in self.p.space.places])
-            return np.where(inspect, region, base)
+            region = self.p.space.distances_to(self.position, REGION)
+            return np.where(self._inspect, region, base)
         return base
 
     def memory_steps(self) -> Generator[Step, set[int], None]:
@@ -279,14 +323,15 @@ class _Walker:
     def sweep(self) -> Generator[Step, set[int], None]:
         """Whatever is left, nearest first (containers no remaining target fits last)."""
         while not self.done:
-            left = [i for i in range(self.p.n) if i not in self.visited]
-            if not left:
+            left = self.left()
+            if not left.any():
                 return
-            d = self.distances()
-            fitting = [i for i in left if self.candidate(i)]
-            pool = fitting or left
-            nxt = min(pool, key=lambda i: (d[i], i))
-            yield from self.step(nxt, SWEEP, "" if fitting else "does not fit: last resort")
+            fitting = self.candidates()
+            pool = fitting if fitting.any() else left
+            d = np.where(pool, self.distances(), np.inf)
+            nxt = int(np.argmin(d))
+            yield from self.step(nxt, SWEEP, "" if fitting.any() else
+                                 "does not fit: last resort")
 
 
 # ------------------------------------------------------------------ strategies
@@ -298,7 +343,7 @@ def staged(prob: SearchProblem, geometric: bool = True, batch: int = BATCH
     space = prob.space
     units = list(space.units)
     prior = prob.weights @ prob.priors / prob.weights.sum()
-    start_d, _ = space.distances_from(prob.start, BASE)
+    start_d = space.distances_to(prob.start, BASE)
     score = {u: float(sum(prior[i] for i in space.units[u])) for u in units}
     order = sorted(units, key=lambda u: (-score[u], min(start_d[i] for i in space.units[u]),
                                          str(u)))
@@ -310,13 +355,16 @@ def staged(prob: SearchProblem, geometric: bool = True, batch: int = BATCH
             for i in sorted(space.units[unit], key=lambda i: (-prior[i], i)):
                 if walker.done:
                     return
-                if space.places[i].action == INSPECT and i not in walker.visited:
+                if space.places[i].action == INSPECT and walker.candidate(i):
                     yield from walker.step(i, SEMANTIC)
         for unit in group:  # stage 3: concealed spaces it fits into
             for i in sorted(space.units[unit], key=lambda i: (-prior[i], i)):
                 if walker.done:
                     return
                 if space.places[i].action != OPEN or i in walker.visited:
+                    continue
+                if not space.places[i].reachable or (
+                        prob.allowed is not None and not prob.allowed[i]):
                     continue
                 if geometric and not walker.candidate(i):
                     continue
@@ -334,9 +382,12 @@ def effort(prob: SearchProblem, distances: np.ndarray) -> np.ndarray:
     closed container, the extra time of opening it over looking, in metres at the
     robot's speed. With only visible landmarks (the papers' setting) it is the path
     length itself."""
-    cost = prob.space.cost
-    extra = np.array([(cost.open - cost.inspect) * cost.speed if p.action == OPEN else 0.0
-                      for p in prob.space.places])
+    extra = getattr(prob, "_effort_extra", None)
+    if extra is None:
+        cost = prob.space.cost
+        extra = np.array([(cost.open - cost.inspect) * cost.speed if p.action == OPEN else 0.0
+                          for p in prob.space.places])
+        prob._effort_extra = extra  # type: ignore[attr-defined]
     return distances + extra
 
 
@@ -344,16 +395,21 @@ def _greedy_tradeoff(walker: _Walker, allowed: Iterable[int] | None = None
                      ) -> int | None:
     """The candidate place minimising ``Dist / (sum_t w_t P_t)`` (zero prior: last, nearest),
     ``Dist`` being :func:`effort`."""
-    pool = [i for i in (allowed if allowed is not None else range(walker.p.n))
-            if walker.candidate(i)]
-    if not pool:
+    mask = walker.candidates()
+    if allowed is not None:
+        within = np.zeros(walker.p.n, dtype=bool)
+        within[list(allowed)] = True
+        mask = mask & within
+    if not mask.any():
         return None
     d = effort(walker.p, walker.distances())
     combined = walker.combined()
-    best = min(pool, key=lambda i: (0 if combined[i] > 0 else 1,
-                                    max(d[i], 1e-6) / combined[i] if combined[i] > 0 else d[i],
-                                    i))
-    return best
+    positive = mask & (combined > 0)
+    if positive.any():
+        h = np.where(positive, np.maximum(d, 1e-6) / np.where(positive, combined, 1.0), np.inf)
+    else:
+        h = np.where(mask, d, np.inf)
+    return int(np.argmin(h))
 
 
 def multi_object(prob: SearchProblem) -> Generator[Step, set[int], None]:
@@ -562,7 +618,7 @@ def ptpo_position(space: SearchSpace, landmark_weights: np.ndarray,
     seen_cells = set()
     for q in points:
         cell = space.grid.cell(q)
-        if cell in seen_cells:
+        if cell in seen_cells or space.component[cell] != space.main_component:
             continue
         seen_cells.add(cell)
         q_room = space.room_at(space.grid.xy[cell])
@@ -571,7 +627,7 @@ def ptpo_position(space: SearchSpace, landmark_weights: np.ndarray,
             d = max(float(agent_d[cell]), D_MIN)
             utility = float(np.sum(w * decay)) / d
         else:
-            dist, _ = space.distances_from(space.grid.xy[cell], BASE)
+            dist = space.distances_to(space.grid.xy[cell], BASE)
             utility = float(np.sum(w * decay / np.maximum(dist, D_MIN)))
         xy = (float(space.grid.xy[cell][0]), float(space.grid.xy[cell][1]))
         if best is None or utility > best.utility + 1e-12:

@@ -49,7 +49,7 @@ import numpy as np
 import shapely
 from rdflib import URIRef
 from scipy.sparse import csr_matrix
-from scipy.sparse.csgraph import dijkstra
+from scipy.sparse.csgraph import connected_components, dijkstra
 from scipy.spatial import cKDTree
 from shapely.geometry import Point, Polygon, box
 from shapely.ops import unary_union
@@ -74,6 +74,8 @@ RESOLUTION = 0.1
 VIEW_RANGE = 1.0
 #: Margin around the furniture when a map has no rooms (metres).
 NO_ROOM_MARGIN = 2.0
+#: Gaps between room boxes narrower than twice this are closed (rounding in maps).
+ROOM_GAP = 0.01
 
 _MOVES = [(1, 0), (0, 1), (1, 1), (1, -1), (2, 1), (1, 2), (2, -1), (1, -2)]
 
@@ -112,11 +114,13 @@ class SearchPlace:
     region: Polygon
     interior: tuple[float, float, float] | None
     height: float
+    reachable: bool = True
 
     def to_dict(self) -> dict:
         return {"place": str(self.landmark), "action": self.action,
                 "room": None if self.room is None else str(self.room),
-                "unit": str(self.unit), "base": [round(v, 3) for v in self.base]}
+                "unit": str(self.unit), "base": [round(v, 3) for v in self.base],
+                "reachable": self.reachable}
 
 
 class NavGrid:
@@ -227,6 +231,8 @@ def free_floor(kb: KnowledgeBase) -> object:
         if not shapes:
             return box(-1.0, -1.0, 1.0, 1.0)
         floor = box(*unary_union(shapes).buffer(NO_ROOM_MARGIN).bounds)
+    else:  # rooms that touch only up to rounding (4.51 vs 4.5099999) are one floor
+        floor = floor.buffer(ROOM_GAP, join_style=2).buffer(-ROOM_GAP, join_style=2)
     return floor.buffer(-ROBOT_RADIUS, join_style=2).difference(grown)
 
 
@@ -260,14 +266,6 @@ class SearchSpace:
             closed = data["container"] and not container_is_open(kb, lm)
             action = OPEN if closed else INSPECT
             footprint = _footprint(data)
-            base_iri = basemap.base_of.get(lm)
-            if base_iri is not None:
-                bp = basemap.places[base_iri]
-                base_xy = (bp.x, bp.y)
-                unit = base_iri
-            else:
-                base_xy = tuple(self.grid.xy[self.grid.cell(data["centroid"][:2])])
-                unit = lm
             region = footprint.buffer(self.view_range, join_style=2)
             room = self.env.room_of(lm)
             if room is not None and room in g and room in rooms:
@@ -276,17 +274,41 @@ class SearchSpace:
                 clipped = region.intersection(room_box)
                 if not clipped.is_empty:
                     region = clipped
+            base_iri = basemap.base_of.get(lm)
+            if base_iri is not None:
+                bp = basemap.places[base_iri]
+                base_xy = (bp.x, bp.y)
+                unit = base_iri
+            else:  # no free base place in front: the free point of its region nearest to it
+                base_xy = self._fallback_base(region, data["centroid"][:2])
+                unit = lm
             interior = tuple(data["size"]) if data["container"] else None
             self.places.append(SearchPlace(i, lm, action, room, unit,
                                            (float(base_xy[0]), float(base_xy[1])), region,
                                            interior, float(data["maxs"][2])))
             self.index[lm] = i
+        labels = connected_components(self.grid.graph, directed=False)[1]
+        main = np.bincount(labels).argmax() if self.grid.n else 0
+        self.component = labels
+        self.main_component = int(main)
+        for place in self.places:
+            place.reachable = bool(labels[self.grid.cell(place.base)] == main)
         self.units: dict[URIRef, list[int]] = {}
         for place in self.places:
             self.units.setdefault(place.unit, []).append(place.index)
         self._fields: dict[str, tuple[np.ndarray, np.ndarray]] = {}
+        self._cells: dict[tuple[float, float], int] = {}
         self._room_graph: nx.Graph | None = None
         self._room_steps: dict | None = None
+
+    def _fallback_base(self, region: Polygon, centre: Sequence[float]) -> tuple[float, float]:
+        cells = self.grid.cells_in(region)
+        if len(cells):
+            d = np.linalg.norm(self.grid.xy[cells] - np.asarray(centre[:2]), axis=1)
+            x, y = self.grid.xy[cells[int(np.argmin(d))]]
+        else:
+            x, y = self.grid.xy[self.grid.cell(centre)]
+        return (float(x), float(y))
 
     # ---------------------------------------------------------------- lookups
     def place_of(self, landmark: URIRef) -> SearchPlace:
@@ -306,15 +328,40 @@ class SearchSpace:
         return [self.grid.cell(place.base)]
 
     def _mode_fields(self, mode: str) -> tuple[np.ndarray, np.ndarray]:
+        """(cells, places) path lengths and the approach cell reached, per mode; stored
+        cell-major so that one position's distances to every place are one row."""
         if mode not in self._fields:
-            dist = np.zeros((len(self.places), self.grid.n))
-            nearest = np.zeros((len(self.places), self.grid.n), dtype=np.int64)
+            dist = np.zeros((self.grid.n, len(self.places)))
+            nearest = np.zeros((self.grid.n, len(self.places)), dtype=np.int64)
             for place in self.places:
                 d, s = self.grid.field(self.approach_cells(place, mode))
-                dist[place.index] = d
-                nearest[place.index] = s
+                dist[:, place.index] = d
+                nearest[:, place.index] = s
             self._fields[mode] = (dist, nearest)
         return self._fields[mode]
+
+    def cell_of(self, xy: Sequence[float]) -> int:
+        """The grid cell of a point (cached)."""
+        key = (round(float(xy[0]), 6), round(float(xy[1]), 6))
+        cell = self._cells.get(key)
+        if cell is None:
+            cell = self._cells[key] = self.grid.cell(xy)
+        return cell
+
+    def distances_to(self, xy: Sequence[float], mode: str = BASE) -> np.ndarray:
+        """Path length from ``xy`` to every place (read-only row)."""
+        return self._mode_fields(mode)[0][self.cell_of(xy)]
+
+    def arrival(self, xy: Sequence[float], place: int, mode: str = BASE
+                ) -> tuple[float, tuple[float, float] | None]:
+        """Path length from ``xy`` to one place and the point reached (None: unreachable)."""
+        dist, nearest = self._mode_fields(mode)
+        cell = self.cell_of(xy)
+        target = int(nearest[cell, place])
+        if target < 0 or not np.isfinite(dist[cell, place]):
+            return math.inf, None
+        return float(dist[cell, place]), (float(self.grid.xy[target][0]),
+                                          float(self.grid.xy[target][1]))
 
     def prepare(self, *modes: str) -> None:
         """Compute the distance fields of the given approach modes now."""
@@ -325,11 +372,11 @@ class SearchSpace:
                        ) -> tuple[np.ndarray, np.ndarray]:
         """Path length from ``xy`` to every place and the point (x, y) reached there."""
         dist, nearest = self._mode_fields(mode)
-        cell = self.grid.cell(xy)
-        arrive = nearest[:, cell]
+        cell = self.cell_of(xy)
+        arrive = nearest[cell]
         points = np.where(arrive[:, None] >= 0, self.grid.xy[np.maximum(arrive, 0)],
                           np.nan)
-        return dist[:, cell], points
+        return dist[cell], points
 
     def distance(self, a: Sequence[float], b: Sequence[float]) -> float:
         """Shortest path length between two points."""
