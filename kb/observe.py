@@ -133,7 +133,7 @@ class Tracker:
     def predict(self, obj: URIRef) -> np.ndarray:
         """The object's covariance now: its last one plus Q for every step since then."""
         p = self.covariance.get(obj, np.eye(3) * INITIAL_COVARIANCE)
-        steps = max(1, self.step - self.last_step.get(obj, self.step - 1))
+        steps = max(1, self.step - self.last_step.get(obj, 0))  # the map is step 0
         return p + np.eye(3) * PROCESS_NOISE * steps
 
     def update(self, obj: URIRef, estimate: np.ndarray, measurement: np.ndarray
@@ -349,12 +349,34 @@ def not_seen(kb: KnowledgeBase, obj: URIRef) -> list[URIRef]:
                    if isinstance(p, URIRef)), key=str)
 
 
+def resolve_class(kb: KnowledgeBase, text: str) -> URIRef:
+    """The everyday-object class ``text`` names: a class IRI, ``prefix:Local``, a class's
+    local name (``Cup``, ``RemoteControl``) or a noun phrase, grounded by
+    :func:`homekb.kb.grounding.ground_or_fail` (an unknown one raises its one-line error)."""
+    from homekb.kb.grounding import ground_or_fail
+    from homekb.kb.namespaces import PREFIXES
+
+    word = text.strip()
+    candidates: list[URIRef] = []
+    if word.startswith(("http://", "https://", "urn:")):
+        candidates.append(URIRef(word))
+    elif ":" in word and word.split(":", 1)[0] in PREFIXES:
+        prefix, local = word.split(":", 1)
+        candidates.append(PREFIXES[prefix][local])
+    elif word and " " not in word:
+        candidates += [KNOWROB[word], HOMEKB[word]]
+    movable = subclasses(kb, [HOMEKB.EverydayObject])
+    for cls in candidates:
+        if cls in movable:
+            return cls
+    return ground_or_fail(kb, word, [HOMEKB.EverydayObject], kind="object class")[0].cls
+
+
 def read_detections(kb: KnowledgeBase, path: str | Path
                     ) -> tuple[list[Detection], list[URIRef], float | None]:
     """Read a detections file (JSON, see the module docstring): (detections, observed
     places, time). Classes are resolved by name or grounded as noun phrases; places by
     :func:`homekb.kb.names.resolve`."""
-    from homekb.kb.grounding import resolve_class
     from homekb.kb.names import resolve
 
     source = str(path)
@@ -385,7 +407,7 @@ def read_detections(kb: KnowledgeBase, path: str | Path
         extra = set(entry) - {"class", "position", "size", "time"}
         if extra:
             raise InputError(f"{where} has unknown keys {sorted(extra)}", source=source)
-        cls = resolve_class(kb, str(entry["class"]), [HOMEKB.EverydayObject]).cls
+        cls = resolve_class(kb, str(entry["class"]))
         try:
             position = tuple(float(v) for v in entry["position"])
             size = None if entry.get("size") is None else tuple(float(v) for v in entry["size"])
@@ -402,4 +424,4 @@ def read_detections(kb: KnowledgeBase, path: str | Path
 
 __all__ = ["Detection", "GATE", "MEASUREMENT_NOISE", "ObservationReport", "PROCESS_NOISE",
            "Tracker", "apply_detections", "associate", "compatible", "not_seen",
-           "read_detections", "tracker_of"]
+           "read_detections", "resolve_class", "tracker_of"]

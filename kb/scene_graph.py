@@ -344,7 +344,7 @@ def silhouette(points: np.ndarray, labels: np.ndarray) -> float:
 
 
 def kmeans_rooms(points: np.ndarray, k: int | None = None, seed: int = 0,
-                 max_rooms: int = 8, min_silhouette: float = 0.25) -> np.ndarray:
+                 max_rooms: int = 8, min_silhouette: float = 0.5) -> np.ndarray:
     """Room labels for landmark positions (x, y) by k-means.
 
     With ``k`` given, that many rooms; otherwise the k in 2..``max_rooms`` with the best

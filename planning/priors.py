@@ -47,9 +47,13 @@ of T and a dictionary object D is the lowest over ``p*``; ``D*`` are the most
 similar dictionary objects, weighted by that similarity's value ``a`` (centroids of
 three equal fuzzy sets on [0, 1]: 1/6, 1/2, 5/6)::
 
-    P_tdp(T|L) = c sum_{D in D*_R} a_{D,R} P_csp(D|L),   P_csp = the environment prior
+    P_tdp(T|L) = c sum_{D in D*_R} a_{D,R} P_csp(D|L) / |D*_R|,   P_csp = the environment prior
 
-normalised over the home; then mixed with T's storage places like ``P_co`` above.
+normalised over the home; then mixed with T's storage places like ``P_co`` above. The
+division by ``|D*_R|`` is homekb's: the paper's dictionary has six objects, so ``D*`` is
+small everywhere; with ProcTHOR's 43 classes one room's ``D*`` may hold 6 objects and
+another's 29, and a plain sum would rank rooms by how many objects are similar, not by
+where similar objects are.
 
 >>> from homekb.kb.maps import open_kb
 >>> from homekb.kb.namespaces import KNOWROB
@@ -62,6 +66,7 @@ True
 from __future__ import annotations
 
 import json
+import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from functools import lru_cache
@@ -121,7 +126,7 @@ def lidstone(n_together: float, n_object: float, classes: int, v: float = LIDSTO
     """Lidstone-smoothed co-occurrence ``(N(O and L) + v) / (N(O) + v d)``.
 
     >>> round(lidstone(22, 134, 26), 4)
-    0.1532
+    0.1531
     """
     return (n_together + v) / (n_object + v * classes)
 
@@ -222,6 +227,7 @@ class Target:
     size: tuple[float, float, float] | None
     may_lie: bool
     instance: URIRef | None = None
+    data_cls: URIRef | None = None  # the class whose counts it uses: its own or a superclass
 
     @property
     def key(self) -> str:
@@ -239,6 +245,7 @@ class Target:
                 "instance": None if self.instance is None else str(self.instance),
                 "confidence": round(self.confidence, 4), "grounding": self.grounding,
                 "known": self.known, "memberships": self.memberships,
+                "data_class": None if self.data_cls is None else str(self.data_cls),
                 "storage": [{"place": str(p), "because": str(r)} for p, r in self.storage],
                 "size": None if self.size is None else list(self.size),
                 "may_lie_down": self.may_lie}
@@ -401,7 +408,14 @@ def make_target(kb: KnowledgeBase, what: str | URIRef, data: PriorData | None = 
         if readings:
             cls, confidence, how = (readings[0].cls, float(readings[0].confidence),
                                     readings[0].reason)
-    known = cls is not None and data.known(cls)
+    data_cls = None
+    if cls is not None:  # its own counts, else those of its nearest superclass with counts
+        for level in [[cls], *_ancestors_by_distance(kb, cls)]:
+            hit = sorted((c for c in level if data.known(c)), key=str)
+            if hit:
+                data_cls = hit[0]
+                break
+    known = data_cls is not None
     memberships, source = knowledge.memberships(cls)
     storage = knowledge.storage(cls) if cls is not None else []
     size = None
@@ -416,7 +430,7 @@ def make_target(kb: KnowledgeBase, what: str | URIRef, data: PriorData | None = 
     else:
         lying = knowledge.may_lie(cls) if cls is not None else True
     return Target(text, cls, confidence, how, known, dict(memberships), source, storage,
-                  size, lying, instance)
+                  size, lying, instance, data_cls)
 
 
 # ------------------------------------------------------------------- priors
@@ -431,6 +445,12 @@ class Prior:
     near: np.ndarray
     parts: dict[str, np.ndarray] = field(default_factory=dict)
     similar: dict[URIRef, list[URIRef]] = field(default_factory=dict)
+
+    def score(self, landmark: URIRef) -> float:
+        """The bracket of ``P_env`` before normalising (eta = 1), where there is one."""
+        if "score" not in self.parts:
+            return math.nan
+        return float(self.parts["score"][self.landmarks.index(landmark)])
 
     def value(self, landmark: URIRef) -> float:
         """``P(T | landmark)``; 0 for a landmark the home does not have."""
@@ -590,16 +610,16 @@ class PriorModel:
             parts["table"] = values
             return values / self.instances, parts
         storage = self._storage_vector(target)
-        known = cls is not None and self.data.known(cls)
-        if known:
-            co = np.array([self.class_on(cls, c) for c in self.classes], dtype=float)
+        data_cls = target.data_cls
+        if data_cls is not None:
+            co = np.array([self.class_on(data_cls, c) for c in self.classes], dtype=float)
             w = self.storage_weight if storage.any() else 0.0
             values = (1.0 - w) * co + w * storage
             parts["co_occurrence"] = co
         else:
             values = storage.copy() if storage.any() else np.zeros(n)
         parts["storage"] = storage
-        room = self._room_vector(cls)
+        room = self._room_vector(data_cls or cls)
         parts["room"] = room
         return values * room / self.instances, parts
 
@@ -614,7 +634,11 @@ class PriorModel:
                                                      dict[str, np.ndarray]]:
         p_on, parts = self._on_vector(target)
         p_near = self._near_vector(target, p_on)
-        values = environment_prior(p_on, p_near, self.distances, self.lam, self.mask)
+        parts["score"] = environment_prior(p_on, p_near, self.distances, self.lam, self.mask,
+                                           normalise=False)
+        total = float(parts["score"].sum())
+        values = (parts["score"] / total if total > 0
+                  else np.full(len(p_on), 1.0 / max(len(p_on), 1)))
         return values, p_on, p_near, parts
 
     def dictionary(self) -> list[URIRef]:
@@ -648,7 +672,7 @@ class PriorModel:
             picked = [i for i, lv in enumerate(levels) if lv == best]
             weight = LEVEL_VALUE[LEVELS[best]]
             rows = [i for i, r in enumerate(self.rooms) if r == room]
-            result[rows] = weight * priors[picked][:, rows].sum(axis=0)
+            result[rows] = weight * priors[picked][:, rows].sum(axis=0) / len(picked)
             chosen[room] = [dictionary[i] for i in picked]
         total = result.sum()
         return (result / total if total > 0 else np.full(len(result), 1 / len(result)),
@@ -693,13 +717,14 @@ class PriorModel:
                            f"{local_name(str(reason))}")
         if "table" in prior.parts:
             out.append(f"isOn prior {prior.parts['table'][i]:.3f} for a {name}")
-        if "co_occurrence" in prior.parts and target.cls is not None:
+        if "co_occurrence" in prior.parts and target.data_cls is not None:
             relatives, how = self._relatives.get(cls, ([], "no data"))
             value = prior.parts["co_occurrence"][i]
+            data_cls = target.data_cls
             if relatives and how == "own":
-                n = self.data.counts.get(target.cls, {}).get(cls, 0)
-                out.append(f"co-occurrence (ProcTHOR): {n} of {self.data.totals[target.cls]} "
-                           f"{local_name(str(target.cls))} on a {name}, P {value:.3f}")
+                n = self.data.counts.get(data_cls, {}).get(cls, 0)
+                out.append(f"co-occurrence (ProcTHOR): {n} of {self.data.totals[data_cls]} "
+                           f"{local_name(str(data_cls))} on a {name}, P {value:.3f}")
             elif relatives:
                 out.append(f"co-occurrence (ProcTHOR) of "
                            f"{', '.join(local_name(str(c)) for c in relatives)} ({how}), "

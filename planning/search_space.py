@@ -33,8 +33,8 @@ inspection + ``open`` per container opened (open, look, close).
 >>> space = SearchSpace(open_kb(["demo"]))
 >>> space.place_of(KNOWROB.Drawer13).action, space.place_of(KNOWROB.Sofa110).action
 ('open', 'inspect')
->>> d = space.distances_from((5.0, 2.0), "base")[0][space.index[KNOWROB.Sofa110]]
->>> 1.5 < d < 2.5
+>>> d = space.distances_to((5.0, 2.0), "base")[space.index[KNOWROB.Sofa110]]
+>>> bool(2.0 < d < 3.0)
 True
 """
 
