@@ -603,7 +603,7 @@ def _ground_words(lex: Lexicon, words: list[str], found: _Candidates,
         if _wordnet_matches(lex, head, found, _modifier_factor(modifiers), phrase):
             analysis.head, analysis.modifiers, analysis.attributes = head, modifiers, attributes
             _wordnet_synonym_swaps(lex, head, modifiers, found, 1.0)
-            if max(conf for conf, _ in found.best.values()) >= WEAK or len(content) < 2:
+            if max((c for c, _ in found.best.values()), default=0.0) >= WEAK or len(content) < 2:
                 return
             break  # a weak reading: what the nouns in front name may say more
         if lex.wordnet is not None and lex.wordnet.offsets("_".join(head)):

@@ -1,0 +1,331 @@
+"""Regenerate homekb's placement priors: ``python -m homekb.kb.build_priors``.
+
+Reads, in place (never copied into the project):
+
+* ``housekeep/annotations_trainval.csv`` (Housekeep, MIT): per object, room and
+  receptacle, how many of 10 annotators called it a correct, misplaced or
+  implausible place. Only the rows of the **train** objects (``split`` column
+  ``train``, 110 objects) go into the priors; the 27 ``val`` objects are held out
+  for measurement (``bench/bench_language.py``), and Housekeep's test objects are not
+  in the data at all.
+* ``procthor/receptacles.json`` and ``procthor/placement-annotations.json``
+  (ProcTHOR, Apache-2.0): on-receptacle counts of 67 object types on 26 receptacle
+  types, and room scores (0/1/2 for kitchens, living rooms, bedrooms, bathrooms) of
+  109 types.
+
+Writes ``kb/data/placement_priors.json``: the train objects' vote fractions per
+room and receptacle, their feature representations (:func:`represent`), inverse
+document frequencies, the ProcTHOR tables mapped to Housekeep's rooms and
+receptacles through the ontology, and the placement model of
+:mod:`homekb.kb.placement_priors`: a three-way logistic regression on soft labels
+(the vote fractions), fitted on leave-one-object-out features of the train objects
+(each train object judged from the other 109), with the number of neighbours and
+their weighting chosen on the same leave-one-out rows, and per-verdict offsets that
+maximise the train rows' macro-F1. Nothing here reads the val objects' votes.
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import datetime as _dt
+import json
+import math
+import re
+import sys
+import time
+from collections import defaultdict
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+from scipy.optimize import minimize
+
+from homekb.kb.grounding import FURNITURE, ROOMS, ground
+from homekb.kb.namespaces import HOMEKB, KNOWROB
+from homekb.kb.placement_eval import (
+    POSITIVE_VOTES,
+    majority,
+    mean_average_precision,
+    verdict_scores,
+)
+from homekb.kb.placement_priors import (
+    FEATURES,
+    PRIORS_FILE,
+    VERDICTS,
+    PlacementModel,
+    represent,
+)
+from homekb.kb.store import KnowledgeBase
+
+DEFAULT_DATA = Path(__file__).resolve().parents[1].parent / "shared" / "data"
+HOUSEKEEP = Path("housekeep") / "annotations_trainval.csv"
+PROCTHOR_ON = Path("procthor") / "receptacles.json"
+PROCTHOR_ROOMS = Path("procthor") / "placement-annotations.json"
+
+#: ProcTHOR's room columns and the ontology classes they stand for.
+PROCTHOR_ROOM_CLASSES = {"inKitchens": KNOWROB.Kitchen, "inLivingRooms": HOMEKB.LivingRoom,
+                         "inBedrooms": KNOWROB.BedRoom, "inBathrooms": KNOWROB.BathRoom}
+#: Hyper-parameters tried, on leave-one-out train rows only.
+NEIGHBOURS = (20, 110)
+POWERS = (1.0, 2.0)
+SHRINKAGE = (0.1,)
+L2 = 1e-4
+
+
+def camel_words(name: str) -> str:
+    """``CellPhone`` -> ``cell phone``."""
+    return re.sub(r"(?<=[a-z])(?=[A-Z])", " ", name).lower()
+
+
+def read_housekeep(path: Path) -> dict[str, dict[str, Any]]:
+    """Per object: its split and its votes per (room, receptacle)."""
+    objects: dict[str, dict[str, Any]] = {}
+    with open(path, newline="", encoding="utf-8") as handle:
+        for row in csv.DictReader(handle):
+            entry = objects.setdefault(row["object"], {"split": row["split"], "votes": {}})
+            entry["votes"][(row["room"], row["receptacle"])] = (
+                int(row["n_correct"]), int(row["n_misplaced"]), int(row["n_implausible"]))
+    return objects
+
+
+def _groundings(kb: KnowledgeBase, name: str, within: Any) -> list[list[Any]]:
+    found = ground(kb, name.replace("_", " "), within) or ground(kb, name.replace("_", " "))
+    if not found:
+        return []
+    top = found[0].confidence
+    return [[str(g.cls), g.confidence] for g in found[:3] if g.confidence >= 0.8 * top]
+
+
+def build_data(kb: KnowledgeBase, data_dir: Path) -> dict[str, Any]:
+    """Everything but the fitted model."""
+    housekeep = read_housekeep(data_dir / HOUSEKEEP)
+    train = sorted(o for o, e in housekeep.items() if e["split"] == "train")
+    pairs = sorted({pair for o in train for pair in housekeep[o]["votes"]})
+    rooms = sorted({r for r, _ in pairs})
+    receptacles = sorted({c for _, c in pairs})
+    fractions = []
+    for obj in train:
+        votes = housekeep[obj]["votes"]
+        rows = []
+        for pair in pairs:
+            v = votes.get(pair, (0, 0, 0))
+            total = sum(v) or 1
+            rows.append([round(x / total, 3) for x in v])
+        fractions.append(rows)
+    features = [represent(kb, o.replace("_", " ")) for o in train]
+
+    on_table = json.loads((data_dir / PROCTHOR_ON).read_text(encoding="utf-8"))
+    room_table = json.loads((data_dir / PROCTHOR_ROOMS).read_text(encoding="utf-8"))
+    counts: dict[str, dict[str, float]] = defaultdict(dict)
+    for receptacle, objects in on_table.items():
+        for obj, entry in objects.items():
+            counts[obj][receptacle] = float(entry["count"])
+    on = {obj: {r: round(c / sum(by.values()), 4) for r, c in by.items()}
+          for obj, by in counts.items()}
+    room_scores = {}
+    for obj in room_table["instances"]:
+        if not room_table.get("isPickupable", {}).get(obj, False):
+            continue  # furniture and structure are receptacles, not objects
+        room_scores[obj] = {key: room_table[key][obj] / 2.0 for key in PROCTHOR_ROOM_CLASSES}
+    pt_types = sorted(set(on) | set(room_scores))
+    pt_features = [represent(kb, camel_words(t)) for t in pt_types]
+
+    documents = features + pt_features
+    df: dict[str, int] = defaultdict(int)
+    for doc in documents:
+        for key in doc:
+            df[key] += 1
+    n = len(documents)
+    idf = {k: round(math.log((1 + n) / (1 + d)) + 1, 4) for k, d in df.items()}
+
+    room_classes = {r: _groundings(kb, r, ROOMS) for r in rooms}
+    receptacle_classes = {c: _groundings(kb, c, FURNITURE) for c in receptacles}
+    room_map = {}
+    for room, classes in room_classes.items():
+        for key, cls in PROCTHOR_ROOM_CLASSES.items():
+            if any(c == str(cls) and conf >= 0.8 for c, conf in classes):
+                room_map[room] = key
+    pt_receptacle_classes = {r: _groundings(kb, camel_words(r), FURNITURE) for r in on_table}
+    receptacle_map: dict[str, list[str]] = {}
+    for rec, classes in receptacle_classes.items():
+        mine = {c for c, conf in classes if conf >= 0.7}
+        matched = sorted(r for r, theirs in pt_receptacle_classes.items()
+                         if mine & {c for c, conf in theirs if conf >= 0.7}
+                         or camel_words(r).replace(" ", "_") == rec)
+        if matched:
+            receptacle_map[rec] = matched
+    return {
+        "rooms": rooms, "receptacles": receptacles, "pairs": [list(p) for p in pairs],
+        "room_classes": room_classes, "receptacle_classes": receptacle_classes,
+        "idf": idf, "default_idf": round(math.log(1 + n) + 1, 4),
+        "housekeep": {"objects": train, "fractions": fractions, "features": features},
+        "procthor": {"types": pt_types, "features": pt_features, "on": on,
+                     "rooms": room_scores, "room_map": room_map,
+                     "receptacle_map": receptacle_map},
+    }
+
+
+def leave_one_out(kb: KnowledgeBase, model: PlacementModel) -> tuple[np.ndarray, np.ndarray,
+                                                                      list[tuple[str, str]]]:
+    """Feature rows of every train object and pair, each object judged without itself."""
+    rows, targets, keys = [], [], []
+    storage_cache: dict[tuple[str, str, str], tuple[float, str | None]] = {}
+    rec_classes = {c: _as_groundings(v) for c, v in model.data["receptacle_classes"].items()}
+    for i, obj in enumerate(model.objects):
+        profile = model.profile(kb, obj.replace("_", " "), exclude=obj,
+                                features=model.data["housekeep"]["features"][i])
+        for j, (room, rec) in enumerate(model.pairs):
+            key = (obj, room, rec)
+            if key not in storage_cache:
+                places = model.place_classes(kb, room, rec, rec_classes[rec])
+                storage_cache[key] = model.storage(kb, profile.classes, places)
+            x, _ = model.features(kb, profile, room, rec, rec_classes[rec], storage_cache[key],
+                                  explain=False)
+            rows.append(x)
+            targets.append(model.fractions[i][j])
+            keys.append((obj, room))
+    return np.array(rows), np.array(targets), keys
+
+
+def _as_groundings(entries: list[list[Any]]) -> list:
+    from rdflib import URIRef
+
+    from homekb.kb.grounding import Grounding
+
+    return [Grounding(URIRef(c), float(conf), "") for c, conf in entries]
+
+
+def fit(x: np.ndarray, y: np.ndarray, l2: float = L2) -> np.ndarray:
+    """Multinomial logistic regression on soft labels; the implausible column is 0."""
+    n, d = x.shape
+    scale = np.full(d, l2)
+    scale[0] = 0.0  # the bias is not penalised
+
+    def loss(flat: np.ndarray) -> tuple[float, np.ndarray]:
+        w = np.zeros((d, 3))
+        w[:, :2] = flat.reshape(d, 2)
+        logits = x @ w
+        logits -= logits.max(axis=1, keepdims=True)
+        p = np.exp(logits)
+        p /= p.sum(axis=1, keepdims=True)
+        value = -np.sum(y * np.log(np.clip(p, 1e-12, 1))) / n
+        value += 0.5 * float(np.sum(scale[:, None] * w[:, :2] ** 2))
+        grad = x.T @ (p - y) / n + scale[:, None] * w
+        return value, grad[:, :2].ravel()
+
+    result = minimize(loss, np.zeros(d * 2), jac=True, method="L-BFGS-B",
+                      options={"maxiter": 2000})
+    w = np.zeros((d, 3))
+    w[:, :2] = result.x.reshape(d, 2)
+    return w
+
+
+def tune_offsets(p: np.ndarray, truth: list[str]) -> tuple[np.ndarray, float]:
+    """Per-verdict log offsets that maximise macro-F1 on these rows."""
+    logp = np.log(np.clip(p, 1e-12, 1))
+    best, best_f1 = np.zeros(3), -1.0
+    grid = np.linspace(-1.5, 1.5, 31)
+    for a in grid:
+        for b in grid:
+            offsets = np.array([a, b, 0.0])
+            predicted = [VERDICTS[i] for i in (logp + offsets).argmax(axis=1)]
+            f1 = verdict_scores(truth, predicted)["macro_f1"]
+            if f1 > best_f1 + 1e-9:
+                best, best_f1 = offsets, f1
+    return best, best_f1
+
+
+def evaluate(model: PlacementModel, x: np.ndarray, y: np.ndarray,
+             keys: list[tuple[str, str]], knowledge: bool = False) -> dict[str, float]:
+    """mAP and verdict scores of the model (with ``knowledge``: and the storage axioms)
+    on feature rows with known vote fractions."""
+    p = model.judge_rows(x) if knowledge else model.probabilities(x)
+    truth = [majority(tuple(round(v * 10) for v in row)) for row in y]
+    predicted = model.verdicts(p)
+    rows = [(o, r, float(s), round(t[0] * 10) >= POSITIVE_VOTES)
+            for (o, r), s, t in zip(keys, p[:, 0], y, strict=True)]
+    m, groups = mean_average_precision(rows)
+    return {"map": m, "groups": groups, **verdict_scores(truth, predicted)}
+
+
+def build(data_dir: Path, output: Path, log: Any = sys.stderr,
+          grid: list[tuple[int, float, float]] | None = None) -> dict[str, Any]:
+    """Build, fit and write the priors file; returns its content. ``grid`` lists the
+    (neighbours, power, shrinkage) to try (default: every combination of
+    :data:`NEIGHBOURS`, :data:`POWERS` and :data:`SHRINKAGE`)."""
+    started = time.perf_counter()
+    kb = KnowledgeBase()
+    data = build_data(kb, data_dir)
+    print(f"read {len(data['housekeep']['objects'])} train objects, "
+          f"{len(data['pairs'])} room-receptacles, {len(data['procthor']['types'])} ProcTHOR "
+          f"types ({time.perf_counter() - started:.1f} s)", file=log)
+    best: dict[str, Any] | None = None
+    if grid is None:
+        grid = [(k, p, a) for k in NEIGHBOURS for p in POWERS for a in SHRINKAGE]
+    for k, power, shrinkage in grid:
+        data["model"] = {"neighbours": k, "power": power, "shrinkage": shrinkage}
+        x, y, keys = leave_one_out(kb, PlacementModel(data))
+        data["model"]["weights"] = fit(x, y).tolist()
+        truth = [majority(tuple(round(v * 10) for v in row)) for row in y]
+        offsets, _ = tune_offsets(PlacementModel(data).probabilities(x), truth)
+        data["model"]["verdict_offsets"] = offsets.tolist()
+        scores = evaluate(PlacementModel(data), x, y, keys)
+        print(f"  k={k:3d} power={power:.0f} shrinkage={shrinkage:.2f}: LOO mAP "
+              f"{scores['map']:.3f}, macro-F1 {scores['macro_f1']:.3f}, accuracy "
+              f"{scores['accuracy']:.3f}", file=log)
+        objective = scores["map"] + scores["macro_f1"]
+        if best is None or objective > best["objective"]:
+            with_axioms = evaluate(PlacementModel(data), x, y, keys, knowledge=True)
+            best = {"objective": objective, "model": dict(data["model"]), "scores": scores,
+                    "with_axioms": with_axioms}
+    assert best is not None
+    data["model"] = best["model"]
+    data["model"]["features"] = list(FEATURES)
+    data["model"]["train_leave_one_out"] = {k: round(float(v), 4)
+                                            for k, v in best["scores"].items()}
+    data["model"]["train_leave_one_out_with_axioms"] = {
+        k: round(float(v), 4) for k, v in best["with_axioms"].items()}
+    print("  with the storage axioms: LOO mAP {map:.3f}, macro-F1 {macro_f1:.3f}".format(
+        **best["with_axioms"]), file=log)
+    data["model"]["weights"] = [[round(v, 5) for v in row] for row in data["model"]["weights"]]
+    data["generated_by"] = "python -m homekb.kb.build_priors"
+    data["generated"] = _dt.datetime.now(_dt.UTC).strftime("%Y-%m-%d %H:%M UTC")
+    data["sources"] = {
+        "housekeep": {"file": str(HOUSEKEEP), "project": "Housekeep (yashkant/housekeep)",
+                      "license": "MIT",
+                      "used": "rows of the train objects only (split = train); the val "
+                              "objects are held out for measurement, the test objects are "
+                              "not in the data"},
+        "procthor": {"files": [str(PROCTHOR_ON), str(PROCTHOR_ROOMS)],
+                     "project": "ProcTHOR (allenai/procthor)", "license": "Apache-2.0"},
+    }
+    ordered = {key: data[key] for key in ("generated_by", "generated", "sources", "model")}
+    ordered.update({k: v for k, v in data.items() if k not in ordered})
+    output.parent.mkdir(parents=True, exist_ok=True)
+    output.write_text(json.dumps(ordered, separators=(",", ":")) + "\n", encoding="utf-8")
+    print(f"chose k={best['model']['neighbours']} power={best['model']['power']:.0f} "
+          f"shrinkage={best['model']['shrinkage']}; wrote "
+          f"{output} ({output.stat().st_size // 1024} kB, {time.perf_counter() - started:.1f} s)",
+          file=log)
+    return ordered
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Command-line entry point."""
+    parser = argparse.ArgumentParser(prog="python -m homekb.kb.build_priors",
+                                     description=__doc__.split("\n\n")[0])
+    parser.add_argument("--data", type=Path, default=DEFAULT_DATA,
+                        help=f"the shared data folder (default: {DEFAULT_DATA})")
+    parser.add_argument("--output", type=Path, default=PRIORS_FILE,
+                        help=f"where to write (default: {PRIORS_FILE})")
+    args = parser.parse_args(argv)
+    if not (args.data / HOUSEKEEP).is_file():
+        print(f"error: no Housekeep annotations at {args.data / HOUSEKEEP}", file=sys.stderr)
+        return 2
+    build(args.data, args.output)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
