@@ -245,9 +245,11 @@ def plot(path: Path, title: str, groups: dict[str, dict[str, dict[str, float]]],
         ax.set_ylabel({"time": "mean time (s)", "distance": "mean distance (m)",
                        "opened": "containers opened", "spl": "SPL"}.get(metric, metric))
         ax.grid(axis="y", alpha=0.3)
-    axes[0].legend(fontsize=7, loc="upper left")
+    handles, labels = axes[0].get_legend_handles_labels()
+    fig.legend(handles, labels, fontsize=8, loc="lower center", ncol=min(4, len(labels)),
+               frameon=False)
     fig.suptitle(title)
-    fig.tight_layout()
+    fig.tight_layout(rect=(0, 0.06 + 0.035 * ((len(labels) - 1) // 4), 1, 1))
     fig.savefig(path, dpi=110)
     plt.close(fig)
 
@@ -392,6 +394,15 @@ def world_report(world: str, run: dict) -> list[str]:
                f"against semantic-only** ({ours['time']:.1f} s vs {semantic['time']:.1f} s; "
                f"containers opened {ours['opened']:.2f} vs {semantic['opened']:.2f}, "
                f"{-100 * opened_cut:+.0f}%; target >= 68% lower: {_ok(cut >= 0.68)}).")
+    hard = [r for r in run["single"] if r.trial.condition == "concealed" and r.fit_share < 0.75]
+    if hard:
+        by = _by(hard)
+        o, m = by["staged (ours, section 2)"], by["semantic-only"]
+        out.append(f"Where pruning has something to prune, the {o['n']:.0f} concealed trials "
+                   f"whose object fits fewer than 75% of its home's closed containers: "
+                   f"{100 * (1 - o['time'] / m['time']):.0f}% less time ({o['time']:.1f} s vs "
+                   f"{m['time']:.1f} s), {o['opened']:.2f} containers opened vs "
+                   f"{m['opened']:.2f}.")
     out.append("")
     out.append(f"![concealed condition](search/figures/{world}-concealed.png)")
     out.append("")

@@ -154,6 +154,7 @@ class Result:
     cp: float
     rooms: int
     end: tuple[float, float]
+    fit_share: float = 1.0   # share of the home's closed containers the first target fits
 
 
 def optimal_length(prob: SearchProblem, truth: list[int]) -> float:
@@ -183,9 +184,11 @@ def score(name: str, trial: Trial, prob: SearchProblem, strategy: Strategy,
     last = max(f for f in outcome.found_at if f is not None) if success else len(outcome.steps)
     before = {s.place for s in outcome.steps[:last]}
     cp = float(sum(combined[i] for i in before))
+    closed = [p.index for p in prob.space.places if p.action == "open"]
+    share = float(np.mean(prob.fit[0][closed])) if closed else 1.0
     return Result(name, trial, success, distance, outcome.time, outcome.landmarks,
                   outcome.opened, spl, p_true * distance, cp, outcome.room_transitions(),
-                  outcome.end)
+                  outcome.end, share)
 
 
 def summarise(results: list[Result]) -> dict[str, float]:
