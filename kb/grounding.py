@@ -18,7 +18,9 @@ Where the words come from, best first:
    words that the ontology names is the head ("water bottle", "golf ball" -> "ball");
    each extra noun in front costs x0.85, each adjective of colour, size, state or
    position ("red", "top", "empty") x0.98. A multi-word name that matches whole also
-   lists its head noun's classes, lower (x0.75), as alternatives;
+   lists its head noun's classes, lower (x0.75), as alternatives. "A cup of tea" is
+   tea (the cup x0.7); "soap bar" is read as "bar of soap" and "key chain" as
+   "keychain" (x0.95) when only those are names;
 4. WordNet (:mod:`homekb.kb.wordnet`), for words the ontology lacks: the word's
    noun senses for physical things (artifacts, food, objects, plants, substances),
    their synonyms (x0.85) and hypernyms, d steps up (x0.85 * 0.8^d), sense k of the
@@ -28,15 +30,16 @@ Where the words come from, best first:
    an *associated* class, not a kind (a "toothbrush holder" goes with toothbrushes;
    x0.35), and a close spelling a weak guess (at most 0.45).
 
-A phrase nothing matches gets an empty list; :func:`ground_or_fail` turns that into an
-:class:`UnknownTermError` with the closest names. Nothing is ever returned without
-its reason.
+Readings under 0.4 of the best one's confidence are dropped. A phrase nothing matches
+gets an empty list (:func:`analyse` says why in its ``note``); :func:`ground_or_fail`
+turns that into an :class:`UnknownTermError` with the closest names. Nothing is ever
+returned without its reason.
 
 >>> from homekb.kb.store import KnowledgeBase
 >>> kb = KnowledgeBase()
 >>> best = ground(kb, "the coffee mugs")[0]
 >>> best.cls.split("#")[1], best.confidence
-('DrinkingMug', 0.95)
+('DrinkingMug', 0.902)
 """
 
 from __future__ import annotations
