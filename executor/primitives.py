@@ -24,7 +24,9 @@ primitive always returns.
 * ``place_in`` / ``place_on``: a free spot on the container's floor (open to
   the hand from above) or on the surface, put down, release, settle.
 * ``detect``: a camera on the robot's mast looks at where the object should be;
-  the object is detected when its body shows in the segmentation mask.
+  the object is detected when its body shows in the segmentation mask;
+  ``locate`` also estimates where it is from the depth image (to find an object
+  that is not where the map says).
 """
 
 from __future__ import annotations
@@ -57,6 +59,7 @@ from homekb.executor.world import (
     FURNITURE_GROUP,
     HINGED,
     OBJECT_GROUP,
+    PANEL,
     PRISMATIC,
     Articulation,
     LinkRef,
@@ -71,12 +74,22 @@ from homekb.kb.namespaces import local_name
 REACH = 0.55
 #: The hand works this far above the arm's base (the lift is set from it).
 WORK_HEIGHT = 0.10
+#: Distances from the arm's base to a handle that a stance for opening or closing tries,
+#: the usual one first.
+STANCE_REACHES = (REACH, REACH - 0.15, REACH - 0.25)
 #: Default share of a joint's range that ``open`` aims for.
 OPEN_FRACTION = 0.95
 #: Handle path resolution while opening (metres of handle travel per waypoint).
 PATH_STEP = 0.01
 #: Farther than this from a manipulation pose, a primitive asks to navigate first.
 APPROACH_LIMIT = 3.0
+#: Clearance (metres) from furniture that a navigation goal needs: the folded arm reaches
+#: past the chassis' footprint radius as the base turns in place.
+TURN_CLEARANCE = 0.45
+#: Rays looking for the floor of a container start this far under the top of its box.
+INSIDE_RAY_START = 2 * PANEL
+#: The mast camera: vertical field of view (degrees), near and far planes (metres).
+CAMERA_FOV, CAMERA_NEAR, CAMERA_FAR = 70.0, 0.05, 8.0
 #: Clearance of the fingers from neighbours that a grasp yaw needs (metres).
 FINGER_CLEARANCE = 0.005
 
@@ -105,6 +118,7 @@ class Primitives:
         self.robot = robot
         self.kb = world.kb
         self._grid: Grid | None = None
+        self._grid_key: tuple[float, ...] = ()
 
     # ----------------------------------------------------------- bookkeeping
     def _run(self, action: str, args: Sequence[URIRef | str | float],
@@ -119,9 +133,18 @@ class Primitives:
                             time.perf_counter() - wall0, data)
 
     def grid(self, fresh: bool = True) -> Grid:
-        """The occupancy grid (rebuilt when ``fresh``, as furniture opens and closes)."""
-        if fresh or self._grid is None:
+        """The occupancy grid of the furniture as it is now (``fresh``) or as last built.
+
+        Furniture moves only at its joints, so the grid is rebuilt only when a joint
+        value changed by more than a millimetre (or a milliradian) since it was built.
+        """
+        if self._grid is not None and not fresh:
+            return self._grid
+        key = tuple(round(self.world.joint_value(a), 3)
+                    for a in self.world.articulations.values())
+        if self._grid is None or key != self._grid_key:
             self._grid = occupancy(self.world)
+            self._grid_key = key
         return self._grid
 
     # ---------------------------------------------------------------- navigate
@@ -129,12 +152,15 @@ class Primitives:
         """Drive to a base place: ``(x, y, yaw)``, or in front of a KB individual.
 
         For furniture the pose is ``t_b = x + delta * n`` facing its front; for a
-        movable object, in front of what holds it.
+        movable object, in front of what holds it. A pose on floor that furniture now
+        covers (an open drawer or door in front of it) becomes the nearest free one.
         """
         def body() -> tuple[bool, str, dict]:
             x, y, yaw = self.place_pose(place, delta)
             if self.robot.grasp is None:
                 self.robot.tuck()
+            else:
+                self.robot.carry()
             ok, message, length = self._drive_to(x, y, yaw, None, limit=math.inf)
             return ok, message, {"path_length": length, "goal": (x, y, yaw)}
         return self._run("navigate", (place,) if isinstance(place, URIRef) else
@@ -144,7 +170,12 @@ class Primitives:
                    ) -> tuple[float, float, float]:
         """The base pose (x, y, yaw) that ``navigate`` drives to for ``place``."""
         if not isinstance(place, URIRef):
+            # a pose; where the base could not turn (an open door beside it): the nearest
+            # free one where it can
             x, y, yaw = (float(v) for v in place)
+            grid = self.grid()
+            if grid.clearance_at(x, y) < TURN_CLEARANCE:
+                x, y = self._nearest_free(grid, x, y, TURN_CLEARANCE)
             return x, y, yaw
         target = place
         if target in self.world.objects:
@@ -163,8 +194,9 @@ class Primitives:
             x, y = self._nearest_free(grid, x, y)
         return x, y, yaw
 
-    def _nearest_free(self, grid: Grid, x: float, y: float) -> tuple[float, float]:
-        need = FOOTPRINT_RADIUS + grid.resolution
+    def _nearest_free(self, grid: Grid, x: float, y: float, need: float | None = None
+                      ) -> tuple[float, float]:
+        need = FOOTPRINT_RADIUS + grid.resolution if need is None else need
         for r in np.arange(grid.resolution, 1.5, grid.resolution):
             for a in np.linspace(0, 2 * math.pi, 24, endpoint=False):
                 cx, cy = x + r * math.cos(a), y + r * math.sin(a)
@@ -340,20 +372,22 @@ class Primitives:
             raise _Failure(f"{art.name}: cannot tell which way its front faces")
         return flat / np.linalg.norm(flat)
 
-    def _base_for(self, point: np.ndarray, front: np.ndarray, lateral: float = 0.0
-                  ) -> tuple[float, float, float, float]:
-        """Base pose (x, y, yaw, lift) to work on ``point``: in front, ``lateral`` aside."""
+    def _base_for(self, point: np.ndarray, front: np.ndarray, lateral: float = 0.0,
+                  reach: float = REACH) -> tuple[float, float, float, float]:
+        """Base pose (x, y, yaw, lift) to work on ``point``: in front, ``lateral`` aside,
+        the arm's base ``reach`` away from it."""
         side = np.array([-front[1], front[0], 0.0])
-        along = math.sqrt(max((REACH + ARM_FORWARD) ** 2 - lateral ** 2, 0.04))
+        along = math.sqrt(max((reach + ARM_FORWARD) ** 2 - lateral ** 2, 0.04))
         base = point + along * front + lateral * side
         lift = float(np.clip(point[2] - WORK_HEIGHT, *LIFT_RANGE))
         yaw = math.atan2(point[1] - base[1], point[0] - base[0])
         return float(base[0]), float(base[1]), yaw, lift
 
     def _tracking_base(self, point: np.ndarray, front: np.ndarray, lateral: float,
-                       start: np.ndarray, backup: float) -> tuple[float, float, float, float]:
+                       start: np.ndarray, backup: float, reach: float = REACH
+                       ) -> tuple[float, float, float, float]:
         """The base while the hand pulls: it follows the handle as far as the floor is free."""
-        bx, by, _, lift = self._base_for(point, front, lateral)
+        bx, by, _, lift = self._base_for(point, front, lateral, reach)
         offset = np.array([bx, by]) - start
         along = float(offset @ front[:2])
         side = offset - along * front[:2]
@@ -363,18 +397,26 @@ class Primitives:
 
     def _stance(self, art: Articulation, front: np.ndarray, handle: np.ndarray,
                 pre: np.ndarray, points: list[np.ndarray], values: list[float], q0: float,
-                rotation: np.ndarray) -> tuple[float, float] | None:
-        """A lateral offset (and free backing distance) from which the whole pull is in reach.
+                rotation: np.ndarray) -> tuple[float, float, float] | None:
+        """A lateral offset, free backing distance and reach from which the whole pull
+        (or push) is in reach.
 
         Straight in front first; then to either side, where the arm reaches
         diagonally (a drawer opening towards a nearby table, a tray behind an
-        open dishwasher door). Checked by IK at the approach and along the path.
+        open dishwasher door); then the same closer in (an open drawer whose front
+        stands near a table leaves little floor in front of it to close it from).
+        Checked by IK at the approach and along the path.
         """
         grid = self.grid()
+        # closing, the base follows the front in: the floor the front stands on now is
+        # free by the time the base gets there
+        closing = bool(values) and values[-1] < q0
+        track_grid = self._grid_without(art) if closing else grid
         need = FOOTPRINT_RADIUS + grid.resolution
         checks = sorted({0, len(points) // 3, (2 * len(points)) // 3, len(points) - 1})
-        for lateral in (0.0, 0.25, -0.25, 0.4, -0.4, 0.55, -0.55):
-            x, y, yaw, lift = self._base_for(handle, front, lateral)
+        for reach, lateral in ((r, side) for r in STANCE_REACHES
+                               for side in (0.0, 0.25, -0.25, 0.4, -0.4, 0.55, -0.55)):
+            x, y, yaw, lift = self._base_for(handle, front, lateral, reach)
             if grid.clearance_at(x, y) < need:
                 continue
             start = np.array([x, y])
@@ -385,8 +427,8 @@ class Primitives:
             feasible = True
             for k in checks if points else []:
                 bx, by, byaw, blift = self._tracking_base(points[k], front, lateral, start,
-                                                          backup)
-                if grid.clearance_at(bx, by) < need - grid.resolution:
+                                                          backup, reach)
+                if track_grid.clearance_at(bx, by) < need - grid.resolution:
                     feasible = False
                     break
                 target = np.eye(4)
@@ -397,8 +439,18 @@ class Primitives:
                     feasible = False
                     break
             if feasible:
-                return lateral, backup
+                return lateral, backup, reach
         return None
+
+    def _grid_without(self, art: Articulation) -> Grid:
+        """The occupancy grid without the articulation's moving link (rays pass it by)."""
+        ref = LinkRef(art.body, art.joint)
+        p.setCollisionFilterGroupMask(art.body, art.joint, 0, 0,
+                                      physicsClientId=self.world.client)
+        try:
+            return occupancy(self.world)
+        finally:
+            self.world.set_group(ref, FURNITURE_GROUP)
 
     def _free_backup(self, base: np.ndarray, front: np.ndarray, limit: float = 1.0) -> float:
         """How far the base can back away from a front (along ``front``) on free floor."""
@@ -453,9 +505,9 @@ class Primitives:
         stance = self._stance(art, front, handle, pre, points, values, q0, rotation)
         if stance is None:  # no checked stance: straight in front, and see how far it gets
             x, y, _, _ = self._base_for(handle, front)
-            stance = (0.0, self._free_backup(np.array([x, y]), front))
-        lateral, backup = stance
-        x, y, yaw, lift = self._base_for(handle, front, lateral)
+            stance = (0.0, self._free_backup(np.array([x, y]), front), REACH)
+        lateral, backup, reach = stance
+        x, y, yaw, lift = self._base_for(handle, front, lateral, reach)
         ok, message, _ = self._drive_to(x, y, yaw, lift)
         if not ok:
             return False, f"cannot reach the handle of {name}: {message}", {}
@@ -479,7 +531,8 @@ class Primitives:
             target = np.eye(4)
             target[:3, :3] = self._hand_rotation(art, q, q0, rotation)
             target[:3, 3] = point + tcp_offset
-            bx, by, byaw, blift = self._tracking_base(point, front, lateral, start_base, backup)
+            bx, by, byaw, blift = self._tracking_base(point, front, lateral, start_base, backup,
+                                                      reach)
             robot.set_base(bx, by, byaw, blift)
             hits = robot.base_collisions()
             if hits:
@@ -660,12 +713,15 @@ class Primitives:
         x, y, yaw = candidates[0]
         if robot.grasp is None:
             robot.tuck()
+        else:
+            robot.carry()
         ok, message, _ = self._drive_to(x, y, yaw, lift)
         return ok, message
 
     def _preferred_directions(self, about: URIRef | None, target: np.ndarray
                               ) -> list[np.ndarray]:
-        """Directions from the target towards base poses: the holder's front first."""
+        """Directions from the target towards base poses: the holder's front first, then
+        towards the robot, then all round, nearest the robot first."""
         result: list[np.ndarray] = []
         holder = self._support_of(about) if about is not None else None
         if holder is not None:
@@ -680,10 +736,14 @@ class Primitives:
         to_robot = np.array([self.robot.x - target[0], self.robot.y - target[1], 0.0])
         if np.linalg.norm(to_robot) > 1e-6:
             result.append(to_robot / np.linalg.norm(to_robot))
-        for k in range(16):
-            a = k * math.pi / 8
-            result.append(np.array([math.cos(a), math.sin(a), 0.0]))
-        return result
+        around = [np.array([math.cos(k * math.pi / 8), math.sin(k * math.pi / 8), 0.0])
+                  for k in range(16)]
+        # the sides nearest the robot first: a short drive round a table, not the far side
+        nominal = REACH + ARM_FORWARD
+        robot_xy = np.array([self.robot.x, self.robot.y])
+        around.sort(key=lambda d: float(np.linalg.norm(target[:2] + nominal * d[:2]
+                                                       - robot_xy)))
+        return result + around
 
     def _support_of(self, obj: URIRef | None) -> URIRef | None:
         if obj is None:
@@ -783,7 +843,10 @@ class Primitives:
         for lx in xs:
             for ly in ys:
                 point = pose[:3, :3] @ np.array([lx, ly, 0.0]) + pose[:3, 3]
-                start = [point[0], point[1], (top_z + 0.6) if not inside else top_z + 0.6]
+                # into a container, from just under its top (a refrigerator's or a
+                # cupboard's top panel, a counter top above a drawer); onto a surface, from
+                # above it
+                start = [point[0], point[1], top_z - INSIDE_RAY_START if inside else top_z + 0.6]
                 end = [point[0], point[1], pose[2, 3] - half[2] - 0.01]
                 hit = p.rayTest(start, end, collisionFilterMask=FURNITURE_GROUP | OBJECT_GROUP,
                                 physicsClientId=world.client)[0]
@@ -820,43 +883,86 @@ class Primitives:
                min_pixels: int = 4) -> ActionResult:
         """Look at where ``obj`` should be; success when it shows in the segmentation mask."""
         def body() -> tuple[bool, str, dict]:
-            world, robot = self.world, self.robot
             name = local_name(str(obj))
-            info = world.objects.get(obj)
+            info = self.world.objects.get(obj)
             expected = self._expected_position(obj)
             if expected is None:
                 return False, f"no idea where to look for {name}", {"visible": False}
-            if robot.grasp is None:
-                robot.tuck()
-            eye = robot.arm_base_pose()[:3, 3] + np.array([0.0, 0.0, 0.55])
-            eye[:2] = np.array([robot.x, robot.y])
-            view = p.computeViewMatrix(eye.tolist(), expected.tolist(), [0, 0, 1])
-            proj = p.computeProjectionMatrixFOV(70, width / height, 0.05, 8.0)
-            robot_bodies = (robot.arm, robot.chassis, robot.column)
-            hidden = []
-            for body_id in robot_bodies:  # the camera sits on the robot: do not see it
-                for link in range(-1, p.getNumJoints(body_id, physicsClientId=world.client)):
-                    p.changeVisualShape(body_id, link, rgbaColor=(0, 0, 0, 0),
-                                        physicsClientId=world.client)
-                hidden.append(body_id)
-            try:
-                _, _, _, _, seg = p.getCameraImage(width, height, view, proj,
-                                                   renderer=p.ER_TINY_RENDERER,
-                                                   physicsClientId=world.client)
-            finally:
-                for body_id in hidden:
-                    for link in range(-1, p.getNumJoints(body_id,
-                                                         physicsClientId=world.client)):
-                        p.changeVisualShape(body_id, link, rgbaColor=(0.7, 0.7, 0.75, 1),
-                                            physicsClientId=world.client)
-            mask = np.asarray(seg).reshape(height, width)
-            pixels = 0 if info is None else int(np.count_nonzero(mask == info.body))
-            world.step(int(0.2 / 0.0041666))  # the time a camera frame takes
+            seg, _, _ = self._look(expected, width, height)
+            pixels = 0 if info is None else int(np.count_nonzero(seg == info.body))
             visible = pixels >= min_pixels
             message = (f"{name} {'seen' if visible else 'not seen'} ({pixels} pixels) looking "
                        f"at ({expected[0]:.2f}, {expected[1]:.2f}, {expected[2]:.2f})")
             return visible, message, {"visible": visible, "pixels": pixels}
         return self._run("detect", (obj,), body)
+
+    def locate(self, obj: URIRef, look_at: Sequence[float] | None = None, width: int = 240,
+               height: int = 180, min_pixels: int = 6) -> ActionResult:
+        """Look at ``look_at`` (default: where the KB has ``obj``) and, when ``obj`` shows
+        in the segmentation mask, estimate where its box centre is from the depth image.
+
+        The estimate: the mask pixels back-projected through the depth buffer give
+        points on the object's visible surface; its top is their highest point, its
+        centre half its KB height below that, and horizontally the points' centroid
+        pushed away from the camera by a quarter of its width (the visible side is
+        the near one). ``data`` holds ``visible``, ``pixels`` and ``position``.
+        """
+        def body() -> tuple[bool, str, dict]:
+            name = local_name(str(obj))
+            info = self.world.objects.get(obj)
+            target = (np.asarray(look_at, dtype=float) if look_at is not None
+                      else self._expected_position(obj))
+            if target is None:
+                return False, f"no idea where to look for {name}", {"visible": False}
+            seg, depth, (view, proj, eye) = self._look(target, width, height, depth=True)
+            mask = np.zeros_like(seg, dtype=bool) if info is None else seg == info.body
+            pixels = int(np.count_nonzero(mask))
+            where = f"looking at ({target[0]:.2f}, {target[1]:.2f}, {target[2]:.2f})"
+            if info is None or pixels < min_pixels:
+                return False, f"{name} not seen ({pixels} pixels) {where}", {
+                    "visible": False, "pixels": pixels}
+            points = _back_project(mask, depth, view, proj)
+            top = float(points[:, 2].max())
+            centre = points[:, :2].mean(axis=0)
+            away = centre - eye[:2]
+            if np.linalg.norm(away) > 1e-6:
+                centre = centre + away / np.linalg.norm(away) * min(info.size[:2]) / 4
+            position = np.array([centre[0], centre[1], top - info.size[2] / 2])
+            return True, (f"{name} seen ({pixels} pixels) {where}, at about "
+                          f"({position[0]:.2f}, {position[1]:.2f}, {position[2]:.2f})"), {
+                "visible": True, "pixels": pixels, "position": position.tolist()}
+        return self._run("locate", (obj,), body)
+
+    def _look(self, target: np.ndarray, width: int, height: int, depth: bool = False
+              ) -> tuple[np.ndarray, np.ndarray | None, tuple]:
+        """A camera image from the robot's mast towards ``target``: the segmentation mask
+        (body ids), the depth buffer when asked, and (view, projection, eye)."""
+        world, robot = self.world, self.robot
+        if robot.grasp is None:
+            robot.tuck()
+        eye = robot.arm_base_pose()[:3, 3] + np.array([0.0, 0.0, 0.55])
+        eye[:2] = np.array([robot.x, robot.y])
+        view = p.computeViewMatrix(eye.tolist(), [float(v) for v in target], [0, 0, 1])
+        proj = p.computeProjectionMatrixFOV(CAMERA_FOV, width / height, CAMERA_NEAR,
+                                            CAMERA_FAR)
+        robot_bodies = (robot.arm, robot.chassis, robot.column)
+        for body_id in robot_bodies:  # the camera sits on the robot: do not see it
+            for link in range(-1, p.getNumJoints(body_id, physicsClientId=world.client)):
+                p.changeVisualShape(body_id, link, rgbaColor=(0, 0, 0, 0),
+                                    physicsClientId=world.client)
+        try:
+            _, _, _, depth_buffer, seg = p.getCameraImage(width, height, view, proj,
+                                                          renderer=p.ER_TINY_RENDERER,
+                                                          physicsClientId=world.client)
+        finally:
+            for body_id in robot_bodies:
+                for link in range(-1, p.getNumJoints(body_id, physicsClientId=world.client)):
+                    p.changeVisualShape(body_id, link, rgbaColor=(0.7, 0.7, 0.75, 1),
+                                        physicsClientId=world.client)
+        world.step(int(0.2 / 0.0041666))  # the time a camera frame takes
+        mask = np.asarray(seg).reshape(height, width)
+        buffer = np.asarray(depth_buffer, dtype=float).reshape(height, width) if depth else None
+        return mask, buffer, (view, proj, eye)
 
     def _expected_position(self, obj: URIRef) -> np.ndarray | None:
         pose = self.kb.pose(obj)
@@ -864,6 +970,21 @@ class Primitives:
             return pose[:3, 3].copy()
         info = self.world.objects.get(obj)
         return None if info is None else self.world.object_pose(obj)[:3, 3]
+
+
+def _back_project(mask: np.ndarray, depth: np.ndarray, view: Sequence[float],
+                  proj: Sequence[float]) -> np.ndarray:
+    """World points (n x 3) of the masked pixels of a pybullet depth buffer."""
+    height, width = mask.shape
+    rows, cols = np.nonzero(mask)
+    x = (2.0 * cols + 1.0) / width - 1.0
+    y = 1.0 - (2.0 * rows + 1.0) / height
+    z = 2.0 * depth[rows, cols] - 1.0
+    clip = np.stack([x, y, z, np.ones_like(x)])
+    # pybullet's matrices are column-major lists
+    inverse = np.linalg.inv(np.asarray(proj).reshape(4, 4).T @ np.asarray(view).reshape(4, 4).T)
+    world = inverse @ clip
+    return (world[:3] / world[3]).T
 
 
 class _Failure(Exception):

@@ -7,7 +7,8 @@ KB through its write API, so that the computables (``in-ContGeneric``,
 * every joint the world maps to a KB joint gets the simulated value, through
   :func:`homekb.kb.articulation.set_joint` (which moves the drawer's box, its
   front, handle and contents in the KB);
-* every movable object gets its simulated pose (``kb.set_pose``) when it moved
+* every movable object (or those asked for: the ones a step moved) gets its
+  simulated pose (``kb.set_pose``) when it moved
   more than ``POSITION_TOLERANCE`` or turned more than ``ANGLE_TOLERANCE``
   (objects in a drawer that opened are first carried by ``set_joint``, then put
   where the simulation has them);
@@ -20,6 +21,7 @@ The report says what changed, for an execution log.
 from __future__ import annotations
 
 import math
+from collections.abc import Iterable
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -60,8 +62,15 @@ def held_object(world: World) -> URIRef | None:
     return next((iri for iri, info in world.objects.items() if info.body == body), None)
 
 
-def read_back(world: World, refresh: bool = True) -> StateReport:
-    """Write joint values, object poses and the held object from the simulation to the KB."""
+def read_back(world: World, refresh: bool = True,
+              objects: Iterable[URIRef] | None = None) -> StateReport:
+    """Write joint values, object poses and the held object from the simulation to the KB.
+
+    ``objects`` limits the poses written to those objects (and the held one): what a
+    robot knows after a step without looking, the objects it moved. None writes
+    every object's pose (the simulation's whole state, as a final verification
+    reads it).
+    """
     kb = world.kb
     report = StateReport()
     with kb.transaction():
@@ -76,7 +85,11 @@ def read_back(world: World, refresh: bool = True) -> StateReport:
             if abs(value - old) > JOINT_TOLERANCE:
                 set_joint(kb, joint, value)
                 report.joints[local_name(str(joint))] = (old, value)
-        for iri in world.objects:
+        chosen = world.objects if objects is None else [
+            o for o in dict.fromkeys([*objects, *([] if held_object(world) is None
+                                                  else [held_object(world)])])
+            if o in world.objects]
+        for iri in chosen:
             pose = world.object_pose(iri)
             known = kb.pose(iri)
             if known is not None:

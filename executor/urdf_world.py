@@ -13,7 +13,8 @@ one-to-one assignment (``scipy.optimize.linear_sum_assignment``) is made per
 kind (prismatic drawers, hinged doors). Pairs farther apart than ``MATCH_GATE``
 stay unmatched; the :class:`MatchReport` lists both sides' leftovers (in the
 IAI kitchen: the dishwasher tray, which ``room.owl`` does not model, and the
-oven's knobs, which have no handle).
+oven's knobs, which have no handle). :func:`register_unmatched` tells the KB about
+the URDF's unmatched drawers (the tray), modelled as ``room.owl`` models drawers.
 """
 
 from __future__ import annotations
@@ -289,6 +290,102 @@ def _match(world: World, kb: KnowledgeBase, joints: dict[str, Articulation]) -> 
     return report
 
 
+def register_unmatched(kb: KnowledgeBase, world: World, report: MatchReport
+                       ) -> dict[URIRef, str]:
+    """Tell the KB about the URDF's drawers that its map lacks, so that plans can use them.
+
+    Each unmatched prismatic joint with a handle (in the IAI kitchen: the dishwasher's
+    tray, which ``room.owl`` does not model) becomes, in the map's namespace and the
+    way ``room.owl`` models its drawers: a ``Drawer`` named after the joint with the
+    box of the joint's link (closed; its local -x the way it slides out), a
+    ``Handle`` part at the grasp point, and a ``PrismaticJoint`` part (limits and
+    direction from the URDF) ``connectedTo-Rigidly`` both. The world's articulation
+    is then mapped to them like a matched one. Returns the new containers with
+    their joint names.
+    """
+    from rdflib import Literal
+    from rdflib.namespace import XSD
+
+    from homekb.kb.maps import environment_maps
+
+    matched = [URIRef(str(c)) for c in world.by_container]
+    namespace = (str(matched[0]).rsplit("#", 1)[0] + "#") if matched and "#" in str(
+        matched[0]) else str(KNOWROB)
+    maps = environment_maps(kb)
+    added: dict[URIRef, str] = {}
+
+    def number(value: float) -> Literal:
+        return Literal(float(value), datatype=XSD.double)
+
+    for name in report.unmatched_urdf:
+        art = world.articulations.get(name)
+        if art is None or art.kind != PRISMATIC or art.handle_local is None or \
+                art.container is not None:
+            continue
+        ref = LinkRef(art.body, art.joint)
+        info = p.getJointInfo(art.body, art.joint, physicsClientId=world.client)
+        link_pose = world.link_pose(ref)
+        axis = link_pose[:3, :3] @ np.asarray(info[13], dtype=float)
+        axis /= np.linalg.norm(axis)
+        out = np.array([axis[0], axis[1], 0.0])
+        if np.linalg.norm(out) < 0.5:
+            continue  # not a drawer that slides out sideways
+        out /= np.linalg.norm(out)
+        rotation = np.column_stack([-out, np.cross([0.0, 0.0, 1.0], -out), [0.0, 0.0, 1.0]])
+        low, high = (np.asarray(v) for v in p.getAABB(art.body, art.joint,
+                                                      physicsClientId=world.client))
+        corners = np.array([[x, y, z] for x in (low[0], high[0]) for y in (low[1], high[1])
+                            for z in (low[2], high[2])])
+        local = corners @ rotation
+        size = local.max(axis=0) - local.min(axis=0)
+        centre = rotation @ ((local.max(axis=0) + local.min(axis=0)) / 2)
+        base = name[: -len("_joint")] if name.endswith("_joint") else name
+        container = URIRef(namespace + base)
+        handle = URIRef(namespace + base + "_handle")
+        joint = URIRef(namespace + base + "_slider")
+        direction = URIRef(namespace + base + "_direction")
+        grasp = world.handle_world(art)
+        assert grasp is not None
+        with kb.transaction():
+            for iri, cls, dims, at in ((container, KNOWROB.Drawer, size, centre),
+                                       (handle, KNOWROB.Handle, (0.03, 0.10, 0.03), grasp)):
+                kb.tell(iri, RDF.type, cls)
+                for prop, value in zip((KNOWROB.depthOfObject, KNOWROB.widthOfObject,
+                                        KNOWROB.heightOfObject), dims, strict=True):
+                    kb.tell(iri, prop, number(value))
+                if maps:
+                    kb.tell(iri, KNOWROB.describedInMap, maps[0])
+                pose = np.eye(4)
+                pose[:3, :3], pose[:3, 3] = rotation, at
+                kb.set_pose(iri, pose)
+            kb.tell(joint, RDF.type, KNOWROB.PrismaticJoint)
+            kb.tell(joint, KNOWROB.minJointValue, number(art.limits[0]))
+            kb.tell(joint, KNOWROB.maxJointValue, number(art.limits[1]))
+            kb.tell(direction, RDF.type, KNOWROB.Vector)
+            for prop, value in zip((KNOWROB.vectorX, KNOWROB.vectorY, KNOWROB.vectorZ), axis,
+                                   strict=True):
+                kb.tell(direction, prop, number(value))
+            kb.tell(joint, KNOWROB.direction, direction)
+            for part in (handle, joint):
+                kb.tell(container, KNOWROB.properPhysicalParts, part)
+            for end in (handle, container):
+                kb.tell(joint, KNOWROB["connectedTo-Rigidly"], end)
+            kb.set_joint_value(joint, float(np.clip(world.joint_value(art), *art.limits)))
+        art.container, art.joint_iri, art.front, art.handle = container, joint, handle, handle
+        world.by_container.setdefault(container, []).append(art.name)
+        for part in (container, handle):
+            box = relations_of(kb).box(part)
+            if box is None:
+                continue
+            pose = np.eye(4)
+            pose[:3, :3], pose[:3, 3] = box.rotation, box.center
+            world.bodies[part] = ref
+            world.box_links[part] = (ref, np.linalg.inv(link_pose) @ pose,
+                                     tuple(float(v) for v in 2 * box.half))
+        added[container] = name
+    return added
+
+
 def _cost(kb_centre: np.ndarray, kb_handle: np.ndarray | None, link_centre: np.ndarray,
           grasp: np.ndarray | None) -> float:
     """Matching cost: handle to handle, plus half the box-centre distance (metres).
@@ -308,4 +405,4 @@ def iai_kitchen_paths(data: str | Path) -> tuple[Path, Path]:
     return folder / "kitchen.urdf", folder / "room.owl"
 
 
-__all__ = ["MatchReport", "iai_kitchen_paths", "load_urdf_world", "math"]
+__all__ = ["MatchReport", "iai_kitchen_paths", "load_urdf_world", "math", "register_unmatched"]

@@ -19,7 +19,8 @@ file, a KnowRob map with boxes):
   at its front and a revolute door link (its front and handle) turning about the
   joint's axis through the joint's pose, within its limits;
 * everyday objects are dynamic boxes (cylinders for cups, bottles, cartons) of
-  their KB size with a plausible mass (``OBJECT_DENSITY``, clipped).
+  their KB size with their KB mass (KnowRob's ``massOfObject``) or else a
+  plausible one (``OBJECT_DENSITY``, clipped).
 
 Furniture does not collide with furniture (units stand flush against each
 other); objects collide with everything; the robot collides with furniture and
@@ -346,6 +347,16 @@ def _is_cylinder(kb: KnowledgeBase, obj: URIRef) -> bool:
                for word in CYLINDER_WORDS)
 
 
+def kb_mass(kb: KnowledgeBase, obj: URIRef) -> float | None:
+    """The object's mass from the KB (KnowRob's ``massOfObject``, kg), if it has one."""
+    literal = kb.value(obj, KNOWROB.massOfObject)
+    try:
+        mass = float(literal)  # type: ignore[arg-type]
+    except (TypeError, ValueError):
+        return None
+    return mass if mass > 0 and math.isfinite(mass) else None
+
+
 def _closing_transform(kb: KnowledgeBase, opening, value: float) -> np.ndarray:  # noqa: ANN001
     """The map transform that takes the moving parts from ``value`` back to closed (0)."""
     if value == 0.0:
@@ -397,7 +408,7 @@ def build_from_kb(kb: KnowledgeBase, gui: bool = False, settle: bool = True) -> 
         if box is None:
             continue
         world.add_object(obj, tuple(2 * box.half), _box_pose(box),
-                         "cylinder" if _is_cylinder(kb, obj) else "box")
+                         "cylinder" if _is_cylinder(kb, obj) else "box", kb_mass(kb, obj))
     if settle:
         world.settle(max_steps=120)
     return world

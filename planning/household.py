@@ -18,11 +18,12 @@ domain and problem without a map.
 from __future__ import annotations
 
 import time
-from collections.abc import Mapping
+from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+from rdflib import URIRef
 from unified_planning.model import Problem
 
 from homekb.kb.namespaces import local_name
@@ -71,13 +72,15 @@ class HouseholdPlan:
 
 def plan_household(kb: KnowledgeBase, goal: Goal | str | Mapping[str, Any], *,
                    optimal: bool = False, timeout: float = 30.0, robot_at: Any = None,
-                   domain: str | Path = HOUSEHOLD_DOMAIN, anytime: bool = False
+                   domain: str | Path = HOUSEHOLD_DOMAIN,
+                   keep_closed: Iterable[URIRef] = (), anytime: bool = False
                    ) -> HouseholdPlan:
     """Plan ``goal`` (any form :func:`homekb.planning.goals.parse_goal` takes) in the
     KB's current state; see :func:`homekb.planning.problem.build_problem` for
-    ``robot_at`` and ``domain``, :func:`homekb.planning.solve.solve` for the rest."""
+    ``robot_at``, ``domain`` and ``keep_closed``, :func:`homekb.planning.solve.solve`
+    for the rest."""
     started = time.perf_counter()
-    hp = build_problem(kb, goal, robot_at=robot_at, domain=domain)
+    hp = build_problem(kb, goal, robot_at=robot_at, domain=domain, keep_closed=keep_closed)
     generation = time.perf_counter() - started
     reasons = diagnose(hp)
     if reasons:

@@ -173,14 +173,24 @@ def _horizontal(vector: np.ndarray) -> np.ndarray | None:
 
 
 def front_direction(kb: KnowledgeBase, obj: URIRef) -> np.ndarray | None:
-    """The outward normal of ``obj``'s front on the floor (unit x, y): its box's local -x;
-    for a box whose local -x is not horizontal (a map glitch: CCRL2's Drawer25 is turned
-    onto its side), the direction its drawer slides out, or towards its moving front."""
+    """The outward normal of ``obj``'s front on the floor (unit x, y): for a drawer, the
+    direction it slides out; else its box's local -x; for a box whose local -x is not
+    horizontal (a map glitch: CCRL2's Drawer25 is turned onto its side), the direction
+    its drawer slides out, or towards its moving front."""
     from homekb.kb.articulation import PRISMATIC, openings
 
     b = relations_of(kb).box(obj)
     if b is None:
         return None
+    rigid = KNOWROB["connectedTo-Rigidly"]
+    for opening in openings(kb, obj):
+        # a drawer slides out of its front, whatever its box says (room.owl's kitchen
+        # island drawers are boxes facing -x that slide out towards +x)
+        if opening.kind == PRISMATIC and opening.direction is not None and \
+                (opening.joint, rigid, obj) in kb.dataset:
+            normal = _horizontal(opening.direction)
+            if normal is not None:
+                return normal
     normal = _horizontal(b.rotation @ np.array([-1.0, 0.0, 0.0]))
     if normal is not None:
         return normal
@@ -197,14 +207,38 @@ def front_direction(kb: KnowledgeBase, obj: URIRef) -> np.ndarray | None:
     return None
 
 
+def _slid_out(kb: KnowledgeBase, obj: URIRef) -> np.ndarray:
+    """How far a drawer's box has slid out with its joint (zero for other furniture)."""
+    from homekb.kb.articulation import PRISMATIC, current_value, openings
+
+    rigid = KNOWROB["connectedTo-Rigidly"]
+    for opening in openings(kb, obj):
+        if opening.kind != PRISMATIC or (opening.joint, rigid, obj) not in kb.dataset:
+            continue  # not a drawer's own joint (a kitchen island's drawers)
+        travel = current_value(kb, opening.joint) - opening.limits[0]
+        if abs(travel) < 1e-9:
+            continue
+        direction = opening.direction
+        if direction is None:
+            b = relations_of(kb).box(obj)
+            if b is None:
+                continue
+            direction = b.rotation @ np.array([-1.0, 0.0, 0.0])
+        return travel * np.asarray(direction, dtype=float)
+    return np.zeros(3)
+
+
 def _front(kb: KnowledgeBase, obj: URIRef) -> tuple[np.ndarray, np.ndarray] | None:
-    """(front face centre on the floor, outward normal on the floor) of ``obj``'s box."""
+    """(front face centre on the floor, outward normal on the floor) of ``obj``'s box,
+    closed: an open drawer's box is where the joint slid it, its base place where the
+    closed front is (the robot stands there to pull it, and to push it back)."""
     b = relations_of(kb).box(obj)
     normal = front_direction(kb, obj)
     if b is None or normal is None:
         return None
+    centre = b.center - _slid_out(kb, obj)
     extent = max(float(np.dot((corner - b.center)[:2], normal)) for corner in b.corners)
-    return b.center[:2] + normal * extent, normal
+    return centre[:2] + normal * extent, normal
 
 
 def build_basemap(kb: KnowledgeBase, furnishings: Sequence[URIRef],

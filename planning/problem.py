@@ -13,9 +13,10 @@ PDDL reader and fills in a problem from the KB:
   DinnerPlate under FoodVessel, FoodVessel under item), so the PDDL types stay few
   and still group what the ontology groups;
 - **init**: ``(in o c)`` and ``(on o s)`` from the computables (innermost container
-  first; an object inside is not also "on"), ``(opened c)`` from joint values
-  (:func:`homekb.kb.articulation.container_is_open`), ``(openable c)`` for a
-  container with a joint that has a range and a front or handle to pull,
+  first; an object inside is not also "on"), ``(opened c)`` from the values of
+  the container's own joints (:func:`own_openings`: a kitchen island does not open
+  with one of its drawers), ``(openable c)`` for a container with such a joint
+  that has a range and a front or handle to pull (and is not stuck),
   ``(robot-at p)`` for the robot's place, ``(reachable f p)`` for each piece of
   furniture and its base place, ``(path a b)`` and ``(distance a b)`` (centimetres
   of the shortest collision-free path, :mod:`homekb.planning.navigation`),
@@ -55,7 +56,8 @@ from unified_planning.model import Fluent, Object, Problem
 from unified_planning.model.metrics import MinimizeActionCosts
 from unified_planning.shortcuts import FALSE, TRUE
 
-from homekb.kb.articulation import container_is_open, openings
+from homekb.kb.articulation import is_open as is_open_opening
+from homekb.kb.articulation import openings
 from homekb.kb.computables import IN, ON, relations_of, subclasses
 from homekb.kb.errors import InputError, UnknownTermError
 from homekb.kb.fit import (
@@ -556,9 +558,25 @@ class _FitCache:
         return FitAnswer(True, f"{name} fits {where}")
 
 
+def own_openings(kb: KnowledgeBase, container: URIRef) -> list[Any]:
+    """The container's openings through joints rigidly connected to the container itself
+    (a drawer's slider, a refrigerator's hinge), not those of its parts (the drawers of
+    a kitchen island, which :func:`homekb.kb.articulation.openings` also lists)."""
+    rigid = KNOWROB["connectedTo-Rigidly"]
+    return [o for o in openings(kb, container) if (o.joint, rigid, container) in kb.dataset]
+
+
+def is_opened(kb: KnowledgeBase, container: URIRef) -> bool:
+    """``(opened c)`` as the planner reads it: one of the container's own joints past
+    half its range; a container with no joint at all is open (a shelf), one with only
+    its parts' joints (a kitchen island with drawers) closed."""
+    own = own_openings(kb, container)
+    return any(is_open_opening(kb, o) for o in own) if own else not openings(kb, container)
+
+
 def _usable_opening(kb: KnowledgeBase, container: URIRef) -> tuple[bool, str]:
     """(openable, reason when not) for a container with joints."""
-    found = openings(kb, container)
+    found = own_openings(kb, container)
     reasons = []
     for opening in found:
         low, high = opening.limits
@@ -710,8 +728,8 @@ def build_problem(kb: KnowledgeBase, goal: Goal | str | Mapping[str, Any], *,
         fact(where[0], o[item], o[where[1]])
     for c in containers:
         fact("container", o[c])
-        has_joints = bool(openings(kb, c))
-        is_open = container_is_open(kb, c)
+        has_joints = bool(own_openings(kb, c))
+        is_open = is_opened(kb, c)
         hp.is_open[c] = is_open
         if has_joints:
             usable, why = _usable_opening(kb, c)
