@@ -38,6 +38,7 @@ class Verdict:
     verdict: str = NO_RULE
     suggestions: list[dict] = field(default_factory=list)
     message: str = ""
+    evidence: dict | None = None
 
 
 def wholes(kb: KnowledgeBase, part: URIRef) -> list[URIRef]:
@@ -65,6 +66,27 @@ def movable_objects(kb: KnowledgeBase) -> list[URIRef]:
             and any(t in everyday for t in kb.dataset.objects(obj, RDF.type))]
 
 
+def _judge_by_priors(kb: KnowledgeBase, obj: URIRef, verdict: Verdict,
+                     places: list[URIRef]) -> Verdict:
+    """No storage axiom covers the object: judge where it is by the placement priors
+    (co-occurrence, room and Housekeep train priors; :mod:`homekb.kb.placement_priors`).
+    ``correct`` stays correct; ``misplaced`` and ``implausible`` count as misplaced."""
+    name = local_name(str(obj))
+    if not places:
+        verdict.verdict = NO_RULE
+        verdict.message = f"no storage rule covers {name}, and it is in or on nothing known"
+        return verdict
+    from homekb.kb.placement_priors import judge_place
+
+    judgement = judge_place(kb, obj, places[0])
+    verdict.evidence = judgement.to_dict()
+    verdict.verdict = CORRECT if judgement.verdict == "correct" else MISPLACED
+    verdict.message = (f"no storage rule covers {name}; by the placement priors it is "
+                       f"{judgement.verdict} on or in {local_name(str(places[0]))} "
+                       f"(score {judgement.score:.2f})")
+    return verdict
+
+
 def _distance(kb: KnowledgeBase, a: URIRef, b: URIRef) -> float:
     pa, pb = kb.pose(a), kb.pose(b)
     if pa is None or pb is None:
@@ -86,9 +108,7 @@ def verify(kb: KnowledgeBase, obj: URIRef) -> Verdict:
     classes = storage_classes_for(kb, obj)
     verdict.belongs = [{"place": str(p), "reason": str(r)} for p, r in places]
     if not classes:
-        verdict.verdict = NO_RULE
-        verdict.message = f"no storage rule covers {local_name(str(obj))}"
-        return verdict
+        return _judge_by_priors(kb, obj, verdict, containers + supports)
     allowed = {p for p, _ in places}
     where = set(containers)
     for c in containers:

@@ -118,3 +118,27 @@ def test_unknown_object_names_close_matches(demo):
     with pytest.raises(UnknownTermError) as error:
         resolve(demo, "Cup68")
     assert "Cup67" in str(error.value)
+
+
+def test_objects_without_a_storage_axiom_are_judged_by_the_placement_priors(demo):
+    from rdflib import RDF, XSD, Literal
+
+    from homekb.kb.namespaces import HOMEKB
+
+    verdicts = {}
+    for place in ("CoffeeTable112", "Refrigerator20"):
+        laptop = KNOWROB[f"Laptop_{place}"]
+        demo.tell(laptop, RDF.type, HOMEKB.Laptop)
+        for prop, value in ((KNOWROB.depthOfObject, 0.25), (KNOWROB.widthOfObject, 0.35),
+                            (KNOWROB.heightOfObject, 0.02)):
+            demo.tell(laptop, prop, Literal(value, datatype=XSD.double))
+        box = relations_of(demo).box(KNOWROB[place])
+        z = box.top + 0.01 if place.startswith("Coffee") else box.center[2]
+        demo.set_pose(laptop, (box.center[0], box.center[1], z))
+        verdicts[place] = verify(demo, laptop)
+    on_table, in_fridge = verdicts["CoffeeTable112"], verdicts["Refrigerator20"]
+    assert {"relation": "on", "place": str(KNOWROB.CoffeeTable112)} in on_table.located
+    assert "placement priors" in on_table.message
+    assert in_fridge.evidence["verdict"] == "implausible"
+    assert in_fridge.verdict == MISPLACED
+    assert in_fridge.evidence["score"] < on_table.evidence["score"]
