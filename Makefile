@@ -46,6 +46,10 @@ test: setup
 bench: setup
 	$(BIN)/python bench/bench_kb.py
 	$(BIN)/python bench/bench_spatial.py
+	$(BIN)/python bench/bench_planning.py
+	$(BIN)/python bench/bench_policy.py
+	$(BIN)/python bench/bench_language.py
+	$(BIN)/python bench/search/run.py --homes 10 --pairs 12
 
 lint: setup
 	$(BIN)/ruff check .
