@@ -76,7 +76,9 @@ REACH = 0.55
 WORK_HEIGHT = 0.10
 #: Distances from the arm's base to a handle that a stance for opening or closing tries,
 #: the usual one first.
-STANCE_REACHES = (REACH, REACH - 0.15, REACH - 0.25)
+STANCE_REACHES = (REACH, REACH - 0.15, REACH - 0.25, REACH + 0.1)
+#: Sideways offsets of a stance from straight in front of a handle (metres), in order.
+STANCE_LATERALS = (0.0, 0.25, -0.25, 0.4, -0.4, 0.55, -0.55, 0.65, -0.65)
 #: Default share of a joint's range that ``open`` aims for.
 OPEN_FRACTION = 0.95
 #: Handle path resolution while opening (metres of handle travel per waypoint).
@@ -403,8 +405,9 @@ class Primitives:
 
         Straight in front first; then to either side, where the arm reaches
         diagonally (a drawer opening towards a nearby table, a tray behind an
-        open dishwasher door); then the same closer in (an open drawer whose front
-        stands near a table leaves little floor in front of it to close it from).
+        open dishwasher door, reached from beside the door); then the same closer in
+        (an open drawer whose front stands near a table leaves little floor in front
+        of it to close it from), then a little farther out.
         Checked by IK at the approach and along the path.
         """
         grid = self.grid()
@@ -414,8 +417,7 @@ class Primitives:
         track_grid = self._grid_without(art) if closing else grid
         need = FOOTPRINT_RADIUS + grid.resolution
         checks = sorted({0, len(points) // 3, (2 * len(points)) // 3, len(points) - 1})
-        for reach, lateral in ((r, side) for r in STANCE_REACHES
-                               for side in (0.0, 0.25, -0.25, 0.4, -0.4, 0.55, -0.55)):
+        for reach, lateral in ((r, side) for r in STANCE_REACHES for side in STANCE_LATERALS):
             x, y, yaw, lift = self._base_for(handle, front, lateral, reach)
             if grid.clearance_at(x, y) < need:
                 continue

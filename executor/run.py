@@ -80,6 +80,9 @@ from homekb.planning.household import HouseholdPlan, plan_household
 from homekb.planning.problem import BOOKKEEPING, COUNTED, HouseholdProblem
 
 STATUSES = ("success", "failed", "gave-up")
+#: The demo task (``make demo``): a cup from the counter into a drawer that must be opened
+#: and closed, and the milk from the kitchen table into the refrigerator.
+DEMO_GOAL = "(and (in Cup81 Drawer50) (in CowsMilk-Product101 Refrigerator20))"
 #: Tries of one action with the same arguments within a phase.
 MAX_ATTEMPTS = 4
 #: Replans within one phase.
@@ -273,6 +276,18 @@ def split_sequence(goal: str | Mapping[str, Any]) -> list[str | Mapping[str, Any
     return phases
 
 
+def check_goal(kb: KnowledgeBase, goal: str | Mapping[str, Any]) -> list[str | Mapping[str, Any]]:
+    """The phases of ``goal``, each parsed once against the KB so that bad input (an
+    unknown name, a malformed formula) is reported before any simulation starts."""
+    from homekb.planning.goals import parse_goal
+
+    phases = split_sequence(goal)
+    for phase in phases:
+        if not (isinstance(phase, str) and phase.strip().lower() == "tidy"):
+            parse_goal(kb, phase)
+    return phases
+
+
 def describe_step(action: str, args: Sequence[str]) -> str:
     """A step as one line with KB names (base places left out: the base finds its own
     stance), e.g. ``pick-up Cup81 CounterTop80``."""
@@ -404,7 +419,8 @@ class Executor:
             if answer.status not in ("solved", "solved-optimally"):
                 why = answer.message or answer.status
                 where = (f"after step {last_failure.number} ({last_failure.label}) failed: "
-                         f"{last_failure.message}; " if last_failure is not None else "")
+                         f"{last_failure.message}; " if last_failure is not None else
+                         f"planning before step {len(report.steps) + 1}: ")
                 raise _Stop("failed", f"phase {index}: {where}{why}", last_failure)
             formula = self._formulas.get(index)
             if not answer.result or not answer.result.plan or not answer.result.plan.actions:
@@ -586,9 +602,11 @@ class Executor:
                 float(np.linalg.norm(np.asarray(position) - believed[:3, 3])) <= SEEN_TOLERANCE:
             monitor.forget_not_seen(kb, obj)
             return None
-        support = sorted({*monitor.located(kb, obj, "in"), *monitor.located(kb, obj, "on")},
-                         key=str)
-        where = " and ".join(local_name(str(s)) for s in support) or "its last pose"
+        inside = sorted(monitor.located(kb, obj, "in"), key=str)
+        on = sorted(monitor.located(kb, obj, "on"), key=str)
+        support = inside + on
+        where = " and ".join([*(f"in {local_name(str(c))}" for c in inside),
+                              *(f"on {local_name(str(c))}" for c in on)]) or "at its last pose"
         started = time.perf_counter()
         try:
             if seen.success and position is not None:
@@ -612,6 +630,7 @@ class Executor:
         message = (f"{name} is not where the map said ({where}) and was not seen around the "
                    f"robot at ({self.robot.x:.2f}, {self.robot.y:.2f}); the KB records it as "
                    "not seen there")
+        step.message = message
         raise _Stop("failed", f"step {step.number} ({step.label}): {message}", step)
 
     def _places_near(self) -> list[tuple[URIRef, np.ndarray]]:
@@ -767,6 +786,6 @@ def _jsonable(data: Mapping[str, Any]) -> dict[str, Any]:
     return out
 
 
-__all__ = ["Executor", "IAI_KITCHEN", "PhaseRecord", "RunOptions", "RunReport", "STATUSES",
-           "StepRecord", "default_data_dir", "describe_step", "load_world", "place_robot",
-           "snapshot", "split_sequence", "world_maps", "write_png"]
+__all__ = ["DEMO_GOAL", "Executor", "IAI_KITCHEN", "PhaseRecord", "RunOptions", "RunReport",
+           "STATUSES", "StepRecord", "check_goal", "default_data_dir", "describe_step",
+           "load_world", "place_robot", "snapshot", "split_sequence", "world_maps", "write_png"]

@@ -80,6 +80,9 @@ def read_back(world: World, refresh: bool = True,
                 continue
             value = world.joint_value(articulation)
             low, high = articulation.limits
+            kb_low, kb_high = kb.joint_limits(joint)  # a URDF's pi/2 is a map's 1.57
+            low = low if kb_low is None else max(low, kb_low)
+            high = high if kb_high is None else min(high, kb_high)
             value = float(np.clip(value, low, high))
             old = current_value(kb, joint)
             if abs(value - old) > JOINT_TOLERANCE:

@@ -271,8 +271,12 @@ class World:
                                       rgbaColor=(0.2, 0.6, 0.9, 1), physicsClientId=self.client)
         pos, quat = to_pos_quat(pose)
         body = p.createMultiBody(mass, col, vis, pos, quat, physicsClientId=self.client)
+        # objects at rest sleep (Bullet skips them until something touches them): most of
+        # a home's objects rest all the time, and solving their contacts was most of a step
         p.changeDynamics(body, -1, lateralFriction=0.9, spinningFriction=0.002,
-                         rollingFriction=0.0005, physicsClientId=self.client)
+                         rollingFriction=0.0005,
+                         activationState=p.ACTIVATION_STATE_ENABLE_SLEEPING,
+                         physicsClientId=self.client)
         self.set_group(LinkRef(body), OBJECT_GROUP)
         info = ObjectInfo(iri, body, (d, w, h), shape, mass)
         self.objects[iri] = info

@@ -120,6 +120,7 @@ def run(args: argparse.Namespace) -> int:
     from homekb.executor.run import (
         Executor,
         RunOptions,
+        check_goal,
         load_world,
         place_robot,
         world_maps,
@@ -138,6 +139,7 @@ def run(args: argparse.Namespace) -> int:
     if args.world is not None and not args.maps:
         args.maps = world_maps(args.world, args.data)
     kb = open_kb(args)
+    check_goal(kb, args.goal)
     progress_stream = sys.stderr if args.json else sys.stdout
 
     def say(line: str) -> None:

@@ -1,0 +1,90 @@
+"""Bad input to a run: unreachable goals, objects the hand cannot take, unknown names.
+
+Each ends with a clear report naming the step (or the planning before it) and the
+reason, never a hang: what no retry can change is not retried.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from rdflib import RDF, Literal
+from rdflib.namespace import XSD
+
+from homekb.executor.faults import Faults
+from homekb.executor.run import Executor, RunOptions, load_world, place_robot
+from homekb.kb.errors import InputError, UnknownTermError
+from homekb.kb.maps import open_kb
+from homekb.kb.namespaces import KNOWROB
+
+
+def run(goal: str, at=(2.25, 2.85), prepare=None, **options):
+    kb = open_kb(["demo"])
+    if prepare is not None:
+        prepare(kb)
+    world, _ = load_world(kb)
+    robot = place_robot(world, at)
+    try:
+        return Executor(world, robot, RunOptions(**options)).run(goal)
+    finally:
+        robot.close()
+        world.close()
+
+
+def test_an_unreachable_goal_fails_before_the_first_step_with_the_reason():
+    def big_box(kb):  # a 45 cm toy box on the kitchen table: larger than the drawer
+        box = KNOWROB.Box_run_test
+        kb.tell(box, RDF.type, KNOWROB.Toy)
+        for prop in (KNOWROB.depthOfObject, KNOWROB.widthOfObject, KNOWROB.heightOfObject):
+            kb.tell(box, prop, Literal(0.45, datatype=XSD.double))
+        pose = np.eye(4)
+        pose[:3, 3] = (2.4, 1.0, 0.75 + 0.225)
+        kb.set_pose(box, pose)
+
+    report = run("(in Box_run_test Drawer50)", prepare=big_box)
+    assert report.status == "failed" and not report.verified and report.steps == []
+    assert "planning before step 1" in report.reason
+    assert "Box_run_test" in report.reason and "Drawer50" in report.reason
+
+
+def test_an_object_too_heavy_to_lift_stops_at_its_pick():
+    def heavy(kb):
+        kb.tell(KNOWROB.Cup81, KNOWROB.massOfObject, Literal(12.0, datatype=XSD.double))
+
+    report = run("(on Cup81 KitchenTable100)", prepare=heavy)
+    assert report.status == "failed"
+    assert report.failed_step["label"] == "pick-up Cup81 CounterTop80"
+    assert "weighs 12.0 kg" in report.reason and "at most 3.0 kg" in report.reason
+    assert len([s for s in report.steps if s.action == "pick-up"]) == 1
+
+
+def test_an_object_too_large_to_grasp_stops_at_its_pick():
+    report = run("(on DinnerPlate102 CounterTop80)", at=(1.5, 1.5))
+    assert report.status == "failed"
+    assert report.failed_step["label"] == "pick-up DinnerPlate102 KitchenTable100"
+    assert "DinnerPlate102 is 0.25 m across at its narrowest" in report.reason
+    assert "the hand opens 0.10 m" in report.reason
+
+
+def test_unknown_names_and_malformed_goals_are_input_errors():
+    with pytest.raises(UnknownTermError, match="Cup999"):
+        run("(in Cup999 Drawer50)")
+    with pytest.raises(InputError, match="unbalanced"):
+        run("(then (in Cup81 Drawer50)")
+
+
+def test_unknown_fault_targets_are_input_errors():
+    kb = open_kb(["demo"])
+    world, _ = load_world(kb)
+    robot = place_robot(world)
+    try:
+        for faults, words in ((Faults(stuck=["Drawer999"]), "Drawer999"),
+                              (Faults(stuck=["CounterTop80"]), "no joint"),
+                              (Faults(moved=[("Drawer50", (1.0, 1.0, 1.0))]), "no movable")):
+            with pytest.raises(InputError, match=words):
+                Executor(world, robot, faults=faults).run("(in Cup81 Drawer50)")
+        with pytest.raises(InputError, match="probability"):
+            Faults(fail_grasp=1.5)
+    finally:
+        robot.close()
+        world.close()
