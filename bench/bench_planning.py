@@ -41,6 +41,8 @@ KINDS = (("Cup", [0.08, 0.08, 0.10]), ("DinnerPlate", [0.25, 0.25, 0.02]),
          ("Saucer", [0.15, 0.15, 0.02]), ("DinnerFork", [0.20, 0.03, 0.02]),
          ("CowsMilk-Product", [0.07, 0.07, 0.20]), ("Butter", [0.10, 0.06, 0.04]))
 UNIT = 0.6  # width of a base unit
+#: Generation and solve are timed this many times; the table gives the fastest.
+REPEATS = 3
 #: The time budget of the anytime (plan-improving) run.
 ANYTIME_SECONDS = 10.0
 
@@ -168,11 +170,15 @@ def run_home(objects: int) -> dict:
 
     containers = containers_for(objects)
     kb = open_home(objects, containers)
-    started = time.perf_counter()
-    hp = build_problem(kb, "tidy")
-    generation = time.perf_counter() - started
+    generations, results = [], []
+    for _ in range(REPEATS):  # best of REPEATS: the machine is shared
+        started = time.perf_counter()
+        hp = build_problem(kb, "tidy")
+        generations.append(time.perf_counter() - started)
+        results.append(solve(hp.problem, timeout=120))
+    generation = min(generations)
+    result = min(results, key=lambda r: r.seconds)
     misplaced = len(hp.goal.targets)
-    result = solve(hp.problem, timeout=120)
     improved = solve(hp.problem, anytime=True, timeout=ANYTIME_SECONDS)
     baseline = one_at_a_time(hp)
     return {"objects": objects, "containers": containers, "misplaced": misplaced,
@@ -195,6 +201,10 @@ def run_recycle() -> dict:
             "length": len(result.steps), "optimal": optimal}
 
 
+def _number(value: float | None) -> str:
+    return "" if value is None else f"{value:g}"
+
+
 def _anytime(row: dict) -> str:
     result = row["anytime"]
     if not result.solved:
@@ -203,16 +213,24 @@ def _anytime(row: dict) -> str:
 
 
 def growth(rows: list[dict], key) -> str:
-    """The exponent k of time ~ n^k between the smallest and largest home."""
-    first, last = rows[0], rows[-1]
-    a, b = key(first), key(last)
-    if a <= 0 or b <= 0:
-        return "n/a"
-    return f"{math.log(b / a) / math.log(last['objects'] / first['objects']):.2f}"
+    """The exponent k of time ~ n^k between consecutive homes, and over the whole range."""
+    def k(a: dict, b: dict) -> str:
+        ta, tb = key(a), key(b)
+        if ta <= 0 or tb <= 0:
+            return "n/a"
+        return f"{math.log(tb / ta) / math.log(b['objects'] / a['objects']):.2f}"
+
+    steps = ", ".join(f"{a['objects']}->{b['objects']}: {k(a, b)}"
+                      for a, b in zip(rows, rows[1:], strict=False))
+    return f"{k(rows[0], rows[-1])} overall ({steps})"
 
 
 def main() -> None:
+    import os
+
     import homekb.planning.solve  # noqa: F401  (imports unified-planning before timing)
+
+    load = " / ".join(f"{v:.1f}" for v in os.getloadavg())
 
     rows = []
     for n in SIZES:
@@ -247,18 +265,19 @@ def main() -> None:
             f"| {row['objects']} | {row['containers']} | {row['generation']:.2f} | "
             f"{row['solve']:.2f} | {total:.2f} | {mark} | {row['length']} | "
             f"{row['cost']:g} | {b.get('seconds', float('nan')):.2f} | {b.get('length', '')} | "
-            f"{b.get('cost', '')} | {ratio} | {_anytime(row)} |")
+            f"{_number(b.get('cost'))} | {ratio} | {_anytime(row)} |")
     opt = recycle["optimal"]
     body = "\n".join([
         machine_line().rstrip(".") + f", unified-planning {unified_planning.__version__}, "
-        "up-fast-downward 0.5.2.",
+        f"up-fast-downward 0.5.2; load average {load} when the run started.",
         "",
         "Command: `python bench/bench_planning.py` (`make bench`). Tidy-up on generated "
         "kitchens (base units with doors along two walls: cupboards, drawers, a dishwasher, "
         "a refrigerator; the misplaced objects on tables in the middle). 'generation' is "
         "`build_problem(kb, 'tidy')` (storage places, fit facts, base places and path "
         "distances, the unified-planning problem); 'solve' is Fast Downward lama-first "
-        "through unified-planning plus the plan validator. 'one at a time' solves the same "
+        "through unified-planning plus the plan validator; both the fastest of "
+        f"{REPEATS} runs. 'one at a time' solves the same "
         "problem object by object, each from the previous plan's final state (the "
         "concatenated plan is validated against the whole tidy problem). 'anytime' is the "
         "same problem with `solve(..., anytime=True, timeout=10)`: Fast Downward's "
@@ -267,10 +286,18 @@ def main() -> None:
         "",
         *table,
         "",
-        f"Growth from {rows[0]['objects']} to {rows[-1]['objects']} objects (time ~ n^k): "
-        f"generation k = {growth(rows, lambda r: r['generation'])}, solve k = "
-        f"{growth(rows, lambda r: r['solve'])}, one at a time k = "
-        f"{growth(rows, lambda r: r['baseline'].get('seconds', 0))}.",
+        f"How time grows with the number of objects n (time ~ n^k): generation k = "
+        f"{growth(rows, lambda r: r['generation'])}; solve k = "
+        f"{growth(rows, lambda r: r['solve'])}; one at a time k = "
+        f"{growth(rows, lambda r: r['baseline'].get('seconds', 0))}. Generation is "
+        "dominated by fixed costs (storage-place queries per kind of object, the base map); "
+        "the joint solve is mostly fixed costs up to 20 objects and grows faster than "
+        "linearly beyond (Fast Downward's search: each state has a navigate per base place and a place-on per "
+        "surface); one at a time pays a whole translation of the home per object, so its "
+        "time grows with n times the problem size. lama-first ignores costs (it searches "
+        "for short plans), which is why its plans cost about as much as the greedy "
+        "one-at-a-time ones; the anytime search, which minds costs, cuts that by a fifth "
+        "to a half within 10 s where it gets past its first plan (not at 80 objects).",
         "",
         f"Seed recycle problem (4 bottles, 3 cans, 3 pouches, 4 regions, 2 bins): "
         f"{recycle['status']}, {recycle['length']} steps, read {recycle['read']:.2f} s, "
