@@ -292,12 +292,12 @@ def main() -> None:
         f"{growth(rows, lambda r: r['baseline'].get('seconds', 0))}. Generation is "
         "dominated by fixed costs (storage-place queries per kind of object, the base map); "
         "the joint solve is mostly fixed costs up to 20 objects and grows faster than "
-        "linearly beyond (Fast Downward's search: each state has a navigate per base place and a place-on per "
-        "surface); one at a time pays a whole translation of the home per object, so its "
-        "time grows with n times the problem size. lama-first ignores costs (it searches "
-        "for short plans), which is why its plans cost about as much as the greedy "
-        "one-at-a-time ones; the anytime search, which minds costs, cuts that by a fifth "
-        "to a half within 10 s where it gets past its first plan (not at 80 objects).",
+        "linearly beyond (Fast Downward's search: each state has a navigate per base place "
+        "and a place-on per surface); one at a time pays a whole translation of the home per "
+        "object, so its time grows with n times the problem size. lama-first ignores costs "
+        "(it searches for short plans), which is why its plans cost about as much as the "
+        "greedy one-at-a-time ones; the anytime search, which minds costs, cuts that by a "
+        "fifth to a half within 10 s where it gets past its first plan (not at 80 objects).",
         "",
         f"Seed recycle problem (4 bottles, 3 cans, 3 pouches, 4 regions, 2 bins): "
         f"{recycle['status']}, {recycle['length']} steps, read {recycle['read']:.2f} s, "
