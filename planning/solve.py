@@ -299,6 +299,26 @@ def _planner_children() -> list[int]:
     return found
 
 
+def _reap_planners(patience: float = 2.0) -> None:
+    """Kill (with their process groups) and wait for every planner child, until none is
+    left: reaping the Fast Downward driver hands us its search process, which the next
+    round collects."""
+    deadline = time.monotonic() + patience
+    while True:
+        found = _planner_children()
+        if not found:
+            return
+        for pid in found:
+            with contextlib.suppress(OSError):
+                os.killpg(os.getpgid(pid), signal.SIGKILL)
+            with contextlib.suppress(OSError):
+                os.kill(pid, signal.SIGKILL)
+            with contextlib.suppress(ChildProcessError, OSError):
+                os.waitpid(pid, 0)
+        if time.monotonic() > deadline:
+            return
+
+
 @contextlib.contextmanager
 def _no_process_left_behind() -> Iterator[None]:
     """While planning, adopt the planner's orphans; afterwards kill and reap every
@@ -321,11 +341,7 @@ def _no_process_left_behind() -> Iterator[None]:
             _reaper_users -= 1
             last = _reaper_users == 0
         if sys.platform.startswith("linux"):
-            for pid in _planner_children():
-                with contextlib.suppress(OSError):
-                    os.kill(pid, signal.SIGKILL)
-                with contextlib.suppress(ChildProcessError, OSError):
-                    os.waitpid(pid, 0)
+            _reap_planners()
         if last:
             with _reaper_lock:
                 if _reaper_users == 0:

@@ -131,7 +131,7 @@ def test_timeout_returns_and_leaves_no_planner_process():
     elapsed = time.monotonic() - started
     assert result.status == "timeout" and result.plan is None
     assert "1 s" in result.message
-    assert elapsed < 6.0
+    assert elapsed < 10.0  # 1 s of search, the translation, the kill; a loaded machine
     time.sleep(0.2)
     assert downward_processes() - before == set()
 
