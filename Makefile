@@ -31,14 +31,13 @@ $(STAMP): pyproject.toml
 	$(BIN)/python -m pip install -q -e '.[dev]'
 	@touch $(STAMP)
 
-# Until plan execution exists, the demo runs the pipeline as far as it goes:
-# load the demo home, answer KnowRob's seed queries, check it with HermiT.
+# The demo: one of KnowRob's seed queries on the demo home, then plan-and-execute of the
+# demo task on the simulated robot (Cup81 from the counter into Drawer50, which must be
+# opened and closed; the milk from the kitchen table into the refrigerator): each step
+# as it runs, then the goal checked against the simulated state.
 demo: setup
-	$(BIN)/homekb info --map demo
 	$(BIN)/homekb query --map demo --prolog "rdf_has(knowrob:'Drawer13', knowrob:openingTrajectory, T), findall(P, rdf_has(T, knowrob:pointOnTrajectory, P), Points)"
-	$(BIN)/homekb query --map demo --prolog "object_dimensions(knowrob:'Drawer13', Depth, Width, Height)"
-	$(BIN)/homekb query --map demo --sparql "SELECT ?part WHERE { knowrob:Drawer13 knowrob:properPhysicalParts ?part }"
-	$(BIN)/homekb check --map demo
+	$(BIN)/homekb run "(and (in Cup81 Drawer50) (in CowsMilk-Product101 Refrigerator20))" --map demo
 
 test: setup
 	$(BIN)/python -m pytest -q
@@ -48,6 +47,7 @@ bench: setup
 	$(BIN)/python bench/bench_spatial.py
 	$(BIN)/python bench/bench_planning.py
 	$(BIN)/python bench/bench_policy.py
+	$(BIN)/python bench/bench_run.py
 	$(BIN)/python bench/bench_language.py
 	$(BIN)/python bench/search/run.py --homes 10 --pairs 12
 

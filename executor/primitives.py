@@ -20,7 +20,9 @@ primitive always returns.
   pulls it.
 * ``pick``: a base pose from which the object is reachable, a top-down grasp
   whose finger yaw leaves the fingers free of neighbours (tried in pi/4 steps,
-  MISSION.md section 5), close, attach on contact, lift.
+  MISSION.md section 5), the hand brought above the object from the robot's side
+  (another stance when the arm is stopped on the way), close, attach on contact,
+  lift.
 * ``place_in`` / ``place_on``: a free spot on the container's floor (open to
   the hand from above) or on the surface, put down, release, settle.
 * ``detect``: a camera on the robot's mast looks at where the object should be;
@@ -81,6 +83,11 @@ STANCE_REACHES = (REACH, REACH - 0.15, REACH - 0.25, REACH + 0.1)
 STANCE_LATERALS = (0.0, 0.25, -0.25, 0.4, -0.4, 0.55, -0.55, 0.65, -0.65)
 #: Default share of a joint's range that ``open`` aims for.
 OPEN_FRACTION = 0.95
+#: While pulling or pushing a drawer's handle, the arm gets this many physics steps per
+#: waypoint at most and moves on when within this many radians of it: a nearly steady
+#: pull (a stop at every waypoint jerked the drawer, and a fork in Drawer50 slid 2 cm in
+#: one open-close cycle; now under 1 cm). Doors keep the hand close to the handle's arc.
+PULL_STEPS, PULL_TOLERANCE = 12, 0.02
 #: Handle path resolution while opening (metres of handle travel per waypoint).
 PATH_STEP = 0.01
 #: Farther than this from a manipulation pose, a primitive asks to navigate first.
@@ -92,6 +99,10 @@ TURN_CLEARANCE = 0.45
 INSIDE_RAY_START = 2 * PANEL
 #: The mast camera: vertical field of view (degrees), near and far planes (metres).
 CAMERA_FOV, CAMERA_NEAR, CAMERA_FAR = 70.0, 0.05, 8.0
+#: A pick's hand first stops this far (metres) short of the point above the object.
+APPROACH_SHORT = 0.2
+#: Stances a pick tries when the arm is stopped on its way to the object.
+PICK_STANCES = 3
 #: Clearance of the fingers from neighbours that a grasp yaw needs (metres).
 FINGER_CLEARANCE = 0.005
 
@@ -544,7 +555,10 @@ class Primitives:
             if solution is None:
                 stalled = -2
                 break
-            robot.drive_joints(solution, max_steps=24, tolerance=0.004)
+            if art.kind == PRISMATIC:
+                robot.drive_joints(solution, max_steps=PULL_STEPS, tolerance=PULL_TOLERANCE)
+            else:  # an arc: the hand keeps close to the handle's circle
+                robot.drive_joints(solution, max_steps=24, tolerance=0.004)
             if np.linalg.norm(robot.hand_pose()[:3, 3] - target[:3, 3]) > 0.05:
                 stalled += 1
                 if stalled > 5:
@@ -590,16 +604,19 @@ class Primitives:
             grasp[:3, :3], grasp[:3, 3] = rotation, (pose[0, 3], pose[1, 3], grasp_z)
             pre = grasp.copy()
             pre[2, 3] = top + 0.12
-            ok, message = self._reach_from_base(pre, grasp, obj)
-            if not ok:
-                return False, f"cannot reach {name}: {message}", {}
-            robot.set_fingers(min(2 * FINGER_TRAVEL, self._width_along(info, yaw) + 0.03),
-                              steps=30)
-            ok, message = robot.move_hand(pre)
-            if ok:
-                ok, message = robot.move_hand_linear(grasp)
-            if not ok:
+            for stance in range(PICK_STANCES):  # an arm blocked on the way: another stance
+                ok, message = self._reach_from_base(pre, grasp, obj, skip=stance)
+                if not ok:
+                    return False, f"cannot reach {name}: {message}", {}
+                robot.set_fingers(min(2 * FINGER_TRAVEL, self._width_along(info, yaw) + 0.03),
+                                  steps=30)
+                ok, message = self._approach_over(pre)
+                if ok:
+                    ok, message = robot.move_hand_linear(grasp)
+                if ok:
+                    break
                 robot.tuck()
+            if not ok:
                 return False, f"approach to {name} failed: {message}", {}
             if not robot.close_on(info.body):
                 robot.release()
@@ -618,6 +635,29 @@ class Primitives:
             return True, f"picked {name} (finger yaw {math.degrees(yaw):.0f} deg)", {
                 "yaw": yaw}
         return self._run("pick", (obj,), body)
+
+    def _approach_over(self, pre: np.ndarray) -> tuple[bool, str]:
+        """Bring the hand to ``pre`` (above an object) through a point short of it, on the
+        robot's side: the arm's swing from its folded pose stays in front of the furniture,
+        clear of a wall cupboard hanging over the counter, and the last stretch is a
+        straight line in."""
+        robot = self.robot
+        toward = pre[:3, 3] - np.array([robot.x, robot.y, pre[2, 3]])
+        toward[2] = 0.0
+        if np.linalg.norm(toward) > 1e-6:
+            short = pre.copy()
+            short[:3, 3] -= APPROACH_SHORT * toward / np.linalg.norm(toward)
+            # only when the straight stretch is clear (not through a drawer's front)
+            lifts = (-0.03, 0.0, 0.08)
+            rays = p.rayTestBatch([(short[:3, 3] + (0, 0, dz)).tolist() for dz in lifts],
+                                  [(pre[:3, 3] + (0, 0, dz)).tolist() for dz in lifts],
+                                  collisionFilterMask=FURNITURE_GROUP,
+                                  physicsClientId=self.world.client)
+            if all(hit[0] < 0 for hit in rays):
+                ok, _ = robot.move_hand(short)
+                if ok:
+                    return robot.move_hand_linear(pre)
+        return robot.move_hand(pre)
 
     def _width_along(self, info, yaw: float) -> float:  # noqa: ANN001
         pose = self.world.object_pose(info.iri)
@@ -686,8 +726,9 @@ class Primitives:
         return sorted({body for body, _ in found})
 
     def _reach_from_base(self, pre: np.ndarray, grasp: np.ndarray,
-                         about: URIRef | None = None) -> tuple[bool, str]:
-        """Drive to a base pose from which both hand poses are within reach."""
+                         about: URIRef | None = None, skip: int = 0) -> tuple[bool, str]:
+        """Drive to a base pose from which both hand poses are within reach (the first
+        one found, or with ``skip`` the one after ``skip`` others)."""
         robot = self.robot
         grid = self.grid()
         target = grasp[:3, 3]
@@ -707,12 +748,14 @@ class Primitives:
                 if robot.ik(grasp, arm_base=arm_base) is None:
                     continue
                 candidates.append((x, y, yaw))
+                if len(candidates) > skip:
+                    break
+            if len(candidates) > skip:
                 break
-            if candidates:
-                break
-        if not candidates:
-            return False, "no free base pose within reach"
-        x, y, yaw = candidates[0]
+        if len(candidates) <= skip:
+            return False, ("no free base pose within reach" if not candidates else
+                           f"no other free base pose within reach (tried {len(candidates)})")
+        x, y, yaw = candidates[skip]
         if robot.grasp is None:
             robot.tuck()
         else:

@@ -13,10 +13,11 @@ PDDL reader and fills in a problem from the KB:
   DinnerPlate under FoodVessel, FoodVessel under item), so the PDDL types stay few
   and still group what the ontology groups;
 - **init**: ``(in o c)`` and ``(on o s)`` from the computables (innermost container
-  first; an object inside is not also "on"), ``(opened c)`` from the values of
-  the container's own joints (:func:`own_openings`: a kitchen island does not open
-  with one of its drawers), ``(openable c)`` for a container with such a joint
-  that has a range and a front or handle to pull (and is not stuck),
+  first; an object inside is not also "on"), ``(opened c)`` when one of the
+  container's own joints is not closed (:func:`is_opened`, :func:`own_openings`: a
+  kitchen island does not open with one of its drawers), ``(openable c)`` for a
+  container with such a joint that has a range and a front or handle to pull (and
+  is not stuck),
   ``(robot-at p)`` for the robot's place, ``(reachable f p)`` for each piece of
   furniture and its base place, ``(path a b)`` and ``(distance a b)`` (centimetres
   of the shortest collision-free path, :mod:`homekb.planning.navigation`),
@@ -56,8 +57,7 @@ from unified_planning.model import Fluent, Object, Problem
 from unified_planning.model.metrics import MinimizeActionCosts
 from unified_planning.shortcuts import FALSE, TRUE
 
-from homekb.kb.articulation import is_open as is_open_opening
-from homekb.kb.articulation import openings
+from homekb.kb.articulation import current_value, openings
 from homekb.kb.computables import IN, ON, relations_of, subclasses
 from homekb.kb.errors import InputError, UnknownTermError
 from homekb.kb.fit import (
@@ -82,6 +82,9 @@ HOUSEHOLD_DOMAIN = DOMAINS_DIR / "household.pddl"
 #: Centimetres of driving per metre.
 COST_PER_METRE = 100
 COUNTED = "-counted"
+#: A joint past this share of its range from its closed end leaves its container open
+#: (ajar), for the planner and for checking a plan's effects.
+AJAR_SHARE = 0.05
 #: ``(joint homekb:stuck true)``: the executor found the joint does not move (a stuck
 #: drawer); a container that opens only through stuck joints is not ``openable``.
 STUCK = HOMEKB.stuck
@@ -567,11 +570,18 @@ def own_openings(kb: KnowledgeBase, container: URIRef) -> list[Any]:
 
 
 def is_opened(kb: KnowledgeBase, container: URIRef) -> bool:
-    """``(opened c)`` as the planner reads it: one of the container's own joints past
-    half its range; a container with no joint at all is open (a shelf), one with only
-    its parts' joints (a kitchen island with drawers) closed."""
+    """``(opened c)`` as the planner reads it: one of the container's own joints is not
+    closed (past ``AJAR_SHARE`` of its range: a door left ajar must be closed to leave it
+    closed); a container with no joint at all is open (a shelf), one with only its
+    parts' joints (a kitchen island with drawers) closed."""
     own = own_openings(kb, container)
-    return any(is_open_opening(kb, o) for o in own) if own else not openings(kb, container)
+    if not own:
+        return not openings(kb, container)
+    for opening in own:
+        low, high = opening.limits
+        if high > low and current_value(kb, opening.joint) > low + AJAR_SHARE * (high - low):
+            return True
+    return False
 
 
 def _usable_opening(kb: KnowledgeBase, container: URIRef) -> tuple[bool, str]:

@@ -70,9 +70,8 @@ def test_each_drawer_opens_to_80_percent_and_closes(kitchen):
     assert failures == []
 
 
-@pytest.mark.xfail(reason="known gap: the door opens (>= 80%), but the open door covers the floor "
-                   "in front of the tray and no base stance reaches its handle yet", strict=False)
 def test_dishwasher_door_opens_and_its_tray_pulls_out(kitchen):
+    # the open door covers the floor in front of the tray: the stance is beside the door
     _, world, _, prims = kitchen
     dishwasher = KNOWROB.drawer_sinkblock_dishwasher
     door = world.articulation_of(dishwasher)
@@ -85,9 +84,8 @@ def test_dishwasher_door_opens_and_its_tray_pulls_out(kitchen):
     assert world.joint_value(tray) >= 0.8 * tray.limits[1]
 
 
-@pytest.mark.xfail(reason="known gap: the island drawer opens, but place_in finds no free spot "
-                   "(the URDF drawer's floor is not where room.owl's box says)", strict=False)
 def test_an_object_put_into_a_drawer_is_inside_it(kitchen):
+    # place_in looks for the drawer's floor from under the counter top that covers it
     kb, world, _, prims = kitchen
     drawer = KNOWROB.drawer_island_left_upper
     cup = KNOWROB.Cup_executor_test

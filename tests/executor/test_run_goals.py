@@ -116,3 +116,16 @@ def test_png_files_are_valid(tmp_path):
     data = path.read_bytes()
     assert data[:8] == b"\x89PNG\r\n\x1a\n" and data[12:16] == b"IHDR"
     assert int.from_bytes(data[16:20], "big") == 6 and int.from_bytes(data[20:24], "big") == 4
+
+
+def test_a_door_left_ajar_is_open_for_the_planner_and_gets_closed():
+    from homekb.kb.articulation import set_joint
+    from homekb.planning.problem import is_opened
+
+    kb = open_kb(["demo"])
+    set_joint(kb, KNOWROB.Hinge22, 0.6)  # the refrigerator door, 38 % open
+    assert is_opened(kb, KNOWROB.Refrigerator20)
+    answer = plan_household(kb, "(closed Refrigerator20)")
+    assert [s["action"] for s in answer.steps][-1] == "close"
+    set_joint(kb, KNOWROB.Hinge22, 0.05)  # within 5 % of closed
+    assert not is_opened(kb, KNOWROB.Refrigerator20)
