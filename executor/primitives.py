@@ -88,6 +88,11 @@ OPEN_FRACTION = 0.95
 #: pull (a stop at every waypoint jerked the drawer, and a fork in Drawer50 slid 2 cm in
 #: one open-close cycle; now under 1 cm). Doors keep the hand close to the handle's arc.
 PULL_STEPS, PULL_TOLERANCE = 12, 0.02
+#: Closing a door whose handle the hand would have to reach from below (the approach
+#: pointing up more than this), the hand takes the door's edge, this far in from it.
+EDGE_GRASP_UPWARD, EDGE_INSET = 0.5, 0.015
+#: Pushing a door shut, the hand presses this share of the way from the hinge to its edge.
+PUSH_AT = 0.7
 #: Handle path resolution while opening (metres of handle travel per waypoint).
 PATH_STEP = 0.01
 #: Farther than this from a manipulation pose, a primitive asks to navigate first.
@@ -285,11 +290,12 @@ class Primitives:
         axis = link[:3, :3] @ np.asarray(info[13], dtype=float)
         return axis / np.linalg.norm(axis), link[:3, 3]
 
-    def _handle_path(self, art: Articulation, q0: float, q1: float
-                     ) -> tuple[list[np.ndarray], list[float]]:
-        """Handle positions from q0 to q1 and the joint value at each (joint model)."""
+    def _handle_path(self, art: Articulation, q0: float, q1: float,
+                     start: np.ndarray | None = None) -> tuple[list[np.ndarray], list[float]]:
+        """Positions of the handle (or of the grasped point ``start``) from q0 to q1 and
+        the joint value at each (joint model)."""
         axis, pivot = self._joint_frame(art)
-        h0 = self.world.handle_world(art)
+        h0 = self.world.handle_world(art) if start is None else start
         assert h0 is not None
         if art.kind == PRISMATIC:
             travel = abs(q1 - q0)
@@ -455,6 +461,32 @@ class Primitives:
                 return lateral, backup, reach
         return None
 
+    def _door_edge(self, art: Articulation) -> tuple[np.ndarray, np.ndarray, np.ndarray] | None:
+        """A grasp on a door's free edge: the point (just inside the edge farthest from
+        the hinge, level with the handle along the hinge), the approach (towards the
+        hinge) and the finger axis (across the door's thickness). From the door link's
+        simulated bounds, which hug a door let down flat (a map's door box may be a
+        copy of another's: room.owl's three doors share one pose)."""
+        axis, pivot = self._joint_frame(art)
+        handle = self.world.handle_world(art)
+        if handle is None:
+            return None
+        radial = handle - pivot
+        along = float(radial @ axis)
+        radial = radial - along * axis
+        if np.linalg.norm(radial) < 1e-6:
+            return None
+        radial /= np.linalg.norm(radial)
+        tangent = np.cross(axis, radial)
+        low, high = self.world.aabb(LinkRef(art.body, art.joint))
+        corners = np.array([[x, y, z] for x in (low[0], high[0]) for y in (low[1], high[1])
+                            for z in (low[2], high[2])]) - pivot
+        reach = float((corners @ radial).max())
+        across = corners @ tangent
+        point = (pivot + radial * max(reach - EDGE_INSET, 0.0) + axis * along
+                 + tangent * float(across.min() + across.max()) / 2)
+        return point, -radial, tangent
+
     def _grid_without(self, art: Articulation) -> Grid:
         """The occupancy grid without the articulation's moving link (rays pass it by)."""
         ref = LinkRef(art.body, art.joint)
@@ -504,6 +536,14 @@ class Primitives:
         link_pose = world.link_pose(LinkRef(art.body, art.joint))
         bar = link_pose[:3, :3] @ art.bar_local
         rotation = gripper_rotation(approach, np.cross(approach, bar))
+        edge = None
+        if art.kind == HINGED and goal < q0 and approach[2] > EDGE_GRASP_UPWARD:
+            # a door let down (a dishwasher's, an oven's): its handle faces the floor, to be
+            # reached only from below; the hand takes the door's free edge instead
+            edge = self._door_edge(art)
+        if edge is not None:
+            handle, approach, fingers = edge
+            rotation = gripper_rotation(approach, fingers)
         grasp_pose = np.eye(4)
         grasp_pose[:3, :3], grasp_pose[:3, 3] = rotation, handle
         pre = grasp_pose.copy()
@@ -513,7 +553,9 @@ class Primitives:
         if path is not None:
             used = "recorded opening trajectory"
         else:
-            path = self._handle_path(art, q0, goal)
+            path = self._handle_path(art, q0, goal, start=handle if edge is not None else None)
+            if edge is not None:
+                used = "hinge arc, holding the door's edge"
         points, values = path
         stance = self._stance(art, front, handle, pre, points, values, q0, rotation)
         if stance is None:  # no checked stance: straight in front, and see how far it gets
@@ -538,33 +580,8 @@ class Primitives:
             return False, f"the fingers did not close on the handle of {name}", {}
         robot.attach(art.body, art.joint)
         tcp_offset = robot.hand_pose()[:3, 3] - handle
-        stalled = 0
-        start_base = np.array([robot.x, robot.y])
-        for point, q in zip(points, values, strict=True):
-            target = np.eye(4)
-            target[:3, :3] = self._hand_rotation(art, q, q0, rotation)
-            target[:3, 3] = point + tcp_offset
-            bx, by, byaw, blift = self._tracking_base(point, front, lateral, start_base, backup,
-                                                      reach)
-            robot.set_base(bx, by, byaw, blift)
-            hits = robot.base_collisions()
-            if hits:
-                stalled = -1
-                break
-            solution = robot.ik(target)
-            if solution is None:
-                stalled = -2
-                break
-            if art.kind == PRISMATIC:
-                robot.drive_joints(solution, max_steps=PULL_STEPS, tolerance=PULL_TOLERANCE)
-            else:  # an arc: the hand keeps close to the handle's circle
-                robot.drive_joints(solution, max_steps=24, tolerance=0.004)
-            if np.linalg.norm(robot.hand_pose()[:3, 3] - target[:3, 3]) > 0.05:
-                stalled += 1
-                if stalled > 5:
-                    break
-            else:
-                stalled = 0
+        stalled = self._follow(art, points, values, q0, rotation, tcp_offset, front, lateral,
+                               backup, reach)
         world.step(30)
         reached = world.joint_value(art)
         robot.release(steps=30)
@@ -572,12 +589,96 @@ class Primitives:
         retreat[:3, 3] += 0.10 * self._outward(art)
         robot.move_hand_linear(retreat)
         robot.tuck()
+        if edge is not None and reached > low + 0.05 * span:
+            # the hand on the edge cannot fold the door up under a counter top: push it shut
+            pushed = self._push_closed(art, front)
+            if pushed is not None:
+                reached, stalled = pushed
+                used += ", then pushed shut"
         ok = abs(reached - goal) <= max(tolerance, 0.1 * span) if goal > q0 else \
             reached <= low + 0.05 * span
         why = {0: "", -1: "; the base would touch furniture", -2: "; the arm ran out of reach"}
         message = (f"{name}: joint {q0:.3f} -> {reached:.3f} (goal {goal:.3f}, limits "
                    f"{low:.2f}..{high:.2f}) along the {used}{why.get(stalled, '; stuck')}")
         return ok, message, {"joint": reached, "start": q0, "goal": goal, "path": used}
+
+    def _follow(self, art: Articulation, points: list[np.ndarray], values: list[float],
+                q0: float, rotation: np.ndarray, offset: np.ndarray, front: np.ndarray,
+                lateral: float, backup: float, reach: float, pushing: bool = False) -> int:
+        """Move the hand along the moving point's path (the base following): 0 when it
+        got to the end, -1 when the base would touch furniture, -2 out of reach, more
+        than 5 when the hand lagged (stuck)."""
+        robot = self.robot
+        stalled = 0
+        start_base = np.array([robot.x, robot.y])
+        for point, q in zip(points, values, strict=True):
+            target = np.eye(4)
+            target[:3, :3] = self._hand_rotation(art, q, q0, rotation)
+            target[:3, 3] = point + offset
+            bx, by, byaw, blift = self._tracking_base(point, front, lateral, start_base, backup,
+                                                      reach)
+            robot.set_base(bx, by, byaw, blift)
+            if robot.base_collisions(arm=not pushing):  # a pushing hand touches the door
+                return -1
+            solution = robot.ik(target)
+            if solution is None:
+                return -2
+            if art.kind == PRISMATIC:
+                robot.drive_joints(solution, max_steps=PULL_STEPS, tolerance=PULL_TOLERANCE)
+            else:  # an arc: the hand keeps close to the handle's circle
+                robot.drive_joints(solution, max_steps=24, tolerance=0.004)
+            if np.linalg.norm(robot.hand_pose()[:3, 3] - target[:3, 3]) > 0.05:
+                stalled += 1
+                if stalled > 5:
+                    return stalled
+            else:
+                stalled = 0
+        return stalled
+
+    def _push_closed(self, art: Articulation, front: np.ndarray) -> tuple[float, int] | None:
+        """Push a door that is nearly shut closed with the flat of the closed hand on its
+        outer face (``PUSH_AT`` of the way from the hinge to its edge); the joint value
+        then and how the push ended (see :meth:`_follow`), or None when it cannot."""
+        world, robot = self.world, self.robot
+        edge = self._door_edge(art)
+        if edge is None or art.front is None:
+            return None
+        point, _, normal = edge
+        axis, pivot = self._joint_frame(art)
+        q = world.joint_value(art)
+        opening = np.cross(axis, point - pivot)
+        normal = normal if float(normal @ opening) > 0 else -normal  # the outer face
+        thickness = float(min(world.box_links[art.front][2]))
+        at = pivot + PUSH_AT * (point - pivot) + normal * (thickness / 2 + 0.01)
+        rotation = gripper_rotation(-normal, axis)
+        points, values = self._handle_path(art, q, art.limits[0], start=at)
+        points.append(points[-1] - 0.01 * normal)  # a centimetre into the closed front
+        values.append(values[-1])
+        touch = np.eye(4)
+        touch[:3, :3], touch[:3, 3] = rotation, at
+        pre = touch.copy()
+        pre[:3, 3] = at + 0.08 * normal
+        stance = self._stance(art, front, at, pre, points, values, q, rotation)
+        if stance is None:
+            return None
+        lateral, backup, reach = stance
+        x, y, yaw, lift = self._base_for(at, front, lateral, reach)
+        ok, _, _ = self._drive_to(x, y, yaw, lift)
+        if not ok:
+            return None
+        robot.set_fingers(0.0, steps=20)
+        ok, _ = robot.move_hand(pre)
+        if ok:
+            ok, _ = robot.move_hand_linear(touch)
+        stalled = self._follow(art, points, values, q, rotation, np.zeros(3), front, lateral,
+                               backup, reach, pushing=True) if ok else -2
+        world.step(30)
+        retreat = robot.hand_pose()
+        retreat[:3, 3] += 0.10 * normal
+        robot.move_hand_linear(retreat)
+        robot.set_fingers(2 * FINGER_TRAVEL)
+        robot.tuck()
+        return world.joint_value(art), stalled
 
     # --------------------------------------------------------------------- pick
     def pick(self, obj: URIRef) -> ActionResult:

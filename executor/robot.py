@@ -168,11 +168,13 @@ class Robot:
                                           quat, physicsClientId=c)
         p.resetBasePositionAndOrientation(self.arm, arm_pos, arm_quat, physicsClientId=c)
 
-    def base_collisions(self, margin: float = 0.0) -> list[int]:
-        """Furniture bodies the chassis, column or arm touch (within ``margin``)."""
+    def base_collisions(self, margin: float = 0.0, arm: bool = True) -> list[int]:
+        """Furniture bodies the chassis, column or (with ``arm``) the arm touch (within
+        ``margin``)."""
         hits = []
         for body in self.world.furniture:
-            for part in (self.chassis, self.column, self.arm):
+            for part in (self.chassis, self.column, self.arm) if arm else (self.chassis,
+                                                                           self.column):
                 if part == self.arm and self.grasp is not None and self.grasp.body == body:
                     continue
                 if p.getClosestPoints(part, body, margin, physicsClientId=self.client):

@@ -4,9 +4,16 @@ After a primitive, :func:`read_back` writes what the simulation shows into the
 KB through its write API, so that the computables (``in-ContGeneric``,
 ``on-Physical``) and every query see the executed state:
 
-* every joint the world maps to a KB joint gets the simulated value, through
-  :func:`homekb.kb.articulation.set_joint` (which moves the drawer's box, its
-  front, handle and contents in the KB);
+* every joint the world maps to a KB joint gets the simulated value
+  (``kb.set_joint_value``), and every KB box riding on the joint's link (a
+  drawer's box, front and handle; a door and its handle) the pose the simulation
+  gives it. (Not :func:`homekb.kb.articulation.set_joint`: it finds the joint's
+  container among the joint's ``connectedTo-Rigidly`` individuals, and for
+  room.owl's doors and drawers may take the front for the container and move the
+  carcass with it; without a joint direction it turns doors about a vertical
+  axis, where the URDF knows the real one.) Objects inside move in the KB when
+  they are among the objects read back (the loop reads back a container's
+  contents after opening or closing it);
 * every movable object (or those asked for: the ones a step moved) gets its
   simulated pose (``kb.set_pose``) when it moved
   more than ``POSITION_TOLERANCE`` or turned more than ``ANGLE_TOLERANCE``
@@ -27,8 +34,8 @@ from dataclasses import dataclass, field
 import numpy as np
 from rdflib import RDF, URIRef
 
-from homekb.executor.world import World
-from homekb.kb.articulation import current_value, set_joint
+from homekb.executor.world import LinkRef, World
+from homekb.kb.articulation import current_value
 from homekb.kb.namespaces import HOMEKB, KNOWROB, local_name
 
 #: Smaller changes than these are not written back (metres, radians, joint units).
@@ -86,7 +93,11 @@ def read_back(world: World, refresh: bool = True,
             value = float(np.clip(value, low, high))
             old = current_value(kb, joint)
             if abs(value - old) > JOINT_TOLERANCE:
-                set_joint(kb, joint, value)
+                kb.set_joint_value(joint, value)
+                ref = LinkRef(articulation.body, articulation.joint)
+                for part, (link, local, _) in world.box_links.items():
+                    if link == ref and part not in world.objects:
+                        kb.set_pose(part, world.link_pose(link) @ local)
                 report.joints[local_name(str(joint))] = (old, value)
         chosen = world.objects if objects is None else [
             o for o in dict.fromkeys([*objects, *([] if held_object(world) is None

@@ -267,17 +267,19 @@ def _match(world: World, kb: KnowledgeBase, joints: dict[str, Articulation]) -> 
             art.container, art.joint_iri = container, opening.joint  # type: ignore[attr-defined]
             art.front, art.handle = opening.front, opening.handle  # type: ignore[attr-defined]
             world.by_container.setdefault(container, []).append(art.name)
-            ref = LinkRef(art.body, art.joint)
-            link_pose = world.link_pose(ref)
+            moving = LinkRef(art.body, art.joint)
+            fixed = LinkRef(art.body, -1)
             for part in (container, opening.front, opening.handle):  # type: ignore[attr-defined]
                 if part is None:
                     continue
+                # a drawer's box slides with its link; a hinged container's carcass stays
+                ref = fixed if part == container and kind == HINGED else moving
                 world.bodies[part] = ref
                 box = relations_of(kb).box(part)
                 if box is not None:
                     pose = np.eye(4)
                     pose[:3, :3], pose[:3, 3] = box.rotation, box.center
-                    world.box_links[part] = (ref, np.linalg.inv(link_pose) @ pose,
+                    world.box_links[part] = (ref, np.linalg.inv(world.link_pose(ref)) @ pose,
                                              tuple(float(v) for v in 2 * box.half))
             name = local_name(str(container))
             report.pairs[name] = art.name

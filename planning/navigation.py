@@ -246,9 +246,11 @@ def build_basemap(kb: KnowledgeBase, furnishings: Sequence[URIRef],
     """Base places for ``furnishings``, the free floor and the distances between places.
 
     ``start``, the robot's position (x, y), becomes the place :data:`START_IRI` (or
-    the base place it stands on); without it there is no start place.
+    the base place it stands on); without it there is no start place. Doors that
+    stand open are no obstacles: a dishwasher's door let down covers the floor in front
+    of it, where the robot stands to close it (the executor finds its stance beside).
     """
-    obstacles = floor_obstacles(kb)
+    obstacles = floor_obstacles(kb, exclude=_open_doors(kb, furnishings))
     radius = ROBOT_RADIUS - _TOLERANCE
     grown = unary_union([shape.buffer(radius, join_style=2) for _, shape in obstacles]
                         ) if obstacles else Polygon()
@@ -311,6 +313,20 @@ def build_basemap(kb: KnowledgeBase, furnishings: Sequence[URIRef],
 
     graph, distances = _visibility(places, grown, inner, blocked)
     return BaseMap(places, base_of, unplaced, blocked, graph, distances, start_iri)
+
+
+def _open_doors(kb: KnowledgeBase, furnishings: Sequence[URIRef]) -> list[URIRef]:
+    """The moving fronts of hinged containers that are not closed, with their parts."""
+    from homekb.kb.articulation import HINGED, current_value, openings, parts
+
+    found: list[URIRef] = []
+    for obj in furnishings:
+        for opening in openings(kb, obj):
+            if opening.kind != HINGED or opening.front is None:
+                continue
+            if current_value(kb, opening.joint) > opening.limits[0] + 1e-3:
+                found += [opening.front, *parts(kb, opening.front)]
+    return found
 
 
 def default_start(kb: KnowledgeBase) -> tuple[float, float]:

@@ -78,3 +78,22 @@ def test_nothing_else_moved_more_than_2_cm(demo_run):
     moved = {local_name(str(iri)): round(float(np.linalg.norm(after[iri] - before[iri])), 3)
              for iri in before if iri not in (CUP, MILK)}
     assert {name: d for name, d in moved.items() if d > 0.02} == {}
+
+
+def test_the_dishwasher_door_let_down_is_closed_again_by_a_plan():
+    kb = open_kb(["demo"])
+    world, _ = load_world(kb)
+    robot = place_robot(world, (1.35, 2.7))
+    try:
+        report = Executor(world, robot).run("(then (opened Dishwasher30) (closed Dishwasher30))")
+        assert report.status == "success" and report.verified, report.reason
+        door = world.articulation_of(KNOWROB.Dishwasher30)
+        opened = max(s.observed["state"]["joints"].get("Hinge32", (0, 0))[1]
+                     for s in report.steps if "state" in s.observed)
+        assert opened >= 0.5 * door.limits[1]
+        assert world.joint_value(door) <= 0.05 * door.limits[1]
+        close = [s for s in report.steps if s.action == "close"][-1]
+        assert "door's edge" in close.message  # its handle faces the floor when let down
+    finally:
+        robot.close()
+        world.close()
