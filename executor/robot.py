@@ -16,8 +16,8 @@ Model
   kinematics targets (``calculateInverseKinematics``, refined on a kinematic
   copy of the arm in a second, headless client so that the real simulation is
   never disturbed) followed for a bounded number of steps.
-* **Carrying**: with an object in the hand the base drives with the hand close
-  above the chassis front (:meth:`Robot.carry`), without one with the arm folded.
+* **Carrying**: the base drives with the arm folded, an object in the hand hanging
+  upright above the chassis front (:meth:`Robot.carry`).
 * **Gripper**: the Panda's two prismatic fingers, force-controlled; their
   travel is widened from 0.04 to ``FINGER_TRAVEL`` per finger so that the 8 cm
   cups of the demo home fit (a wide-jaw variant of the hand).
@@ -72,9 +72,6 @@ ARM_FORCES = (87.0, 87.0, 87.0, 87.0, 12.0, 12.0, 12.0)
 ARM_SPEED = 1.2  # rad/s per joint
 #: A folded arm that keeps the hand above the chassis while driving.
 TUCKED = (0.0, -1.2, 0.0, -2.6, 0.0, 1.5, 0.785)
-#: Where the hand carries what it holds while the base drives (arm-base frame, metres):
-#: close above the chassis front, so that the load stays within the footprint radius.
-CARRY_OFFSET = (0.15, 0.0, 0.45)
 #: Default joint configuration for inverse kinematics' null space (hand forward, level).
 READY = (0.0, -0.3, 0.0, -2.0, 0.0, 1.75, 0.785)
 #: Further IK seeds, tried when the first ones fail (found by a seeded random search as the
@@ -377,14 +374,14 @@ class Robot:
         return self.drive_joints(TUCKED, max_steps=720, tolerance=0.03)
 
     def carry(self) -> bool:
-        """Bring the hand, and what it holds, to ``CARRY_OFFSET`` (for driving with a load;
-        a hand left reaching out sweeps furniture when the base turns). The hand keeps
-        its orientation; False when that pose is out of reach."""
-        base = self.arm_base_pose()
-        target = self.hand_pose()
-        target[:3, 3] = base[:3, 3] + base[:3, :3] @ np.asarray(CARRY_OFFSET)
-        ok, _ = self.move_hand(target)
-        return ok
+        """Fold the arm as :meth:`tuck` does with what the hand holds (for driving with a
+        load; an arm left reaching out sweeps furniture as the base turns): the folded
+        arm points the hand down above the chassis front, so the load hangs upright
+        within the footprint; the wrist keeps its turn. False when the arm did not get
+        there."""
+        q = list(TUCKED)
+        q[6] = self.joint_positions()[6]
+        return self.drive_joints(q, max_steps=720, tolerance=0.03)
 
     # ------------------------------------------------------------- gripper
     def set_fingers(self, width: float, force: float = 40.0, steps: int = 0) -> None:

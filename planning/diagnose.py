@@ -75,6 +75,8 @@ def _accessible(hp: HouseholdProblem, container: URIRef) -> list[Reason]:
 
 
 def _pickable(hp: HouseholdProblem, obj: URIRef) -> list[Reason]:
+    if obj in hp.held:
+        return []  # in the hand already
     where = hp.location.get(obj)
     if where is None:
         return [Reason("not-located", str(obj),

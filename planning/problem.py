@@ -18,8 +18,9 @@ PDDL reader and fills in a problem from the KB:
   kitchen island does not open with one of its drawers), ``(openable c)`` for a
   container with such a joint that has a range and a front or handle to pull (and
   is not stuck),
-  ``(robot-at p)`` for the robot's place, ``(reachable f p)`` for each piece of
-  furniture and its base place, ``(path a b)`` and ``(distance a b)`` (centimetres
+  ``(robot-at p)`` for the robot's place, ``(holding o)`` for what a robot
+  individual holds (``homekb:holding``; else ``(hand-free)``), ``(reachable f p)``
+  for each piece of furniture and its base place, ``(path a b)`` and ``(distance a b)`` (centimetres
   of the shortest collision-free path, :mod:`homekb.planning.navigation`),
   ``(fits o c)`` precomputed with :mod:`homekb.kb.fit`'s rules for the pairs the
   goal can use, and capacity (``roomy``, or ``free`` places counted in ``count``
@@ -312,6 +313,7 @@ class HouseholdProblem:
     names: dict[str, URIRef] = field(default_factory=dict)
     objects: dict[URIRef, Object] = field(default_factory=dict)
     location: dict[URIRef, tuple[str, URIRef]] = field(default_factory=dict)
+    held: set[URIRef] = field(default_factory=set)
     is_open: dict[URIRef, bool] = field(default_factory=dict)
     openable: set[URIRef] = field(default_factory=set)
     unopenable: dict[URIRef, str] = field(default_factory=dict)
@@ -729,8 +731,15 @@ def build_problem(kb: KnowledgeBase, goal: Goal | str | Mapping[str, Any], *,
     if basemap.start is None:
         raise InputError("the robot has no place to start from")
     fact("robot-at", o[basemap.start])
-    fact("hand-free")
+    # what a robot individual holds (the executor's read-back tells homekb:holding)
+    hp.held = {h for h in kb.dataset.objects(None, HOMEKB.holding) if h in item_set}
+    for item in sorted(hp.held, key=str):
+        fact("holding", o[item])
+    if not hp.held:
+        fact("hand-free")
     for item in items:
+        if item in hp.held:
+            continue
         where = _location(kb, item, container_set, surface_set)
         if where is None:
             continue
@@ -856,7 +865,7 @@ def _goal_formula(hp: HouseholdProblem, goal: Goal, fitter: _FitCache) -> Formul
         if obj not in hp.objects:
             hp.notes.append(f"left as it is: {name} takes no part in spatial relations")
             continue
-        if obj not in hp.location:
+        if obj not in hp.location and obj not in hp.held:
             hp.notes.append(f"left as it is: {name} is not in or on any furniture of the "
                             "map, so no base place reaches it")
             continue

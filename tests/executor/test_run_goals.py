@@ -129,3 +129,13 @@ def test_a_door_left_ajar_is_open_for_the_planner_and_gets_closed():
     assert [s["action"] for s in answer.steps][-1] == "close"
     set_joint(kb, KNOWROB.Hinge22, 0.05)  # within 5 % of closed
     assert not is_opened(kb, KNOWROB.Refrigerator20)
+
+
+def test_a_replan_with_the_object_in_the_hand_starts_from_holding_it():
+    kb = open_kb(["demo"])
+    kb.tell(ROBOT, HOLDING, KNOWROB["CowsMilk-Product101"])
+    answer = plan_household(kb, "(in CowsMilk-Product101 Refrigerator20)")
+    actions = [s["action"] for s in answer.steps if s["action"] != "navigate"]
+    assert answer.status == "solved", answer.message
+    # the hand must be free to open the door: put the milk down, open, take it again
+    assert actions == ["place-on", "open", "pick-up", "place-in", "close"]
