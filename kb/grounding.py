@@ -19,8 +19,8 @@ Where the words come from, best first:
    each extra noun in front costs x0.85, each adjective of colour, size, state or
    position ("red", "top", "empty") x0.98. A multi-word name that matches whole also
    lists its head noun's classes, lower (x0.75), as alternatives. "A cup of tea" is
-   tea (the cup x0.7); "soap bar" is read as "bar of soap" and "key chain" as
-   "keychain" (x0.95) when only those are names;
+   tea (the cup x0.7), "a drink of water" water; "soap bar" is read as "bar of soap"
+   and "key chain" as "keychain" (x0.95) when only those are names;
 4. WordNet (:mod:`homekb.kb.wordnet`), for words the ontology lacks: the word's
    noun senses for physical things (artifacts, food, objects, plants, substances),
    their synonyms (x0.85) and hypernyms, d steps up (x0.85 * 0.8^d), sense k of the
@@ -96,7 +96,7 @@ POSITION_WORDS = {
 #: Words before "of" that measure or hold what follows ("a cup of tea" is tea).
 MEASURES = frozenset("""cup mug glass bottle can tin box bag pack packet jar bowl plate piece
 slice carton pair set bunch loaf bar tube roll sheet stack pile handful bit kind sort type
-deck""".split())
+deck drink sip serving portion""".split())
 COLOURS = {
     "red": (1, 0, 0), "green": (0, 0.6, 0), "blue": (0, 0, 1), "yellow": (1, 1, 0),
     "black": (0, 0, 0), "white": (1, 1, 1), "grey": (0.5, 0.5, 0.5), "gray": (0.5, 0.5, 0.5),

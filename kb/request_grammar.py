@@ -1,0 +1,453 @@
+"""Parsing household requests: English text to the clauses it may say (no KB needed).
+
+The grammar (``requests.lark``) is parsed by lark's Earley parser, which keeps every
+reading of an ambiguous sentence ("put the cup on the counter in the drawer": the cup
+that is on the counter goes into the drawer, or the cup goes onto "the counter in the
+drawer"); :func:`parse` returns them all, as lists of :class:`Clause`, and
+:mod:`homekb.kb.requests` keeps the reading whose noun phrases ground best.
+
+Why a grammar and not spaCy: spaCy's English models are not on PyPI, and a request
+to a household robot is a small language (a verb of a few kinds, noun phrases, a
+place, negation, sequences), for which a hand-written grammar with the ontology as
+the lexicon of nouns is exact and fast (about a millisecond per request). Why lark:
+its Earley parser takes an ambiguous grammar as written and returns every parse; an
+LALR or a hand-written recursive-descent parser would need the grammar rewritten to
+be unambiguous, which is exactly the information wanted here.
+
+>>> [c.intent for c in parse("recycle a bottle and then a can")[0]]
+['dispose', 'dispose']
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass, field
+from functools import lru_cache
+from importlib import resources
+
+from lark import Lark, Token, Tree
+from lark.exceptions import LarkError
+from lark.lexer import Lexer
+from lark.visitors import CollapseAmbiguities
+
+#: Readings of one request looked at, at most (an Earley forest can be large).
+MAX_READINGS = 24
+
+_CONTRACTIONS = {
+    "don't": "do not", "dont": "do not", "doesn't": "does not", "didn't": "did not",
+    "won't": "will not", "wont": "will not", "can't": "can not", "cannot": "can not",
+    "shouldn't": "should not", "mustn't": "must not", "where's": "where is",
+    "what's": "what is", "there's": "there is", "it's": "it is", "i'd": "i would",
+    "i'm": "i am", "let's": "let us", "we'd": "we would", "i've": "i have",
+    "we've": "we have", "you've": "you have", "isn't": "is not", "aren't": "are not",
+    "how's": "how is", "that's": "that is",
+}
+_NUMBERS = {"two": "2", "three": "3", "four": "4", "five": "5", "six": "6", "seven": "7",
+            "eight": "8", "nine": "9", "ten": "10"}
+
+#: The closed word classes of the grammar: class -> the words and fixed phrases of it.
+#: Every other word is a WORD, an open noun-phrase word that grounding interprets.
+LEXICON: dict[str, tuple[str, ...]] = {
+    "POLITE": ("please", "could you", "can you", "would you", "will you", "would you mind",
+               "do you mind", "kindly", "robot", "hey", "ok", "okay", "hi", "hello", "just",
+               "quickly", "i want you to", "i would like you to", "i need you to", "go and",
+               "go ahead and", "for me", "thanks", "thank you", "if you can",
+               "when you can", "if possible", "right now", "now", "soon", "could you please",
+               "would you please", "can you please", "be so kind and", "thanks a lot"),
+    "NEG": ("do not", "never", "no need to", "you must not", "you should not",
+            "please do not", "there is no need to"),
+    "THEN": ("then", "and then", "and after that", "after that", "and afterwards",
+             "afterwards", "and next", "next", "and also", "also", "followed by"),
+    "AND": ("and", "as well as", "plus", "or"),
+    "BRING": ("bring", "fetch", "get", "grab", "bringing", "fetching", "getting",
+              "go get", "go fetch", "go and get"),
+    "GIVE": ("give", "hand", "pass", "giving", "handing", "passing"),
+    "WANT": ("i need", "i want", "i would like", "i would love", "we need", "we want",
+             "i could use", "can i have", "could i have", "may i have", "can i get",
+             "could i get", "can we have", "could we have", "i would like to have"),
+    "ME": ("me", "us"),
+    "HERE": ("to me", "to us", "here", "over here"),
+    "FROM": ("from", "out of"),
+    "FIND": ("find", "locate", "look for", "search for", "search", "looking for",
+             "go find", "i am looking for", "help me find", "finding"),
+    "WHERE": ("where",),
+    "BE": ("is", "are", "was", "were"),
+    "WHERE_PUT": ("where did i put", "where did i leave", "where have i left",
+                  "where did you put", "where did we put", "where have you put",
+                  "have you seen", "did you see", "where did i last see"),
+    "KNOW_WHERE": ("do you know where",),
+    "PUT": ("put", "place", "move", "set", "stick", "take", "carry", "putting", "placing",
+            "moving", "taking", "pop"),
+    "PICK": ("pick", "pick up", "lift", "grasp", "picking", "lift up"),
+    "STORE": ("store", "stow"),
+    "CLEAR": ("clear",),
+    "OFF": ("off",),
+    "TIDY": ("tidy", "straighten", "declutter", "clean", "tidying", "clear up", "sort out",
+             "cleaning"),
+    "UP": ("up",),
+    "THROW": ("throw", "toss", "chuck", "throwing"),
+    "DISPOSE": ("recycle", "discard", "trash", "bin", "dispose of", "get rid of",
+                "recycling", "dump"),
+    "AWAY": ("away",),
+    "OUT": ("out",),
+    "BACK": ("back",),
+    "COUNT": ("count", "counting"),
+    "HOW_MANY": ("how many",),
+    "THERE_BE": ("is there", "are there", "are there still", "is there still"),
+    "HAVE_Q": ("do we have", "do i have", "do you have", "have we got", "do we still have",
+               "have you got"),
+    "SEE": ("do you see", "can you see", "see"),
+    "ARE_LEFT": ("are left", "are there left", "remain", "are remaining"),
+    "WEIGH": ("weigh",),
+    "HOW_HEAVY": ("how heavy",),
+    "HOW_MUCH": ("how much",),
+    "DO": ("do", "does", "did"),
+    "WHAT": ("what", "which things"),
+    "WEIGHT_OF": ("what is the weight of", "the weight of", "what does it weigh"),
+    "CONTAIN": ("contain", "hold", "have in it", "have inside"),
+    "EXCEPT": ("except", "except for", "but", "but not", "apart from", "other than",
+               "excluding", "besides", "but leave", "and leave", "without", "not",
+               "but not the", "leaving out"),
+    "EVERYTHING": ("everything", "all things", "all the things", "all objects",
+                   "all the objects", "all of it", "it all", "all the stuff", "all stuff",
+                   "things", "stuff", "anything", "every object", "every thing"),
+    "QUANT": ("all", "all of", "every", "each", "both", "both of", "any", "some", "a", "an",
+              "a random", "random", "one of", "any of", "some of", "a few", "several",
+              "a couple of"),
+    "DET": ("the", "my", "your", "our", "his", "her", "their", "its", "this", "that",
+            "these", "those"),
+    "PRONOUN": ("it", "them"),
+    "OF": ("of",),
+    "REL": ("in", "into", "inside", "inside of", "in to", "on", "onto", "on to", "on top of",
+            "to", "at", "under", "underneath", "below", "beneath", "above", "over", "behind",
+            "beside", "next to", "near", "by", "in front of", "left of", "right of",
+            "to the left of", "to the right of", "on the left of", "on the right of",
+            "close to", "back in", "back on", "back into", "back onto", "back to"),
+}
+#: Verbs that are also nouns ("hand me the towel", "the hand towel"): verbs only where a
+#: clause starts (after the start, a polite word, a negation, "and" or "then").
+NOUN_VERBS = frozenset("""hand pass place set clear clean trash bin count store stick move take
+carry pop dump search lift""".split())
+_CLAUSE_OPENERS = frozenset({None, "POLITE", "NEG", "THEN", "AND"})
+_PHRASES: dict[tuple[str, ...], str] = {}
+for _kind, _phrases in LEXICON.items():
+    for _phrase in _phrases:
+        _PHRASES.setdefault(tuple(_phrase.split()), _kind)
+_LONGEST = max(len(p) for p in _PHRASES)
+
+#: Relation words of the grammar to the relation homekb computes or plans with.
+RELATIONS = {
+    "in": "in", "into": "in", "inside": "in", "inside of": "in", "in to": "in",
+    "back in": "in", "back into": "in", "on": "on", "onto": "on", "on to": "on",
+    "on top of": "on", "back on": "on", "back onto": "on", "to": "to", "back to": "to",
+    "at": "near", "under": "below", "underneath": "below", "below": "below",
+    "beneath": "below", "above": "above", "over": "above", "behind": "behind",
+    "beside": "side", "next to": "side", "near": "near", "by": "side", "close to": "near",
+    "in front of": "front", "left of": "left", "right of": "right",
+    "to the left of": "left", "to the right of": "right", "on the left of": "left",
+    "on the right of": "right",
+}
+#: How a relation reads in an answer.
+RELATION_WORDS = {"in": "in", "on": "on", "to": "to", "near": "near", "below": "under",
+                  "above": "above", "behind": "behind", "side": "next to",
+                  "front": "in front of", "left": "left of", "right": "right of"}
+
+
+@dataclass
+class Phrase:
+    """A noun phrase as said: its words (with any place it names: "cup on the counter"),
+    the quantifier ("all", "a", "random", a number ...), whether it is definite, plural
+    (decided later, from the lemma) or a pronoun, or "everything"."""
+
+    text: str
+    quant: str | None = None
+    number: int | None = None
+    definite: bool = False
+    pronoun: str | None = None
+    everything: bool = False
+    location: tuple[str, Phrase] | None = None
+
+    def said(self) -> str:
+        """The phrase as a person would repeat it."""
+        if self.everything:
+            return "everything"
+        if self.pronoun:
+            return self.pronoun
+        return self.text
+
+
+@dataclass
+class Clause:
+    """One request: its intent, the objects, what is excepted, where to (relation and
+    target), the area (a room to tidy), a location the objects must be at, and whether
+    it is negated. ``form`` says which query (contents, exists, check)."""
+
+    intent: str
+    objects: list[Phrase] = field(default_factory=list)
+    excepted: list[Phrase] = field(default_factory=list)
+    relation: str | None = None
+    relation_words: str | None = None
+    target: Phrase | None = None
+    area: Phrase | None = None
+    source: Phrase | None = None
+    negated: bool = False
+    form: str | None = None
+    ellipsis: bool = False
+
+
+def words(text: str) -> list[str]:
+    """The words of a request, lower case, contractions expanded, numbers as digits;
+    commas kept as words, other punctuation dropped."""
+    text = text.lower().replace("\u2019", "'").replace("\u2018", "'")
+    text = re.sub(r"[a-z]+'[a-z]+", lambda m: _CONTRACTIONS.get(m.group(0), m.group(0)), text)
+    text = re.sub(r"n't\b", " not", text)
+    text = re.sub(r"'s\b", "", text)
+    found = re.findall(r"[a-z0-9][a-z0-9\-]*|,", text.replace("_", " ").replace("'", ""))
+    return [_NUMBERS.get(w, w) for w in found]
+
+
+def lex(text: str) -> list[tuple[str, str]]:
+    """The request as (word class, words) tokens: the longest fixed phrase of
+    :data:`LEXICON` at each point, else a WORD (or a NUMBER). A verb that is also a noun
+    is a verb only where a clause starts; a comma is an AND unless it stands next to a
+    polite phrase, a "then" or an "except", or at either end."""
+    found = words(text)
+    out: list[tuple[str, str]] = []
+    i = 0
+    while i < len(found):
+        if found[i] == ",":
+            out.append((",", ","))
+            i += 1
+            continue
+        for n in range(min(_LONGEST, len(found) - i), 0, -1):
+            kind = _PHRASES.get(tuple(found[i:i + n]))
+            if kind is not None and "," not in found[i:i + n]:
+                break
+        else:
+            kind, n = ("NUMBER" if found[i].isdigit() else "WORD"), 1
+        phrase = " ".join(found[i:i + n])
+        previous = next((k for k, _ in reversed(out) if k != ","), None)
+        if n == 1 and phrase in NOUN_VERBS and previous not in _CLAUSE_OPENERS:
+            kind = "WORD"
+        out.append((kind, phrase))
+        i += n
+    tokens: list[tuple[str, str]] = []
+    for index, (kind, phrase) in enumerate(out):
+        if kind != ",":
+            tokens.append((kind, phrase))
+            continue
+        before = out[index - 1][0] if index > 0 else None
+        after = out[index + 1][0] if index + 1 < len(out) else None
+        if before in (None, "POLITE", ",") or after in (None, "POLITE", "THEN", "EXCEPT",
+                                                         "AND", ","):
+            continue
+        tokens.append(("AND", ","))
+    return tokens
+
+
+class _Lexer(Lexer):
+    """Hands lark the tokens :func:`lex` made."""
+
+    def __init__(self, lexer_conf: object) -> None:
+        pass
+
+    def lex(self, data: list[tuple[str, str]]):  # type: ignore[override]
+        for kind, phrase in data:
+            yield Token(kind, phrase)
+
+
+@lru_cache(maxsize=1)
+def parser() -> Lark:
+    """The Earley parser of ``requests.lark`` (built once)."""
+    grammar = resources.files("homekb.kb").joinpath("requests.lark").read_text("utf-8")
+    return Lark(grammar, parser="earley", lexer=_Lexer, ambiguity="explicit")
+
+
+class NotUnderstood(ValueError):
+    """No reading of the request."""
+
+
+def parse(text: str) -> list[list[Clause]]:
+    """Every reading of the request (each a list of clauses, one per step), at most
+    :data:`MAX_READINGS`. Raises :class:`NotUnderstood` when there is none."""
+    tokens = lex(text)
+    if not tokens:
+        raise NotUnderstood("there are no words in the request")
+    try:
+        forest = parser().parse(tokens)
+    except LarkError as exc:
+        token = getattr(exc, "token", None)
+        where = ""
+        if token is not None and str(token) and getattr(token, "type", "") != "$END":
+            where = f" (lost at '{token}')"
+        raise NotUnderstood(f"I could not read a request in {text.strip()!r}{where}"
+                            ) from None
+    readings: list[list[Clause]] = []
+    seen: set[str] = set()
+    for tree in _trees(forest):
+        key = repr(tree)
+        if key in seen:
+            continue
+        seen.add(key)
+        readings.append(_body(_child(tree, "body")))
+        if len(readings) >= MAX_READINGS:
+            break
+    return readings
+
+
+def _trees(forest: Tree) -> list[Tree]:
+    if not any(t.data == "_ambig" for t in forest.iter_subtrees()):
+        return [forest]
+    return CollapseAmbiguities().transform(forest)
+
+
+# ------------------------------------------------------------------- tree walking
+def _child(tree: Tree, name: str) -> Tree | None:
+    for child in tree.children:
+        if isinstance(child, Tree) and child.data == name:
+            return child
+    return None
+
+
+def _children(tree: Tree, name: str) -> list[Tree]:
+    return [c for c in tree.children if isinstance(c, Tree) and c.data == name]
+
+
+def _token(tree: Tree, kind: str) -> str | None:
+    for child in tree.children:
+        if isinstance(child, Token) and child.type == kind:
+            return str(child)
+    return None
+
+
+def _words(tree: Tree | Token) -> list[str]:
+    if isinstance(tree, Token):
+        return [str(tree)]
+    return [w for child in tree.children for w in _words(child)]
+
+
+def _np(tree: Tree) -> Phrase:
+    pronoun = _token(tree, "PRONOUN")
+    det = _token(tree, "DET")
+    nominal = _child(tree, "nominal")
+    if pronoun is not None or (det is not None and nominal is None):
+        said = pronoun or det or ""
+        return Phrase(text=said, pronoun=said, definite=True)
+    number = _token(tree, "NUMBER")
+    parts = [det] if det else []
+    if number:
+        parts.append(number)
+    parts += _words(nominal)
+    pp = _child(tree, "pp")
+    if pp is not None:
+        parts += _words(pp)
+    return Phrase(text=" ".join(parts), definite=det is not None,
+                  number=int(number) if number else None)
+
+
+def _item(tree: Tree) -> Phrase:
+    location = _child(tree, "location")
+    everything = _token(tree, "EVERYTHING")
+    if everything is not None:
+        phrase = Phrase(text=everything, everything=True, quant="all")
+        if location is not None:
+            phrase.location = _location(location)
+        return phrase
+    phrase = _np(_child(tree, "np"))
+    said = _token(tree, "QUANT")
+    if said is not None:
+        if "random" in said:
+            phrase.quant = "random"
+        elif said in ("all", "all of", "every", "each", "both", "both of", "a few",
+                      "several", "a couple of"):
+            phrase.quant = "all"
+        else:
+            phrase.quant = "any"
+        if said not in ("a", "an"):
+            phrase.text = f"{said} {phrase.text}"
+    elif phrase.number is not None:
+        phrase.quant = "number"
+    return phrase
+
+
+def _location(tree: Tree) -> tuple[str, Phrase]:
+    return RELATIONS[_token(tree, "REL") or "in"], _np(_child(tree, "np"))
+
+
+def _objects(tree: Tree | None) -> tuple[list[Phrase], list[Phrase]]:
+    if tree is None:
+        return [], []
+    items = [_item(t) for t in _children(tree, "item")]
+    return items, _except(_child(tree, "except"))
+
+
+def _except(tree: Tree | None) -> list[Phrase]:
+    return [] if tree is None else [_item(t) for t in _children(tree, "item")]
+
+
+_INTENTS = {"bring": "bring", "pick": "bring", "find": "find", "put": "put", "put_away": "put-away",
+            "clear": "put-away", "tidy": "tidy", "dispose": "dispose", "count": "count",
+            "weigh": "weigh", "contents": "query", "exists": "query", "check": "query"}
+
+
+def _clause(tree: Tree) -> Clause:
+    negated = tree.data == "negated"
+    if negated:
+        tree = next(c for c in tree.children if isinstance(c, Tree))
+    kind = str(tree.data)
+    clause = Clause(intent=_INTENTS[kind], negated=negated)
+    clause.objects, excepted = _objects(_child(tree, "objects"))
+    clause.excepted = excepted + _except(_child(tree, "except"))
+    holder = _child(tree, "relation_target") or tree
+    said = _token(holder, "REL")
+    if said is not None:
+        clause.relation, clause.relation_words = RELATIONS[said], said
+    target = _child(holder, "target")
+    if target is not None:
+        clause.target = _np(_child(target, "np"))
+    source = _child(tree, "source")
+    if source is not None:
+        clause.source = _np(_child(source, "np"))
+    area = _child(tree, "area")
+    if area is not None:
+        clause.area = _np(_child(area, "np"))
+    location = _child(tree, "location")
+    if location is not None:
+        where = _location(location)
+        for phrase in clause.objects:
+            phrase.location = where
+    if kind == "clear":
+        clause.objects = [Phrase(text="everything", everything=True, quant="all",
+                                 location=("on", _np(_child(tree, "np"))))]
+    elif kind in ("contents", "check"):
+        clause.form = kind
+        clause.target = _np(_child(tree, "np"))
+    elif kind == "exists":
+        clause.form = "exists"
+    if kind == "put_away" and _token(tree, "BACK") is not None:
+        clause.form = "back"
+    if kind == "pick":
+        clause.form = "pick"
+    return clause
+
+
+def _body(tree: Tree) -> list[Clause]:
+    clauses: list[Clause] = []
+    for child in tree.children:
+        if not isinstance(child, Tree):
+            continue
+        if child.data == "ellipsis":
+            objects, excepted = _objects(_child(child, "objects"))
+            previous = clauses[-1]
+            clauses.append(Clause(intent=previous.intent, objects=objects, excepted=excepted,
+                                  relation=previous.relation,
+                                  relation_words=previous.relation_words,
+                                  target=previous.target, negated=previous.negated,
+                                  form=previous.form, ellipsis=True))
+        else:
+            clauses.append(_clause(child))
+    return clauses
+
+
+__all__ = ["Clause", "LEXICON", "MAX_READINGS", "NotUnderstood", "Phrase", "RELATIONS",
+           "RELATION_WORDS", "lex", "parse", "parser", "words"]

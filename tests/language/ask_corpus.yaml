@@ -1,0 +1,468 @@
+# The request corpus of homekb ask: each request with its expected interpretation.
+#
+# Fields: text; map (demo unless given: a built-in name or a key of `maps` below);
+# intent; status (ok, ambiguous, search, negated, impossible; `error: true` for bad
+# input: the CLI exits 2); goal (exact planner goal, null for none) or goal_one_of;
+# objects (each {individual: local name} and/or {class: CURIE}, in order; `min_confidence`
+# optional); except (local names of the excepted individuals); target (local name or
+# CURIE); steps (the intent of each step, for sequences); negated (the intent a negation
+# refused); query (keys that must equal); answer (words the answer must contain);
+# search: true (a search plan must be produced).
+#
+# On the demo home the robot starts at (5.0, 2.0), between the kitchen and the living
+# room; "the nearest" is by straight-line distance from there.
+
+maps:
+  # A recycling station (MISSION.md section 5): two tables (regions) with bottles, cans
+  # and a pouch, a bottle bin, a can bin, a small general bin, a cupboard and a mug.
+  recycling: |
+    homekb: 1
+    namespace: http://homekb.org/homes/recycling#
+    map: RecyclingStationMap
+    label: recycling station
+    time: 1700000000
+    rooms:
+      - {name: Utility1, class: Kitchen, label: utility room, box: {x: [0, 6], y: [0, 4]}}
+    furniture:
+      - {name: TableA, class: Table-PieceOfFurniture, label: left table, pose: {x: 1.5, y: 3.4, facing: -90}, size: {depth: 0.8, width: 1.2, height: 0.75}}
+      - {name: TableB, class: Table-PieceOfFurniture, label: right table, pose: {x: 4.5, y: 3.4, facing: -90}, size: {depth: 0.8, width: 1.2, height: 0.75}}
+      - {name: BottleBin1, class: homekb:BottleBin, pose: {x: 2.5, y: 0.4, facing: 90}, size: {depth: 0.5, width: 0.5, height: 0.6}}
+      - {name: CanBin1, class: homekb:CanBin, pose: {x: 3.5, y: 0.4, facing: 90}, size: {depth: 0.5, width: 0.5, height: 0.6}}
+      - {name: SmallBin1, class: TrashContainer, label: small bin, pose: {x: 5.5, y: 0.3, facing: 90}, size: {depth: 0.15, width: 0.15, height: 0.2}}
+      - {name: Cupboard1, class: Cupboard, label: cupboard, pose: {x: 0.3, y: 1.5, facing: 0}, size: {depth: 0.5, width: 0.8, height: 0.9}}
+    objects:
+      - {name: Bottle1, class: homekb:Bottle, on: TableA, at: {x: 0.1, y: -0.4}, size: [0.07, 0.07, 0.25]}
+      - {name: Bottle2, class: homekb:Bottle, on: TableB, at: {x: 0.1, y: 0.3}, size: [0.07, 0.07, 0.25]}
+      - {name: Can1, class: homekb:Can, on: TableA, at: {x: -0.1, y: 0.2}, size: [0.066, 0.066, 0.12]}
+      - {name: Can2, class: homekb:Can, on: TableB, at: {x: -0.1, y: -0.3}, size: [0.066, 0.066, 0.12]}
+      - {name: Pouch1, class: homekb:Pouch, on: TableB, at: {x: 0.15, y: -0.1}, size: [0.02, 0.12, 0.18]}
+      - {name: Mug1, class: DrinkingMug, on: TableB, at: {x: -0.2, y: 0.4}, size: [0.09, 0.09, 0.10]}
+
+requests:
+  # ------------------------------------------------------------------ bring
+  - text: bring me the water bottle
+    intent: bring
+    status: search
+    goal: bring knowrob:DrinkingBottle
+    objects: [{class: knowrob:DrinkingBottle, min_confidence: 0.9}]
+    search: true
+  - text: could you get me some water?
+    intent: bring
+    status: search
+    goal: bring knowrob:Water
+    objects: [{class: knowrob:Water}]
+    search: true
+  - text: I need a drink of water
+    intent: bring
+    status: search
+    goal: bring knowrob:Water
+    objects: [{class: knowrob:Water}]
+    search: true
+  - text: fetch the milk
+    intent: bring
+    goal: bring CowsMilk-Product101
+    objects: [{individual: CowsMilk-Product101}]
+  - text: get me the remote control, please
+    intent: bring
+    goal: bring RemoteControl113
+    objects: [{individual: RemoteControl113, class: homekb:RemoteControl}]
+  - text: bring me a cup
+    intent: bring
+    status: ok
+    goal: bring Cup114
+    objects: [{individual: Cup114, class: knowrob:Cup}]
+  - text: bring me the cup
+    intent: bring
+    status: ambiguous
+    goal: bring Cup114
+    answer: [there are 7 cups, Cup81, the nearest]
+  - text: bring me the cup from the kitchen
+    intent: bring
+    status: ambiguous
+    goal: bring Cup46
+    answer: [there are 6 cups]
+  - text: hand me the cheese
+    intent: bring
+    goal: bring Cheese25
+  - text: can I have the yogurt?
+    intent: bring
+    goal: bring Yogurt27
+  - text: would you mind bringing me the book on the sofa
+    intent: bring
+    status: ok
+    goal: bring Book111
+  - text: bring me the milk and the cheese
+    intent: bring
+    goal: (then (bring CowsMilk-Product101) (bring Cheese25))
+    objects: [{individual: CowsMilk-Product101}, {individual: Cheese25}]
+  - text: give me two cups
+    intent: bring
+    goal: (then (bring Cup114) (bring Cup46))
+  - text: pick up the fork on the counter
+    intent: bring
+    goal: (holding DinnerFork83)
+  - text: bring me the dog
+    intent: bring
+    error: true
+    answer: [I don't see any dogs here]
+  - text: bring me the unicorn
+    error: true
+    answer: [I don't see any unicorns here]
+  # ------------------------------------------------------------------ find
+  - text: where is my tennis ball?
+    intent: find
+    status: search
+    goal: find knowrob:Ball
+    objects: [{class: knowrob:Ball, min_confidence: 0.9}]
+    search: true
+  - text: where is the milk?
+    intent: find
+    goal: find CowsMilk-Product101
+    answer: [on the kitchen table]
+    search: true
+  - text: find the remote
+    intent: find
+    goal: find RemoteControl113
+  - text: where are my keys?
+    intent: find
+    status: search
+    goal: find homekb:Keys
+    search: true
+  - text: do you know where the cheese is?
+    intent: find
+    goal: find Cheese25
+    answer: [in the fridge]
+  - text: have you seen my book?
+    intent: find
+    status: ambiguous
+    goal: find Book111
+  - text: look for the cereal
+    intent: find
+    goal: find BreakfastCereal45
+  - text: where did I put the butter?
+    intent: find
+    goal: find Butter26
+  - text: where is the frisbee
+    intent: find
+    status: search
+    goal: find knowrob:Toy
+    search: true
+  # ------------------------------------------------------------------ put
+  - text: put the cup on the counter in the drawer
+    intent: put
+    status: ambiguous
+    goal: (in Cup81 Drawer13)
+    objects: [{individual: Cup81}]
+    target: Drawer13
+  - text: put the milk in the fridge
+    intent: put
+    status: ok
+    goal: (in CowsMilk-Product101 Refrigerator20)
+    target: Refrigerator20
+  - text: place the fork on the counter in the cutlery drawer
+    intent: put
+    goal: (in DinnerFork83 Drawer50)
+    target: Drawer50
+  - text: move the book on the sofa to the bookshelf
+    intent: put
+    goal: (in Book111 Shelf115)
+  - text: put the plate from the kitchen table into the dishwasher
+    intent: put
+    goal: (in DinnerPlate102 Dishwasher30)
+  - text: put the remote on the sofa
+    intent: put
+    goal: (on RemoteControl113 Sofa110)
+  - text: put the milk in the dishwasher
+    intent: put
+    goal: (in CowsMilk-Product101 Dishwasher30)
+    answer: [usually kept in a refrigerator]
+  - text: put the cup on the counter on the kitchen table
+    intent: put
+    goal: (on Cup81 KitchenTable100)
+  - text: put the cup under the table
+    intent: put
+    status: impossible
+    goal: null
+    answer: [in or on something]
+  - text: put the cup in the flurble
+    error: true
+    answer: [I don't know what 'the flurble' is]
+  - text: put it in the fridge
+    error: true
+  - text: get the milk and put it in the fridge
+    intent: bring
+    steps: [bring, put]
+    goal: (then (bring CowsMilk-Product101) (in CowsMilk-Product101 Refrigerator20))
+  # ------------------------------------------------------------------ put away
+  - text: put the milk away
+    intent: put-away
+    goal: (in CowsMilk-Product101 Refrigerator20)
+  - text: put the books away
+    intent: put-away
+    goal: (in Book111 Shelf115)
+    answer: [already]
+  - text: put everything away
+    intent: put-away
+    goal: tidy
+  - text: put everything away except the cups
+    intent: put-away
+    goal: >-
+      (and (in CowsMilk-Product101 Refrigerator20) (in Book111 Shelf115) (or (in DinnerPlate102
+      Cupboard40) (in DinnerPlate102 Drawer50) (in DinnerPlate102 Drawer57) (in DinnerPlate102
+      Drawer61) (in DinnerPlate102 Dishwasher30) (in DinnerPlate102 Cupboard90) (in DinnerPlate102
+      Drawer13)) (or (in DinnerFork83 Drawer50) (in DinnerFork83 Drawer57) (in DinnerFork83
+      Drawer61) (in DinnerFork83 Drawer13)))
+    except: [Cup114, Cup34, Cup46, Cup67, Cup81, Cup94, Cup95]
+  - text: put everything away except the mugs
+    intent: put-away
+    goal: tidy
+    except: []
+    answer: [no mugs here to leave out]
+  - text: put everything away except the mugs
+    map: recycling
+    intent: put-away
+    goal: >-
+      (and (in Bottle1 BottleBin1) (in Bottle2 BottleBin1) (in Can1 CanBin1) (in Can2 CanBin1)
+      (in Pouch1 CanBin1))
+    except: [Mug1]
+  - text: put everything away
+    map: recycling
+    intent: put-away
+    goal: tidy
+  - text: put the fork away
+    intent: put-away
+    status: ambiguous
+    goal: (or (in DinnerFork83 Drawer50) (in DinnerFork83 Drawer57) (in DinnerFork83 Drawer61) (in DinnerFork83 Drawer13))
+    answer: [out of place]
+  - text: put the cup back
+    intent: put-away
+    status: ambiguous
+    objects: [{individual: Cup114}]
+  - text: put away the plate on the kitchen table
+    intent: put-away
+    objects: [{individual: DinnerPlate102}]
+  - text: clear the kitchen table
+    intent: put-away
+    goal: >-
+      (and (in CowsMilk-Product101 Refrigerator20) (or (in DinnerPlate102 Cupboard40) (in
+      DinnerPlate102 Drawer50) (in DinnerPlate102 Drawer57) (in DinnerPlate102 Drawer61) (in
+      DinnerPlate102 Dishwasher30) (in DinnerPlate102 Cupboard90) (in DinnerPlate102 Drawer13)))
+  - text: store the cheese
+    intent: put-away
+    goal: null
+    answer: [already where it belongs]
+  - text: put the cups away
+    intent: put-away
+    objects: [{individual: Cup114}, {individual: Cup81}]
+  # ------------------------------------------------------------------ tidy
+  - text: tidy up
+    intent: tidy
+    goal: tidy
+  - text: tidy up the kitchen
+    intent: tidy
+    target: Kitchen1
+    goal: >-
+      (and (in CowsMilk-Product101 Refrigerator20) (or (in Cup81 Cupboard90) (in Cup81
+      Dishwasher30) (in Cup81 Cupboard40) (in Cup81 Drawer13) (in Cup81 Drawer50) (in Cup81
+      Drawer57) (in Cup81 Drawer61)) (or (in DinnerFork83 Drawer50) (in DinnerFork83 Drawer57) (in
+      DinnerFork83 Drawer61) (in DinnerFork83 Drawer13)) (or (in DinnerPlate102 Cupboard40) (in
+      DinnerPlate102 Drawer50) (in DinnerPlate102 Drawer57) (in DinnerPlate102 Drawer61) (in
+      DinnerPlate102 Dishwasher30) (in DinnerPlate102 Cupboard90) (in DinnerPlate102 Drawer13)))
+    answer: [whole home]
+  - text: please tidy the living room
+    intent: tidy
+    target: LivingRoom1
+    goal: >-
+      (and (in Book111 Shelf115) (or (in Cup114 Drawer50) (in Cup114 Drawer57) (in Cup114
+      Drawer61) (in Cup114 Cupboard40) (in Cup114 Cupboard90) (in Cup114 Dishwasher30) (in Cup114
+      Drawer13)))
+  - text: clean up the living room except the books
+    intent: tidy
+    goal: >-
+      (or (in Cup114 Drawer50) (in Cup114 Drawer57) (in Cup114 Drawer61) (in Cup114 Cupboard40)
+      (in Cup114 Cupboard90) (in Cup114 Dishwasher30) (in Cup114 Drawer13))
+    except: [Book111, Book116, Book117]
+  - text: tidy up except the cups
+    intent: tidy
+    except: [Cup114, Cup34, Cup46, Cup67, Cup81, Cup94, Cup95]
+    goal: >-
+      (and (in Book111 Shelf115) (in CowsMilk-Product101 Refrigerator20) (or (in DinnerFork83
+      Drawer50) (in DinnerFork83 Drawer57) (in DinnerFork83 Drawer61) (in DinnerFork83 Drawer13))
+      (or (in DinnerPlate102 Cupboard40) (in DinnerPlate102 Drawer50) (in DinnerPlate102 Drawer57)
+      (in DinnerPlate102 Drawer61) (in DinnerPlate102 Dishwasher30) (in DinnerPlate102 Cupboard90)
+      (in DinnerPlate102 Drawer13)))
+  - text: tidy up the garage
+    error: true
+  # ------------------------------------------------------------------ dispose
+  - text: throw away all the bottles
+    map: recycling
+    intent: dispose
+    goal: (and (in Bottle1 BottleBin1) (in Bottle2 BottleBin1))
+    objects: [{individual: Bottle1, class: homekb:Bottle}, {individual: Bottle2}]
+  - text: recycle a bottle and then a can
+    map: recycling
+    intent: dispose
+    steps: [dispose, dispose]
+    goal: (then (in Bottle1 BottleBin1) (in Can1 CanBin1))
+  - text: recycle the cans and then the bottles
+    map: recycling
+    steps: [dispose, dispose]
+    goal: (then (and (in Can1 CanBin1) (in Can2 CanBin1)) (and (in Bottle1 BottleBin1) (in Bottle2 BottleBin1)))
+  - text: throw away a random can
+    map: recycling
+    intent: dispose
+    goal_one_of: [(in Can1 CanBin1), (in Can2 CanBin1)]
+    answer: [at random]
+  - text: pick a random can
+    map: recycling
+    intent: bring
+    goal_one_of: [(holding Can1), (holding Can2)]
+  - text: get rid of the pouch
+    map: recycling
+    intent: dispose
+    goal: (in Pouch1 CanBin1)
+    target: CanBin1
+  - text: throw the can into the can bin
+    map: recycling
+    intent: dispose
+    status: ambiguous
+    goal: (in Can1 CanBin1)
+    target: CanBin1
+  - text: recycle everything on the left table
+    map: recycling
+    intent: dispose
+    goal: (and (in Bottle1 BottleBin1) (in Can1 CanBin1))
+  - text: throw away all the cans except the one on the right table
+    map: recycling
+    intent: dispose
+    goal: (in Can1 CanBin1)
+    except: [Can2]
+  - text: dispose of the bottles and the cans
+    map: recycling
+    intent: dispose
+    goal: (and (in Bottle1 BottleBin1) (in Bottle2 BottleBin1) (in Can1 CanBin1) (in Can2 CanBin1))
+  - text: throw the bottle into the small bin
+    map: recycling
+    intent: dispose
+    status: impossible
+    goal: null
+    answer: [fits no bin]
+  - text: don't throw the bottle
+    map: recycling
+    intent: none
+    status: negated
+    negated: dispose
+    goal: null
+    answer: [won't throw the bottle]
+  - text: don't throw the bottle away
+    intent: none
+    status: negated
+    negated: dispose
+    goal: null
+    objects: [{class: homekb:Bottle}]
+  - text: never throw away the cans
+    map: recycling
+    intent: none
+    negated: dispose
+    goal: null
+  - text: throw away the milk
+    intent: dispose
+    status: impossible
+    goal: null
+    answer: [no bin in this home]
+  - text: throw away the dog
+    map: recycling
+    error: true
+  # ------------------------------------------------------------------ count
+  - text: count the cans
+    map: recycling
+    intent: count
+    goal: null
+    query: {count: 2}
+    answer: [2 cans]
+  - text: count the cups
+    intent: count
+    query: {count: 7}
+  - text: how many cups are in the dishwasher?
+    intent: count
+    query: {count: 1}
+    objects: [{individual: Cup34}]
+  - text: how many books are there?
+    intent: count
+    query: {count: 3}
+  - text: how many bottles are on the left table
+    map: recycling
+    intent: count
+    query: {count: 1}
+  - text: how many forks do we have
+    intent: count
+    query: {count: 2}
+  - text: count the dogs
+    error: true
+  # ------------------------------------------------------------------ weigh
+  - text: weigh the pouch
+    map: recycling
+    intent: weigh
+    goal: (holding Pouch1)
+    objects: [{individual: Pouch1, class: homekb:Pouch}]
+  - text: how heavy is the milk?
+    intent: weigh
+    goal: (holding CowsMilk-Product101)
+  - text: how much does the cereal weigh
+    intent: weigh
+    goal: (holding BreakfastCereal45)
+  # ------------------------------------------------------------------ queries
+  - text: what is in the fridge?
+    intent: query
+    goal: null
+    target: Refrigerator20
+    answer: [Butter26, Cheese25, Yogurt27]
+  - text: what's on the kitchen table
+    intent: query
+    answer: [CowsMilk-Product101, DinnerPlate102]
+  - text: is there milk in the fridge?
+    intent: query
+    query: {exists: false}
+    answer: ["No"]
+  - text: is there a cup in the dishwasher?
+    intent: query
+    query: {exists: true}
+    answer: [Cup34]
+  - text: is the cup in the drawer?
+    intent: query
+    query: {holds: true}
+    target: Drawer13
+  - text: are the books on the shelf?
+    intent: query
+    query: {holds: true}
+  - text: is the milk in the fridge?
+    intent: query
+    query: {holds: false}
+    answer: [on the kitchen table]
+  - text: do we have any yogurt?
+    intent: query
+    query: {exists: true}
+  # ------------------------------------------------------------------ sequences, polite forms
+  - text: please put the milk in the fridge and then bring me the cheese
+    steps: [put, bring]
+    goal: (then (in CowsMilk-Product101 Refrigerator20) (bring Cheese25))
+  - text: robot, find the remote, then bring it to me
+    steps: [find, bring]
+    goal: (then (find RemoteControl113) (bring RemoteControl113))
+  - text: put the fork on the counter in the cutlery drawer, then tidy up the living room
+    steps: [put, tidy]
+  # ------------------------------------------------------------------ negation
+  - text: do not put the milk in the fridge
+    intent: none
+    negated: put
+    goal: null
+    answer: [won't]
+  # ------------------------------------------------------------------ nothing understood
+  - text: ""
+    error: true
+  - text: blorf florb
+    error: true
+  - text: the
+    error: true
+  - text: sing me a song
+    error: true

@@ -1,0 +1,207 @@
+"""homekb ask: the request corpus, the must-work requests, and the command line."""
+
+from __future__ import annotations
+
+import argparse
+import json
+from pathlib import Path
+
+import pytest
+import yaml
+
+from homekb.cli import main
+from homekb.commands.ask import AskError, Session
+from homekb.kb.namespaces import local_name, short
+
+CORPUS = yaml.safe_load((Path(__file__).parent / "ask_corpus.yaml").read_text("utf-8"))
+REQUESTS = CORPUS["requests"]
+
+
+@pytest.fixture(scope="module")
+def home_files(tmp_path_factory) -> dict[str, str]:
+    folder = tmp_path_factory.mktemp("homes")
+    files = {"demo": "demo"}
+    for name, text in CORPUS["maps"].items():
+        path = folder / f"{name}.yaml"
+        path.write_text(text, encoding="utf-8")
+        files[name] = str(path)
+    return files
+
+
+@pytest.fixture(scope="module")
+def session() -> Session:
+    return Session(argparse.Namespace(start=None, seed=0, knowrob_owl=None))
+
+
+def _names(entries: list[dict]) -> list[str]:
+    return [local_name(e["individual"]) for e in entries if e["individual"]]
+
+
+def check(entry: dict, session: Session, home_files: dict[str, str]) -> None:
+    """Assert the interpretation of one corpus request."""
+    maps = [home_files[entry.get("map", "demo")]]
+    if entry.get("error"):
+        with pytest.raises(AskError) as info:
+            session.answer(entry["text"], maps)
+        message = str(info.value)
+        assert "\n" not in message and message
+        for words in entry.get("answer", []):
+            assert words in message
+        return
+    data = session.answer(entry["text"], maps)
+    if "intent" in entry:
+        assert data["intent"] == entry["intent"]
+    if "status" in entry:
+        assert data["status"] == entry["status"]
+    if "goal" in entry:
+        expected = entry["goal"]
+        assert data["goal"] == (" ".join(expected.split()).replace("( ", "(")
+                                if expected else None)
+    if "goal_one_of" in entry:
+        assert data["goal"] in entry["goal_one_of"]
+    for expected, got in zip(entry.get("objects", []), data["objects"], strict=False):
+        if "individual" in expected:
+            assert got["individual"] and local_name(got["individual"]) == expected["individual"]
+        if "class" in expected:
+            assert got["class"] and short(got["class"]) == expected["class"]
+        assert 0.0 < got["confidence"] <= 1.0
+        if "min_confidence" in expected:
+            assert got["confidence"] >= expected["min_confidence"]
+    if "objects" in entry:
+        assert len(data["objects"]) >= len(entry["objects"])
+    if "except" in entry:
+        assert sorted(_names(data["except"])) == sorted(entry["except"])
+    if "target" in entry:
+        target = data["target"]
+        assert target is not None
+        assert entry["target"] in (local_name(target), short(target))
+    if "steps" in entry:
+        assert [s["intent"] for s in data["steps"]] == entry["steps"]
+    if "negated" in entry:
+        assert data["negated"] == entry["negated"]
+    for key, value in (entry.get("query") or {}).items():
+        assert data["query"][key] == value
+    for words in entry.get("answer", []):
+        assert words in data["answer"]
+    if entry.get("search"):
+        assert data["search"] and all(s["plan"] for s in data["search"])
+    else:
+        assert not any("plan" in s for s in data["search"]) or data["intent"] == "find"
+
+
+def test_the_corpus_covers_every_form():
+    intents = {e.get("intent") for e in REQUESTS}
+    assert len(REQUESTS) >= 80
+    assert {"bring", "find", "put", "put-away", "tidy", "dispose", "count", "weigh", "query",
+            "none"} <= intents
+    assert any(e.get("except") for e in REQUESTS) and any(e.get("steps") for e in REQUESTS)
+    assert any(e.get("negated") for e in REQUESTS) and any(e.get("error") for e in REQUESTS)
+    assert any(e.get("status") == "ambiguous" for e in REQUESTS)
+    assert any(e.get("status") == "impossible" for e in REQUESTS)
+
+
+@pytest.mark.parametrize("entry", REQUESTS, ids=[f"{n}-{e['text'][:40]}" for n, e in
+                                                  enumerate(REQUESTS)])
+def test_corpus_request(entry, session, home_files):
+    check(entry, session, home_files)
+
+
+# ------------------------------------------------------------------ must work
+def test_water_bottle_grounds_to_the_drinking_bottle_and_plans_a_search(session):
+    data = session.answer("bring me the water bottle")
+    obj = data["objects"][0]
+    assert short(obj["class"]) == "knowrob:DrinkingBottle" and obj["individual"] is None
+    assert obj["confidence"] >= 0.9 and "water bottle" in obj["reason"]
+    assert data["goal"] == "bring knowrob:DrinkingBottle"
+    plan = data["search"][0]["plan"]
+    assert plan and plan[0]["action"] in ("inspect", "open")
+    assert "To find the water bottle I'll" in data["answer"]
+
+
+def test_tennis_ball_grounds_by_its_nearest_class_with_a_confidence(session):
+    data = session.answer("where is my tennis ball?")
+    obj = data["objects"][0]
+    assert short(obj["class"]) == "knowrob:Ball"
+    assert 0.5 < obj["confidence"] < 1.0
+    assert data["intent"] == "find" and data["goal"] == "find knowrob:Ball"
+    assert data["search"][0]["plan"] and data["search"][0]["expected_cost"] > 0
+
+
+def test_polite_and_indirect_forms_mean_the_same(session):
+    a = session.answer("could you get me some water?")
+    b = session.answer("I need a drink of water")
+    assert (a["intent"], a["goal"]) == (b["intent"], b["goal"]) == ("bring",
+                                                                      "bring knowrob:Water")
+
+
+def test_a_stated_place_picks_the_reading(session):
+    data = session.answer("put the cup on the counter in the drawer")
+    assert data["readings"] == 2
+    assert data["steps"][0]["objects"][0]["phrase"] == "the cup on the counter"
+
+
+def test_interactive_choice_is_asked(monkeypatch, capsys):
+    import io
+
+    monkeypatch.setattr("sys.stdin", io.StringIO("2\n"))
+    assert main(["ask", "bring me the cup", "--interactive", "--json"]) == 0
+    out = capsys.readouterr()
+    data = json.loads(out.out)
+    assert "Which the cup do you mean" in out.err or "Which cup" in out.err
+    assert data["goal"] == "bring Cup46" and data["status"] == "ok"
+
+
+# ------------------------------------------------------------------ command line
+@pytest.mark.parametrize("text, words", [
+    ("", "You did not ask anything"),
+    ("blorf florb", "I could not read a request"),
+    ("bring me the dog", "I don't see any dogs here"),
+    ("put the cup in the flurble", "I don't know what 'the flurble' is"),
+    ("where is knowrob:Cup67') , shell('ls", "I don't see any"),
+])
+def test_bad_input_is_one_line_and_exit_2(capsys, text, words):
+    assert main(["ask", text]) == 2
+    out = capsys.readouterr()
+    assert out.out == ""
+    lines = out.err.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith("homekb ask: error: ")
+    assert words in lines[0] and "Traceback" not in out.err
+
+
+def test_impossible_exits_1_with_the_reason(capsys):
+    assert main(["ask", "throw away the milk"]) == 1
+    assert "no bin in this home" in capsys.readouterr().out
+
+
+def test_text_answer_has_the_goal(capsys):
+    assert main(["ask", "put the milk in the fridge"]) == 0
+    out = capsys.readouterr().out.splitlines()
+    assert out[0].startswith("I'll put the milk") and out[1] == \
+        "goal: (in CowsMilk-Product101 Refrigerator20)"
+
+
+def test_batch_answers_each_line_with_a_kb_per_map(tmp_path, capsys, home_files):
+    batch = tmp_path / "requests.jsonl"
+    lines = [{"text": "count the cups"},
+             {"text": "recycle a bottle and then a can", "map": home_files["recycling"]},
+             {"text": "bring me the dog"}, {"text": 3},
+             {"text": "count the cans", "map": [home_files["recycling"]]}]
+    batch.write_text("\n".join(json.dumps(x) for x in lines) + "\nnot json\n")
+    assert main(["ask", "--batch", str(batch)]) == 2
+    answers = [json.loads(line) for line in capsys.readouterr().out.splitlines()]
+    assert [a["line"] for a in answers] == [1, 2, 3, 4, 5, 6]
+    assert answers[0]["query"] == {"count": 7}
+    assert answers[1]["goal"] == "(then (in Bottle1 BottleBin1) (in Can1 CanBin1))"
+    assert "I don't see any dogs here" in answers[2]["error"]
+    assert "text" in answers[3]["error"] and "not JSON" in answers[5]["error"]
+    assert answers[4]["query"] == {"count": 2}
+
+
+def test_run_carries_a_put_goal_out(capsys):
+    status = main(["ask", "put the cup on the counter on the kitchen table", "--run", "--json"])
+    data = json.loads(capsys.readouterr().out)
+    assert data["goal"] == "(on Cup81 KitchenTable100)"
+    assert data["run"]["status"] == "success" and data["run"]["verified"] is True
+    assert status == 0
+    actions = [step["action"] for step in data["run"]["steps"]]
+    assert "pick-up" in actions and "place-on" in actions
