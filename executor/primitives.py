@@ -2,7 +2,8 @@
 
 A plan-and-execute loop calls :class:`Primitives` once per step:
 ``navigate(place)``, ``open(container)``, ``close(container)``, ``pick(obj)``,
-``place_in(obj, container)``, ``place_on(obj, surface)`` and ``detect(obj)``.
+``place_in(obj, container)``, ``place_on(obj, surface)``, ``detect(obj)`` and the
+looks of an object search (``look``, ``look_down``).
 Each acts only through the simulation (the base drives, the arm moves by IK and
 motors, fingers close, physics moves the rest), never writes the KB (that is
 :mod:`homekb.executor.state`'s job), and returns success, a message, and the
@@ -28,7 +29,10 @@ primitive always returns.
 * ``detect``: a camera on the robot's mast looks at where the object should be;
   the object is detected when its body shows in the segmentation mask;
   ``locate`` also estimates where it is from the depth image (to find an object
-  that is not where the map says).
+  that is not where the map says); ``look`` reports every object in view with its
+  estimated position (an object search), the lift raising the mast camera to look
+  down on the point; ``look_down`` holds the hand, palm down, above a deep and
+  narrow container and looks into it with the hand's camera.
 """
 
 from __future__ import annotations
@@ -102,6 +106,9 @@ APPROACH_LIMIT = 3.0
 TURN_CLEARANCE = 0.45
 #: Rays looking for the floor of a container start this far under the top of its box.
 INSIDE_RAY_START = 2 * PANEL
+#: The mast camera: its height above the arm's base, and how far above what it looks at
+#: the lift raises it at least (metres).
+CAMERA_MAST, CAMERA_ABOVE = 0.55, 0.45
 #: The mast camera: vertical field of view (degrees), near and far planes (metres).
 CAMERA_FOV, CAMERA_NEAR, CAMERA_FAR = 70.0, 0.05, 8.0
 #: A pick's hand first stops this far (metres) short of the point above the object.
@@ -1067,28 +1074,132 @@ class Primitives:
             if info is None or pixels < min_pixels:
                 return False, f"{name} not seen ({pixels} pixels) {where}", {
                     "visible": False, "pixels": pixels}
-            points = _back_project(mask, depth, view, proj)
-            top = float(points[:, 2].max())
-            centre = points[:, :2].mean(axis=0)
-            away = centre - eye[:2]
-            if np.linalg.norm(away) > 1e-6:
-                centre = centre + away / np.linalg.norm(away) * min(info.size[:2]) / 4
-            position = np.array([centre[0], centre[1], top - info.size[2] / 2])
+            assert depth is not None
+            position = _estimate(info, mask, depth, view, proj, eye)
             return True, (f"{name} seen ({pixels} pixels) {where}, at about "
                           f"({position[0]:.2f}, {position[1]:.2f}, {position[2]:.2f})"), {
                 "visible": True, "pixels": pixels, "position": position.tolist()}
         return self._run("locate", (obj,), body)
 
-    def _look(self, target: np.ndarray, width: int, height: int, depth: bool = False
-              ) -> tuple[np.ndarray, np.ndarray | None, tuple]:
-        """A camera image from the robot's mast towards ``target``: the segmentation mask
-        (body ids), the depth buffer when asked, and (view, projection, eye)."""
-        world, robot = self.world, self.robot
-        if robot.grasp is None:
+    def look(self, look_at: Sequence[float], width: int = 240, height: int = 180,
+             min_pixels: int = 6, above: float = CAMERA_ABOVE) -> ActionResult:
+        """Look at the point ``look_at`` and report every movable object that shows in the
+        segmentation mask with at least ``min_pixels`` pixels, each with the centre
+        estimated as :meth:`locate` does. ``data["seen"]`` maps each object's IRI (text)
+        to ``pixels`` and ``position``; ``data["blocked"]`` says whether furniture stands
+        between the camera and the point itself. ``above``: the lift raises the camera at
+        least this far above the point (to look over a drawer's front into it). Where
+        the objects are in the simulation is never consulted: only the image."""
+        def body() -> tuple[bool, str, dict]:
+            target = np.asarray(look_at, dtype=float)
+            seg, depth, (view, proj, eye) = self._look(target, width, height, depth=True,
+                                                       above=above)
+            assert depth is not None
+            seen = self._seen(seg, depth, view, proj, eye, min_pixels)
+            names = ", ".join(local_name(k) for k in sorted(seen)) or "no object"
+            hit = p.rayTest(eye.tolist(), target.tolist(), collisionFilterMask=FURNITURE_GROUP,
+                            physicsClientId=self.world.client)[0]
+            blocked = hit[0] >= 0 and hit[2] * float(np.linalg.norm(target - eye)) < \
+                float(np.linalg.norm(target - eye)) - 0.05
+            return True, (f"looking at ({target[0]:.2f}, {target[1]:.2f}, {target[2]:.2f}): "
+                          f"{names}" + ("; the view is blocked" if blocked else "")), {
+                "seen": seen, "blocked": bool(blocked)}
+        return self._run("look", tuple(f"{v:.2f}" for v in look_at), body)
+
+    def look_down(self, look_at: Sequence[float], height: float, width: int = 240,
+                  height_px: int = 180, min_pixels: int = 6) -> ActionResult:
+        """Look straight down on ``look_at`` with the camera in the hand, held palm down at
+        ``height`` above the floor (into a deep, narrow container the mast camera sees
+        only the walls of). Reports what :meth:`look` reports; fails when the arm cannot
+        hold the hand there (tried right above the point, then up to 0.3 m nearer the
+        robot, the camera's wide view still taking the point in; then again with the
+        base driven as near as the free floor lets it)."""
+        def body() -> tuple[bool, str, dict]:
+            robot = self.robot
+            if robot.grasp is not None:
+                return False, "the hand holds something", {}
+            target = np.asarray(look_at, dtype=float)
+            heading = np.array([math.cos(robot.yaw), math.sin(robot.yaw), 0.0])
+            rotation = gripper_rotation((0, 0, -1), (-heading[1], heading[0], 0.0))
+            lift = float(np.clip(height - WORK_HEIGHT - 0.2, *LIFT_RANGE))
+            if robot.lift < lift:
+                robot.drive([], lift=lift)
+            toward = np.array([robot.x, robot.y, 0.0]) - np.append(target[:2], 0.0)
+            toward = toward / max(float(np.linalg.norm(toward)), 1e-9)
+            backs = (0.0, 0.1, 0.2, 0.3)
+            for closer, back in [(False, b) for b in backs] + [(True, b) for b in backs]:
+                if closer and back == 0.0:  # drive up as near as the floor lets it
+                    x, y = target[:2] + toward[:2] * (REACH + ARM_FORWARD)
+                    grid = self.grid()
+                    if grid.clearance_at(float(x), float(y)) < FOOTPRINT_RADIUS + \
+                            grid.resolution:
+                        x, y = self._nearest_free(grid, float(x), float(y))
+                    if math.hypot(x - robot.x, y - robot.y) < 0.05:
+                        break
+                    robot.tuck()
+                    ok, _, _ = self._drive_to(float(x), float(y), robot.yaw, lift)
+                    if not ok:
+                        break
+                hand = np.eye(4)
+                hand[:3, :3] = rotation
+                hand[:3, 3] = (target[0] + back * toward[0], target[1] + back * toward[1],
+                               height)
+                if robot.ik(hand) is None:
+                    continue
+                ok, message = robot.move_hand(hand)
+                if not ok:
+                    continue
+                eye = robot.hand_pose()[:3, 3]
+                seg, depth, (view, proj, eye) = self._look(
+                    np.array([eye[0], eye[1], target[2]]), width, height_px, depth=True,
+                    eye=eye)
+                robot.tuck()
+                assert depth is not None
+                seen = self._seen(seg, depth, view, proj, eye, min_pixels)
+                names = ", ".join(local_name(k) for k in sorted(seen)) or "no object"
+                return True, (f"looking down from the hand at ({eye[0]:.2f}, {eye[1]:.2f}, "
+                              f"{eye[2]:.2f}): {names}"), {"seen": seen}
             robot.tuck()
-        eye = robot.arm_base_pose()[:3, 3] + np.array([0.0, 0.0, 0.55])
-        eye[:2] = np.array([robot.x, robot.y])
-        view = p.computeViewMatrix(eye.tolist(), [float(v) for v in target], [0, 0, 1])
+            return False, (f"the hand cannot be held {height:.2f} m high above "
+                           f"({target[0]:.2f}, {target[1]:.2f})"), {"seen": {}}
+        return self._run("look_down", tuple(f"{v:.2f}" for v in look_at), body)
+
+    def _seen(self, seg: np.ndarray, depth: np.ndarray, view: Sequence[float],
+              proj: Sequence[float], eye: np.ndarray, min_pixels: int) -> dict[str, dict]:
+        """Every movable object in a segmentation mask with its estimated centre."""
+        ids, counts = np.unique(seg, return_counts=True)
+        by_body = {info.body: info for info in self.world.objects.values()}
+        seen = {}
+        for body_id, count in zip(ids.tolist(), counts.tolist(), strict=True):
+            info = by_body.get(int(body_id))
+            if info is None or count < min_pixels:
+                continue
+            position = _estimate(info, seg == body_id, depth, view, proj, eye)
+            seen[str(info.iri)] = {"pixels": int(count),
+                                   "position": [round(float(v), 4) for v in position]}
+        return seen
+
+    def _look(self, target: np.ndarray, width: int, height: int, depth: bool = False,
+              above: float = CAMERA_ABOVE, eye: np.ndarray | None = None
+              ) -> tuple[np.ndarray, np.ndarray | None, tuple]:
+        """A camera image from the robot's mast (or from ``eye``, the hand's camera)
+        towards ``target``: the segmentation mask (body ids), the depth buffer when
+        asked, and (view, projection, eye)."""
+        world, robot = self.world, self.robot
+        up = [0, 0, 1]
+        if eye is None:
+            if robot.grasp is None:
+                robot.tuck()
+            # the camera rides on the lift: raise it to look down on the target (after
+            # working at a low drawer it would look at a counter top from below its edge)
+            wanted = float(target[2]) + above - CAMERA_MAST
+            if robot.lift < wanted and robot.lift < LIFT_RANGE[1]:
+                robot.drive([], lift=min(wanted, LIFT_RANGE[1]))
+            eye = robot.arm_base_pose()[:3, 3] + np.array([0.0, 0.0, CAMERA_MAST])
+            eye[:2] = np.array([robot.x, robot.y])
+        else:  # looking straight down: the image's up is the robot's heading
+            up = [math.cos(robot.yaw), math.sin(robot.yaw), 0.0]
+        view = p.computeViewMatrix([float(v) for v in eye], [float(v) for v in target], up)
         proj = p.computeProjectionMatrixFOV(CAMERA_FOV, width / height, CAMERA_NEAR,
                                             CAMERA_FAR)
         robot_bodies = (robot.arm, robot.chassis, robot.column)
@@ -1116,6 +1227,18 @@ class Primitives:
             return pose[:3, 3].copy()
         info = self.world.objects.get(obj)
         return None if info is None else self.world.object_pose(obj)[:3, 3]
+
+
+def _estimate(info, mask: np.ndarray, depth: np.ndarray, view: Sequence[float],  # noqa: ANN001
+              proj: Sequence[float], eye: np.ndarray) -> np.ndarray:
+    """An object's box centre from its mask pixels (see :meth:`Primitives.locate`)."""
+    points = _back_project(mask, depth, view, proj)
+    top = float(points[:, 2].max())
+    centre = points[:, :2].mean(axis=0)
+    away = centre - eye[:2]
+    if np.linalg.norm(away) > 1e-6:
+        centre = centre + away / np.linalg.norm(away) * min(info.size[:2]) / 4
+    return np.array([centre[0], centre[1], top - info.size[2] / 2])
 
 
 def _back_project(mask: np.ndarray, depth: np.ndarray, view: Sequence[float],
