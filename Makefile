@@ -49,6 +49,7 @@ bench: setup
 	$(BIN)/python bench/bench_policy.py
 	$(BIN)/python bench/bench_run.py
 	$(BIN)/python bench/bench_language.py
+	$(BIN)/python bench/bench_ask.py
 	$(BIN)/python bench/search/run.py --homes 10 --pairs 12
 
 lint: setup

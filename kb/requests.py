@@ -252,6 +252,12 @@ class Interpreter:
                                is_a(self.kb, t, KNOWROB.RoomInAConstruction)
                                for t in self.kb.map.objects(s, RDF.type))}
 
+    def forget_phrases(self) -> None:
+        """Forget the noun phrases grounded so far (the benchmark times them from scratch);
+        what :meth:`warm` built stays."""
+        for key in [k for k in self._cache if k[0] in ("ind", "cls", "fit")]:
+            del self._cache[key]
+
     def _cached(self, key: tuple, compute: Callable[[], Any]) -> Any:
         if key not in self._cache:
             self._cache[key] = compute()

@@ -1,0 +1,212 @@
+"""Benchmark of ``homekb ask``; writes the "Requests (homekb ask)" section of
+bench/RESULTS.md.
+
+* Interpretation accuracy on tests/language/ask_corpus.yaml (intent, goal exact, bad
+  input refused, every expectation of the entry), and on a held-out set of paraphrases
+  below, written once before this benchmark first ran and not tuned against.
+* Time per request after start-up: parsing, grounding the noun phrases, and the whole
+  interpretation (choosing individuals, fit tests, the goal or answer), each request
+  with the phrase caches emptied first (so every noun phrase is grounded from scratch;
+  what start-up builds once per home stays: lexicon, WordNet anchors, storage places
+  of each kind of object, the parser); object-search planning for the requests that
+  need one, separately (it is planning, not language).
+* Start-up: loading the home and building what every request shares.
+
+Run: ``.venv/bin/python bench/bench_ask.py``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import statistics
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import yaml
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT / "bench"))
+
+from results import machine_line, write_section  # noqa: E402
+
+from homekb.commands.ask import AskError, Session  # noqa: E402
+from homekb.kb.namespaces import local_name, short  # noqa: E402
+
+CORPUS = ROOT / "tests" / "language" / "ask_corpus.yaml"
+PASSES = 3
+
+#: Paraphrases not in the corpus: (text, map, intent, goal or None, bad input).
+HELD_OUT = [
+    ("grab me the cheese please", "demo", "bring", "bring Cheese25", False),
+    ("I would like the yogurt", "demo", "bring", "bring Yogurt27", False),
+    ("could you fetch me the remote control?", "demo", "bring", "bring RemoteControl113",
+     False),
+    ("where's the butter", "demo", "find", "find Butter26", False),
+    ("can you find my tennis ball", "demo", "find", "find knowrob:Ball", False),
+    ("help me find the cereal", "demo", "find", "find BreakfastCereal45", False),
+    ("put the milk into the refrigerator", "demo", "put",
+     "(in CowsMilk-Product101 Refrigerator20)", False),
+    ("place the book from the sofa on the bookshelf", "demo", "put",
+     "(on Book111 Shelf115)", False),
+    ("please put the fork from the counter in the cutlery drawer", "demo", "put",
+     "(in DinnerFork83 Drawer50)", False),
+    ("put away the milk", "demo", "put-away", "(in CowsMilk-Product101 Refrigerator20)",
+     False),
+    ("could you tidy up the kitchen for me", "demo", "tidy", None, False),
+    ("straighten up", "demo", "tidy", "tidy", False),
+    ("throw the bottles away", "recycling", "dispose",
+     "(and (in Bottle1 BottleBin1) (in Bottle2 BottleBin1))", False),
+    ("recycle the pouch", "recycling", "dispose", "(in Pouch1 CanBin1)", False),
+    ("throw away a can and then the pouch", "recycling", "dispose",
+     "(then (in Can1 CanBin1) (in Pouch1 CanBin1))", False),
+    ("how many cans do you see", "recycling", "count", None, False),
+    ("what is the weight of the pouch", "recycling", "weigh", "(holding Pouch1)", False),
+    ("what's in the dishwasher?", "demo", "query", None, False),
+    ("are there any cups on the coffee table", "demo", "query", None, False),
+    ("please don't recycle the cans", "recycling", "none", None, False),
+    ("bring me the elephant", "demo", None, None, True),
+    ("make me a sandwich", "demo", None, None, True),
+]
+
+
+def _maps(tmp: Path) -> dict[str, str]:
+    data = yaml.safe_load(CORPUS.read_text("utf-8"))
+    files = {"demo": "demo"}
+    for name, text in data["maps"].items():
+        path = tmp / f"{name}.yaml"
+        path.write_text(text, encoding="utf-8")
+        files[name] = str(path)
+    return files
+
+
+def _goal(text: str | None) -> str | None:
+    return " ".join(text.split()) if text else None
+
+
+def _entry_ok(entry: dict, data: dict | None) -> bool:
+    """Every expectation of a corpus entry (as tests/language/test_ask.py checks them)."""
+    if entry.get("error"):
+        return data is None
+    if data is None:
+        return False
+    checks = [data["intent"] == entry["intent"] if "intent" in entry else True,
+              data["status"] == entry["status"] if "status" in entry else True,
+              data["goal"] == _goal(entry["goal"]) if "goal" in entry else True,
+              data["goal"] in entry["goal_one_of"] if "goal_one_of" in entry else True]
+    for expected, got in zip(entry.get("objects", []), data["objects"], strict=False):
+        if "individual" in expected:
+            checks.append(bool(got["individual"])
+                          and local_name(got["individual"]) == expected["individual"])
+        if "class" in expected:
+            checks.append(bool(got["class"]) and short(got["class"]) == expected["class"])
+    if "except" in entry:
+        checks.append(sorted(local_name(e["individual"]) for e in data["except"]
+                             if e["individual"]) == sorted(entry["except"]))
+    if "steps" in entry:
+        checks.append([s["intent"] for s in data["steps"]] == entry["steps"])
+    for key, value in (entry.get("query") or {}).items():
+        checks.append((data["query"] or {}).get(key) == value)
+    checks += [words in data["answer"] for words in entry.get("answer", [])]
+    return all(checks)
+
+
+def _quantiles(values: list[float]) -> tuple[float, float, float]:
+    ordered = sorted(values)
+    p95 = ordered[min(len(ordered) - 1, int(round(0.95 * (len(ordered) - 1))))]
+    return statistics.median(ordered), p95, ordered[-1]
+
+
+def main() -> int:
+    with tempfile.TemporaryDirectory() as folder:
+        files = _maps(Path(folder))
+        corpus = yaml.safe_load(CORPUS.read_text("utf-8"))["requests"]
+        session = Session(argparse.Namespace(start=None, seed=0, knowrob_owl=None))
+        startup = {}
+        for name, path in files.items():
+            began = time.perf_counter()
+            session.home([path])
+            startup[name] = time.perf_counter() - began
+        parse_ground, whole, searches = [], [], []
+        results = []
+        for entry in corpus:
+            _, interpreter = session.home([files[entry.get("map", "demo")]])
+            for _ in range(PASSES):
+                interpreter.forget_phrases()
+                timing = interpreter.interpret(entry["text"]).timing
+                parse_ground.append(timing["parse_ms"] + timing["ground_ms"])
+                whole.append(timing["total_ms"])
+            interpreter.forget_phrases()
+            began = time.perf_counter()
+            try:
+                data = session.answer(entry["text"], [files[entry.get("map", "demo")]])
+            except AskError:
+                data = None
+            if data is not None and data["search"]:
+                searches.append((time.perf_counter() - began) * 1000 - data["timing"][
+                    "total_ms"])
+            results.append((entry, data))
+        held = []
+        for text, name, intent, goal, bad in HELD_OUT:
+            try:
+                data = session.answer(text, [files[name]])
+            except AskError:
+                data = None
+            if bad:
+                held.append((text, data is None, data is None, "refused" if data is None
+                             else f"{data['intent']} {data['goal']}"))
+                continue
+            got_intent = data is not None and data["intent"] == intent
+            got_goal = data is not None and (goal is None or data["goal"] == goal)
+            held.append((text, got_intent, got_intent and got_goal,
+                         "refused" if data is None else f"{data['intent']} {data['goal']}"))
+
+    with_intent = [(e, d) for e, d in results if "intent" in e and not e.get("error")]
+    with_goal = [(e, d) for e, d in results if "goal" in e or "goal_one_of" in e]
+    errors = [(e, d) for e, d in results if e.get("error")]
+    intent_ok = sum(d is not None and d["intent"] == e["intent"] for e, d in with_intent)
+    goal_ok = sum(d is not None and (d["goal"] == _goal(e["goal"]) if "goal" in e
+                                     else d["goal"] in e["goal_one_of"]) for e, d in with_goal)
+    refused = sum(d is None for _, d in errors)
+    entries_ok = sum(_entry_ok(e, d) for e, d in results)
+    pg, tot = _quantiles(parse_ground), _quantiles(whole)
+    lines = [machine_line(), "", "Command: `.venv/bin/python bench/bench_ask.py`.", "",
+             f"Corpus: tests/language/ask_corpus.yaml, {len(corpus)} requests (demo home and "
+             "the corpus's recycling station). It was written together with the grammar, "
+             "so its accuracy measures regressions, not how well unseen wording is "
+             "understood; the held-out paraphrases below do that, a little.", "",
+             "| measure | result |", "|---|---|",
+             f"| intent correct | {intent_ok}/{len(with_intent)} |",
+             f"| goal exactly as expected | {goal_ok}/{len(with_goal)} |",
+             f"| bad input refused (exit 2) | {refused}/{len(errors)} |",
+             f"| every expectation of the entry met | {entries_ok}/{len(corpus)} |",
+             f"| held-out paraphrases: intent | {sum(h[1] for h in held)}/{len(held)} |",
+             f"| held-out paraphrases: intent and goal | {sum(h[2] for h in held)}/"
+             f"{len(held)} |", "",
+             f"Time per request after start-up ({len(corpus)} requests x {PASSES} passes, "
+             "phrase caches emptied before each):", "",
+             "| stage | median | p95 | max |", "|---|---|---|---|",
+             f"| parse + ground noun phrases | {pg[0]:.1f} ms | {pg[1]:.1f} ms | "
+             f"{pg[2]:.1f} ms |",
+             f"| whole interpretation (goal or answer included) | {tot[0]:.1f} ms | "
+             f"{tot[1]:.1f} ms | {tot[2]:.1f} ms |"]
+    if searches:
+        sm = _quantiles(searches)
+        lines.append(f"| search plan (planning.search, {len(searches)} requests) | "
+                     f"{sm[0]:.0f} ms | {sm[1]:.0f} ms | {sm[2]:.0f} ms |")
+    lines += ["", "Start-up (load the home, lexicon, WordNet anchors, storage places of "
+              "each kind of object, parser): " + ", ".join(
+                  f"{name} {seconds:.2f} s" for name, seconds in startup.items())
+              + " (the first home also builds the parser and reads WordNet).", "",
+              "Held-out paraphrases (what came out):", ""]
+    lines += [f"- {'ok' if h[2] else 'WRONG'}: \"{h[0]}\" -> "
+              f"{h[3] if len(h[3]) <= 90 else h[3][:87] + '...'}" for h in held]
+    body = "\n".join(lines)
+    write_section("Requests (homekb ask)", body)
+    print(body)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
