@@ -40,6 +40,15 @@ e.g. ``(then (opened Drawer50) (closed Drawer50))`` opens a drawer and closes it
 again. A plan leaves every container that was closed when its phase began closed
 at the end (unless its goal says otherwise), also after replanning from the middle.
 
+Goals may also be **object searches**: ``find OBJECT`` and ``bring OBJECT`` (and
+``(find OBJECT)``, ``(bring OBJECT)`` as phases of a sequence), with OBJECT a KB
+individual, a class or a noun phrase. The robot searches as
+:func:`homekb.planning.search.staged` plans on the KB's belief, looking with its
+camera and opening and closing containers, updates the KB with what it saw, and for a
+bring fetches the object by the planner and brings it back to where the phase began
+(:mod:`homekb.executor.search_run`). A run with a search ends by reading back only the
+joints and the hand: the KB keeps what the robot saw, not the simulation's truth.
+
 The run ends with a **verification** against the simulation: every object's pose
 read back (the whole simulated state), relations recomputed, and each phase's goal
 formula evaluated in the KB when the phase ended (the last one again at the end).
@@ -69,6 +78,7 @@ from homekb.executor import monitor
 from homekb.executor.faults import FaultInjector, Faults
 from homekb.executor.primitives import ActionResult, Primitives
 from homekb.executor.robot import Robot
+from homekb.executor.search_run import HAND_ABOVE, SearchPhase, parse_search_goal
 from homekb.executor.state import read_back
 from homekb.executor.world import World
 from homekb.kb.computables import IN, relations_of
@@ -102,6 +112,10 @@ MAX_LOOKS = 16
 #: A base this close (metres) to the base place a step drives to stays where it is: the
 #: manipulation that follows finds its own stance (it drives there by a short path).
 NEAR_PLACE = 1.0
+#: Seconds an optimal planner call may take before the satisficing planner is asked
+#: (fetching a found object: lama-first once parked a cup on the sofa, 4.5 m away, to
+#: close the drawer it came from; the optimal plan puts it on the counter above).
+OPTIMAL_TIMEOUT = 10.0
 #: Snapshot size (pixels).
 SNAPSHOT_SIZE = (320, 240)
 
@@ -176,6 +190,12 @@ class RunReport:
     faults: dict[str, Any] = field(default_factory=dict)
     fault_events: list[dict] = field(default_factory=list)
     notes: list[str] = field(default_factory=list)
+    searches: list[dict[str, Any]] = field(default_factory=list)
+
+    @property
+    def searched(self) -> list[dict[str, Any]]:
+        """The places the find and bring phases searched, in order."""
+        return [entry for search in self.searches for entry in search["searched"]]
 
     @property
     def success(self) -> bool:
@@ -190,7 +210,7 @@ class RunReport:
                 "sim_seconds": round(self.sim_seconds, 2),
                 "timing": {k: round(v, 3) for k, v in self.timing.items()},
                 "faults": self.faults, "fault_events": self.fault_events,
-                "notes": self.notes}
+                "notes": self.notes, "searched": self.searched, "searches": self.searches}
 
     def write(self, path: str | Path) -> Path:
         """Write the report as a JSON execution log."""
@@ -209,6 +229,7 @@ class RunOptions:
     max_replans: int = MAX_REPLANS
     max_steps: int = MAX_STEPS
     plan_timeout: float = 30.0
+    max_places: int = 64
     snapshots: Path | None = None
     progress: Callable[[str], None] | None = None
 
@@ -283,6 +304,8 @@ def check_goal(kb: KnowledgeBase, goal: str | Mapping[str, Any]) -> list[str | M
 
     phases = split_sequence(goal)
     for phase in phases:
+        if parse_search_goal(kb, phase) is not None:
+            continue
         if not (isinstance(phase, str) and phase.strip().lower() == "tidy"):
             parse_goal(kb, phase)
     return phases
@@ -290,10 +313,10 @@ def check_goal(kb: KnowledgeBase, goal: str | Mapping[str, Any]) -> list[str | M
 
 def describe_step(action: str, args: Sequence[str]) -> str:
     """A step as one line with KB names (base places left out: the base finds its own
-    stance), e.g. ``pick-up Cup81 CounterTop80``."""
+    stance), e.g. ``pick-up Cup81 CounterTop80``, ``navigate to Drawer13``."""
     names = [local_name(a) for a in args]
-    if action == "navigate" and len(names) == 2:
-        return f"navigate to {names[1]}"
+    if action == "navigate" and names:  # (from, to) in a plan; (to) in a search
+        return f"navigate to {names[-1]}"
     shown = [n for n in names if not n.startswith("BasePlace-") and n != "RobotStart"]
     return " ".join([action, *shown])
 
@@ -350,6 +373,7 @@ class Executor:
         self._stuck_seen: dict[URIRef, int] = {}
         self._place_xy: dict[URIRef, tuple[float, float]] = {}
         self._formulas: dict[int, Formula | None] = {}
+        self._search_checks: dict[int, Callable[[], list[str]]] = {}
         self._sim0 = world.sim_time
 
     # ------------------------------------------------------------ entry point
@@ -361,26 +385,35 @@ class Executor:
         text = goal if isinstance(goal, str) else json.dumps(dict(goal), default=str)
         report = RunReport(goal=text, faults=self.faults.to_dict())
         phases = split_sequence(goal)
+        searches = {i: parse_search_goal(self.kb, ph) for i, ph in enumerate(phases, 1)}
         if self.faults.any:
             self.injector = FaultInjector(self.faults, self.world, self.robot).install()
         self._sim0 = sim0
         try:
             for index, phase in enumerate(phases, 1):
-                self._run_phase(report, index, phase)
+                search = searches[index]
+                if search is None:
+                    self._run_phase(report, index, phase)
+                else:
+                    record = PhaseRecord(str(phase))
+                    report.phases.append(record)
+                    SearchPhase(self, report, index, record, search).run()
         except _Stop as stop:
             report.status = stop.status
             report.reason = stop.reason
             if stop.step is not None:
                 report.failed_step = {"number": stop.step.number, "action": stop.step.action,
                                       "args": stop.step.args, "label": stop.step.label}
-        # the final verification: the whole simulated state read back
+        # the final verification: the whole simulated state read back; after a search
+        # only the joints and the hand (the KB keeps what the robot saw, not the truth)
         started = time.perf_counter()
-        read_back(self.world)
+        read_back(self.world, objects=[] if any(searches.values()) else None)
         self._timing["kb"] += time.perf_counter() - started
         last = report.phases[-1] if report.phases else None
         if report.status == "success" and last is not None:
+            check = self._search_checks.get(len(report.phases))
             formula = self._formulas.get(len(report.phases))
-            last.unmet = monitor.unmet(self.kb, formula)
+            last.unmet = check() if check is not None else monitor.unmet(self.kb, formula)
             last.verified = last.verified and not last.unmet
             report.unmet = last.unmet
         report.verified = report.status == "success" and bool(report.phases) and all(
@@ -397,15 +430,23 @@ class Executor:
         return report
 
     # ------------------------------------------------------------ phases
-    def _run_phase(self, report: RunReport, index: int, goal: str | Mapping[str, Any]) -> None:
-        record = PhaseRecord(goal if isinstance(goal, str) else json.dumps(dict(goal)))
-        report.phases.append(record)
+    def _run_phase(self, report: RunReport, index: int, goal: str | Mapping[str, Any],
+                   record: PhaseRecord | None = None, closed: set[URIRef] | None = None,
+                   optimal: bool = False) -> None:
+        """Plan, execute and replan one goal. ``record``: the phase's record (a new one by
+        default); ``closed``: containers, open now, that the plans must close (besides
+        those closed when the phase began); ``optimal``: plan with the optimal search."""
+        if record is None:
+            record = PhaseRecord(goal if isinstance(goal, str) else json.dumps(dict(goal)))
+            report.phases.append(record)
         failures: dict[tuple, int] = {}
         keep_closed: set[URIRef] | None = None
+        extra = set(closed or ())
         replans = 0
         last_failure: StepRecord | None = None
         while True:
-            answer = self._plan(goal, keep_closed or set())
+            answer = self._plan(goal, keep_closed if keep_closed is not None else extra,
+                                optimal)
             hp = answer.problem
             record.plans.append({"status": answer.status, "cost": answer.cost,
                                  "steps": len(answer.steps), "message": answer.message,
@@ -414,7 +455,7 @@ class Executor:
             if hp is not None and index not in self._formulas:
                 self._formulas[index] = hp.goal_formula
                 record.formula = None if hp.goal_formula is None else str(hp.goal_formula)
-                keep_closed = {c for c in hp.openable if not hp.is_open.get(c, False)}
+                keep_closed = {c for c in hp.openable if not hp.is_open.get(c, False)} | extra
                 report.notes += [n for n in answer.notes if n not in report.notes]
             if answer.status not in ("solved", "solved-optimally"):
                 why = answer.message or answer.status
@@ -453,9 +494,19 @@ class Executor:
                                f"({last_failure.label}): {last_failure.message}"
                                if last_failure is not None else ""), last_failure)
 
-    def _plan(self, goal: str | Mapping[str, Any], keep_closed: set[URIRef]) -> HouseholdPlan:
+    def _plan(self, goal: str | Mapping[str, Any], keep_closed: set[URIRef],
+              optimal: bool = False) -> HouseholdPlan:
+        """A plan from the KB's state; ``optimal`` tries the optimal search first (for at
+        most ``OPTIMAL_TIMEOUT`` seconds), then the satisficing one."""
         started = time.perf_counter()
         try:
+            if optimal:
+                answer = plan_household(self.kb, goal, optimal=True,
+                                        timeout=min(OPTIMAL_TIMEOUT, self.options.plan_timeout),
+                                        robot_at=(self.robot.x, self.robot.y),
+                                        keep_closed=keep_closed)
+                if answer.status != "timeout":
+                    return answer
             return plan_household(self.kb, goal, timeout=self.options.plan_timeout,
                                   robot_at=(self.robot.x, self.robot.y),
                                   keep_closed=keep_closed)
@@ -590,6 +641,8 @@ class Executor:
         believed = kb.pose(obj)
         seen = prims.locate(obj)
         step.observed["looked"] = [seen.message]
+        if not seen.success and believed is not None:
+            seen = self._look_down_into(obj, believed, seen, step)
         if not seen.success:  # look round: the furniture near the base, nearest first
             for _, top in self._places_near():
                 look = prims.locate(obj, look_at=top)
@@ -632,6 +685,26 @@ class Executor:
                    "not seen there")
         step.message = message
         raise _Stop("failed", f"step {step.number} ({step.label}): {message}", step)
+
+    def _look_down_into(self, obj: URIRef, believed: np.ndarray, seen: ActionResult,
+                        step: StepRecord) -> ActionResult:
+        """Look for ``obj`` with the hand's camera, down into the container the KB has it
+        in (a deep, narrow one hides its floor from the mast camera); ``seen`` unless
+        that shows it."""
+        for container in sorted(monitor.located(self.kb, obj, "in"), key=str):
+            if container not in self.world.box_links and \
+                    self.world.articulation_of(container) is None:
+                continue
+            pose, size = self.prims.current_box(container)
+            look = self.prims.look_down(believed[:3, 3], float(pose[2, 3] + size[2] / 2
+                                                               + HAND_ABOVE))
+            step.observed["looked"].append(look.message)
+            found = look.data.get("seen", {}).get(str(obj))
+            if found is not None:
+                return ActionResult("locate", seen.args, True, look.message, data={
+                    "visible": True, "pixels": found["pixels"],
+                    "position": found["position"]})
+        return seen
 
     def _places_near(self) -> list[tuple[URIRef, np.ndarray]]:
         """Furniture to look at for a missing object: tops of boxes near the robot."""

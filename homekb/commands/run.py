@@ -5,9 +5,14 @@
 where the planner starts, and runs :class:`homekb.executor.run.Executor`: one
 progress line per step (action, outcome, simulated seconds), then the final
 verification of the goal against the simulated state. GOAL takes the forms of
-``homekb plan`` (a formula with KB names, a place-at task, ``tidy``) and the
-sequence ``(then G1 G2 ...)``. Exit status: 0 when the goal was reached and
-verified, 1 when the run failed or gave up, 2 on bad input.
+``homekb plan`` (a formula with KB names, a place-at task, ``tidy``), the object
+searches ``find OBJECT`` and ``bring OBJECT`` (:mod:`homekb.executor.search_run`:
+the staged search ``homekb search`` plans, carried out with the robot's camera,
+opening and closing containers; a bring then fetches the object and brings it back
+to where the robot started, in its hand) and the sequence ``(then G1 G2 ...)``,
+whose phases may be ``(find OBJECT)`` or ``(bring OBJECT)``. Exit status: 0 when
+the goal was reached and verified, 1 when the run failed or gave up, 2 on bad
+input.
 """
 
 from __future__ import annotations
@@ -30,6 +35,9 @@ examples:
   homekb run "(then (opened drawer_island_left_upper) (closed drawer_island_left_upper))" \\
       --world iai-kitchen --snapshots shots/
   homekb run tidy --map demo
+  homekb run "bring Cup67" --move-object Cup67 2.70 3.62 0.76 --json
+  homekb run "find the cup"
+  homekb run "(then (find knowrob:Cup) (closed Drawer50))"
 """
 
 
@@ -46,11 +54,14 @@ def register(commands: Any) -> None:
                     "a mobile base in pybullet, read the simulation back into the KB after "
                     "every step, check the step's expected effects, and replan on a "
                     "mismatch (bounded: attempts per action, replans, steps). GOAL is a "
-                    "formula with KB names, a place-at task, 'tidy', or a sequence "
-                    "'(then G1 G2 ...)' reached one after the other. The run ends with the "
-                    "goal checked against the simulated state.")
+                    "formula with KB names, a place-at task, 'tidy', 'find OBJECT' or "
+                    "'bring OBJECT' (search with the camera as 'homekb search' plans, "
+                    "opening and closing containers; bring it back to the start in the "
+                    "hand), or a sequence '(then G1 G2 ...)' reached one after the other. "
+                    "The run ends with the goal checked against the simulated state.")
     parser.add_argument("goal", metavar="GOAL",
-                        help="'(in Cup81 Drawer50)', a place-at task, 'tidy', or "
+                        help="'(in Cup81 Drawer50)', a place-at task, 'tidy', 'find OBJECT', "
+                             "'bring OBJECT' (a KB name, a class or a noun phrase), or "
                              "'(then G1 G2 ...)'")
     add_map_options(parser)
     parser.add_argument("--world", default=None, metavar="iai-kitchen|URDF",
@@ -81,6 +92,8 @@ def register(commands: Any) -> None:
                         help="replans per goal (default: 8)")
     parser.add_argument("--max-steps", type=int, default=None, metavar="N",
                         help="steps per run (default: 400)")
+    parser.add_argument("--max-places", type=int, default=None, metavar="N",
+                        help="places a find or bring searches at most (default: 64)")
     parser.add_argument("--snapshots", default=None, metavar="DIR",
                         help="write a PNG before and after each step into DIR")
     parser.add_argument("--log", default=None, metavar="FILE",
@@ -125,11 +138,12 @@ def run(args: argparse.Namespace) -> int:
         place_robot,
         world_maps,
     )
+    from homekb.kb.namespaces import local_name
 
     for flag in ("timeout",):
         if getattr(args, flag) <= 0:
             raise InputError(f"--{flag} must be positive")
-    for flag in ("max_attempts", "max_replans", "max_steps"):
+    for flag in ("max_attempts", "max_replans", "max_steps", "max_places"):
         value = getattr(args, flag)
         if value is not None and value < (0 if flag == "max_replans" else 1):
             raise InputError(f"--{flag.replace('_', '-')} must be at least "
@@ -148,7 +162,7 @@ def run(args: argparse.Namespace) -> int:
     options = RunOptions(plan_timeout=args.timeout,
                          snapshots=Path(args.snapshots) if args.snapshots else None,
                          progress=say)
-    for flag in ("max_attempts", "max_replans", "max_steps"):
+    for flag in ("max_attempts", "max_replans", "max_steps", "max_places"):
         if getattr(args, flag) is not None:
             setattr(options, flag, getattr(args, flag))
     world, match = load_world(kb, args.world, gui=args.gui, data=args.data)
@@ -174,6 +188,11 @@ def run(args: argparse.Namespace) -> int:
                  f"{report.sim_seconds:.1f} s simulated, {report.timing['total']:.1f} s wall"]
         if report.reason:
             lines.append(report.reason)
+        for search in report.searches:
+            places = ", ".join(f"{e['action']} {local_name(e['place'])}"
+                               + (" (found)" if e["found"] else "") for e in search["searched"])
+            lines.append(f"searched {len(search['searched'])} of {len(search['plan'])} "
+                         f"planned places for {local_name(search['target'])}: {places}")
         lines.append("verified: the goal holds in the simulation" if report.verified else
                      "not verified" + (f": {', '.join(report.unmet)} does not hold"
                                        if report.unmet else ""))

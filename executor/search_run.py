@@ -1,0 +1,537 @@
+"""Find and bring: an object search carried out by the simulated robot.
+
+``find OBJECT`` and ``bring OBJECT`` (also ``(find OBJECT)`` and ``(bring OBJECT)``,
+which may be phases of ``(then ...)``) are goals of :class:`homekb.executor.run.Executor`.
+OBJECT is a map individual (``Cup67``), a class (``knowrob:Cup``, ``Cup``) or a noun
+phrase ("the cup", grounded by :mod:`homekb.kb.grounding`); a class or phrase is found
+by any instance of the class.
+
+**The search** follows :func:`homekb.planning.search.staged` on the KB's belief, the
+plan ``homekb search OBJECT --from X Y`` prints for the robot's position: the last-seen
+place, then furniture by prior, then the concealed spaces the object fits into. At each
+place the robot drives to the place's base place, opens a closed container with the
+``open`` primitive, looks with its mast camera (:meth:`Primitives.look`: every object
+that shows in the segmentation mask, its centre estimated from the depth image), and
+closes the container again. The strategy is told after each place whether the object
+was seen, and the search ends when it was (anywhere in view, not only at the place
+looked at) or when the strategy has nothing left (or ``max_places`` were searched).
+Where the object really is in the simulation is never read to decide where to look:
+only what the camera shows reveals it.
+
+**What is seen updates the KB** through its write API (so the scene graph, Prolog and
+SPARQL see it): an object seen more than ``SEEN_TOLERANCE`` from its believed position
+gets the camera's estimate; an object the KB has in or on a place looked at and not
+seen there gets the ``homekb:NonDetection`` record of :mod:`homekb.kb.observe`, which
+a later sighting forgets. Objects the KB has inside a container move with its front
+in the KB when the robot opens or closes it (the robot knows what it pulled); after a
+container is closed, the objects seen inside are read back from the simulation, as
+the executor reads back what a step moved. The segmentation mask tells instances
+apart, so detections need no association by position: Hungarian association on
+distance (:func:`homekb.kb.observe.apply_detections`) would give a cup found in a
+drawer to another cup 0.4 m away on the counter above it.
+
+**Bring** then fetches the object by the household planner (the goal ``(holding O)``
+from the state the search left, with the container it was found in to be closed again,
+so a drawer is closed after the object was taken out and put down for a moment), and
+drives back to where the phase began, holding it. "Bring it to the start" is read as
+*hand it over where the request was made*: the robot returns to its start pose with
+the object in its hand, carried upright over the chassis, so a person there can take
+it. Putting it down on some furniture near the start is another goal, one ``homekb
+run "(on O Table)"`` states already, and one that may follow in a ``(then ...)``.
+
+**Verification** against the simulation: a find holds when the KB's pose of the
+found object is within ``SEEN_TOLERANCE`` of its simulated pose and every container
+the search opened is closed; a bring when, in addition, the hand holds the object (read
+back) and the base stands within ``START_TOLERANCE`` of the start.
+"""
+
+from __future__ import annotations
+
+import math
+import re
+import time
+from collections.abc import Callable, Iterable
+from dataclasses import dataclass
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+from rdflib import URIRef
+
+from homekb.executor import monitor
+from homekb.executor.primitives import CAMERA_ABOVE, ActionResult
+from homekb.kb.computables import IN, ON
+from homekb.kb.errors import InputError, UnknownTermError
+from homekb.kb.namespaces import local_name
+from homekb.kb.scene_graph import scene_graph
+from homekb.kb.store import KnowledgeBase
+
+if TYPE_CHECKING:
+    from homekb.executor.run import Executor, PhaseRecord, RunReport
+
+FIND, BRING = "find", "bring"
+#: An object seen this far (metres) from where the KB has it: it moved (as in run.py).
+SEEN_TOLERANCE = 0.10
+#: A bring ends with the base this close (metres) to where the phase began.
+START_TOLERANCE = 0.30
+#: Looking into an opened container, the lift raises the camera this far above the
+#: point looked at, to see over a drawer's front panel into it (metres; 0.45, the
+#: default of a look, hid a cup in a drawer behind the front but for 17 pixels).
+CONTAINER_ABOVE = 0.70
+#: Surfaces wider than this are looked at in several points along their width (metres).
+LOOK_SPACING = 1.2
+#: At most this many looks at one place.
+MAX_LOOKS = 3
+#: A container whose joint opened less than this share of its range is not looked into.
+LOOK_OPENED = 0.3
+#: Objects in a container stand on its floor: look this high above it (metres).
+FLOOR_LOOK = 0.15
+#: When furniture hides an opened container's floor from the mast camera, the hand's
+#: camera looks down into it from this far above its top (metres).
+HAND_ABOVE = 0.12
+
+_GOAL = re.compile(r"^\s*(\()?\s*(find|bring)(?:\s+(.*?))?\s*(\))?\s*$", re.IGNORECASE | re.DOTALL)
+_INDIVIDUAL = re.compile(r"^[\w:.-]*\d$")
+
+
+@dataclass(frozen=True)
+class SearchGoal:
+    """A ``find`` or ``bring`` goal: the verb, the text given and what it names."""
+
+    verb: str
+    text: str
+    target: URIRef
+    instance: bool  # an individual (else a class: any instance will do)
+
+    @property
+    def name(self) -> str:
+        return local_name(str(self.target))
+
+    def to_dict(self) -> dict[str, Any]:
+        return {"verb": self.verb, "text": self.text, "target": str(self.target),
+                "instance": self.instance}
+
+
+def resolve_target(kb: KnowledgeBase, text: str) -> tuple[URIRef, bool]:
+    """What ``text`` names: (a map individual, True) or (an everyday-object class, False).
+
+    A single word is first looked up as an individual; one ending in a digit is taken
+    to be meant as an individual name (an unknown ``Cup6`` is an error with the close
+    names, not a grounding to the class ``Cup``). Anything else is a class name, a
+    ``prefix:Class`` or a noun phrase (:func:`homekb.kb.observe.resolve_class`).
+    """
+    from homekb.kb.names import resolve
+    from homekb.kb.observe import resolve_class
+
+    word = text.strip()
+    if not word:
+        raise InputError("find and bring need an object: a KB name, a class or a phrase",
+                         source="goal")
+    if " " not in word:
+        try:
+            iri = resolve(kb, word, kind="object")
+        except UnknownTermError:
+            if _INDIVIDUAL.match(word):
+                raise
+        else:
+            if iri in set(scene_graph(kb).objects()):
+                return iri, True
+            raise InputError(f"{local_name(str(iri))} is no movable object to find",
+                             source="goal")
+    return resolve_class(kb, word), False
+
+
+def parse_search_goal(kb: KnowledgeBase, goal: Any) -> SearchGoal | None:
+    """The :class:`SearchGoal` of ``goal`` when it is one (``find X``, ``(bring X)``), else
+    None. Raises :class:`~homekb.kb.errors.InputError` for a find or bring whose object
+    names nothing."""
+    if not isinstance(goal, str):
+        return None
+    match = _GOAL.match(goal)
+    if match is None:
+        return None
+    opened, verb, what, closed = match.groups()
+    if bool(opened) != bool(closed):
+        raise InputError(f"unbalanced parenthesis in {goal.strip()!r}", source="goal")
+    target, instance = resolve_target(kb, what or "")
+    return SearchGoal(verb.lower(), (what or "").strip(), target, instance)
+
+
+# ====================================================================== the search
+class SearchPhase:
+    """One find or bring phase on an executor (see the module docstring)."""
+
+    def __init__(self, executor: Executor, report: RunReport, index: int,
+                 record: PhaseRecord, goal: SearchGoal) -> None:
+        self.ex = executor
+        self.report = report
+        self.index = index
+        self.record = record
+        self.goal = goal
+        self.kb: KnowledgeBase = executor.kb
+        self.prims = executor.prims
+        self.world = executor.world
+        self.robot = executor.robot
+        self.start = (self.robot.x, self.robot.y, self.robot.yaw)
+        self.opened: list[URIRef] = []   # containers the search opened
+        self.left_open: list[URIRef] = []
+        self.found: URIRef | None = None
+        self.found_at: URIRef | None = None
+
+    # ------------------------------------------------------------ entry point
+    def run(self) -> None:
+        """Search, then (bring) fetch and return; raises the executor's stop on failure."""
+        from homekb.executor.run import _Stop
+        from homekb.planning.priors import PriorModel
+        from homekb.planning.search import plan_steps, problem, staged
+        from homekb.planning.search_space import OPEN, SearchSpace
+
+        goal, kb = self.goal, self.kb
+        started = time.perf_counter()
+        space = SearchSpace(kb)
+        if not space.places:
+            raise _Stop("failed", f"phase {self.index}: the map has no furniture to search")
+        model = PriorModel(kb)
+        prob = problem(space, model, [goal.target], start=(self.robot.x, self.robot.y))
+        plan = plan_steps(prob, staged)
+        self.ex._timing["planning"] += time.perf_counter() - started
+        info = {"phase": self.index, "verb": goal.verb, "target": str(goal.target),
+                "start": [round(v, 3) for v in self.start],
+                "plan": [{"place": str(s.landmark), "action": s.action, "stage": s.stage}
+                         for s, _, _ in plan],
+                "searched": [], "found": None}
+        self.report.searches.append(info)
+        self.ex._say(f"search for {goal.name}: {len(plan)} places planned ("
+                     + ", ".join(f"{s.action} {local_name(str(s.landmark))}"
+                                 for s, _, _ in plan[:6]) + (" ..." if len(plan) > 6 else "")
+                     + ")")
+        generator = staged(prob)
+        bound = min(self.ex.options.max_places, 4 * prob.n + 8)
+        try:
+            step = next(generator)
+            while True:
+                place = space.places[step.place]
+                entry = self._search_place(place, step.stage, place.action == OPEN, space)
+                info["searched"].append(entry)
+                if self.found is not None:
+                    info["found"] = {"object": str(self.found), "place": str(self.found_at),
+                                     "position": [round(float(v), 4) for v in
+                                                  self.kb.pose(self.found)[:3, 3]]}
+                    break
+                if len(info["searched"]) >= bound:
+                    raise _Stop("gave-up", f"phase {self.index}: {goal.name} not found after "
+                                f"{len(info['searched'])} places (the bound): "
+                                + self._searched_text(info))
+                step = generator.send(set())
+        except StopIteration:
+            pass
+        if self.found is None:
+            still = [local_name(str(c)) for c in dict.fromkeys(self.opened)
+                     if self._open_share(c) > 0.05]
+            raise _Stop("failed", f"phase {self.index}: {goal.name} not found: searched "
+                        f"{len(info['searched'])} places ({self._searched_text(info)}); "
+                        "the KB records where it was not seen"
+                        + (f"; left open: {', '.join(still)}" if still else ""))
+        self.ex._say(f"found {local_name(str(self.found))} at "
+                     f"{local_name(str(self.found_at))}")
+        if goal.verb == BRING:
+            self._fetch()
+        self.ex._search_checks[self.index] = self.unmet
+        self.record.unmet = self.unmet()
+        self.record.verified = not self.record.unmet
+
+    @staticmethod
+    def _searched_text(info: dict) -> str:
+        return ", ".join(f"{e['action']} {local_name(e['place'])}" for e in info["searched"])
+
+    # ------------------------------------------------------------ one place
+    def _search_place(self, place: Any, stage: str, closed: bool, space: Any) -> dict:
+        landmark = place.landmark
+        entry: dict[str, Any] = {"place": str(landmark), "action": place.action,
+                                 "stage": stage, "reached": False, "opened": False,
+                                 "closed": None, "seen": [], "not_seen": [], "found": False}
+        if not self._go_to(place, space):
+            return entry
+        entry["reached"] = True
+        contents: list[URIRef] = []
+        if closed:
+            before = self._box(landmark)
+            contents = sorted(o for o in self.kb.derived.subjects(IN, landmark)
+                              if isinstance(o, URIRef))
+            result = self._act("open", [landmark], lambda: self.prims.open(landmark))
+            self.ex._sync([])
+            share = self._open_share(landmark)
+            if share > 0.02:
+                self.opened.append(landmark)
+                self._carry(contents, before, self._box(landmark))
+            entry["opened"] = result.success
+            if share < LOOK_OPENED:
+                if share > 0.02:
+                    entry["closed"] = self._close(landmark, contents, [])
+                return entry
+        seen = self._look(landmark, closed)
+        entry["seen"] = [local_name(k) for k in sorted(seen)]
+        entry["not_seen"] = [local_name(str(o)) for o in self._believed_missing(landmark, seen)]
+        found = self._target_in(seen)
+        if found is not None:
+            self.found, self.found_at = found, landmark
+            entry["found"] = True
+        if closed:
+            if found is not None and self.goal.verb == BRING and \
+                    (found, IN, landmark) in self.kb.derived:
+                self.left_open.append(landmark)  # the fetch takes it out, then closes it
+            else:
+                inside = [URIRef(k) for k in seen
+                          if (URIRef(k), IN, landmark) in self.kb.derived]
+                unseen = [o for o in contents if str(o) not in seen]
+                entry["closed"] = self._close(landmark, unseen, inside)
+        return entry
+
+    def _go_to(self, place: Any, space: Any) -> bool:
+        """Drive to the place's base place (unless within the executor's NEAR_PLACE)."""
+        from homekb.executor.run import NEAR_PLACE
+
+        base = space.basemap.places.get(place.unit)
+        x, y = place.base
+        if math.hypot(x - self.robot.x, y - self.robot.y) <= NEAR_PLACE:
+            return True
+
+        def drive() -> ActionResult:
+            result = ActionResult("navigate", (), False, "no base place")
+            if base is not None:
+                result = self.prims.navigate((base.x, base.y, base.yaw))
+            if not result.success:
+                result = self.prims.navigate(place.landmark)  # in front of its KB box
+            return result
+        result = self._act("navigate", [place.landmark], drive)
+        return result.success
+
+    def _look(self, landmark: URIRef, opened: bool) -> dict[str, dict]:
+        """Look at a place (``opened``: a container the search opened); update the KB with
+        what was seen; the objects seen."""
+        points = self._look_points(landmark, opened)
+        seen: dict[str, dict] = {}
+
+        def take(result: ActionResult) -> None:
+            messages.append(result.message)
+            for key, value in result.data.get("seen", {}).items():
+                if key not in seen or value["pixels"] > seen[key]["pixels"]:
+                    seen[key] = value
+
+        messages: list[str] = []
+
+        def look() -> ActionResult:
+            blocked = False
+            for k, point in enumerate(points):
+                result = self.prims.look(point, above=CONTAINER_ABOVE if opened else
+                                         CAMERA_ABOVE)
+                take(result)
+                blocked |= opened and k == 0 and bool(result.data.get("blocked"))
+            how = f"{len(points)} looks"
+            if blocked:  # deep and narrow (a tall pull-out): look down from the hand
+                pose, size = self._box_and_size(landmark)
+                take(self.prims.look_down(points[0], float(pose[2, 3] + size[2] / 2
+                                                           + HAND_ABOVE)))
+                how += ", then down from the hand"
+            names = ", ".join(local_name(k) for k in sorted(seen)) or "nothing"
+            return ActionResult("look", (local_name(str(landmark)),), True,
+                                f"saw {names} ({how})", data={"looks": messages})
+
+        self._act("look", [landmark], look)
+        started = time.perf_counter()
+        try:
+            moved = self._observe(seen, landmark)
+        finally:
+            self.ex._timing["kb"] += time.perf_counter() - started
+        last = self.report.steps[-1]
+        last.observed["seen"] = {local_name(k): v for k, v in seen.items()}
+        last.observed["moved_in_kb"] = moved
+        last.observed["looks"] = messages
+        found = self._target_in(seen)
+        if found is not None:
+            last.message += f"; found {local_name(str(found))}"
+        return seen
+
+    def _look_points(self, landmark: URIRef, opened: bool) -> list[np.ndarray]:
+        """Where to point the camera: into a container (its floor, and the middle of a tall
+        one), on a surface (its top, along its width when wide), both for a container
+        without a door (a shelf: things stand in and on it)."""
+        from homekb.kb.computables import relations_of
+
+        pose, size = self._box_and_size(landmark)
+        centre = pose[:3, 3]
+        points = []
+        inside = opened or relations_of(self.kb).is_container(landmark)
+        if not opened:
+            top = centre.copy()
+            top[2] = centre[2] + size[2] / 2 + 0.05
+            count = min(MAX_LOOKS, max(1, math.ceil(size[1] / LOOK_SPACING)))
+            across = pose[:3, 1]
+            span = size[1] / 2 - LOOK_SPACING / 3 if count > 1 else 0.0
+            points += [top + across * s for s in np.linspace(-span, span, count)]
+        if inside:
+            floor = centre[2] - size[2] / 2
+            points.append(np.array([centre[0], centre[1], min(centre[2], floor + FLOOR_LOOK)]))
+            if size[2] > 4 * FLOOR_LOOK:  # a tall cupboard, a fridge, a shelf: its middle too
+                points.append(centre.copy())
+        return points
+
+    def _observe(self, seen: dict[str, dict], landmark: URIRef) -> dict[str, list[float]]:
+        """Write what a look saw into the KB; the objects given a new pose."""
+        kb = self.kb
+        moved: dict[str, list[float]] = {}
+        with kb.transaction():
+            for key, value in seen.items():
+                obj = URIRef(key)
+                estimate = np.asarray(value["position"], dtype=float)
+                believed = kb.pose(obj)
+                if believed is None or float(np.linalg.norm(
+                        estimate - believed[:3, 3])) > SEEN_TOLERANCE:
+                    pose = np.eye(4) if believed is None else believed.copy()
+                    pose[:3, 3] = estimate
+                    kb.set_pose(obj, pose)
+                    moved[local_name(key)] = [round(float(v), 3) for v in estimate]
+                monitor.forget_not_seen(kb, obj)
+            for obj in self._believed_missing(landmark, seen):
+                monitor.record_not_seen(kb, obj, [landmark], self.world.sim_time)
+        kb.refresh()
+        return moved
+
+    def _believed_missing(self, landmark: URIRef, seen: dict[str, dict]) -> list[URIRef]:
+        """Objects the KB has in or on ``landmark`` that the look did not see."""
+        kb = self.kb
+        believed = {o for rel in (IN, ON) for o in kb.derived.subjects(rel, landmark)
+                    if isinstance(o, URIRef) and o in set(scene_graph(kb).objects())}
+        return sorted((o for o in believed if str(o) not in seen), key=str)
+
+    def _target_in(self, seen: dict[str, dict]) -> URIRef | None:
+        if self.goal.instance:
+            return self.goal.target if str(self.goal.target) in seen else None
+        members = set(scene_graph(self.kb).instances_of(self.goal.target))
+        hits = [URIRef(k) for k in seen if URIRef(k) in members]
+        if not hits:
+            return None
+        return max(hits, key=lambda o: seen[str(o)]["pixels"])
+
+    # ------------------------------------------------------------ containers
+    def _box(self, iri: URIRef) -> np.ndarray:
+        return self._box_and_size(iri)[0]
+
+    def _box_and_size(self, iri: URIRef) -> tuple[np.ndarray, np.ndarray]:
+        return self.prims.current_box(iri)
+
+    def _open_share(self, container: URIRef) -> float:
+        art = self.world.articulation_of(container)
+        if art is None:
+            return 0.0
+        low, high = art.limits
+        return (self.world.joint_value(art) - low) / (high - low) if high > low else 0.0
+
+    def _carry(self, objects: Iterable[URIRef], before: np.ndarray, after: np.ndarray) -> None:
+        """Move the KB poses of objects believed in a container with its front."""
+        motion = after @ np.linalg.inv(before)
+        if np.allclose(motion, np.eye(4), atol=1e-4):
+            return
+        with self.kb.transaction():
+            for obj in objects:
+                pose = self.kb.pose(obj)
+                if pose is not None:
+                    self.kb.set_pose(obj, motion @ pose)
+        self.kb.refresh()
+
+    def _close(self, container: URIRef, believed: list[URIRef], seen_inside: list[URIRef]
+               ) -> bool:
+        """Close a container the search opened (a second try when the first fails). In the
+        KB, objects believed inside and not seen move back with its front; those seen
+        inside are read back from the simulation (the robot pushed them in)."""
+        before = self._box(container)
+        ok = False
+        for _ in range(2):
+            result = self._act("close", [container], lambda: self.prims.close(container))
+            if result.success:
+                ok = True
+                break
+        self._carry([o for o in believed if o not in seen_inside], before,
+                    self._box(container))
+        self.ex._sync(seen_inside)
+        return ok
+
+    # ------------------------------------------------------------ bring
+    def _fetch(self) -> None:
+        """Take the found object into the hand (the household planner), then drive back."""
+        from homekb.executor.run import _Stop
+        from homekb.planning.navigation import START_IRI
+
+        obj = self.found
+        assert obj is not None
+        try:
+            self.ex._run_phase(self.report, self.index, f"(holding {local_name(str(obj))})",
+                               record=self.record, closed=set(self.left_open), optimal=True)
+        except _Stop:
+            if self.robot.grasp is None:  # leave no container the search opened open
+                for container in self.left_open:
+                    if self._open_share(container) > 0.05:
+                        self._close(container, [], [])
+            raise
+        x, y, yaw = self.start
+        result = self._act("navigate", [START_IRI], lambda: self.prims.navigate((x, y, yaw)))
+        self.ex._sync([])  # the object in the hand came along
+        if not result.success:
+            raise _Stop("failed", f"phase {self.index}: could not drive back to the start "
+                        f"({x:.2f}, {y:.2f}): {result.message}", self.report.steps[-1])
+
+    # ------------------------------------------------------------ verification
+    def unmet(self) -> list[str]:
+        """What does not hold in the simulation (see the module docstring)."""
+        out = []
+        obj = self.found
+        if obj is None:
+            return [f"{self.goal.name} was not found"]
+        believed = self.kb.pose(obj)
+        if obj in self.world.objects:
+            truth = self.world.object_pose(obj)[:3, 3]
+            off = math.inf if believed is None else float(np.linalg.norm(
+                believed[:3, 3] - truth))
+            if off > SEEN_TOLERANCE:
+                out.append(f"the KB has {local_name(str(obj))} {off:.2f} m from where it is")
+        for container in dict.fromkeys(self.opened):
+            if self._open_share(container) > 0.05:
+                out.append(f"{local_name(str(container))} was left open")
+        if self.goal.verb == BRING:
+            if obj not in monitor.held(self.kb):
+                out.append(f"the hand does not hold {local_name(str(obj))}")
+            x, y, _ = self.start
+            away = math.hypot(self.robot.x - x, self.robot.y - y)
+            if away > START_TOLERANCE:
+                out.append(f"the robot is {away:.2f} m from where it started")
+        return out
+
+    # ------------------------------------------------------------ steps
+    def _act(self, action: str, args: list[URIRef], body: Callable[[], ActionResult]
+             ) -> ActionResult:
+        """Run one search primitive as a recorded step."""
+        from homekb.executor.run import StepRecord, _Stop
+
+        ex, report = self.ex, self.report
+        if len(report.steps) >= ex.options.max_steps:
+            raise _Stop("gave-up", f"the run reached its bound of {ex.options.max_steps} steps")
+        number = len(report.steps) + 1
+        step = StepRecord(number, self.index, action, [str(a) for a in args], "failed", 1, "",
+                          0.0, 0.0, 0.0)
+        report.steps.append(step)
+        sim0, wall0 = self.world.sim_time, time.perf_counter()
+        try:
+            result = body()
+        finally:
+            ex._timing["simulation"] += time.perf_counter() - wall0
+        step.outcome = "succeeded" if result.success else "failed"
+        step.message = result.message
+        step.observed["primitive"] = {"success": result.success}
+        step.sim_seconds = self.world.sim_time - sim0
+        step.elapsed = self.world.sim_time - ex._sim0
+        step.wall_seconds = time.perf_counter() - wall0
+        ex._progress(step)
+        return result
+
+
+__all__ = ["BRING", "CONTAINER_ABOVE", "FIND", "SEEN_TOLERANCE", "START_TOLERANCE",
+           "SearchGoal", "SearchPhase", "parse_search_goal", "resolve_target"]
