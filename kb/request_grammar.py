@@ -436,7 +436,16 @@ def _body(tree: Tree) -> list[Clause]:
     for child in tree.children:
         if not isinstance(child, Tree):
             continue
-        if child.data == "ellipsis":
+        if child.data == "gap":
+            previous = clauses[-1]
+            objects, excepted = _objects(_child(child, "objects"))
+            said = _token(child, "REL") or "in"
+            clauses.append(Clause(intent=previous.intent, objects=objects, excepted=excepted,
+                                  relation=RELATIONS[said], relation_words=said,
+                                  target=_np(_child(_child(child, "target"), "np")),
+                                  negated=previous.negated, form=previous.form,
+                                  ellipsis=True))
+        elif child.data == "ellipsis":
             objects, excepted = _objects(_child(child, "objects"))
             previous = clauses[-1]
             clauses.append(Clause(intent=previous.intent, objects=objects, excepted=excepted,

@@ -193,13 +193,16 @@ class _Wording:
             return f"the {str(label).lower()} ({local})"
         return local
 
-    def place(self, obj: URIRef) -> str:
-        """Where ``obj`` is: 'in the tall pull-out (Drawer13)', 'on the counter ...'."""
+    def place(self, obj: URIRef, rooms_first: bool = False) -> str:
+        """Where ``obj`` is: 'in the tall pull-out (Drawer13)', 'on the counter ...'
+        (for furniture, ``rooms_first``: 'in the kitchen (Kitchen1)')."""
+        room = self.kb.value(obj, HOMEKB.inRoom)
+        if rooms_first and room is not None:
+            return f"in {self.name(room)}"  # type: ignore[arg-type]
         for prop, word in ((IN, "in"), (ON, "on")):
             places = sorted(self.kb.derived.objects(obj, prop), key=str)
             if places:
                 return f"{word} {self.name(places[0])}"  # type: ignore[arg-type]
-        room = self.kb.value(obj, HOMEKB.inRoom)
         if room is not None:
             return f"in {self.name(room)}"  # type: ignore[arg-type]
         return "somewhere the map does not say"
@@ -391,7 +394,7 @@ class Interpreter:
             text = f"{text} {relation if relation in ('in', 'on') else 'near'} {where.text}"
         if phrase.everything:
             return self._everything(phrase)
-        within = {"object": OBJECTS, "target": None, "area": None}[role]
+        within = {"object": OBJECTS, "target": None, "area": None, "thing": None}[role]
         analysis = self._classes(_without_quantity(text), within)
         if not analysis.groundings and within is not None:
             analysis = self._classes(_without_quantity(text), None)
@@ -427,6 +430,8 @@ class Interpreter:
             return iri in self._movable
         if role == "target":
             return iri not in self._movable and iri not in self._rooms
+        if role == "thing":
+            return True
         return iri not in self._movable
 
     def _everything(self, phrase: Phrase) -> Grounded:
@@ -500,7 +505,7 @@ class Interpreter:
         # "the cup" and there are several: ambiguous
         names = [f"{local_name(str(c))} ({self.words.place(c)})" for c in candidates]
         if self.choose is not None:
-            chosen = self.choose(f"Which {phrase.text} do you mean: {_join(names, 'or')}?",
+            chosen = self.choose(f"Which {_head(phrase.text)} do you mean: {_join(names, 'or')}?",
                                  candidates)
             grounded.individuals = [chosen]
             return
@@ -532,11 +537,13 @@ class Interpreter:
         head = None
         if clause.objects and not clause.objects[0].everything:
             head = _head(clause.objects[0].text)
+        # finding, counting and asking may be about furniture too ("where is the top drawer")
+        role = "thing" if clause.intent in ("find", "count", "query") else "object"
         for phrase in clause.objects:
             if clause.source is not None and phrase.location is None:
                 # "the cup from the kitchen", "the plate from the table": in or on it
                 phrase.location = ("on", clause.source)
-            step.objects.append(self._ground(phrase, "object", context, head))
+            step.objects.append(self._ground(phrase, role, context, head))
         for phrase in clause.excepted:
             step.excepted.append(self._ground(phrase, "object", context, head))
         excluded = self._excluded(step)
@@ -644,12 +651,18 @@ class Interpreter:
             self._select(phrase, g, step)
         if self._missing(step, clause.objects, search=True):
             return
-        names = [n for g in step.objects for n in self._goal_names(g)]
-        step.goal = f"find {names[0]}" if len(names) == 1 else \
-            "(then " + " ".join(f"(find {n})" for n in names) + ")"
-        parts = []
-        for g in step.objects:
-            for i in g.individuals:
+        # furniture does not move: the map says where it is; things are searched for
+        fixed = [i for g in step.objects for i in g.individuals if i not in self._movable]
+        movable = [[i for i in g.individuals if i in self._movable] for g in step.objects]
+        names = [local_name(str(i)) for found in movable for i in found]
+        names += [short(str(g.cls)) for g in step.objects if not g.individuals and g.cls]
+        if names:
+            step.goal = f"find {names[0]}" if len(names) == 1 else \
+                "(then " + " ".join(f"(find {n})" for n in names) + ")"
+        parts = [f"{self.words.name(i)} is {self.words.place(i, rooms_first=True)}"
+                 for i in fixed]
+        for g, found in zip(step.objects, movable, strict=True):
+            for i in found:
                 parts.append(f"{self.words.name(i)} was last seen {self.words.place(i)}")
                 step.search.append({"phrase": g.phrase, "individual": str(i),
                                     "class": None if g.cls is None else str(g.cls),
@@ -960,6 +973,8 @@ class Interpreter:
             total += len(g.individuals)
             noun = _without_quantity(phrase.said())
             noun = noun if self._plural(phrase) else plural(_head(noun))
+            if phrase.everything:
+                noun = "things"
             where = ""
             if phrase.location is not None:
                 where = f" {RELATION_WORDS.get(phrase.location[0], 'at')} " \

@@ -451,7 +451,35 @@ requests:
     goal: (then (find RemoteControl113) (bring RemoteControl113))
   - text: put the fork on the counter in the cutlery drawer, then tidy up the living room
     steps: [put, tidy]
+  - text: put the cereal in the cupboard and the milk in the fridge
+    steps: [put, put]
+    goal: (then (in BreakfastCereal45 Cupboard40) (in CowsMilk-Product101 Refrigerator20))
+  - text: put the milk in the fridge please and thank you
+    intent: put
+    goal: (in CowsMilk-Product101 Refrigerator20)
+  - text: take the cup from the coffee table to the dishwasher
+    intent: put
+    goal: (in Cup114 Dishwasher30)
+  # furniture does not move: where it is comes from the map, nothing to search
+  - text: where is the dishwasher
+    intent: find
+    goal: null
+    answer: [in the kitchen]
+  - text: count the drawers
+    intent: count
+    query: {count: 4}
+  - text: is there a dishwasher?
+    intent: query
+    query: {exists: true}
+  - text: how many things are on the counter
+    intent: count
+    query: {count: 2}
+    answer: [2 things on the counter]
   # ------------------------------------------------------------------ negation
+  - text: do not tidy up
+    intent: none
+    negated: tidy
+    answer: [won't tidy up]
   - text: do not put the milk in the fridge
     intent: none
     negated: put
