@@ -631,15 +631,16 @@ class Interpreter:
         step.goal = names and " ".join(f"bring {n}" for n in names[:1]) or None
         if len(names) > 1:
             step.goal = "(then " + " ".join(f"(bring {n})" for n in names) + ")"
-        parts = []
+        parts, missing = [], []
         for g in step.objects:
             if g.individuals:
                 parts += [f"{self.words.name(i)}, {self.words.place(i)}" for i in g.individuals]
             else:
-                parts.append(f"{self.lexicon.name(g.cls)} ({short(str(g.cls))}, confidence "
-                             f"{g.confidence:.2f}): I don't see any in the map, so I will "
-                             "search for it")
-        step.answer = "I'll bring you " + _join(parts) + "."
+                missing.append(f"I don't see any {self.lexicon.name(g.cls)} in the map "
+                               f"({short(str(g.cls))}, confidence {g.confidence:.2f}); I'll "
+                               "search for it and bring it to you")
+        sentences = ["I'll bring you " + _join(parts)] if parts else []
+        step.answer = ". ".join(sentences + missing) + "."
 
     def _goal_names(self, g: Grounded) -> list[str]:
         if g.individuals:
