@@ -743,7 +743,7 @@ class Interpreter:
                        or not relations_of(self.kb).is_container(c)]
             chosen = (fitting or ranked)[0]
             if self.choose is not None and clause.target.definite:
-                chosen = self.choose(f"Which {clause.target.text} do you mean: "
+                chosen = self.choose(f"Which {_head(clause.target.text)} do you mean: "
                                      f"{_join([local_name(str(c)) for c in ranked], 'or')}?",
                                      ranked)
             elif clause.target.definite:

@@ -184,6 +184,12 @@ requests:
     status: impossible
     goal: null
     answer: [in or on something]
+  - text: put the bottle on the left table in the small bin
+    map: recycling
+    intent: put
+    status: impossible
+    goal: null
+    answer: [does not fit, SmallBin1]
   - text: put the cup in the flurble
     error: true
     answer: [I don't know what 'the flurble' is]
