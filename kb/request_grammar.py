@@ -1,18 +1,24 @@
 """Parsing household requests: English text to the clauses it may say (no KB needed).
 
-The grammar (``requests.lark``) is parsed by lark's Earley parser, which keeps every
-reading of an ambiguous sentence ("put the cup on the counter in the drawer": the cup
-that is on the counter goes into the drawer, or the cup goes onto "the counter in the
-drawer"); :func:`parse` returns them all, as lists of :class:`Clause`, and
+Two stages. :func:`lex` turns the words into tokens of word classes: the longest
+fixed phrase of :data:`LEXICON` at each point ("could you" is POLITE, "get rid of"
+DISPOSE, "in front of" REL, "a random" QUANT), else an open WORD; a verb that is also
+a noun ("hand", "place", "count") is a verb only where a clause starts. The grammar
+(``requests.lark``) over those classes is parsed by lark's Earley parser, which keeps
+every reading of an ambiguous request ("put the cup on the counter in the drawer": the
+cup that is on the counter goes into the drawer, or the cup goes onto "the counter in
+the drawer"); :func:`parse` returns them all, as lists of :class:`Clause`, and
 :mod:`homekb.kb.requests` keeps the reading whose noun phrases ground best.
 
 Why a grammar and not spaCy: spaCy's English models are not on PyPI, and a request
 to a household robot is a small language (a verb of a few kinds, noun phrases, a
-place, negation, sequences), for which a hand-written grammar with the ontology as
-the lexicon of nouns is exact and fast (about a millisecond per request). Why lark:
-its Earley parser takes an ambiguous grammar as written and returns every parse; an
-LALR or a hand-written recursive-descent parser would need the grammar rewritten to
-be unambiguous, which is exactly the information wanted here.
+place, negation, sequences) for which a hand-written grammar with the ontology as the
+lexicon of nouns is exact. Why lark's Earley parser: it takes an ambiguous grammar as
+written and returns every parse; an LALR or recursive-descent parser would need the
+grammar rewritten to be unambiguous, which is exactly the information wanted here.
+Why word classes: with every keyword a literal of the grammar, Earley's predictions
+over hundreds of alternatives cost 5 to 15 ms per request on this project's machine;
+over word classes the same grammar parses in about 1 to 5 ms.
 
 >>> [c.intent for c in parse("recycle a bottle and then a can")[0]]
 ['dispose', 'dispose']

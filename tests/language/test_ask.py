@@ -147,7 +147,7 @@ def test_interactive_choice_is_asked(monkeypatch, capsys):
     assert main(["ask", "bring me the cup", "--interactive", "--json"]) == 0
     out = capsys.readouterr()
     data = json.loads(out.out)
-    assert "Which the cup do you mean" in out.err or "Which cup" in out.err
+    assert "Which cup do you mean" in out.err
     assert data["goal"] == "bring Cup46" and data["status"] == "ok"
 
 
