@@ -78,7 +78,18 @@ def _maps(tmp: Path) -> dict[str, str]:
         path = tmp / f"{name}.yaml"
         path.write_text(text, encoding="utf-8")
         files[name] = str(path)
+    data_dir = ROOT.parent / "shared" / "data"
+    for name, paths in data.get("shared_maps", {}).items():
+        if all((data_dir / p).is_file() for p in paths):
+            files[name] = [str(data_dir / p) for p in paths]
     return files
+
+
+def _map_list(files: dict, name: str) -> list[str] | None:
+    """The --map list of a corpus map name (None when its data is not present)."""
+    if name not in files:
+        return None
+    return files[name] if isinstance(files[name], list) else [files[name]]
 
 
 def _goal(text: str | None) -> str | None:
@@ -121,17 +132,19 @@ def _quantiles(values: list[float]) -> tuple[float, float, float]:
 def main() -> int:
     with tempfile.TemporaryDirectory() as folder:
         files = _maps(Path(folder))
-        corpus = yaml.safe_load(CORPUS.read_text("utf-8"))["requests"]
+        corpus = [e for e in yaml.safe_load(CORPUS.read_text("utf-8"))["requests"]
+                  if _map_list(files, e.get("map", "demo")) is not None]
         session = Session(argparse.Namespace(start=None, seed=0, knowrob_owl=None))
         startup = {}
-        for name, path in files.items():
+        for name in files:
             began = time.perf_counter()
-            session.home([path])
+            session.home(_map_list(files, name))
             startup[name] = time.perf_counter() - began
         parse_ground, whole, searches = [], [], []
         results = []
         for entry in corpus:
-            _, interpreter = session.home([files[entry.get("map", "demo")]])
+            maps = _map_list(files, entry.get("map", "demo"))
+            _, interpreter = session.home(maps)
             for _ in range(PASSES):
                 interpreter.forget_phrases()
                 timing = interpreter.interpret(entry["text"]).timing
@@ -140,7 +153,7 @@ def main() -> int:
             interpreter.forget_phrases()
             began = time.perf_counter()
             try:
-                data = session.answer(entry["text"], [files[entry.get("map", "demo")]])
+                data = session.answer(entry["text"], maps)
             except AskError:
                 data = None
             if data is not None and data["search"]:
@@ -150,7 +163,7 @@ def main() -> int:
         held = []
         for text, name, intent, goal, bad in HELD_OUT:
             try:
-                data = session.answer(text, [files[name]])
+                data = session.answer(text, _map_list(files, name))
             except AskError:
                 data = None
             if bad:
@@ -172,8 +185,9 @@ def main() -> int:
     entries_ok = sum(_entry_ok(e, d) for e, d in results)
     pg, tot = _quantiles(parse_ground), _quantiles(whole)
     lines = [machine_line(), "", "Command: `.venv/bin/python bench/bench_ask.py`.", "",
-             f"Corpus: tests/language/ask_corpus.yaml, {len(corpus)} requests (demo home and "
-             "the corpus's recycling station). It was written together with the grammar, "
+             f"Corpus: tests/language/ask_corpus.yaml, {len(corpus)} requests (demo home, "
+             "the corpus's recycling station, the CCRL2 KnowRob map with its objects from "
+             "../shared/data). It was written together with the grammar, "
              "so its accuracy measures regressions, not how well unseen wording is "
              "understood; the held-out paraphrases below do that, a little.", "",
              "| measure | result |", "|---|---|",

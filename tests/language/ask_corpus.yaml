@@ -38,6 +38,12 @@ maps:
       - {name: Pouch1, class: homekb:Pouch, on: TableB, at: {x: 0.15, y: -0.1}, size: [0.02, 0.12, 0.18]}
       - {name: Mug1, class: DrinkingMug, on: TableB, at: {x: -0.2, y: 0.4}, size: [0.09, 0.09, 0.10]}
 
+# Real KnowRob maps, read in place from ../shared/data (requests on them are skipped
+# when it is absent): the CCRL2 kitchen with its everyday objects (buttermilk1 is in
+# Oven19, misplaced; milk1, cheese1, sausage1 are in Refrigerator67).
+shared_maps:
+  ccrl2: [knowrob/ccrl2_semantic_map.owl, knowrob/ccrl2_map_objects.owl]
+
 requests:
   # ------------------------------------------------------------------ bring
   - text: bring me the water bottle
@@ -491,6 +497,31 @@ requests:
     negated: put
     goal: null
     answer: [won't]
+  # ------------------------------------------------------------------ a real KnowRob map
+  - text: put the buttermilk away
+    map: ccrl2
+    intent: put-away
+    goal: (in buttermilk1 Refrigerator67)
+  - text: where is the buttermilk
+    map: ccrl2
+    intent: find
+    goal: find buttermilk1
+    answer: [in Oven19]
+    search: true
+  - text: what is in the refrigerator
+    map: ccrl2
+    intent: query
+    target: Refrigerator67
+    answer: [cheese1, milk1, sausage1]
+  - text: count the drawers
+    map: ccrl2
+    intent: count
+    query: {count: 18}
+  - text: put the milk in the oven
+    map: ccrl2
+    intent: put
+    goal: (in milk1 Oven19)
+    answer: [usually kept in a refrigerator]
   # ------------------------------------------------------------------ nothing understood
   - text: ""
     error: true

@@ -15,6 +15,7 @@ from homekb.kb.namespaces import local_name, short
 
 CORPUS = yaml.safe_load((Path(__file__).parent / "ask_corpus.yaml").read_text("utf-8"))
 REQUESTS = CORPUS["requests"]
+DATA = Path(__file__).resolve().parents[2].parent / "shared" / "data"
 
 
 @pytest.fixture(scope="module")
@@ -25,6 +26,9 @@ def home_files(tmp_path_factory) -> dict[str, str]:
         path = folder / f"{name}.yaml"
         path.write_text(text, encoding="utf-8")
         files[name] = str(path)
+    for name, paths in CORPUS.get("shared_maps", {}).items():
+        if all((DATA / p).is_file() for p in paths):
+            files[name] = [str(DATA / p) for p in paths]
     return files
 
 
@@ -39,7 +43,10 @@ def _names(entries: list[dict]) -> list[str]:
 
 def check(entry: dict, session: Session, home_files: dict[str, str]) -> None:
     """Assert the interpretation of one corpus request."""
-    maps = [home_files[entry.get("map", "demo")]]
+    name = entry.get("map", "demo")
+    if name not in home_files:
+        pytest.skip(f"../shared/data is needed for the map {name!r}")
+    maps = home_files[name] if isinstance(home_files[name], list) else [home_files[name]]
     if entry.get("error"):
         with pytest.raises(AskError) as info:
             session.answer(entry["text"], maps)
