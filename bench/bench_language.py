@@ -131,7 +131,7 @@ def bench_placement(kb: KnowledgeBase) -> tuple[list[str], dict]:
     assert not set(val) & set(model.objects), "val objects must not be in the priors"
     receptacle_classes = {c: _as_groundings(v) for c, v in model.data["receptacle_classes"].items()}
     ours, base, truth, predicted, baseline = [], [], [], [], []
-    plain, plain_predicted = [], []
+    plain, plain_predicted, rate = [], [], []
     started = time.perf_counter()
     for obj in val:
         profile = model.profile(kb, obj.replace("_", " "))
@@ -147,6 +147,7 @@ def bench_placement(kb: KnowledgeBase) -> tuple[list[str], dict]:
             plain.append((obj, pair[0], float(p_model[j, 0]), positive))
             plain_predicted.append(model_verdicts[j])
             base.append((obj, pair[0], float(model.popularity[j, 0]), positive))
+            rate.append((obj, pair[0], float(model.positive_rate[j]), positive))
             truth.append(majority(votes))
             predicted.append(verdicts[j])
             baseline.append(VERDICTS[int(np.argmax(model.popularity[j]))])
@@ -154,6 +155,7 @@ def bench_placement(kb: KnowledgeBase) -> tuple[list[str], dict]:
     m_ours, groups = mean_average_precision(ours)
     m_base, _ = mean_average_precision(base)
     m_plain, _ = mean_average_precision(plain)
+    m_rate, _ = mean_average_precision(rate)
     s_ours, s_base = verdict_scores(truth, predicted), verdict_scores(truth, baseline)
     s_plain = verdict_scores(truth, plain_predicted)
     t = time.perf_counter()
@@ -161,17 +163,27 @@ def bench_placement(kb: KnowledgeBase) -> tuple[list[str], dict]:
         judge(kb, "cup", ["kitchen|top_cabinet", "kitchen|fridge", "bathroom|toilet"],
               model=model)
     per_request = (time.perf_counter() - t) / 20
-    loo = model.data["model"]["train_leave_one_out"]
-    loo_axioms = model.data["model"].get("train_leave_one_out_with_axioms", loo)
+    fitted = model.data["model"]
+    cv_axioms = fitted["train_cross_validated"]
+    cv = fitted.get("train_cross_validated_without_axioms", cv_axioms)
+    correct = fitted.get("correct_model")
+    gain = fitted.get("train_map_gain_over_popularity", {"gain": float("nan"),
+                                                         "standard_error": float("nan")})
+    how = (f"P(correct) by a logistic model with the popularity as offset "
+           f"(target: {correct['target']}, listwise weight {correct['listwise']:g}, "
+           f"l2 {correct['l2']:g}), the rest split by the three-way model"
+           if correct else "three-way logistic model")
     counts = {v: truth.count(v) for v in VERDICTS}
     lines = [
         f"Placement (`homekb belongs`) on the Housekeep **val** objects ({len(val)} objects x "
         f"{len(model.pairs)} room-receptacles = {len(truth)} judgements; majority votes: "
         + ", ".join(f"{v} {n}" for v, n in counts.items())
         + f"). Priors from the {len(model.objects)} train objects only "
-        f"(`python -m homekb.kb.build_priors`; model k={model.k}, power={model.power:g}, "
-        f"shrinkage={model.shrinkage:g}, chosen on train leave-one-out). mAP over the "
-        f"{groups} (object, room) pairs with a positive.",
+        f"(`python -m homekb.kb.build_priors`; {how}; k={model.k}, power={model.power:g}, "
+        f"shrinkage={model.shrinkage:g}, storage-axiom trust {model.trust:g} for matches "
+        f"of strength >= {model.strong:g}; choices by 10-fold cross-validation over the "
+        f"train objects on leave-one-out features). mAP over the {groups} (object, room) "
+        f"pairs with a positive.",
         "",
         "| measure | homekb (model + storage axioms) | fitted model alone | popularity "
         "baseline | target |",
@@ -186,15 +198,25 @@ def bench_placement(kb: KnowledgeBase) -> tuple[list[str], dict]:
         + " / ".join(f"{s_ours[f'f1_{v}']:.3f}" for v in VERDICTS) + " | "
         + " / ".join(f"{s_plain[f'f1_{v}']:.3f}" for v in VERDICTS) + " | "
         + " / ".join(f"{s_base[f'f1_{v}']:.3f}" for v in VERDICTS) + " | |",
-        f"| train leave-one-out mAP / macro-F1 (for reference) | {loo_axioms['map']:.3f} / "
-        f"{loo_axioms['macro_f1']:.3f} | {loo['map']:.3f} / {loo['macro_f1']:.3f} | | |",
+        f"| train cross-validated mAP gain over popularity | {gain['gain']:+.4f} (standard "
+        f"error {gain['standard_error']:.4f}) | | | |",
+        f"| train cross-validated mAP / macro-F1 (for reference) | {cv_axioms['map']:.3f} / "
+        f"{cv_axioms['macro_f1']:.3f} | {cv['map']:.3f} / {cv['macro_f1']:.3f} | "
+        f"{fitted.get('train_popularity_baseline_map', float('nan')):.3f} / | |",
+        f"| mAP ranking by the train positive rate alone (a second baseline) | | | "
+        f"{m_rate:.3f} | |",
         f"| judging one object's 128 places | {seconds / len(val) * 1000:.0f} ms | | | |",
         f"| `judge` with 3 candidates (grounding included) | {per_request * 1000:.1f} ms | | "
         f"| < 20 ms {'ok' if per_request < 0.02 else 'MISSED'} |",
         "",
         "The baseline ranks by the share of annotators who called the room-receptacle "
         "correct over all train objects and gives each place its majority verdict over "
-        "them. Ties of the majority vote count as misplaced (`placement_eval.TIE_ORDER`).",
+        "them. Ties of the majority vote count as misplaced (`placement_eval.TIE_ORDER`). "
+        "The positive rate is the share of train objects for which at least 6 of 10 "
+        "annotators called the room-receptacle correct (smoothed towards its mean share); "
+        "it is one of the model's inputs. Train numbers: 10-fold "
+        "cross-validation over the train objects, each object's features from the others "
+        "(popularity included).",
     ]
     return lines, {"map": m_ours, "map_baseline": m_base, "macro_f1": s_ours["macro_f1"]}
 

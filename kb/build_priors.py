@@ -17,11 +17,17 @@ Writes ``kb/data/placement_priors.json``: the train objects' vote fractions per
 room and receptacle, their feature representations (:func:`represent`), inverse
 document frequencies, the ProcTHOR tables mapped to Housekeep's rooms and
 receptacles through the ontology, and the placement model of
-:mod:`homekb.kb.placement_priors`: a three-way logistic regression on soft labels
-(the vote fractions), fitted on leave-one-object-out features of the train objects
-(each train object judged from the other 109), with the number of neighbours and
-their weighting chosen on the same leave-one-out rows, and per-verdict offsets that
-maximise the train rows' macro-F1. Nothing here reads the val objects' votes.
+:mod:`homekb.kb.placement_priors`, fitted on leave-one-object-out features of the
+train objects (each train object judged from the other 109, popularity and positive
+rate included): a binary logistic model of "correct" with the popularity as offset
+(:func:`fit_correct`), a three-way logistic regression on soft labels (the vote
+fractions) that splits the rest (:func:`fit`), the storage-axiom threshold, and
+per-verdict offsets that maximise macro-F1. Every choice (neighbours, the "correct"
+model's target, listwise weight and regularisation, the threshold, the offsets) is
+scored by 10-fold cross-validation over the train objects on those rows, keeping the
+one with the best macro-F1 plus the lower bound (gain less one bootstrap standard
+error) of its mAP gain over the popularity baseline. Nothing here reads the val
+objects' votes.
 """
 
 from __future__ import annotations
@@ -45,6 +51,7 @@ from homekb.kb.grounding import FURNITURE, ROOMS, ground
 from homekb.kb.namespaces import HOMEKB, KNOWROB
 from homekb.kb.placement_eval import (
     POSITIVE_VOTES,
+    average_precision,
     majority,
     mean_average_precision,
     verdict_scores,
@@ -68,9 +75,30 @@ PROCTHOR_ROOM_CLASSES = {"inKitchens": KNOWROB.Kitchen, "inLivingRooms": HOMEKB.
                          "inBedrooms": KNOWROB.BedRoom, "inBathrooms": KNOWROB.BathRoom}
 #: Hyper-parameters tried, on leave-one-out train rows only.
 NEIGHBOURS = (20, 110)
-POWERS = (1.0, 2.0)
+POWERS = (1.0,)
 SHRINKAGE = (0.1,)
 L2 = 1e-4
+#: "correct" models tried: None (the three-way model alone), or (target, listwise weight)
+#: of :func:`fit_correct`.
+CORRECT_MODELS: tuple[tuple[str, float, float] | None, ...] = (None, *(
+    (target, listwise, l2) for target in ("share", "positive") for listwise in (0.0, 0.5)
+    for l2 in (1e-3, 1e-2, 1e-1)))
+#: Bootstrap resamples of the train objects for the standard error of a choice's mAP
+#: gain over the popularity baseline.
+BOOTSTRAP = 200
+#: Storage-axiom trust (:meth:`PlacementModel.with_knowledge`), set a priori: the
+#: train objects hold none of the classes most axioms are about (perishable food,
+#: toiletries), so they cannot say how far to believe them. On their cross-validated
+#: rows any trust from 0.4 to 1.0 scores alike once weak matches are left out (mAP
+#: 0.8638 to 0.8645, macro-F1 0.6733 to 0.6740, standard error of mAP 0.003), while
+#: weak matches cost mAP; 0.8 lets a strong axiom outweigh what the train objects say
+#: about classes they do not contain (cheese and milk belong in the fridge, though
+#: the most similar train objects go in cabinets).
+TRUSTS = (0.8,)
+#: Least strengths of a storage-axiom match that moves probabilities, tried.
+THRESHOLDS = (0.0, 0.5)
+#: Folds of the cross-validation over train objects that scores each choice.
+FOLDS = 10
 
 
 def camel_words(name: str) -> str:
@@ -221,19 +249,115 @@ def fit(x: np.ndarray, y: np.ndarray, l2: float = L2) -> np.ndarray:
     return w
 
 
+def fit_correct(x: np.ndarray, y: np.ndarray, groups: np.ndarray, target: str = "positive",
+                listwise: float = 0.0, l2: float = L2) -> np.ndarray:
+    """Binary logistic model of "correct" on soft labels (``target`` "share": the
+    share of annotators who said correct; "positive": whether at least
+    :data:`POSITIVE_VOTES` of 10 did) with the place's popularity as an offset
+    (:func:`correct_offset`: the weights only add what the other evidence says
+    beyond it, and ``l2`` pulls them back to it), plus ``listwise`` times a listwise
+    term: within each (object, room) group a softmax over its receptacles should put
+    its mass on the positives, which is what ranking a room's receptacles (mAP) asks
+    of the score."""
+    n, d = x.shape
+    offset = correct_offset(x)
+    positive = (np.round(y[:, 0] * 10) >= POSITIVE_VOTES).astype(float)
+    t = y[:, 0] if target == "share" else positive
+    _, gi = np.unique(groups, return_inverse=True)
+    count = int(gi.max()) + 1
+    totals = np.bincount(gi, positive, count)
+    share = np.where(totals[gi] > 0, positive / np.maximum(totals[gi], 1e-9), 0.0)
+    covered = np.bincount(gi, share, count)
+    n_groups = max(1, int((totals > 0).sum()))
+    scale = np.full(d, l2)
+    scale[0] = 0.0
+
+    def loss(w: np.ndarray) -> tuple[float, np.ndarray]:
+        s = x @ w + offset
+        p = 1.0 / (1.0 + np.exp(-s))
+        value = -np.mean(t * np.log(np.clip(p, 1e-12, 1)) + (1 - t) * np.log(
+            np.clip(1 - p, 1e-12, 1)))
+        grad = x.T @ (p - t) / n
+        if listwise:
+            top = np.full(count, -np.inf)
+            np.maximum.at(top, gi, s)
+            e = np.exp(s - top[gi])
+            z = np.bincount(gi, e, count)
+            log_q = s - top[gi] - np.log(z[gi])
+            value -= listwise * float(np.sum(share * log_q)) / n_groups
+            grad += listwise * x.T @ (e / z[gi] * covered[gi] - share) / n_groups
+        value += 0.5 * float(np.sum(scale * w ** 2))
+        return value, grad + scale * w
+
+    return minimize(loss, np.zeros(d), jac=True, method="L-BFGS-B",
+                    options={"maxiter": 3000}).x
+
+
+def correct_offset(x: np.ndarray) -> np.ndarray:
+    """The logit of each row's popularity (feature ``log_pop_correct``)."""
+    return PlacementModel.correct_offset(x)
+
+
+def _macro_f1(truth: np.ndarray, predicted: np.ndarray) -> float:
+    f1s = []
+    for v in range(3):
+        tp = np.sum((truth == v) & (predicted == v))
+        fp = np.sum((truth != v) & (predicted == v))
+        fn = np.sum((truth == v) & (predicted != v))
+        f1s.append(2 * tp / (2 * tp + fp + fn) if tp else 0.0)
+    return float(np.mean(f1s))
+
+
 def tune_offsets(p: np.ndarray, truth: list[str]) -> tuple[np.ndarray, float]:
     """Per-verdict log offsets that maximise macro-F1 on these rows."""
     logp = np.log(np.clip(p, 1e-12, 1))
+    index = np.array([VERDICTS.index(t) for t in truth])
     best, best_f1 = np.zeros(3), -1.0
     grid = np.linspace(-1.5, 1.5, 31)
     for a in grid:
         for b in grid:
             offsets = np.array([a, b, 0.0])
-            predicted = [VERDICTS[i] for i in (logp + offsets).argmax(axis=1)]
-            f1 = verdict_scores(truth, predicted)["macro_f1"]
+            f1 = _macro_f1(index, (logp + offsets).argmax(axis=1))
             if f1 > best_f1 + 1e-9:
                 best, best_f1 = offsets, f1
     return best, best_f1
+
+
+def map_gain(p: np.ndarray, baseline: np.ndarray, y: np.ndarray,
+             keys: list[tuple[str, str]]) -> tuple[float, float]:
+    """The mAP gain of scores ``p`` over ``baseline`` and its standard error by a
+    bootstrap over objects (:data:`BOOTSTRAP` resamples, fixed seed)."""
+    groups: dict[tuple[str, str], list[int]] = defaultdict(list)
+    for i, key in enumerate(keys):
+        groups[key].append(i)
+    by_object: dict[str, list[float]] = defaultdict(list)
+    for (obj, _), rows in groups.items():
+        flags = [round(y[i, 0] * 10) >= POSITIVE_VOTES for i in rows]
+        if any(flags):
+            by_object[obj].append(average_precision([p[i] for i in rows], flags)
+                                  - average_precision([baseline[i] for i in rows], flags))
+    objects = sorted(by_object)
+    if not objects:
+        return 0.0, 0.0
+    gain = float(np.mean([d for o in objects for d in by_object[o]]))
+    rng = np.random.default_rng(0)
+    resampled = []
+    for _ in range(BOOTSTRAP):
+        chosen = rng.integers(0, len(objects), len(objects))
+        resampled.append(np.mean([d for i in chosen for d in by_object[objects[i]]]))
+    return gain, float(np.std(resampled))
+
+
+def scores_of(p: np.ndarray, y: np.ndarray, keys: list[tuple[str, str]],
+              offsets: np.ndarray) -> dict[str, float]:
+    """mAP and verdict scores of probabilities ``p`` on rows with vote fractions ``y``."""
+    truth = [majority(tuple(round(v * 10) for v in row)) for row in y]
+    adjusted = np.log(np.clip(p, 1e-12, 1.0)) + offsets
+    predicted = [VERDICTS[int(i)] for i in adjusted.argmax(axis=1)]
+    rows = [(o, r, float(s), round(t[0] * 10) >= POSITIVE_VOTES)
+            for (o, r), s, t in zip(keys, p[:, 0], y, strict=True)]
+    m, groups = mean_average_precision(rows)
+    return {"map": m, "groups": groups, **verdict_scores(truth, predicted)}
 
 
 def evaluate(model: PlacementModel, x: np.ndarray, y: np.ndarray,
@@ -241,19 +365,61 @@ def evaluate(model: PlacementModel, x: np.ndarray, y: np.ndarray,
     """mAP and verdict scores of the model (with ``knowledge``: and the storage axioms)
     on feature rows with known vote fractions."""
     p = model.judge_rows(x) if knowledge else model.probabilities(x)
+    return scores_of(p, y, keys, model.offsets)
+
+
+def cross_validate(data: dict[str, Any], x: np.ndarray, y: np.ndarray,
+                   keys: list[tuple[str, str]], correct: tuple[str, float, float] | None,
+                   trusts: tuple[float, ...], three_way: dict[int, Any] | None = None,
+                   thresholds: tuple[float, ...] = (0.0,)) -> list[dict[str, Any]]:
+    """Out-of-fold probabilities of the model (three-way; with ``correct`` = (target,
+    listwise weight) also the binary "correct" model) by :data:`FOLDS`-fold
+    cross-validation over train objects, on leave-one-out feature rows; for each
+    storage-axiom trust, the scores with verdict offsets tuned on those out-of-fold
+    rows."""
+    objects = sorted({o for o, _ in keys})
+    fold_of = {o: i % FOLDS for i, o in enumerate(np.random.default_rng(0).permutation(
+        objects))}
+    folds = np.array([fold_of[o] for o, _ in keys])
+    groups = np.array([hash(k) for k in keys])
+    p = np.zeros((len(x), 3))
+    for f in range(min(FOLDS, len(objects))):
+        train, test = folds != f, folds == f
+        if not test.any():
+            continue
+        if three_way is None:
+            three_way = {}
+        if f not in three_way:
+            three_way[f] = fit(x[train], y[train]).tolist()
+        fold_model = {"weights": three_way[f], "correct_weights": None}
+        if correct is not None:
+            fold_model["correct_weights"] = fit_correct(x[train], y[train], groups[train],
+                                                        *correct).tolist()
+        p[test] = PlacementModel({**data, "model": {**data["model"], **fold_model}}
+                                 ).probabilities(x[test])
     truth = [majority(tuple(round(v * 10) for v in row)) for row in y]
-    predicted = model.verdicts(p)
-    rows = [(o, r, float(s), round(t[0] * 10) >= POSITIVE_VOTES)
-            for (o, r), s, t in zip(keys, p[:, 0], y, strict=True)]
-    m, groups = mean_average_precision(rows)
-    return {"map": m, "groups": groups, **verdict_scores(truth, predicted)}
+    results = []
+    for trust in trusts:
+        for threshold in thresholds:
+            model = PlacementModel({**data, "model": {
+                **data["model"], "knowledge_trust": trust, "knowledge_threshold": threshold,
+                "weights": np.zeros((x.shape[1], 3))}})
+            q = model.with_knowledge(x, p)
+            offsets, _ = tune_offsets(q, truth)
+            results.append({"trust": trust, "threshold": threshold, "offsets": offsets, "p": q,
+                            "scores": scores_of(q, y, keys, offsets)})
+    return results
 
 
 def build(data_dir: Path, output: Path, log: Any = sys.stderr,
           grid: list[tuple[int, float, float]] | None = None) -> dict[str, Any]:
     """Build, fit and write the priors file; returns its content. ``grid`` lists the
     (neighbours, power, shrinkage) to try (default: every combination of
-    :data:`NEIGHBOURS`, :data:`POWERS` and :data:`SHRINKAGE`)."""
+    :data:`NEIGHBOURS`, :data:`POWERS` and :data:`SHRINKAGE`); for each, the
+    "correct" models of :data:`CORRECT_MODELS` and the trusts of :data:`TRUSTS` are
+    scored by cross-validation over train objects, and the one with the best sum of
+    macro-F1 and the lower bound (gain less one bootstrap standard error) of its mAP
+    gain over the popularity baseline is refitted on all train rows."""
     started = time.perf_counter()
     kb = KnowledgeBase()
     data = build_data(kb, data_dir)
@@ -266,29 +432,60 @@ def build(data_dir: Path, output: Path, log: Any = sys.stderr,
     for k, power, shrinkage in grid:
         data["model"] = {"neighbours": k, "power": power, "shrinkage": shrinkage}
         x, y, keys = leave_one_out(kb, PlacementModel(data))
-        data["model"]["weights"] = fit(x, y).tolist()
-        truth = [majority(tuple(round(v * 10) for v in row)) for row in y]
-        offsets, _ = tune_offsets(PlacementModel(data).probabilities(x), truth)
-        data["model"]["verdict_offsets"] = offsets.tolist()
-        scores = evaluate(PlacementModel(data), x, y, keys)
-        print(f"  k={k:3d} power={power:.0f} shrinkage={shrinkage:.2f}: LOO mAP "
-              f"{scores['map']:.3f}, macro-F1 {scores['macro_f1']:.3f}, accuracy "
-              f"{scores['accuracy']:.3f}", file=log)
-        objective = scores["map"] + scores["macro_f1"]
-        if best is None or objective > best["objective"]:
-            with_axioms = evaluate(PlacementModel(data), x, y, keys, knowledge=True)
-            best = {"objective": objective, "model": dict(data["model"]), "scores": scores,
-                    "with_axioms": with_axioms}
+        popularity = np.exp(x[:, FEATURES.index("log_pop_correct")])
+        cache: dict[int, Any] = {}
+        for correct in CORRECT_MODELS:
+            for result in cross_validate(data, x, y, keys, correct, TRUSTS, cache,
+                                         THRESHOLDS):
+                scores = result["scores"]
+                name = "three-way only" if correct is None else (
+                    f"correct by {correct[0]}, listwise {correct[1]:g}, l2 {correct[2]:g}")
+                print(f"  k={k:3d} power={power:.0f} shrinkage={shrinkage:.2f} {name}, "
+                      f"trust {result['trust']:.1f} from {result['threshold']:.1f}: CV mAP "
+                      f"{scores['map']:.4f}, macro-F1 {scores['macro_f1']:.4f}, accuracy "
+                      f"{scores['accuracy']:.4f}",
+                      file=log)
+                gain, error = map_gain(result["p"][:, 0], popularity, y, keys)
+                result.update(gain=gain, error=error)
+                print(f"    mAP gain over popularity {gain:+.4f} +- {error:.4f}", file=log)
+                objective = gain - error + scores["macro_f1"]
+                if best is None or objective > best["objective"] + 1e-9:
+                    best = {"objective": objective, "x": x, "y": y, "keys": keys,
+                            "correct": correct, "model": dict(data["model"]), **result}
     assert best is not None
-    data["model"] = best["model"]
+    x, y, keys = best["x"], best["y"], best["keys"]
+    data["model"] = dict(best["model"])
+    data["model"]["weights"] = [[round(v, 5) for v in row] for row in fit(x, y).tolist()]
+    if best["correct"] is not None:
+        groups = np.array([hash(k) for k in keys])
+        data["model"]["correct_weights"] = [round(v, 5) for v in fit_correct(
+            x, y, groups, *best["correct"]).tolist()]
+        data["model"]["correct_model"] = dict(zip(("target", "listwise", "l2"),
+                                                  best["correct"], strict=True))
+    data["model"]["knowledge_trust"] = best["trust"]
+    data["model"]["knowledge_threshold"] = best["threshold"]
+    data["model"]["verdict_offsets"] = [round(float(v), 3) for v in best["offsets"]]
     data["model"]["features"] = list(FEATURES)
-    data["model"]["train_leave_one_out"] = {k: round(float(v), 4)
-                                            for k, v in best["scores"].items()}
-    data["model"]["train_leave_one_out_with_axioms"] = {
-        k: round(float(v), 4) for k, v in best["with_axioms"].items()}
-    print("  with the storage axioms: LOO mAP {map:.3f}, macro-F1 {macro_f1:.3f}".format(
-        **best["with_axioms"]), file=log)
-    data["model"]["weights"] = [[round(v, 5) for v in row] for row in data["model"]["weights"]]
+    data["model"]["train_cross_validated"] = {k: round(float(v), 4)
+                                              for k, v in best["scores"].items()}
+    data["model"]["train_map_gain_over_popularity"] = {
+        "gain": round(best["gain"], 4), "standard_error": round(best["error"], 4)}
+    without = cross_validate(data, x, y, keys, best["correct"], (0.0,))[0]["scores"]
+    three_way = cross_validate(data, x, y, keys, None, (best["trust"],), None,
+                               (best["threshold"],))[0]["scores"]
+    data["model"]["train_cross_validated_three_way"] = {
+        k: round(float(v), 4) for k, v in three_way.items()}
+    data["model"]["train_cross_validated_without_axioms"] = {
+        k: round(float(v), 4) for k, v in without.items()}
+    popularity = np.exp(x[:, FEATURES.index("log_pop_correct")])
+    baseline = [(o, r, float(s), round(t[0] * 10) >= POSITIVE_VOTES)
+                for (o, r), s, t in zip(keys, popularity, y, strict=True)]
+    data["model"]["train_popularity_baseline_map"] = round(
+        mean_average_precision(baseline)[0], 4)
+    print(f"  chosen: CV mAP {best['scores']['map']:.4f}, macro-F1 "
+          f"{best['scores']['macro_f1']:.4f}; without the axioms: {without['map']:.4f} / "
+          f"{without['macro_f1']:.4f}; popularity baseline (leave-one-out) mAP "
+          f"{data['model']['train_popularity_baseline_map']:.4f}", file=log)
     data["generated_by"] = "python -m homekb.kb.build_priors"
     data["generated"] = _dt.datetime.now(_dt.UTC).strftime("%Y-%m-%d %H:%M UTC")
     data["sources"] = {

@@ -6,27 +6,46 @@ room and type (``kitchen|fridge``), a score in [0, 1] (the probability that peop
 call it a correct place), a verdict (``correct``; ``misplaced``: found there, but it
 does not belong; ``implausible``) and the evidence used.
 
-Evidence, combined by a three-way logistic model fitted on the Housekeep train
-objects (:mod:`homekb.kb.build_priors` regenerates everything, into
-``kb/data/placement_priors.json``):
+Evidence (:mod:`homekb.kb.build_priors` regenerates everything, into
+``kb/data/placement_priors.json``, from the Housekeep train objects and ProcTHOR):
 
 * Housekeep co-occurrence (train objects only): how the annotators judged this
   room and receptacle for the train objects most similar to the object, the
   similarity being a cosine over the object's ontology classes and their ancestors,
   its WordNet hypernyms and its words, weighted by inverse document frequency;
-  and, beside it, the receptacle's popularity over all train objects;
-* room priors: the same neighbours' judgement of the room as a whole, and
-  ProcTHOR's placement annotations (how likely an object type is in kitchens,
-  living rooms, bedrooms, bathrooms) for the ProcTHOR types most similar to it;
+  and, beside it, the place's popularity over all train objects (the share of
+  annotators who called it correct, misplaced, implausible) and its positive rate
+  (the share of train objects most annotators called it correct for);
+* room priors: the same neighbours' judgement of the room as a whole, the
+  ontology's purposes of the object and the room, and ProcTHOR's placement
+  annotations (how likely an object type is in kitchens, living rooms, bedrooms,
+  bathrooms) for the ProcTHOR types most similar to it;
 * ProcTHOR's on-receptacle counts: how often similar object types lie on the
   receptacle type in AI2-THOR scenes;
 * storage axioms of the ontology (``typePrimaryFunction-StoragePlaceFor``): whether
   a class of the receptacle (as its room qualifies it: a cabinet in a bathroom is a
-  bathroom cabinet) is a storage place for a class of the object, or the object has
-  storage places and this is none of them. Both are model inputs; a storage place
-  then also moves the model's probabilities towards "correct" by a fixed trust
-  (:data:`KNOWLEDGE_TRUST`), as the train objects cannot teach the model to trust
-  axioms they never exercise.
+  bathroom cabinet) is a storage place for a class of the object (strength: the
+  confidences of both readings, halved per step when the receptacle is known only
+  by a broader class than the storage place), or the object has storage places and
+  this is none of them.
+
+The model:
+
+* P(correct) is a logistic model with the logit of the place's popularity as a
+  fixed offset, so that its weights only add what the other evidence says beyond
+  popularity (and regularisation pulls it back to popularity); it is fitted on the
+  train objects' leave-one-out rows with a listwise term that asks each (object,
+  room)'s softmax over receptacles to put its mass on the receptacles most
+  annotators called correct, since ranking a room's receptacles is what matters;
+* P(misplaced) and P(implausible) share the rest as a three-way logistic model on
+  the same inputs splits it;
+* a strong storage-axiom match then moves a share of the non-correct mass to
+  "correct" (:meth:`PlacementModel.with_knowledge`);
+* the verdict is the most probable after per-verdict offsets.
+
+The target, listwise weight, regularisation, neighbours, the storage threshold and
+the verdict offsets are chosen by cross-validation over the train objects (see
+:func:`homekb.kb.build_priors.build`; the file's ``model`` records the choice).
 
 Rooms and receptacles are matched to Housekeep's by name, or through their
 ontology classes (a "wardrobe" is a cabinet); a receptacle with no counterpart keeps
@@ -66,6 +85,7 @@ from homekb.kb.grounding import (
     words_of,
 )
 from homekb.kb.namespaces import short
+from homekb.kb.placement_eval import POSITIVE_VOTES
 from homekb.kb.store import KnowledgeBase
 
 PRIORS_FILE = Path(__file__).resolve().parent / "data" / "placement_priors.json"
@@ -74,13 +94,21 @@ VERDICTS = ("correct", "misplaced", "implausible")
 #: The model's inputs, in order (see :meth:`PlacementModel.features`). Vote shares go
 #: in as logarithms, so that the model multiplies the evidence of its sources.
 FEATURES = ("bias", "log_knn_correct", "log_knn_misplaced", "log_knn_implausible",
-            "log_pop_correct", "log_pop_misplaced", "log_pop_implausible", "knn_room",
+            "log_pop_correct", "log_pop_misplaced", "log_pop_implausible", "log_positive_rate",
+            "knn_room",
             "similarity", "knn_x_similarity", "storage", "storage_elsewhere", "purpose_room",
             "purpose_known",
             "procthor_room", "procthor_room_known", "procthor_on", "procthor_on_known")
 #: How far the ontology's storage axioms move the fitted model's probabilities (see
-#: :meth:`PlacementModel.with_knowledge`); chosen a priori.
-KNOWLEDGE_TRUST = 0.6
+#: :meth:`PlacementModel.with_knowledge`) when the priors file names no trust fitted
+#: on the train objects.
+KNOWLEDGE_TRUST = 0.8
+#: Pseudo-objects that smooth a place's positive rate towards its mean correct share.
+RATE_SMOOTHING = 2.0
+#: How a storage place's strength falls per step when the receptacle is only known as a
+#: broader class than the storage place (a "cabinet" may be a bathroom cabinet; a
+#: "furnishing" is only remotely a cupboard).
+BROADER_DECAY = 0.5
 PURPOSES = ("Entertainment", "Work", "Hygiene", "Consumable", "Essentials")
 MEMBERSHIP = {"LOW": 0.0, "MEDIUM": 0.5, "HIGH": 1.0}
 _FLOOR = 0.02
@@ -218,6 +246,8 @@ class Profile:
     neighbours: list[tuple[int, float]]  # (train object index, similarity ** power)
     similarity: float
     procthor: list[tuple[str, float]]  # (ProcTHOR type, weight)
+    popularity: np.ndarray | None = None  # (pairs, 3) vote shares over the other objects
+    positive_rate: np.ndarray | None = None  # (pairs,) smoothed share of positives
 
 
 class PlacementModel:
@@ -236,6 +266,10 @@ class PlacementModel:
         self.vectors = [_weighted(f, self.idf, self.default_idf)
                         for f in data["housekeep"]["features"]]
         self.popularity = self.fractions.mean(axis=0)  # (pairs, 3)
+        self._positives = (np.round(self.fractions[:, :, 0] * 10) >= POSITIVE_VOTES
+                           ).astype(float)
+        self.positive_rate = self._rate(self._positives.sum(axis=0), self.popularity,
+                                        len(self.objects))
         self.room_pairs = {room: [i for i, (r, _) in enumerate(self.pairs) if r == room]
                            for room in self.rooms}
         self.receptacle_pairs = {rec: [i for i, (_, c) in enumerate(self.pairs) if c == rec]
@@ -253,10 +287,30 @@ class PlacementModel:
         self.power = float(model.get("power", 2.0))
         self.shrinkage = float(model.get("shrinkage", 0.0))
         self.weights = np.asarray(model["weights"], dtype=float) if "weights" in model else None
+        self.correct_weights = (np.asarray(model["correct_weights"], dtype=float)
+                                if model.get("correct_weights") is not None else None)
+        self.trust = float(model.get("knowledge_trust", KNOWLEDGE_TRUST))
+        self.strong = float(model.get("knowledge_threshold", 0.0))
         self.offsets = np.asarray(model.get("verdict_offsets", [0.0, 0.0, 0.0]), dtype=float)
         self._storage_cache: dict[URIRef, list[tuple[URIRef, URIRef]]] = {}
         self._purpose_cache: dict[tuple[URIRef, str], tuple[float, float, str | None]] = {}
         self._place_cache: dict[tuple[str, str], list[Grounding]] = {}
+
+    @staticmethod
+    def _rate(positives: np.ndarray, popularity: np.ndarray, count: int) -> np.ndarray:
+        """The share of objects most annotators (>= 6 of 10) called a place correct
+        for, smoothed towards its mean correct share by :data:`RATE_SMOOTHING`
+        pseudo-objects (no two places tie on a count alone)."""
+        return (positives + RATE_SMOOTHING * popularity[:, 0]) / (count + RATE_SMOOTHING)
+
+    def _without(self, index: int | None) -> tuple[np.ndarray, np.ndarray]:
+        """Popularity and positive rate over the train objects but ``index``."""
+        if index is None:
+            return self.popularity, self.positive_rate
+        n = len(self.objects)
+        popularity = (self.popularity * n - self.fractions[index]) / (n - 1)
+        positives = self._positives.sum(axis=0) - self._positives[index]
+        return popularity, self._rate(positives, popularity, n - 1)
 
     # ---------------------------------------------------------------- profile
     def profile(self, kb: KnowledgeBase, name: str, exclude: str | None = None,
@@ -276,7 +330,17 @@ class PlacementModel:
                                                          strict=True)),
                     key=lambda x: (-x[1], x[0]))[:3]
         pt = [(t, s) for t, s in pt if s >= 0.2]
-        return Profile(name, ground(kb, name, limit=4), neighbours, similarity, pt)
+        left_out = self.objects.index(exclude) if exclude in self.objects else None
+        popularity, rate = self._without(left_out)
+        return Profile(name, ground(kb, name, limit=4), neighbours, similarity, pt,
+                       popularity, rate)
+
+    def _popularity(self, profile: Profile) -> np.ndarray:
+        return profile.popularity if profile.popularity is not None else self.popularity
+
+    def _positive_rate(self, profile: Profile) -> np.ndarray:
+        return (profile.positive_rate if profile.positive_rate is not None
+                else self.positive_rate)
 
     # --------------------------------------------------------------- features
     def _knn(self, profile: Profile, indices: list[int]) -> np.ndarray:
@@ -284,7 +348,7 @@ class PlacementModel:
         ``shrinkage`` (in units of similarity weight)."""
         if not indices:
             return np.full(3, 1 / 3)
-        prior = self.popularity[indices].mean(axis=0)
+        prior = self._popularity(profile)[indices].mean(axis=0)
         total = sum(w for _, w in profile.neighbours)
         if total + self.shrinkage <= 0:
             return prior
@@ -373,7 +437,8 @@ class PlacementModel:
                     if place in lex.ancestors(rec.cls):
                         strength = obj.confidence * rec.confidence
                     elif rec.cls in lex.ancestors(place):
-                        strength = 0.5 * obj.confidence * rec.confidence
+                        steps = _ancestor_distances(kb, place).get(rec.cls, 99)
+                        strength = BROADER_DECAY ** steps * obj.confidence * rec.confidence
                     else:
                         continue
                     if strength > best:
@@ -423,7 +488,8 @@ class PlacementModel:
             indices = list(range(len(self.pairs)))
             where = "an average receptacle (no Housekeep counterpart)"
         knn = self._knn(profile, indices)
-        pop = self.popularity[indices].mean(axis=0)
+        pop = self._popularity(profile)[indices].mean(axis=0)
+        rate = float(self._positive_rate(profile)[indices].mean())
         room_indices = self.room_pairs.get(room, []) if room else []
         knn_room = self._knn(profile, room_indices)[0] if room_indices else float(pop[0])
         if storage is None:
@@ -457,7 +523,8 @@ class PlacementModel:
             pt_on = max(sum(s * self.pt_on[t].get(r, 0.0) for t, s in on_types) / total
                         for r in pt_recs)
             pt_on_known = 1.0
-        x = np.array([1.0, *_log(knn), *_log(pop), knn_room, profile.similarity,
+        x = np.array([1.0, *_log(knn), *_log(pop), math.log(max(rate, 1e-3)), knn_room,
+                      profile.similarity,
                       knn[0] * profile.similarity, storage[0], elsewhere, purpose, purpose_known,
                       pt_room, pt_room_known, pt_on, pt_on_known])
         if not explain:
@@ -475,6 +542,10 @@ class PlacementModel:
         evidence.append({"source": "housekeep popularity",
                          "detail": f"how annotators judged {where} over all train objects",
                          "value": shares(pop)})
+        evidence.append({"source": "housekeep popularity",
+                         "detail": f"share of train objects most annotators (>= "
+                                   f"{POSITIVE_VOTES} of 10) called {where} correct for",
+                         "value": round(rate, 3)})
         if room_indices:
             evidence.append({"source": "room prior (housekeep)",
                              "detail": f"share of the {room}'s receptacles the similar "
@@ -507,29 +578,49 @@ class PlacementModel:
         if self.weights is None:
             raise InputError("the placement priors have no fitted model; run "
                              "python -m homekb.kb.build_priors")
-        logits = np.atleast_2d(x) @ self.weights
+        x = np.atleast_2d(x)
+        logits = x @ self.weights
         logits -= logits.max(axis=1, keepdims=True)
         p = np.exp(logits)
-        return p / p.sum(axis=1, keepdims=True)
+        p /= p.sum(axis=1, keepdims=True)
+        if self.correct_weights is None:
+            return p
+        correct = 1.0 / (1.0 + np.exp(-(x @ self.correct_weights + self.correct_offset(x))))
+        rest = p[:, 1:] / np.clip(p[:, 1:].sum(axis=1, keepdims=True), 1e-12, None)
+        return np.column_stack([correct, (1.0 - correct)[:, None] * rest])
+
+    @staticmethod
+    def correct_offset(x: np.ndarray) -> np.ndarray:
+        """The logit of each feature row's popularity (the share of annotators who
+        called the place correct over the train objects): the "correct" model's offset,
+        so that its weights only add what the other evidence says beyond popularity."""
+        rate = np.clip(np.exp(np.atleast_2d(x)[:, FEATURES.index("log_pop_correct")]),
+                       1e-3, 1 - 1e-3)
+        return np.log(rate / (1.0 - rate))
 
     def with_knowledge(self, x: np.ndarray, probabilities: np.ndarray) -> np.ndarray:
         """The model's probabilities moved by the ontology's storage axioms.
 
-        Where a class of the place is a storage place for the object (strength s), a
-        share ``KNOWLEDGE_TRUST * s`` of the non-correct mass moves to "correct". The
-        trust is set a priori, not fitted: Housekeep's train objects include no
-        perishable food, toiletry or cleaning supply, so the data cannot say how far
-        to believe the axioms for those (the fitted model gives them almost no weight,
-        and would call a cabinet a better place for cheese than the fridge). On the
-        train objects' leave-one-out rows this step leaves mAP and macro-F1 as they
-        are (0.868 / 0.679 against 0.869 / 0.680 for trust 0.2 to 0.6). The converse,
-        taking "correct" mass away where the object has storage places and this is
-        none of them, is only a model input: moving mass by it cost 0.05 macro-F1
-        there, since Housekeep's annotators accept many places the axioms do not name.
+        Where a class of the place is a storage place for the object with a strength s
+        of at least the fitted threshold (``knowledge_threshold``), a share
+        ``trust * s`` of the non-correct mass moves to "correct". The threshold is
+        chosen by cross-validation over the train objects: weak matches (an object
+        grounded with little confidence, or a receptacle known only by a broad class
+        such as a furnishing) cost mAP there. The trust is set a priori
+        (:data:`KNOWLEDGE_TRUST` unless the priors file names one): Housekeep's train
+        objects include no perishable food, toiletry or cleaning supply, so the data
+        cannot say how far to believe the axioms for those (the fitted model would
+        call a cabinet a better place for cheese than the fridge), and on their
+        cross-validated rows trusts from 0.4 to 1.0 score alike once weak matches
+        are left out; 0.8 lets a strong axiom outweigh what the train objects say
+        about classes they do not contain. The converse, taking "correct" mass away
+        where the object has storage places and this is none of them, is only a model
+        input: Housekeep's annotators accept many places the axioms do not name.
         """
         x = np.atleast_2d(x)
         p = np.array(np.atleast_2d(probabilities), dtype=float)
-        boost = KNOWLEDGE_TRUST * x[:, FEATURES.index("storage")]
+        strength = x[:, FEATURES.index("storage")]
+        boost = self.trust * np.where(strength >= self.strong, strength, 0.0)
         p[:, 0] += boost * (1.0 - p[:, 0])
         p[:, 1:] *= (1.0 - boost)[:, None]
         return p
