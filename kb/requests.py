@@ -48,6 +48,7 @@ from homekb.kb.grounding import (
     ground_individual,
     is_a,
     lexicon,
+    split_relation,
     words_of,
 )
 from homekb.kb.namespaces import HOMEKB, KNOWROB, local_name, short
@@ -82,11 +83,15 @@ class Grounded:
     reason: str = ""
     candidates: list[URIRef] = field(default_factory=list)
     alternatives: list[tuple[URIRef, float]] = field(default_factory=list)
+    #: Why a phrase with a stated place meant nothing: "I see 7 cups, but none next to ..."
+    misses: str = ""
 
     def to_dicts(self) -> list[dict[str, Any]]:
         """One JSON entry per individual meant (one without an individual for a class)."""
         base = {"phrase": self.phrase, "class": None if self.cls is None else str(self.cls),
-                "confidence": round(self.confidence, 3), "reason": self.reason}
+                "confidence": round(self.confidence, 3), "reason": self.reason,
+                "other_classes": [{"class": str(c), "confidence": round(v, 3)}
+                                  for c, v in self.alternatives]}
         if not self.individuals:
             return [{**base, "individual": None}]
         return [{**base, "individual": str(i)} for i in self.individuals]
@@ -391,7 +396,8 @@ class Interpreter:
             text = " ".join(head if w in ("one", "ones") else w for w in text.split())
         if phrase.location is not None:
             relation, where = phrase.location
-            text = f"{text} {relation if relation in ('in', 'on') else 'near'} {where.text}"
+            said = RELATION_WORDS.get(relation, "in") if relation != "to" else "in"
+            text = f"{text} {said} {where.text}"
         if phrase.everything:
             return self._everything(phrase)
         within = {"object": OBJECTS, "target": None, "area": None, "thing": None}[role]
@@ -423,7 +429,27 @@ class Interpreter:
             grounded.reason = kept[0].reason
         elif not classes:
             grounded.reason = analysis.note
+        else:
+            grounded.misses = self._place_missed(text, role)
         return grounded
+
+    def _place_missed(self, text: str, role: str) -> str:
+        """For a phrase with a stated place that holds for none: what there is instead."""
+        words = [w for w in words_of(_without_quantity(text))]
+        target, relation, landmark = split_relation(words)
+        if relation is None:
+            return ""
+        others = [c.iri for c in self._individuals(" ".join(target))
+                  if self._fits_role(c.iri, role)]
+        if not others:
+            return ""
+        noun = _head(" ".join(target))
+        said = f"{len(others)} {plural(noun) if len(others) > 1 else noun}"
+        where = " ".join(landmark)
+        if not self._individuals(where):
+            return f"I see {said}, but there is no {_head(where)} here"
+        return (f"I see {said}, but none is {RELATION_WORDS.get(relation, relation)} "
+                f"{_strip_det(where) and 'the ' + _strip_det(where)}")
 
     def _fits_role(self, iri: URIRef, role: str) -> bool:
         if role == "object":
@@ -575,6 +601,10 @@ class Interpreter:
             if grounded.individuals or grounded.candidates:
                 continue
             said = _without_quantity(phrase.said())
+            if grounded.misses:
+                step.status = UNKNOWN
+                step.answer = grounded.misses + "."
+                return True
             if search and grounded.cls is not None and grounded.confidence >= KNOWN:
                 step.status = SEARCH
                 step.search.append({"phrase": said, "class": str(grounded.cls),
@@ -984,7 +1014,9 @@ class Interpreter:
                 if g.cls is None or g.confidence < KNOWN:
                     self._missing(step, [phrase])
                     return
-                lines.append(f"I see no {_strip_det(noun)}{where}")
+                missing = g.misses.split(", but ")[-1] if "there is no" in g.misses else ""
+                lines.append(f"I see no {_strip_det(noun)}{where}"
+                             + (f" ({missing})" if missing else ""))
             else:
                 count = len(g.individuals)
                 word = _strip_det(noun) if count != 1 else _head(_strip_det(noun))

@@ -111,6 +111,12 @@ requests:
     intent: bring
     error: true
     answer: [I don't see any dogs here]
+  - text: bring me the cup on the sofa
+    error: true
+    answer: [I see 7 cups, but none is on the sofa]
+  - text: bring me the cup next to the sink
+    error: true
+    answer: [there is no sink here]
   - text: bring me the unicorn
     error: true
     answer: [I don't see any unicorns here]
