@@ -207,7 +207,8 @@ def main() -> int:
              f"{tot[1]:.1f} ms | {tot[2]:.1f} ms |"]
     if searches:
         sm = _quantiles(searches)
-        lines.append(f"| search plan (planning.search, {len(searches)} requests) | "
+        lines.append(f"| search plan (planning.search, {len(searches)} requests; the first of "
+                     "a home builds its search space) | "
                      f"{sm[0]:.0f} ms | {sm[1]:.0f} ms | {sm[2]:.0f} ms |")
     lines += ["", "Start-up (load the home, lexicon, WordNet anchors, storage places of "
               "each kind of object, parser): " + ", ".join(

@@ -71,6 +71,9 @@ LEXICON: dict[str, tuple[str, ...]] = {
     "WANT": ("i need", "i want", "i would like", "i would love", "we need", "we want",
              "i could use", "can i have", "could i have", "may i have", "can i get",
              "could i get", "can we have", "could we have", "i would like to have"),
+    # a need said as a state: "I'm thirsty" asks for something to drink (see NEEDS)
+    "NEED": ("i am thirsty", "i am hungry", "we are thirsty", "we are hungry",
+             "i am so thirsty", "i am so hungry"),
     "ME": ("me", "us"),
     "HERE": ("to me", "to us", "here", "over here"),
     "FROM": ("from", "out of"),
@@ -80,7 +83,9 @@ LEXICON: dict[str, tuple[str, ...]] = {
     "BE": ("is", "are", "was", "were"),
     "WHERE_PUT": ("where did i put", "where did i leave", "where have i left",
                   "where did you put", "where did we put", "where have you put",
-                  "have you seen", "did you see", "where did i last see"),
+                  "have you seen", "did you see", "where did i last see",
+                  "where can i find", "where could i find", "where do i find",
+                  "where do we keep", "where do you keep", "where would i find"),
     "KNOW_WHERE": ("do you know where",),
     "PUT": ("put", "place", "move", "set", "stick", "take", "carry", "putting", "placing",
             "moving", "taking", "pop"),
@@ -124,6 +129,7 @@ LEXICON: dict[str, tuple[str, ...]] = {
             "these", "those"),
     "PRONOUN": ("it", "them"),
     "OF": ("of",),
+    "THAT_BE": ("that is", "which is", "that are", "which are", "that was", "that were"),
     "REL": ("in", "into", "inside", "inside of", "in to", "on", "onto", "on to", "on top of",
             "to", "at", "under", "underneath", "below", "beneath", "above", "over", "behind",
             "beside", "next to", "near", "by", "in front of", "left of", "right of",
@@ -141,6 +147,12 @@ for _kind, _phrases in LEXICON.items():
         _PHRASES.setdefault(tuple(_phrase.split()), _kind)
 _LONGEST = max(len(p) for p in _PHRASES)
 
+#: What a need said as a state asks for.
+NEEDS = {"thirsty": "something to drink", "hungry": "something to eat"}
+#: Relations that say where something goes, not where it is: no part of a noun phrase.
+DIRECTIONS = frozenset({"to", "into", "onto", "on to", "in to", "back to", "back into",
+                        "back onto", "back in", "back on"})
+
 #: Relation words of the grammar to the relation homekb computes or plans with.
 RELATIONS = {
     "in": "in", "into": "in", "inside": "in", "inside of": "in", "in to": "in",
@@ -156,7 +168,8 @@ RELATIONS = {
 #: How a relation reads in an answer.
 RELATION_WORDS = {"in": "in", "on": "on", "to": "to", "near": "near", "below": "under",
                   "above": "above", "behind": "behind", "side": "next to",
-                  "front": "in front of", "left": "left of", "right": "right of"}
+                  "front": "in front of", "left": "left of", "right": "right of",
+                  "from": "from"}
 
 
 @dataclass
@@ -172,6 +185,8 @@ class Phrase:
     pronoun: str | None = None
     everything: bool = False
     location: tuple[str, Phrase] | None = None
+    #: A direction inside the phrase ("the book to the living room"): not a noun phrase.
+    odd: bool = False
 
     def said(self) -> str:
         """The phrase as a person would repeat it."""
@@ -345,10 +360,13 @@ def _np(tree: Tree) -> Phrase:
         parts.append(number)
     parts += _words(nominal)
     pp = _child(tree, "pp")
+    odd = False
     if pp is not None:
-        parts += _words(pp)
+        said = _token(pp, "REL") or ""
+        odd = said in DIRECTIONS
+        parts += [w for w in _words(pp) if w not in LEXICON["THAT_BE"]]
     return Phrase(text=" ".join(parts), definite=det is not None,
-                  number=int(number) if number else None)
+                  number=int(number) if number else None, odd=odd)
 
 
 def _item(tree: Tree) -> Phrase:
@@ -434,6 +452,9 @@ def _clause(tree: Tree) -> Clause:
         clause.form = "back"
     if kind == "pick":
         clause.form = "pick"
+    need = _token(tree, "NEED")
+    if need is not None:
+        clause.objects = [Phrase(text=NEEDS[need.split()[-1]], quant="any")]
     return clause
 
 

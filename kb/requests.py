@@ -396,10 +396,13 @@ class Interpreter:
             text = " ".join(head if w in ("one", "ones") else w for w in text.split())
         if phrase.location is not None:
             relation, where = phrase.location
-            said = RELATION_WORDS.get(relation, "in") if relation != "to" else "in"
+            said = {"to": "in", "from": "on"}.get(relation) or RELATION_WORDS.get(relation,
+                                                                             "in")
             text = f"{text} {said} {where.text}"
         if phrase.everything:
             return self._everything(phrase)
+        if phrase.odd:
+            return Grounded(phrase.said(), reason="a direction is no part of a noun phrase")
         within = {"object": OBJECTS, "target": None, "area": None, "thing": None}[role]
         analysis = self._classes(_without_quantity(text), within)
         if not analysis.groundings and within is not None:
@@ -430,10 +433,11 @@ class Interpreter:
         elif not classes:
             grounded.reason = analysis.note
         else:
-            grounded.misses = self._place_missed(text, role)
+            source = phrase.location is not None and phrase.location[0] == "from"
+            grounded.misses = self._place_missed(text, role, source)
         return grounded
 
-    def _place_missed(self, text: str, role: str) -> str:
+    def _place_missed(self, text: str, role: str, source: bool = False) -> str:
         """For a phrase with a stated place that holds for none: what there is instead."""
         words = [w for w in words_of(_without_quantity(text))]
         target, relation, landmark = split_relation(words)
@@ -448,14 +452,15 @@ class Interpreter:
         where = " ".join(landmark)
         if not self._individuals(where):
             return f"I see {said}, but there is no {_head(where)} here"
-        return (f"I see {said}, but none is {RELATION_WORDS.get(relation, relation)} "
+        how = "in or on" if source else RELATION_WORDS.get(relation, relation)
+        return (f"I see {said}, but none is {how} "
                 f"{_strip_det(where) and 'the ' + _strip_det(where)}")
 
     def _fits_role(self, iri: URIRef, role: str) -> bool:
         if role == "object":
             return iri in self._movable
         if role == "target":
-            return iri not in self._movable and iri not in self._rooms
+            return iri not in self._movable
         if role == "thing":
             return True
         return iri not in self._movable
@@ -568,7 +573,7 @@ class Interpreter:
         for phrase in clause.objects:
             if clause.source is not None and phrase.location is None:
                 # "the cup from the kitchen", "the plate from the table": in or on it
-                phrase.location = ("on", clause.source)
+                phrase.location = ("from", clause.source)
             step.objects.append(self._ground(phrase, role, context, head))
         for phrase in clause.excepted:
             step.excepted.append(self._ground(phrase, "object", context, head))
@@ -716,6 +721,9 @@ class Interpreter:
         if not self._receptacle(clause, step, objects):
             return
         target = step.target.individuals[0]  # type: ignore[union-attr]
+        if target in self._rooms:
+            self._put_in_room(step, objects, target)
+            return
         relation = self._relation(step.relation, target)
         if relation is None:
             step.status = IMPOSSIBLE
@@ -739,6 +747,35 @@ class Interpreter:
         step.goal = atoms[0] if len(atoms) == 1 else "(and " + " ".join(atoms) + ")"
         step.answer = (f"I'll put {_join([self.words.name(o) for o in objects])} {relation} "
                        f"{self.words.name(target)}.")
+
+    def _put_in_room(self, step: Step, objects: list[URIRef], room: URIRef) -> None:
+        """Into a room: a storage place for the object there, else a table or counter."""
+        furniture = sorted((f for f in self.kb.dataset.subjects(HOMEKB.inRoom, room)
+                            if isinstance(f, URIRef) and f not in self._movable), key=str)
+        surfaces = [f for f in furniture if not relations_of(self.kb).is_container(f)
+                    and any(is_a(self.kb, t, c) for t in self.kb.map.objects(f, RDF.type)
+                            for c in (KNOWROB["Table-PieceOfFurniture"], KNOWROB.CounterTop))]
+        atoms, chosen = [], []
+        for obj in objects:
+            name = local_name(str(obj))
+            options = [f"(in {name} {local_name(str(p))})" if relations_of(self.kb)
+                       .is_container(p) else f"(on {name} {local_name(str(p))})"
+                       for p in self._specific_storage(obj)
+                       if p in furniture and not self._fit_problem(obj, p)]
+            if options:
+                chosen.append(f"{name} to where it belongs there")
+            else:
+                options = [f"(on {name} {local_name(str(p))})" for p in surfaces]
+                chosen.append(f"{name} onto a table there")
+            if not options:
+                step.status = IMPOSSIBLE
+                step.answer = (f"{_capital(self.words.name(room))} has no place for "
+                               f"{self.words.name(obj)}: no storage place for it, no table.")
+                return
+            atoms.append(options[0] if len(options) == 1 else "(or " + " ".join(options) + ")")
+        step.relation = "in"
+        step.goal = atoms[0] if len(atoms) == 1 else "(and " + " ".join(atoms) + ")"
+        step.answer = f"I'll take {_join(chosen)}, in {self.words.name(room)}."
 
     def _relation(self, relation: str | None, target: URIRef) -> str | None:
         container = relations_of(self.kb).is_container(target)
@@ -1097,6 +1134,12 @@ class Interpreter:
         assert target is not None and clause.target is not None
         for g in step.objects:
             g.individuals = self._nearest(g.candidates)
+        if all(not g.individuals and not g.misses and g.cls is not None
+               and g.confidence >= KNOWN for g in step.objects):
+            said = _join([_strip_det(_without_quantity(p.said())) for p in clause.objects])
+            step.query = {"holds": False, "objects": []}
+            step.answer = f"No, I don't see any {said} in the map."
+            return
         if self._missing(step, clause.objects):
             return
         if not target.candidates:

@@ -107,6 +107,9 @@ requests:
   - text: pick up the fork on the counter
     intent: bring
     goal: (holding DinnerFork83)
+  - text: I'm thirsty
+    intent: bring
+    goal: bring CowsMilk-Product101
   - text: bring me the dog
     intent: bring
     error: true
@@ -154,6 +157,11 @@ requests:
   - text: where did I put the butter?
     intent: find
     goal: find Butter26
+  - text: where can I find a glass?
+    intent: find
+    status: search
+    goal: find knowrob:DrinkingGlass
+    search: true
   - text: where is the frisbee
     intent: find
     status: search
@@ -191,6 +199,19 @@ requests:
   - text: put the cup on the counter on the kitchen table
     intent: put
     goal: (on Cup81 KitchenTable100)
+  - text: please bring the book on the sofa to the living room
+    intent: put
+    goal: (in Book111 Shelf115)
+    target: LivingRoom1
+  - text: put the cup that is on the counter in the dishwasher
+    intent: put
+    goal: (in Cup81 Dishwasher30)
+  - text: take the cheese out of the fridge
+    intent: bring
+    goal: (holding Cheese25)
+  - text: take the milk out of the fridge
+    error: true
+    answer: [none is in or on the fridge]
   - text: put the cup under the table
     intent: put
     status: impossible
@@ -457,6 +478,10 @@ requests:
     intent: query
     query: {holds: false}
     answer: [on the kitchen table]
+  - text: is my phone in the living room?
+    intent: query
+    query: {holds: false}
+    answer: [don't see any phone]
   - text: do we have any yogurt?
     intent: query
     query: {exists: true}
