@@ -29,7 +29,13 @@ sys.path.insert(0, str(ROOT / "bench"))
 
 from results import machine_line, write_section  # noqa: E402
 
-from homekb.kb.build_priors import DEFAULT_DATA, HOUSEKEEP, _as_groundings, read_housekeep  # noqa: E402
+from homekb.kb.build_priors import (  # noqa: E402
+    DEFAULT_DATA,
+    HOUSEKEEP,
+    _as_groundings,
+    map_gain,
+    read_housekeep,
+)
 from homekb.kb.grounding import ground, lexicon  # noqa: E402
 from homekb.kb.namespaces import short  # noqa: E402
 from homekb.kb.placement_eval import (  # noqa: E402
@@ -131,7 +137,7 @@ def bench_placement(kb: KnowledgeBase) -> tuple[list[str], dict]:
     assert not set(val) & set(model.objects), "val objects must not be in the priors"
     receptacle_classes = {c: _as_groundings(v) for c, v in model.data["receptacle_classes"].items()}
     ours, base, truth, predicted, baseline = [], [], [], [], []
-    plain, plain_predicted, rate = [], [], []
+    plain, plain_predicted, rate, shares = [], [], [], []
     started = time.perf_counter()
     for obj in val:
         profile = model.profile(kb, obj.replace("_", " "))
@@ -148,6 +154,7 @@ def bench_placement(kb: KnowledgeBase) -> tuple[list[str], dict]:
             plain_predicted.append(model_verdicts[j])
             base.append((obj, pair[0], float(model.popularity[j, 0]), positive))
             rate.append((obj, pair[0], float(model.positive_rate[j]), positive))
+            shares.append([v / (sum(votes) or 1) for v in votes])
             truth.append(majority(votes))
             predicted.append(verdicts[j])
             baseline.append(VERDICTS[int(np.argmax(model.popularity[j]))])
@@ -156,6 +163,8 @@ def bench_placement(kb: KnowledgeBase) -> tuple[list[str], dict]:
     m_base, _ = mean_average_precision(base)
     m_plain, _ = mean_average_precision(plain)
     m_rate, _ = mean_average_precision(rate)
+    val_gain, val_error = map_gain(np.array([r[2] for r in ours]), np.array([r[2] for r in base]),
+                                   np.array(shares), [(r[0], r[1]) for r in ours])
     s_ours, s_base = verdict_scores(truth, predicted), verdict_scores(truth, baseline)
     s_plain = verdict_scores(truth, plain_predicted)
     t = time.perf_counter()
@@ -198,11 +207,13 @@ def bench_placement(kb: KnowledgeBase) -> tuple[list[str], dict]:
         + " / ".join(f"{s_ours[f'f1_{v}']:.3f}" for v in VERDICTS) + " | "
         + " / ".join(f"{s_plain[f'f1_{v}']:.3f}" for v in VERDICTS) + " | "
         + " / ".join(f"{s_base[f'f1_{v}']:.3f}" for v in VERDICTS) + " | |",
-        f"| train cross-validated mAP gain over popularity | {gain['gain']:+.4f} (standard "
-        f"error {gain['standard_error']:.4f}) | | | |",
+        f"| val mAP gain over popularity (bootstrap standard error over objects) | "
+        f"{val_gain:+.4f} ({val_error:.4f}) | | | |",
+        f"| train cross-validated mAP gain over popularity | {gain['gain']:+.4f} "
+        f"({gain['standard_error']:.4f}) | | | |",
         f"| train cross-validated mAP / macro-F1 (for reference) | {cv_axioms['map']:.3f} / "
         f"{cv_axioms['macro_f1']:.3f} | {cv['map']:.3f} / {cv['macro_f1']:.3f} | "
-        f"{fitted.get('train_popularity_baseline_map', float('nan')):.3f} / | |",
+        f"{fitted.get('train_popularity_baseline_map', float('nan')):.3f} (mAP) | |",
         f"| mAP ranking by the train positive rate alone (a second baseline) | | | "
         f"{m_rate:.3f} | |",
         f"| judging one object's 128 places | {seconds / len(val) * 1000:.0f} ms | | | |",

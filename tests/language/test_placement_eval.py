@@ -96,3 +96,65 @@ def test_build_on_tiny_data(tmp_path: Path) -> None:
     assert ranked[0].candidate == "kitchen|top_cabinet"
     assert read_housekeep(data_dir / "housekeep" / "annotations_trainval.csv")["sponge"][
         "split"] == "val"
+
+
+def test_fit_correct_adds_to_the_popularity_offset() -> None:
+    import numpy as np
+
+    from homekb.kb.build_priors import fit_correct
+
+    rng = np.random.default_rng(1)
+    n = 400
+    popularity = rng.uniform(0.1, 0.6, n)
+    signal = rng.uniform(-1, 1, n)
+    x = np.zeros((n, len(FEATURES)))
+    x[:, 0] = 1.0
+    x[:, FEATURES.index("log_pop_correct")] = np.log(popularity)
+    x[:, FEATURES.index("similarity")] = signal
+    share = 1 / (1 + np.exp(-(np.log(popularity / (1 - popularity)) + 2 * signal)))
+    y = np.column_stack([share, (1 - share) / 2, (1 - share) / 2])
+    groups = np.arange(n) // 8
+    w = fit_correct(x, y, groups, "share", 0.5, 1e-6)
+    assert w[FEATURES.index("similarity")] > 1.0  # what the offset does not explain
+    strong = fit_correct(x, y, groups, "share", 0.0, 10.0)
+    assert abs(strong[FEATURES.index("similarity")]) < 0.1  # pulled back to popularity
+
+
+def test_map_gain_over_a_baseline() -> None:
+    import numpy as np
+
+    from homekb.kb.build_priors import map_gain
+
+    keys = [("a", "k"), ("a", "k"), ("b", "k"), ("b", "k")]
+    y = np.array([[0.8, 0.1, 0.1], [0.1, 0.1, 0.8]] * 2)
+    gain, error = map_gain(np.array([0.9, 0.1, 0.9, 0.1]), np.array([0.1, 0.9, 0.1, 0.9]),
+                           y, keys)
+    assert gain == pytest.approx(0.5) and error == pytest.approx(0.0)
+
+
+def test_leave_one_out_popularity_leaves_the_object_out() -> None:
+    model = PlacementModel(json.loads(
+        (Path(__file__).resolve().parents[2] / "kb" / "data" / "placement_priors.json"
+         ).read_text()))
+    obj = model.objects[0]
+    kb = KnowledgeBase()
+    left_out = model.profile(kb, obj.replace("_", " "), exclude=obj)
+    n = len(model.objects)
+    expected = (model.fractions.sum(axis=0) - model.fractions[0]) / (n - 1)
+    assert left_out.popularity == pytest.approx(expected)
+    assert model.profile(kb, obj.replace("_", " ")).popularity is model.popularity
+
+
+def test_storage_boost_only_for_strong_matches() -> None:
+    import numpy as np
+
+    data = json.loads((Path(__file__).resolve().parents[2] / "kb" / "data"
+                       / "placement_priors.json").read_text())
+    data["model"].update(knowledge_trust=0.5, knowledge_threshold=0.5)
+    model = PlacementModel(data)
+    x = np.zeros((2, len(FEATURES)))
+    x[:, FEATURES.index("storage")] = [0.3, 0.8]
+    p = model.with_knowledge(x, np.array([[0.2, 0.4, 0.4]] * 2))
+    assert p[0] == pytest.approx([0.2, 0.4, 0.4])
+    assert p[1, 0] == pytest.approx(0.2 + 0.4 * 0.8)
+    assert p[1].sum() == pytest.approx(1.0)
