@@ -235,6 +235,11 @@ class SearchPhase:
                      f"{local_name(str(self.found_at))}")
         if goal.verb == BRING:
             self._fetch()
+            from homekb.planning.problem import is_opened
+
+            for entry in info["searched"]:  # the drawer the fetch closed
+                if URIRef(entry["place"]) in self.left_open:
+                    entry["closed"] = not is_opened(kb, URIRef(entry["place"]))
         self.ex._search_checks[self.index] = self.unmet
         self.record.unmet = self.unmet()
         self.record.verified = not self.record.unmet
@@ -253,6 +258,12 @@ class SearchPhase:
             return entry
         entry["reached"] = True
         contents: list[URIRef] = []
+        if closed and self.world.articulation_of(landmark) is None:
+            # the map's container opens through parts the simulated world does not move
+            # as one (the IAI kitchen's island and its drawers): look at it from outside
+            entry.update(action="inspect", planned="open",
+                         note="no joint in the simulated world: looked at from outside")
+            closed = False
         if closed:
             before = self._box(landmark)
             contents = sorted(o for o in self.kb.derived.subjects(IN, landmark)

@@ -169,6 +169,7 @@ def test_bring_finds_the_moved_cup_in_another_closed_drawer_and_brings_it_back()
         assert (CUP, IN, KNOWROB.Drawer13) not in kb.derived and not not_seen(kb, CUP)
         # every drawer opened was closed again
         opened = [URIRef(e["place"]) for e in search["searched"] if e["opened"]]
+        assert all(e["closed"] for e in search["searched"] if e["opened"])
         assert {local_name(p) for p in opened} == {"Drawer13", "Drawer50"}
         for place in opened:
             art = world.articulation_of(place)
