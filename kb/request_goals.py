@@ -1,0 +1,583 @@
+"""What each intent of a request asks for (homekb ask): the planner goal, or the answer
+from the KB, for grounded noun phrases.
+
+:class:`Goals` is the half of :class:`homekb.kb.requests.Interpreter` that knows the
+intents: bring (``bring NAME``), find (``find NAME``, or where furniture is), put
+(``(in o c)`` / ``(on o s)`` into what it fits, a room by a place there), put away and
+tidy (the storage places an object fits, by the most specific storage rule, as
+``(or (in o p1) ...)``; ``tidy`` for the whole home), dispose (the bin of the most
+specific rule), pick up and weigh (``(holding o)``), count and the queries (answers
+from the computed relations). The other half grounds and chooses; both share the KB
+and the caches.
+"""
+
+from __future__ import annotations
+
+from rdflib import RDF, URIRef
+
+from homekb.kb.computables import IN, ON, relations_of
+from homekb.kb.fit import fits, object_size
+from homekb.kb.grounding import Lexicon, is_a, lexicon
+from homekb.kb.namespaces import HOMEKB, KNOWROB, local_name, short
+from homekb.kb.request_grammar import RELATION_WORDS, Clause
+from homekb.kb.request_types import (
+    AMBIGUOUS,
+    IMPOSSIBLE,
+    KNOWN,
+    NEGATED,
+    OK,
+    UNKNOWN,
+    Grounded,
+    Step,
+)
+from homekb.kb.request_words import (
+    Wording,
+    article,
+    capital,
+    head_noun,
+    join_words,
+    plural,
+    singular,
+    strip_det,
+    without_quantity,
+)
+from homekb.kb.store import KnowledgeBase
+from homekb.kb.verify import wholes
+
+
+class Goals:
+    """The intents of :class:`homekb.kb.requests.Interpreter` (a base class of it; the
+    grounding and choosing it uses, ``_select``, ``_missing``, ``_storage`` ..., are the
+    interpreter's)."""
+
+    kb: KnowledgeBase
+    lexicon: Lexicon
+    words: Wording
+    _movable: set[URIRef]
+    _rooms: set[URIRef]
+
+    def _negated(self, clause: Clause, step: Step) -> Step:
+        step.negated, step.intent, step.status = clause.intent, "none", NEGATED
+        what = join_words([g.phrase for g in step.objects]) or "that"
+        verbs = {"dispose": "throw {} away", "bring": "bring {}", "find": "look for {}",
+                 "put": "move {}", "put-away": "put {} away", "tidy": "tidy up",
+                 "count": "count {}", "weigh": "weigh {}", "query": "look {} up"}
+        step.answer = f"All right, I won't {verbs[clause.intent].format(what)}."
+        for g in step.objects:
+            g.individuals = self._nearest(g.candidates)[:1] if not g.individuals else \
+                g.individuals
+        return step
+
+    # ------------------------------------------------------------------ intents
+    def _bring(self, clause: Clause, step: Step) -> None:
+        for phrase, g in zip(clause.objects, step.objects, strict=False):
+            self._select(phrase, g, step)
+        if self._missing(step, clause.objects, search=True):
+            return
+        names = [n for g in step.objects for n in self._goal_names(g)]
+        if clause.form == "pick":
+            objects = [i for g in step.objects for i in g.individuals]
+            if not objects:
+                self._missing(step, clause.objects)
+                return
+            step.goal = f"(holding {local_name(str(objects[0]))})"
+            step.answer = f"I'll pick up {self.words.name(objects[0])}."
+            if len(objects) > 1:
+                step.notes.append("I have one hand: I'll pick up one thing")
+            return
+        step.goal = names and " ".join(f"bring {n}" for n in names[:1]) or None
+        if len(names) > 1:
+            step.goal = "(then " + " ".join(f"(bring {n})" for n in names) + ")"
+        parts, missing = [], []
+        for g in step.objects:
+            if g.individuals:
+                parts += [f"{self.words.name(i)}, {self.words.place(i)}" for i in g.individuals]
+            else:
+                missing.append(f"I don't see any {self.lexicon.name(g.cls)} in the map "
+                               f"({short(str(g.cls))}, confidence {g.confidence:.2f}); I'll "
+                               "search for it and bring it to you")
+        sentences = ["I'll bring you " + join_words(parts)] if parts else []
+        step.answer = ". ".join(sentences + missing) + "."
+
+    def _goal_names(self, g: Grounded) -> list[str]:
+        if g.individuals:
+            return [local_name(str(i)) for i in g.individuals]
+        return [short(str(g.cls))] if g.cls is not None else []
+
+    def _find(self, clause: Clause, step: Step) -> None:
+        for phrase, g in zip(clause.objects, step.objects, strict=False):
+            self._select(phrase, g, step)
+        if self._missing(step, clause.objects, search=True):
+            return
+        # furniture does not move: the map says where it is; things are searched for
+        fixed = [i for g in step.objects for i in g.individuals if i not in self._movable]
+        movable = [[i for i in g.individuals if i in self._movable] for g in step.objects]
+        names = [local_name(str(i)) for found in movable for i in found]
+        names += [short(str(g.cls)) for g in step.objects if not g.individuals and g.cls]
+        if names:
+            step.goal = f"find {names[0]}" if len(names) == 1 else \
+                "(then " + " ".join(f"(find {n})" for n in names) + ")"
+        parts = [f"{self.words.name(i)} is {self.words.place(i, rooms_first=True)}"
+                 for i in fixed]
+        for g, found in zip(step.objects, movable, strict=True):
+            for i in found:
+                parts.append(f"{self.words.name(i)} was last seen {self.words.place(i)}")
+                step.search.append({"phrase": g.phrase, "individual": str(i),
+                                    "class": None if g.cls is None else str(g.cls),
+                                    "confidence": g.confidence})
+            if not g.individuals:
+                said = strip_det(without_quantity(g.phrase))
+                phrase = next((p for p in clause.objects if p.said() == g.phrase), None)
+                what = f"any {said}" if phrase is not None and self._plural(phrase) else \
+                    article(g.phrase)
+                parts.append(f"I don't see {what} in the map; I'll search for it as "
+                             f"{short(str(g.cls))} (confidence {g.confidence:.2f})")
+        step.answer = capital(join_words(parts)) + "."
+
+    def _put(self, clause: Clause, step: Step) -> None:
+        for phrase, g in zip(clause.objects, step.objects, strict=False):
+            self._select(phrase, g, step)
+        if self._missing(step, clause.objects):
+            return
+        objects = [i for g in step.objects for i in g.individuals]
+        if not self._receptacle(clause, step, objects):
+            return
+        target = step.target.individuals[0]  # type: ignore[union-attr]
+        if target in self._rooms:
+            self._put_in_room(step, objects, target)
+            return
+        relation = self._relation(step.relation, target)
+        if relation is None:
+            step.status = IMPOSSIBLE
+            step.answer = (f"I can put things in or on something, not "
+                           f"{RELATION_WORDS.get(step.relation or '', step.relation)} it.")
+            return
+        step.relation = relation
+        atoms = []
+        for obj in objects:
+            problem = self._fit_problem(obj, target) if relation == "in" else None
+            if problem:
+                step.status = IMPOSSIBLE
+                step.answer = f"{capital(self.words.name(obj))} does not fit: {problem}."
+                return
+            atoms.append(f"({relation} {local_name(str(obj))} {local_name(str(target))})")
+            kinds = self._storage_kinds(obj)
+            if kinds and not any(p == target for p, _ in self._storage(obj)):
+                step.notes.append(f"{local_name(str(obj))} is usually kept in a "
+                                  + " or ".join(sorted({self.lexicon.name(c)
+                                                        for c, _ in kinds})))
+        step.goal = atoms[0] if len(atoms) == 1 else "(and " + " ".join(atoms) + ")"
+        step.answer = (f"I'll put {join_words([self.words.name(o) for o in objects])} {relation} "
+                       f"{self.words.name(target)}.")
+
+    def _put_in_room(self, step: Step, objects: list[URIRef], room: URIRef) -> None:
+        """Into a room: a storage place for the object there, else a table or counter."""
+        furniture = sorted((f for f in self.kb.dataset.subjects(HOMEKB.inRoom, room)
+                            if isinstance(f, URIRef) and f not in self._movable), key=str)
+        surfaces = [f for f in furniture if not relations_of(self.kb).is_container(f)
+                    and any(is_a(self.kb, t, c) for t in self.kb.map.objects(f, RDF.type)
+                            for c in (KNOWROB["Table-PieceOfFurniture"], KNOWROB.CounterTop))]
+        atoms, chosen = [], []
+        for obj in objects:
+            name = local_name(str(obj))
+            options = [f"(in {name} {local_name(str(p))})" if relations_of(self.kb)
+                       .is_container(p) else f"(on {name} {local_name(str(p))})"
+                       for p in self._specific_storage(obj)
+                       if p in furniture and not self._fit_problem(obj, p)]
+            if options:
+                chosen.append(f"{name} to where it belongs there")
+            else:
+                options = [f"(on {name} {local_name(str(p))})" for p in surfaces]
+                chosen.append(f"{name} onto a table there")
+            if not options:
+                step.status = IMPOSSIBLE
+                step.answer = (f"{capital(self.words.name(room))} has no place for "
+                               f"{self.words.name(obj)}: no storage place for it, no table.")
+                return
+            atoms.append(options[0] if len(options) == 1 else "(or " + " ".join(options) + ")")
+        step.relation = "in"
+        step.goal = atoms[0] if len(atoms) == 1 else "(and " + " ".join(atoms) + ")"
+        step.answer = f"I'll take {join_words(chosen)}, in {self.words.name(room)}."
+
+    def _relation(self, relation: str | None, target: URIRef) -> str | None:
+        container = relations_of(self.kb).is_container(target)
+        if relation in ("in", "to"):
+            return "in" if container else "on"
+        if relation == "on":
+            return "on"
+        return None
+
+    def _receptacle(self, clause: Clause, step: Step, objects: list[URIRef]) -> bool:
+        """Choose the target individual: the one the objects fit, nearest to them."""
+        target = step.target
+        assert target is not None and clause.target is not None
+        if not target.candidates:
+            step.status = UNKNOWN
+            said = clause.target.said()
+            if target.cls is not None and target.confidence >= KNOWN:
+                step.answer = (f"There is no {head_noun(without_quantity(said))} here "
+                               f"({short(str(target.cls))}) to put it {clause.relation_words}.")
+            else:
+                step.answer = (f"I don't know what '{said}' is"
+                               + (f": {target.reason}" if target.reason else "") + ".")
+            return False
+        origin = None
+        if objects:
+            pose = self.kb.pose(objects[0])
+            if pose is not None:
+                origin = (float(pose[0, 3]), float(pose[1, 3]))
+        ranked = self._nearest(target.candidates, origin)
+        if len(ranked) > 1:
+            fitting = [c for c in ranked if all(not self._fit_problem(o, c) for o in objects)
+                       or not relations_of(self.kb).is_container(c)]
+            chosen = (fitting or ranked)[0]
+            if self.choose is not None and clause.target.definite:
+                chosen = self.choose(f"Which {head_noun(clause.target.text)} do you mean: "
+                                     f"{join_words([local_name(str(c)) for c in ranked], 'or')}?",
+                                     ranked)
+            elif clause.target.definite:
+                step.status = AMBIGUOUS if step.status == OK else step.status
+                step.notes.append(f"there are {len(ranked)} {plural(head_noun(clause.target.text))}"
+                                  f" ({join_words([local_name(str(c)) for c in ranked])}); I took "
+                                  f"{local_name(str(chosen))}, the nearest one "
+                                  f"{'it fits into' if fitting else ''}".rstrip())
+            target.individuals = [chosen]
+        else:
+            target.individuals = ranked
+        return True
+
+    def _fit_problem(self, obj: URIRef, container: URIRef) -> str:
+        if not relations_of(self.kb).is_container(container):
+            return ""
+        if object_size(self.kb, obj) is None or object_size(self.kb, container) is None:
+            return ""
+        answer = self._cached(("fit", obj, container), lambda: fits(self.kb, obj, container))
+        return "" if answer.fits else answer.reason
+
+    def _in_place(self, obj: URIRef) -> bool:
+        allowed = {p for p, _ in self._storage(obj)}
+        if not allowed:
+            return False
+        where: set = set()
+        for prop in (IN, ON):
+            for place in self.kb.derived.objects(obj, prop):
+                where.add(place)
+                where.update(wholes(self.kb, place))  # type: ignore[arg-type]
+        return bool(where & allowed)
+
+    def _away_formula(self, obj: URIRef) -> tuple[str | None, str]:
+        """``(or (in o p1) ...)`` over the storage places ``obj`` fits, or why none."""
+        places = self._specific_storage(obj)
+        name = local_name(str(obj))
+        if not places:
+            kinds = self._storage_kinds(obj)
+            if kinds:
+                return None, (f"{name} belongs in a "
+                              + " or ".join(sorted({self.lexicon.name(c) for c, _ in kinds}))
+                              + ", and this home has none")
+            return None, f"I know no place where {name} belongs"
+        options, reasons = [], []
+        for place in sorted(places, key=lambda p: (self._distance(p, self._xy(obj)), str(p))):
+            problem = self._fit_problem(obj, place)
+            if problem:
+                reasons.append(problem)
+                continue
+            relation = "in" if relations_of(self.kb).is_container(place) else "on"
+            options.append(f"({relation} {name} {local_name(str(place))})")
+        if not options:
+            return None, f"{name} fits none of its storage places: " + "; ".join(reasons)
+        return (options[0] if len(options) == 1 else "(or " + " ".join(options) + ")"), ""
+
+    def _xy(self, obj: URIRef) -> tuple[float, float] | None:
+        pose = self.kb.pose(obj)
+        return None if pose is None else (float(pose[0, 3]), float(pose[1, 3]))
+
+    def _excluded(self, step: Step) -> set[URIRef]:
+        out: set[URIRef] = set()
+        for g in step.excepted:
+            out.update(g.candidates or g.individuals)
+        return out
+
+    def _put_away(self, clause: Clause, step: Step) -> None:
+        for phrase, g in zip(clause.objects, step.objects, strict=False):
+            self._select(phrase, g, step, prefer=lambda i: not self._in_place(i),
+                         why="one out of place")
+        for phrase, g in zip(clause.excepted, step.excepted, strict=False):
+            g.individuals = list(g.candidates)
+            if not g.candidates:
+                noun = head_noun(without_quantity(g.phrase))
+                step.notes.append(f"there are no {noun if self._plural(phrase) else plural(noun)}"
+                                  f" here to leave out")
+        if self._missing(step, clause.objects):
+            return
+        excluded = self._excluded(step)
+        everything = any(p.everything for p in clause.objects)
+        if everything and not excluded and all(p.location is None for p in clause.objects):
+            for g in step.objects:
+                g.individuals = []
+            step.goal = "tidy"
+            step.answer = "I'll put everything that is out of place where it belongs."
+            return
+        self._away_goal(step, [i for g in step.objects for i in g.individuals
+                               if i not in excluded], everything, excluded)
+
+    def _away_goal(self, step: Step, objects: list[URIRef], only_misplaced: bool,
+                   excluded: set[URIRef], where: str = "") -> None:
+        parts, done, impossible = [], [], []
+        for obj in objects:
+            if self._in_place(obj):
+                done.append(obj)
+                continue
+            formula, why = self._away_formula(obj)
+            if formula is None:
+                if not only_misplaced or self._storage_kinds(obj):
+                    impossible.append(why)
+                continue
+            parts.append((obj, formula))
+        left_out = [local_name(str(e)) for e in sorted(excluded, key=str)]
+        leave = f", leaving out {join_words(left_out)}" if excluded else ""
+        if not parts:
+            if impossible:
+                step.status = IMPOSSIBLE
+                step.answer = capital("; ".join(impossible)) + "."
+            else:
+                step.answer = (f"Everything{where} is already where it belongs{leave}." if
+                               only_misplaced else capital(join_words(
+                                   [local_name(str(o)) for o in done])) +
+                               (" is" if len(done) == 1 else " are") +
+                               " already where " + ("it belongs." if len(done) == 1 else
+                                                    "they belong."))
+            return
+        formulas = [f for _, f in parts]
+        for g in step.objects:
+            if g.cls == HOMEKB.EverydayObject and not g.phrase.startswith(("the ", "a ")):
+                g.individuals = [o for o, _ in parts]
+        step.goal = formulas[0] if len(formulas) == 1 else "(and " + " ".join(formulas) + ")"
+        step.answer = (f"I'll put {join_words([local_name(str(o)) for o, _ in parts])} where "
+                       f"{'it belongs' if len(parts) == 1 else 'they belong'}{leave}.")
+        if done and not only_misplaced:
+            step.notes.append(join_words([local_name(str(o)) for o in done]) + " already "
+                              + ("is" if len(done) == 1 else "are") + " in place")
+        for why in impossible:
+            step.notes.append(why)
+
+    def _tidy(self, clause: Clause, step: Step) -> None:
+        excluded = self._excluded(step)
+        area = step.target
+        if area is None:
+            if not excluded:
+                step.goal = "tidy"
+                step.answer = "I'll tidy up: everything out of place goes where it belongs."
+                return
+            objects = sorted(self._movable, key=str)
+            self._away_goal(step, [o for o in objects if o not in excluded], True, excluded)
+            return
+        if not area.candidates:
+            step.status = UNKNOWN
+            step.answer = f"I don't know a place called '{area.phrase}' here."
+            return
+        place = area.candidates[0]
+        area.individuals = [place]
+        relation = "in" if place in self._rooms or relations_of(self.kb).is_container(place) \
+            else "on"
+        objects = [o for o in sorted(self._movable, key=str)
+                   if self._at(o, relation, place) and o not in excluded]
+        step.notes.append(f"homekb's tidy goal covers the whole home; for "
+                          f"{self.words.name(place)} the goal lists its objects that are out "
+                          f"of place")
+        self._away_goal(step, objects, True, excluded, where=f" {relation} "
+                        f"{self.words.name(place)}")
+
+    def _bins(self) -> list[URIRef]:
+        bins = lexicon(self.kb).descendants([HOMEKB.Bin, KNOWROB.TrashContainer])
+        return sorted({s for b in bins for s in self.kb.map.subjects(RDF.type, b)
+                       if isinstance(s, URIRef)}, key=str)
+
+    def _dispose(self, clause: Clause, step: Step) -> None:
+        for phrase, g in zip(clause.objects, step.objects, strict=False):
+            self._select(phrase, g, step)
+        if self._missing(step, clause.objects):
+            return
+        objects = [i for g in step.objects for i in g.individuals]
+        if clause.target is not None:
+            if not self._receptacle(clause, step, objects):
+                return
+            chosen_bin = step.target.individuals[0]  # type: ignore[union-attr]
+            if chosen_bin not in self._bins():
+                # "recycle everything on the table": the table is where, not where to
+                step.score -= 1.0
+                step.status = IMPOSSIBLE
+                step.answer = (f"{capital(self.words.name(chosen_bin))} is no bin: I throw "
+                               f"things into bins.")
+                return
+            for obj in objects:
+                kinds = self._storage_kinds(obj)
+                if kinds and not any(p == chosen_bin for p, _ in self._storage(obj)):
+                    step.notes.append(f"{local_name(str(obj))} belongs in a " + " or ".join(
+                        sorted({self.lexicon.name(c) for c, _ in kinds})))
+            bins_for = {o: [chosen_bin] for o in objects}
+        else:
+            bins = self._bins()
+            if not bins:
+                step.status = IMPOSSIBLE
+                step.answer = (f"There is no bin in this home to throw "
+                               f"{join_words([self.words.name(o) for o in objects])} into.")
+                return
+            bins_for = {}
+            for obj in objects:
+                own = [p for p in self._specific_storage(obj) if p in bins]
+                general = [b for b in bins if any(
+                    is_a(self.kb, t, KNOWROB.TrashContainer)
+                    for t in self.kb.map.objects(b, RDF.type))]
+                bins_for[obj] = own or general
+                if not own and not general:
+                    step.status = IMPOSSIBLE
+                    step.answer = (f"There is no bin for {self.words.name(obj)} here (the "
+                                   f"bins: {join_words([local_name(str(b)) for b in bins])}).")
+                    return
+        atoms = []
+        for obj in objects:
+            options = [b for b in bins_for[obj] if not self._fit_problem(obj, b)]
+            if not options:
+                step.status = IMPOSSIBLE
+                reasons = "; ".join(self._fit_problem(obj, b) for b in bins_for[obj])
+                step.answer = f"{capital(self.words.name(obj))} fits no bin: {reasons}."
+                return
+            name = local_name(str(obj))
+            parts = [f"(in {name} {local_name(str(b))})" for b in options]
+            atoms.append(parts[0] if len(parts) == 1 else "(or " + " ".join(parts) + ")")
+        step.goal = atoms[0] if len(atoms) == 1 else "(and " + " ".join(atoms) + ")"
+        chosen = sorted({local_name(str(b)) for o in objects for b in bins_for[o]})
+        step.answer = (f"I'll throw {join_words([local_name(str(o)) for o in objects])} into "
+                       f"{join_words(chosen, 'or')}.")
+        if step.target is None and chosen:
+            first = bins_for[objects[0]][0]
+            step.target = Grounded("bin", next(iter(self.kb.map.objects(first, RDF.type)),
+                                               None), [first], 1.0, "the bin it belongs in")
+
+    def _count(self, clause: Clause, step: Step) -> None:
+        lines = []
+        total = 0
+        for phrase, g in zip(clause.objects, step.objects, strict=False):
+            g.individuals = self._nearest(g.candidates)
+            total += len(g.individuals)
+            noun = without_quantity(phrase.said())
+            noun = noun if self._plural(phrase) else plural(head_noun(noun))
+            if phrase.everything:
+                noun = "things"
+            where = ""
+            if phrase.location is not None:
+                where = f" {RELATION_WORDS.get(phrase.location[0], 'at')} " \
+                        f"{phrase.location[1].text}"
+            if not g.individuals:
+                if g.cls is None or g.confidence < KNOWN:
+                    self._missing(step, [phrase])
+                    return
+                missing = g.misses.split(", but ")[-1] if "there is no" in g.misses else ""
+                lines.append(f"I see no {strip_det(noun)}{where}"
+                             + (f" ({missing})" if missing else ""))
+            else:
+                count = len(g.individuals)
+                word = strip_det(noun) if count != 1 else head_noun(strip_det(noun))
+                word = word if count != 1 else singular(self.lexicon, word)
+                lines.append(f"there {'is' if count == 1 else 'are'} {count} {word}{where}: "
+                             + join_words([local_name(str(i)) for i in g.individuals]))
+        step.query = {"count": total}
+        step.answer = capital("; ".join(lines)) + "."
+
+    def _weigh(self, clause: Clause, step: Step) -> None:
+        for phrase, g in zip(clause.objects, step.objects, strict=False):
+            self._select(phrase, g, step)
+        if self._missing(step, clause.objects):
+            return
+        obj = step.objects[0].individuals[0]
+        mass = self.kb.value(obj, KNOWROB.massOfObject)
+        step.goal = f"(holding {local_name(str(obj))})"
+        try:
+            kg = float(mass)  # type: ignore[arg-type]
+        except (TypeError, ValueError):
+            kg = None
+        step.query = {"object": str(obj), "mass_kg": kg}
+        if kg is not None:
+            step.answer = f"{capital(self.words.name(obj))} weighs {kg:g} kg, says the map."
+        else:
+            step.answer = (f"The map does not say how heavy {self.words.name(obj)} is; I'll "
+                           f"pick it up to weigh it.")
+
+    def _query(self, clause: Clause, step: Step) -> None:
+        getattr(self, "_" + (clause.form or "exists"))(clause, step)
+
+    def _contents(self, clause: Clause, step: Step) -> None:
+        step.objects = []
+        target = step.target
+        assert target is not None
+        if not target.candidates:
+            step.status = UNKNOWN
+            step.answer = f"I don't know a '{target.phrase}' here."
+            return
+        place = self._nearest(target.candidates)[0]
+        target.individuals = [place]
+        relation = clause.relation if clause.relation in ("in", "on") else "in"
+        inside = sorted({o for o in self._movable if self._at(o, relation, place)}, key=str)
+        step.query = {"place": str(place), "relation": relation,
+                      "objects": [str(o) for o in inside]}
+        if len(target.candidates) > 1 and clause.target is not None and clause.target.definite:
+            step.status = AMBIGUOUS
+            step.notes.append(f"I looked at {local_name(str(place))}, the nearest of "
+                              f"{join_words([local_name(str(c)) for c in target.candidates])}")
+        if inside:
+            step.answer = (f"{capital(relation)} {self.words.name(place)}: "
+                           f"{join_words([local_name(str(o)) for o in inside])}.")
+        else:
+            step.answer = f"There is nothing {relation} {self.words.name(place)}."
+
+    def _exists(self, clause: Clause, step: Step) -> None:
+        found = []
+        for phrase, g in zip(clause.objects, step.objects, strict=False):
+            g.individuals = self._nearest(g.candidates)
+            found += g.individuals
+            if not g.individuals and (g.cls is None or g.confidence < KNOWN):
+                self._missing(step, [phrase])
+                return
+        said = join_words([strip_det(without_quantity(p.said())) for p in clause.objects])
+        where = "here"
+        located = next((p.location for p in clause.objects if p.location), None)
+        if located is not None:
+            where = f"{RELATION_WORDS.get(located[0], 'at')} {located[1].text}"
+        step.query = {"exists": bool(found), "objects": [str(i) for i in found]}
+        if found:
+            step.answer = "Yes: " + join_words([f"{local_name(str(i))} {self.words.place(i)}"
+                                           for i in found]) + "."
+        else:
+            step.answer = f"No, I don't see any {said} {where}."
+
+    def _check(self, clause: Clause, step: Step) -> None:
+        target = step.target
+        assert target is not None and clause.target is not None
+        for g in step.objects:
+            g.individuals = self._nearest(g.candidates)
+        if all(not g.individuals and not g.misses and g.cls is not None
+               and g.confidence >= KNOWN for g in step.objects):
+            said = join_words([strip_det(without_quantity(p.said())) for p in clause.objects])
+            step.query = {"holds": False, "objects": []}
+            step.answer = f"No, I don't see any {said} in the map."
+            return
+        if self._missing(step, clause.objects):
+            return
+        if not target.candidates:
+            step.status = UNKNOWN
+            step.answer = f"I don't know a '{target.phrase}' here."
+            return
+        relation = clause.relation if clause.relation in ("in", "on") else "in"
+        objects = [i for g in step.objects for i in g.individuals]
+        holding = [o for o in objects if any(self._at(o, relation, p)
+                                             for p in target.candidates)]
+        target.individuals = sorted({p for o in holding for p in target.candidates
+                                     if self._at(o, relation, p)}, key=str)
+        step.query = {"holds": bool(holding), "objects": [str(o) for o in holding]}
+        if holding:
+            step.answer = "Yes: " + join_words([f"{local_name(str(o))} is {self.words.place(o)}"
+                                           for o in holding]) + "."
+        else:
+            step.answer = "No: " + join_words([f"{local_name(str(o))} is {self.words.place(o)}"
+                                          for o in objects[:3]]) + "."

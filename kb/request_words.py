@@ -1,0 +1,113 @@
+"""Wording of homekb ask's answers: plurals, lists, names of things and where they are,
+and the small word surgery on noun phrases ("all the cups" -> "cups" -> "cup")."""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+from rdflib import RDFS, URIRef
+
+from homekb.kb.computables import IN, ON
+from homekb.kb.grounding import Lexicon
+from homekb.kb.namespaces import HOMEKB, local_name
+from homekb.kb.store import KnowledgeBase
+
+
+def plural(noun: str) -> str:
+    """A noun (its last word) in the plural, by English spelling rules."""
+    head, _, last = noun.rpartition(" ")
+    if last.endswith(("s", "x", "z", "ch", "sh")):
+        last += "es"
+    elif last.endswith("y") and last[-2:-1] not in tuple("aeiou"):
+        last = last[:-1] + "ies"
+    elif last.endswith("fe"):
+        last = last[:-2] + "ves"
+    else:
+        last += "s"
+    return f"{head} {last}".strip()
+
+
+def join_words(items: Sequence[str], word: str = "and") -> str:
+    """'a, b and c'."""
+    items = list(items)
+    if len(items) <= 1:
+        return "".join(items)
+    return ", ".join(items[:-1]) + f" {word} " + items[-1]
+
+
+class Wording:
+    """Names of things in answers: 'the counter (CounterTop80)', 'Cup81'."""
+
+    def __init__(self, kb: KnowledgeBase) -> None:
+        self.kb = kb
+
+    def name(self, iri: URIRef) -> str:
+        label = self.kb.map.value(iri, RDFS.label)
+        local = local_name(str(iri))
+        if label is not None and str(label).lower() != local.lower():
+            return f"the {str(label).lower()} ({local})"
+        return local
+
+    def place(self, obj: URIRef, rooms_first: bool = False) -> str:
+        """Where ``obj`` is: 'in the tall pull-out (Drawer13)', 'on the counter ...'
+        (for furniture, ``rooms_first``: 'in the kitchen (Kitchen1)')."""
+        room = self.kb.value(obj, HOMEKB.inRoom)
+        if rooms_first and room is not None:
+            return f"in {self.name(room)}"  # type: ignore[arg-type]
+        for prop, word in ((IN, "in"), (ON, "on")):
+            places = sorted(self.kb.derived.objects(obj, prop), key=str)
+            if places:
+                return f"{word} {self.name(places[0])}"  # type: ignore[arg-type]
+        if room is not None:
+            return f"in {self.name(room)}"  # type: ignore[arg-type]
+        return "somewhere the map does not say"
+
+
+#: Quantifiers a phrase may start with, longest first where one starts another.
+QUANTITY = ("all of", "both of", "one of", "any of", "some of", "a couple of", "a few", "all",
+            "every", "each", "both", "any", "some", "several", "a random", "random")
+#: Words that start the place a noun phrase states ("cups on the table").
+PLACE_WORDS = frozenset("""in into inside on onto under underneath below beneath above over
+behind beside next near by at from of left right front""".split())
+
+
+def without_quantity(text: str) -> str:
+    """The phrase without its quantifier: 'all the cups' -> 'the cups'."""
+    for q in QUANTITY:
+        if text == q or text.startswith(q + " "):
+            return text[len(q):].strip()
+    return text
+
+
+def strip_det(text: str) -> str:
+    """The phrase without its determiners: 'the cups' -> 'cups'."""
+    words = text.split()
+    while words and words[0] in ("the", "my", "your", "our", "his", "her", "their", "its",
+                                 "these", "those", "this", "that", "a", "an"):
+        words = words[1:]
+    return " ".join(words)
+
+
+def head_noun(text: str) -> str:
+    """The noun a phrase is about, without what it says of the place: 'all the cups on
+    the table' -> 'cups'."""
+    words = strip_det(without_quantity(text)).split()
+    cut = next((k for k, w in enumerate(words) if w in PLACE_WORDS and k > 0), len(words))
+    return " ".join(words[:cut]) or text
+
+
+def article(phrase: str) -> str:
+    """The phrase with 'a' or 'an': 'tennis ball' -> 'a tennis ball'."""
+    words = strip_det(without_quantity(phrase))
+    return f"{'an' if words[:1] in tuple('aeiou') else 'a'} {words}" if words else phrase
+
+
+def capital(text: str) -> str:
+    """The text with its first letter in upper case."""
+    return text[:1].upper() + text[1:]
+
+
+def singular(lexicon: Lexicon, noun: str) -> str:
+    """A noun (its last word) in the singular, by the lexicon's lemmas."""
+    head, _, last = noun.rpartition(" ")
+    return f"{head} {lexicon.lemma(last)}".strip()
