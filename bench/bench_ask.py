@@ -18,6 +18,7 @@ Run: ``.venv/bin/python bench/bench_ask.py``.
 from __future__ import annotations
 
 import argparse
+import os
 import statistics
 import sys
 import tempfile
@@ -184,7 +185,9 @@ def main() -> int:
     refused = sum(d is None for _, d in errors)
     entries_ok = sum(_entry_ok(e, d) for e, d in results)
     pg, tot = _quantiles(parse_ground), _quantiles(whole)
-    lines = [machine_line(), "", "Command: `.venv/bin/python bench/bench_ask.py`.", "",
+    load = ", ".join(f"{v:.1f}" for v in os.getloadavg())
+    lines = [machine_line(), "", "Command: `.venv/bin/python bench/bench_ask.py` (load "
+             f"average at the end: {load}; the machine is shared).", "",
              f"Corpus: tests/language/ask_corpus.yaml, {len(corpus)} requests (demo home, "
              "the corpus's recycling station, the CCRL2 KnowRob map with its objects from "
              "../shared/data). It was written together with the grammar, "
