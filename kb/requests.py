@@ -423,6 +423,8 @@ class Interpreter(Goals):
         step.notes.append(f"there are {len(candidates)} {plural(head_noun(phrase.text))} "
                           f"({join_words(names)}); I took {local_name(str(candidates[0]))}"
                           f"{extra}")
+        if "colour is not known" in grounded.reason:
+            step.notes.append("the map records no colour for them")
 
     def _plural(self, phrase: Phrase) -> bool:
         words = without_quantity(phrase.text).split()

@@ -87,6 +87,11 @@ requests:
     status: ambiguous
     goal: bring Cup46
     answer: [there are 6 cups]
+  - text: bring me the red cup
+    intent: bring
+    status: ambiguous
+    goal: bring Cup114
+    answer: [the map records no colour for them]
   - text: hand me the cheese
     intent: bring
     goal: bring Cheese25
