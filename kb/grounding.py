@@ -306,9 +306,14 @@ class Lexicon:
                     for rank, offset in enumerate(offsets):
                         # the sense that fits the class fully; the others weakly
                         share = 1.0 if offset == best else OTHER_SENSE / (1.0 + rank / 2.0)
+                        # the strongest of a class's names anchored here counts (the
+                        # order rdflib gives a class's altLabels in is arbitrary)
                         bucket = anchors.setdefault(offset, [])
-                        if all(e[0] != cls for e in bucket):
+                        old = next((k for k, e in enumerate(bucket) if e[0] == cls), None)
+                        if old is None:
                             bucket.append((cls, weight * share, kind, name))
+                        elif weight * share > bucket[old][1]:
+                            bucket[old] = (cls, weight * share, kind, name)
         self._anchors = anchors
         return anchors
 
