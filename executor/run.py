@@ -29,7 +29,8 @@
 Bounds (every loop has one): an action with the same arguments fails at most
 ``max_attempts`` times in a phase (a step's ``attempts`` counts its tries), a
 phase replans at most ``max_replans`` times, a run executes at most ``max_steps``
-steps; a planner call has ``plan_timeout`` seconds; every primitive bounds its own
+steps, a find or bring searches at most ``max_places`` places (and never more than its
+plan has); a planner call has ``plan_timeout`` seconds; every primitive bounds its own
 physics steps. Something no retry can
 change (an object too wide or too heavy to grasp, a container or object the
 simulated world does not have) ends the run at once.

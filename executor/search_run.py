@@ -520,7 +520,7 @@ class SearchPhase:
     def _act(self, action: str, args: list[URIRef], body: Callable[[], ActionResult]
              ) -> ActionResult:
         """Run one search primitive as a recorded step."""
-        from homekb.executor.run import StepRecord, _Stop
+        from homekb.executor.run import StepRecord, _Stop, snapshot
 
         ex, report = self.ex, self.report
         if len(report.steps) >= ex.options.max_steps:
@@ -529,11 +529,18 @@ class SearchPhase:
         step = StepRecord(number, self.index, action, [str(a) for a in args], "failed", 1, "",
                           0.0, 0.0, 0.0)
         report.steps.append(step)
+        shots = ex.options.snapshots
+        if shots is not None:
+            step.snapshots["before"] = str(snapshot(self.world, self.robot,
+                                                    shots / f"step{number:03d}-before.png"))
         sim0, wall0 = self.world.sim_time, time.perf_counter()
         try:
             result = body()
         finally:
             ex._timing["simulation"] += time.perf_counter() - wall0
+            if shots is not None:
+                step.snapshots["after"] = str(snapshot(self.world, self.robot,
+                                                       shots / f"step{number:03d}-after.png"))
         step.outcome = "succeeded" if result.success else "failed"
         step.message = result.message
         step.observed["primitive"] = {"success": result.success}
