@@ -111,6 +111,8 @@ INSIDE_RAY_START = 2 * PANEL
 CAMERA_MAST, CAMERA_ABOVE = 0.55, 0.45
 #: The mast camera: vertical field of view (degrees), near and far planes (metres).
 CAMERA_FOV, CAMERA_NEAR, CAMERA_FAR = 70.0, 0.05, 8.0
+#: Looking down from the hand, no other furniture may be this near (metres) the hand.
+HAND_CLEARANCE = 0.15
 #: A pick's hand first stops this far (metres) short of the point above the object.
 APPROACH_SHORT = 0.2
 #: Stances a pick tries when the arm is stopped on its way to the object.
@@ -471,7 +473,9 @@ class Primitives:
     def _door_edge(self, art: Articulation) -> tuple[np.ndarray, np.ndarray, np.ndarray] | None:
         """A grasp on a door's free edge: the point (just inside the edge farthest from
         the hinge, level with the handle along the hinge), the approach (towards the
-        hinge) and the finger axis (across the door's thickness). From the door link's
+        hinge) and the finger axis (across the door's thickness). In a world built from
+        the map, from the door's box as it rides on its link (a door let down halfway,
+        an oven's that stopped at 55 degrees, too); in a URDF world from the link's
         simulated bounds, which hug a door let down flat (a map's door box may be a
         copy of another's: room.owl's three doors share one pose)."""
         axis, pivot = self._joint_frame(art)
@@ -485,9 +489,19 @@ class Primitives:
             return None
         radial /= np.linalg.norm(radial)
         tangent = np.cross(axis, radial)
-        low, high = self.world.aabb(LinkRef(art.body, art.joint))
-        corners = np.array([[x, y, z] for x in (low[0], high[0]) for y in (low[1], high[1])
-                            for z in (low[2], high[2])]) - pivot
+        if art.front is not None and art.front in self.world.box_links and \
+                not self.world.urdf_links:
+            # a world built from the map: the door's own box (its bounds hug it only when
+            # it is flat or upright, and point into the air beside a door let down halfway)
+            ref, local, size = self.world.box_links[art.front]
+            pose = self.world.link_pose(ref) @ local
+            half = np.asarray(size, dtype=float) / 2
+            corners = np.array([pose[:3, :3] @ (half * np.array([sx, sy, sz])) + pose[:3, 3]
+                                for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)]) - pivot
+        else:
+            low, high = self.world.aabb(LinkRef(art.body, art.joint))
+            corners = np.array([[x, y, z] for x in (low[0], high[0]) for y in (low[1], high[1])
+                                for z in (low[2], high[2])]) - pivot
         reach = float((corners @ radial).max())
         across = corners @ tangent
         point = (pivot + radial * max(reach - EDGE_INSET, 0.0) + axis * along
@@ -1097,28 +1111,46 @@ class Primitives:
             assert depth is not None
             seen = self._seen(seg, depth, view, proj, eye, min_pixels)
             names = ", ".join(local_name(k) for k in sorted(seen)) or "no object"
-            hit = p.rayTest(eye.tolist(), target.tolist(), collisionFilterMask=FURNITURE_GROUP,
-                            physicsClientId=self.world.client)[0]
-            blocked = hit[0] >= 0 and hit[2] * float(np.linalg.norm(target - eye)) < \
-                float(np.linalg.norm(target - eye)) - 0.05
+            blocked = not self.in_view(eye, target)
             return True, (f"looking at ({target[0]:.2f}, {target[1]:.2f}, {target[2]:.2f}): "
                           f"{names}" + ("; the view is blocked" if blocked else "")), {
-                "seen": seen, "blocked": bool(blocked)}
+                "seen": seen, "blocked": blocked, "eye": [float(v) for v in eye]}
         return self._run("look", tuple(f"{v:.2f}" for v in look_at), body)
 
-    def look_down(self, look_at: Sequence[float], height: float, width: int = 240,
-                  height_px: int = 180, min_pixels: int = 6) -> ActionResult:
+    def look_down(self, look_at: Sequence[float], height: float,
+                  container: URIRef | None = None, width: int = 240, height_px: int = 180,
+                  min_pixels: int = 6) -> ActionResult:
         """Look straight down on ``look_at`` with the camera in the hand, held palm down at
         ``height`` above the floor (into a deep, narrow container the mast camera sees
         only the walls of). Reports what :meth:`look` reports; fails when the arm cannot
         hold the hand there (tried right above the point, then up to 0.3 m nearer the
         robot, the camera's wide view still taking the point in; then again with the
-        base driven as near as the free floor lets it)."""
+        base driven as near as the free floor lets it), and without moving when other
+        furniture than ``container`` stands over the point or within ``HAND_CLEARANCE``
+        of the hand's place (a drawer under other drawers: the arm would push them in)."""
         def body() -> tuple[bool, str, dict]:
             robot = self.robot
             if robot.grasp is not None:
                 return False, "the hand holds something", {}
             target = np.asarray(look_at, dtype=float)
+            over = p.rayTest([float(target[0]), float(target[1]), float(height)],
+                             target.tolist(), collisionFilterMask=FURNITURE_GROUP,
+                             physicsClientId=self.world.client)[0]
+            own = set()
+            if container is not None:
+                art = self.world.articulation_of(container)
+                own = {art.body} if art is not None else set()
+                if container in self.world.bodies:
+                    own.add(self.world.bodies[container].body)
+            low = [target[0] - HAND_CLEARANCE, target[1] - HAND_CLEARANCE, target[2]]
+            high = [target[0] + HAND_CLEARANCE, target[1] + HAND_CLEARANCE, height + 0.1]
+            near = {body for body, _ in p.getOverlappingObjects(
+                low, high, physicsClientId=self.world.client) or []}
+            crowded = (near & set(self.world.furniture)) - own
+            if (over[0] >= 0 and over[0] not in own) or crowded:
+                return False, (f"furniture over or beside ({target[0]:.2f}, {target[1]:.2f}, "
+                               f"{target[2]:.2f}) keeps the hand from looking down on it"), {
+                    "seen": {}}
             heading = np.array([math.cos(robot.yaw), math.sin(robot.yaw), 0.0])
             rotation = gripper_rotation((0, 0, -1), (-heading[1], heading[0], 0.0))
             lift = float(np.clip(height - WORK_HEIGHT - 0.2, *LIFT_RANGE))
@@ -1158,11 +1190,22 @@ class Primitives:
                 seen = self._seen(seg, depth, view, proj, eye, min_pixels)
                 names = ", ".join(local_name(k) for k in sorted(seen)) or "no object"
                 return True, (f"looking down from the hand at ({eye[0]:.2f}, {eye[1]:.2f}, "
-                              f"{eye[2]:.2f}): {names}"), {"seen": seen}
+                              f"{eye[2]:.2f}): {names}"), {
+                    "seen": seen, "eye": [float(v) for v in eye]}
             robot.tuck()
             return False, (f"the hand cannot be held {height:.2f} m high above "
                            f"({target[0]:.2f}, {target[1]:.2f})"), {"seen": {}}
         return self._run("look_down", tuple(f"{v:.2f}" for v in look_at), body)
+
+    def in_view(self, eye: Sequence[float], point: Sequence[float], margin: float = 0.05
+                ) -> bool:
+        """Whether no furniture stands between a camera at ``eye`` and ``point`` (up to
+        ``margin`` short of it): the geometry of the furniture as it is now."""
+        a, b = np.asarray(eye, dtype=float), np.asarray(point, dtype=float)
+        length = float(np.linalg.norm(b - a))
+        hit = p.rayTest(a.tolist(), b.tolist(), collisionFilterMask=FURNITURE_GROUP,
+                        physicsClientId=self.world.client)[0]
+        return hit[0] < 0 or hit[2] * length >= length - margin
 
     def _seen(self, seg: np.ndarray, depth: np.ndarray, view: Sequence[float],
               proj: Sequence[float], eye: np.ndarray, min_pixels: int) -> dict[str, dict]:

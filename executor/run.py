@@ -698,7 +698,7 @@ class Executor:
                 continue
             pose, size = self.prims.current_box(container)
             look = self.prims.look_down(believed[:3, 3], float(pose[2, 3] + size[2] / 2
-                                                               + HAND_ABOVE))
+                                                               + HAND_ABOVE), container)
             step.observed["looked"].append(look.message)
             found = look.data.get("seen", {}).get(str(obj))
             if found is not None:

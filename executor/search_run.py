@@ -21,8 +21,9 @@ only what the camera shows reveals it.
 **What is seen updates the KB** through its write API (so the scene graph, Prolog and
 SPARQL see it): an object seen more than ``SEEN_TOLERANCE`` from its believed position
 gets the camera's estimate; an object the KB has in or on a place looked at and not
-seen there gets the ``homekb:NonDetection`` record of :mod:`homekb.kb.observe`, which
-a later sighting forgets. Objects the KB has inside a container move with its front
+seen there, though a camera had its believed position in view (no furniture in the
+line of sight), gets the ``homekb:NonDetection`` record of :mod:`homekb.kb.observe`,
+which a later sighting forgets. Objects the KB has inside a container move with its front
 in the KB when the robot opens or closes it (the robot knows what it pulled); after a
 container is closed, the objects seen inside are read back from the simulation, as
 the executor reads back what a step moved. The segmentation mask tells instances
@@ -83,6 +84,8 @@ LOOK_SPACING = 1.2
 MAX_LOOKS = 3
 #: A container whose joint opened less than this share of its range is not looked into.
 LOOK_OPENED = 0.3
+#: Tries to open a container (until it opens at least LOOK_OPENED) and to close it.
+OPEN_TRIES, CLOSE_TRIES = 2, 3
 #: Objects in a container stand on its floor: look this high above it (metres).
 FLOOR_LOOK = 0.15
 #: When furniture hides an opened container's floor from the mast camera, the hand's
@@ -176,6 +179,7 @@ class SearchPhase:
         self.left_open: list[URIRef] = []
         self.found: URIRef | None = None
         self.found_at: URIRef | None = None
+        self._missing: list[URIRef] = []  # what the last look expected and did not see
 
     # ------------------------------------------------------------ entry point
     def run(self) -> None:
@@ -268,9 +272,12 @@ class SearchPhase:
             before = self._box(landmark)
             contents = sorted(o for o in self.kb.derived.subjects(IN, landmark)
                               if isinstance(o, URIRef))
-            result = self._act("open", [landmark], lambda: self.prims.open(landmark))
-            self.ex._sync([])
-            share = self._open_share(landmark)
+            for _ in range(OPEN_TRIES):  # a handle the fingers missed: once more
+                result = self._act("open", [landmark], lambda: self.prims.open(landmark))
+                self.ex._sync([])
+                share = self._open_share(landmark)
+                if result.success or share >= LOOK_OPENED:
+                    break
             if share > 0.02:
                 self.opened.append(landmark)
                 self._carry(contents, before, self._box(landmark))
@@ -281,7 +288,7 @@ class SearchPhase:
                 return entry
         seen = self._look(landmark, closed)
         entry["seen"] = [local_name(k) for k in sorted(seen)]
-        entry["not_seen"] = [local_name(str(o)) for o in self._believed_missing(landmark, seen)]
+        entry["not_seen"] = [local_name(str(o)) for o in self._missing]
         found = self._target_in(seen)
         if found is not None:
             self.found, self.found_at = found, landmark
@@ -324,11 +331,14 @@ class SearchPhase:
 
         def take(result: ActionResult) -> None:
             messages.append(result.message)
+            if "eye" in result.data:
+                eyes.append(result.data["eye"])
             for key, value in result.data.get("seen", {}).items():
                 if key not in seen or value["pixels"] > seen[key]["pixels"]:
                     seen[key] = value
 
         messages: list[str] = []
+        eyes: list[list[float]] = []
 
         def look() -> ActionResult:
             blocked = False
@@ -341,7 +351,7 @@ class SearchPhase:
             if blocked:  # deep and narrow (a tall pull-out): look down from the hand
                 pose, size = self._box_and_size(landmark)
                 take(self.prims.look_down(points[0], float(pose[2, 3] + size[2] / 2
-                                                           + HAND_ABOVE)))
+                                                           + HAND_ABOVE), landmark))
                 how += ", then down from the hand"
             names = ", ".join(local_name(k) for k in sorted(seen)) or "nothing"
             return ActionResult("look", (local_name(str(landmark)),), True,
@@ -350,13 +360,14 @@ class SearchPhase:
         self._act("look", [landmark], look)
         started = time.perf_counter()
         try:
-            moved = self._observe(seen, landmark)
+            moved = self._observe(seen, landmark, eyes)
         finally:
             self.ex._timing["kb"] += time.perf_counter() - started
         last = self.report.steps[-1]
         last.observed["seen"] = {local_name(k): v for k, v in seen.items()}
         last.observed["moved_in_kb"] = moved
         last.observed["looks"] = messages
+        last.observed["not_seen"] = [local_name(str(o)) for o in self._missing]
         found = self._target_in(seen)
         if found is not None:
             last.message += f"; found {local_name(str(found))}"
@@ -381,13 +392,18 @@ class SearchPhase:
             points += [top + across * s for s in np.linspace(-span, span, count)]
         if inside:
             floor = centre[2] - size[2] / 2
-            points.append(np.array([centre[0], centre[1], min(centre[2], floor + FLOOR_LOOK)]))
+            middle = self._exposed_middle(landmark, pose, size) if opened else centre
+            points.append(np.array([middle[0], middle[1], min(centre[2], floor + FLOOR_LOOK)]))
             if size[2] > 4 * FLOOR_LOOK:  # a tall cupboard, a fridge, a shelf: its middle too
                 points.append(centre.copy())
         return points
 
-    def _observe(self, seen: dict[str, dict], landmark: URIRef) -> dict[str, list[float]]:
-        """Write what a look saw into the KB; the objects given a new pose."""
+    def _observe(self, seen: dict[str, dict], landmark: URIRef, eyes: list[list[float]]
+                 ) -> dict[str, list[float]]:
+        """Write what a look saw into the KB; the objects given a new pose. An object the
+        KB has at the place and no camera saw is recorded as not seen there when a
+        camera had it in view (else it may be hidden: under the drawer above a drawer
+        opened halfway, behind a door)."""
         kb = self.kb
         moved: dict[str, list[float]] = {}
         with kb.transaction():
@@ -402,10 +418,16 @@ class SearchPhase:
                     kb.set_pose(obj, pose)
                     moved[local_name(key)] = [round(float(v), 3) for v in estimate]
                 monitor.forget_not_seen(kb, obj)
-            for obj in self._believed_missing(landmark, seen):
+            self._missing = [o for o in self._believed_missing(landmark, seen)
+                             if self._viewed(o, eyes)]
+            for obj in self._missing:
                 monitor.record_not_seen(kb, obj, [landmark], self.world.sim_time)
         kb.refresh()
         return moved
+
+    def _viewed(self, obj: URIRef, eyes: list[list[float]]) -> bool:
+        pose = self.kb.pose(obj)
+        return pose is not None and any(self.prims.in_view(eye, pose[:3, 3]) for eye in eyes)
 
     def _believed_missing(self, landmark: URIRef, seen: dict[str, dict]) -> list[URIRef]:
         """Objects the KB has in or on ``landmark`` that the look did not see."""
@@ -422,6 +444,21 @@ class SearchPhase:
         if not hits:
             return None
         return max(hits, key=lambda o: seen[str(o)]["pixels"])
+
+    def _exposed_middle(self, container: URIRef, pose: np.ndarray, size: np.ndarray
+                        ) -> np.ndarray:
+        """The middle of the part of a pulled-out drawer that stands out of its carcass
+        (the rest is under the drawer or counter above); a door's container: its centre."""
+        from homekb.executor.world import PRISMATIC
+
+        art = self.world.articulation_of(container)
+        centre = pose[:3, 3].copy()
+        if art is None or art.kind != PRISMATIC:
+            return centre
+        out = self.prims._outward(art)
+        depth = float(np.abs(pose[:3, :3].T @ out) @ size)
+        travel = min(max(self.world.joint_value(art) - art.limits[0], 0.0), depth)
+        return centre + out * (depth - travel) / 2
 
     # ------------------------------------------------------------ containers
     def _box(self, iri: URIRef) -> np.ndarray:
@@ -451,12 +488,12 @@ class SearchPhase:
 
     def _close(self, container: URIRef, believed: list[URIRef], seen_inside: list[URIRef]
                ) -> bool:
-        """Close a container the search opened (a second try when the first fails). In the
+        """Close a container the search opened (``CLOSE_TRIES`` tries). In the
         KB, objects believed inside and not seen move back with its front; those seen
         inside are read back from the simulation (the robot pushed them in)."""
         before = self._box(container)
         ok = False
-        for _ in range(2):
+        for _ in range(CLOSE_TRIES):
             result = self._act("close", [container], lambda: self.prims.close(container))
             if result.success:
                 ok = True
