@@ -27,6 +27,7 @@ over word classes the same grammar parses in about 1 to 5 ms.
 from __future__ import annotations
 
 import re
+import unicodedata
 from dataclasses import dataclass, field
 from functools import lru_cache
 from importlib import resources
@@ -59,7 +60,9 @@ LEXICON: dict[str, tuple[str, ...]] = {
                "quickly", "i want you to", "i would like you to", "i need you to", "go and",
                "go ahead and", "for me", "thanks", "thank you", "if you can",
                "when you can", "if possible", "right now", "now", "soon", "could you please",
-               "would you please", "can you please", "be so kind and", "thanks a lot"),
+               "would you please", "can you please", "be so kind and", "thanks a lot",
+               "would you be so kind as to", "could you be so kind as to",
+               "be so kind as to", "would you kindly", "could you kindly"),
     "NEG": ("do not", "never", "no need to", "you must not", "you should not",
             "please do not", "there is no need to"),
     "THEN": ("then", "and then", "and after that", "after that", "and afterwards",
@@ -92,6 +95,8 @@ LEXICON: dict[str, tuple[str, ...]] = {
     "PICK": ("pick", "pick up", "lift", "grasp", "picking", "lift up"),
     "STORE": ("store", "stow"),
     "CLEAR": ("clear",),
+    "EMPTY": ("empty", "unload", "empty out", "clear out", "emptying", "unloading"),
+    "MAKE": ("make",),
     "OFF": ("off",),
     "TIDY": ("tidy", "straighten", "declutter", "clean", "tidying", "clear up", "sort out",
              "cleaning"),
@@ -129,6 +134,9 @@ LEXICON: dict[str, tuple[str, ...]] = {
             "these", "those"),
     "PRONOUN": ("it", "them"),
     "OF": ("of",),
+    # what a need asks for, said as a noun ("give me something to drink"): one open word
+    "WORD": ("something to drink", "something to eat", "anything to drink",
+             "anything to eat"),
     "THAT_BE": ("that is", "which is", "that are", "which are", "that was", "that were"),
     "REL": ("in", "into", "inside", "inside of", "in to", "on", "onto", "on to", "on top of",
             "to", "at", "under", "underneath", "below", "beneath", "above", "over", "behind",
@@ -139,7 +147,14 @@ LEXICON: dict[str, tuple[str, ...]] = {
 #: Verbs that are also nouns ("hand me the towel", "the hand towel"): verbs only where a
 #: clause starts (after the start, a polite word, a negation, "and" or "then").
 NOUN_VERBS = frozenset("""hand pass place set clear clean trash bin count store stick move take
-carry pop dump search lift""".split())
+carry pop dump search lift empty""".split())
+#: Determiners that stand for a noun phrase when no noun follows ("throw that away").
+DEMONSTRATIVES = frozenset({"this", "that", "these", "those"})
+#: Word classes that start a clause: a "but" before one of them joins two clauses
+#: ("don't recycle the cans but recycle the bottles"), it excepts nothing.
+VERBS = frozenset({"NEG", "BRING", "GIVE", "WANT", "NEED", "FIND", "WHERE", "WHERE_PUT",
+                   "KNOW_WHERE", "PUT", "PICK", "STORE", "CLEAR", "EMPTY", "MAKE", "TIDY",
+                   "THROW", "DISPOSE", "COUNT", "HOW_MANY", "WEIGH", "HOW_HEAVY", "POLITE"})
 _CLAUSE_OPENERS = frozenset({None, "POLITE", "NEG", "THEN", "AND"})
 _PHRASES: dict[tuple[str, ...], str] = {}
 for _kind, _phrases in LEXICON.items():
@@ -187,6 +202,8 @@ class Phrase:
     location: tuple[str, Phrase] | None = None
     #: A direction inside the phrase ("the book to the living room"): not a noun phrase.
     odd: bool = False
+    #: "a" or "an" as said ("bring me a cup"): kept for the answer, not for grounding.
+    article: str | None = None
 
     def said(self) -> str:
         """The phrase as a person would repeat it."""
@@ -194,7 +211,7 @@ class Phrase:
             return "everything"
         if self.pronoun:
             return self.pronoun
-        return self.text
+        return f"{self.article} {self.text}" if self.article else self.text
 
 
 @dataclass
@@ -219,7 +236,12 @@ class Clause:
 def words(text: str) -> list[str]:
     """The words of a request, lower case, contractions expanded, numbers as digits;
     commas kept as words, other punctuation dropped."""
-    text = text.lower().replace("\u2019", "'").replace("\u2018", "'")
+    # accents off ("crème brûlée" -> "creme brulee"), typographic quotes as plain ones
+    text = unicodedata.normalize("NFKD", text.lower())
+    text = "".join(c for c in text if not unicodedata.combining(c))
+    text = text.replace("\u2019", "'").replace("\u2018", "'")
+    # a sentence or clause mark between words joins like a comma ("bring the milk; then ...")
+    text = re.sub(r"[.;:!?]+(?=\s)", " , ", text)
     text = re.sub(r"[a-z]+'[a-z]+", lambda m: _CONTRACTIONS.get(m.group(0), m.group(0)), text)
     text = re.sub(r"n't\b", " not", text)
     text = re.sub(r"'s\b", "", text)
@@ -254,11 +276,17 @@ def lex(text: str) -> list[tuple[str, str]]:
         i += n
     tokens: list[tuple[str, str]] = []
     for index, (kind, phrase) in enumerate(out):
+        after = out[index + 1][0] if index + 1 < len(out) else None
+        before = out[index - 1][0] if index > 0 else None
+        if kind == "POLITE" and " " not in phrase and before in ("DET", "QUANT"):
+            kind = "WORD"  # "the robot"
+        elif kind == "DET" and phrase in DEMONSTRATIVES and after not in ("WORD", "NUMBER"):
+            kind = "PRONOUN"  # "throw that away"
+        elif kind == "EXCEPT" and phrase == "but" and after in VERBS:
+            kind = "AND"
         if kind != ",":
             tokens.append((kind, phrase))
             continue
-        before = out[index - 1][0] if index > 0 else None
-        after = out[index + 1][0] if index + 1 < len(out) else None
         if before in (None, "POLITE", ",") or after in (None, "POLITE", "THEN", "EXCEPT",
                                                          "AND", ","):
             continue
@@ -389,6 +417,8 @@ def _item(tree: Tree) -> Phrase:
             phrase.quant = "any"
         if said not in ("a", "an"):
             phrase.text = f"{said} {phrase.text}"
+        else:
+            phrase.article = said
     elif phrase.number is not None:
         phrase.quant = "number"
     return phrase
@@ -409,9 +439,10 @@ def _except(tree: Tree | None) -> list[Phrase]:
     return [] if tree is None else [_item(t) for t in _children(tree, "item")]
 
 
-_INTENTS = {"bring": "bring", "pick": "bring", "find": "find", "put": "put", "put_away": "put-away",
-            "clear": "put-away", "tidy": "tidy", "dispose": "dispose", "count": "count",
-            "weigh": "weigh", "contents": "query", "exists": "query", "check": "query"}
+_INTENTS = {"bring": "bring", "pick": "bring", "find": "find", "put": "put",
+            "put_away": "put-away", "clear": "put-away", "empty": "put-away", "tidy": "tidy",
+            "dispose": "dispose", "count": "count", "weigh": "weigh", "contents": "query",
+            "exists": "query", "check": "query"}
 
 
 def _clause(tree: Tree) -> Clause:
@@ -440,9 +471,10 @@ def _clause(tree: Tree) -> Clause:
         where = _location(location)
         for phrase in clause.objects:
             phrase.location = where
-    if kind == "clear":
+    if kind in ("clear", "empty"):
         clause.objects = [Phrase(text="everything", everything=True, quant="all",
                                  location=("on", _np(_child(tree, "np"))))]
+        clause.form = "empty" if kind == "empty" else None
     elif kind in ("contents", "check"):
         clause.form = kind
         clause.target = _np(_child(tree, "np"))
