@@ -74,9 +74,9 @@ class Goals:
             self._select(phrase, g, step)
         if self._missing(step, clause.objects, search=True):
             return
-        names = [n for g in step.objects for n in self._goal_names(g)]
+        names = list(dict.fromkeys(n for g in step.objects for n in self._goal_names(g)))
         if clause.form == "pick":
-            objects = [i for g in step.objects for i in g.individuals]
+            objects = _chosen(step)
             if not objects:
                 self._missing(step, clause.objects)
                 return
@@ -89,10 +89,10 @@ class Goals:
         if len(names) > 1:
             step.goal = "(then " + " ".join(f"(bring {n})" for n in names) + ")"
         parts, missing = [], []
+        for i in _chosen(step):
+            parts.append(f"{self.words.name(i)}, {self.words.place(i)}")
         for g in step.objects:
-            if g.individuals:
-                parts += [f"{self.words.name(i)}, {self.words.place(i)}" for i in g.individuals]
-            else:
+            if not g.individuals:
                 missing.append(f"I don't see any {self.lexicon.name(g.cls)} in the map "
                                f"({short(str(g.cls))}, confidence {g.confidence:.2f}); I'll "
                                "search for it and bring it to you")
@@ -117,7 +117,8 @@ class Goals:
         if names:
             step.goal = f"find {names[0]}" if len(names) == 1 else \
                 "(then " + " ".join(f"(find {n})" for n in names) + ")"
-        parts = [f"{self.words.name(i)} is {self.words.place(i, rooms_first=True)}"
+        parts = [f"{self.words.name(i)} is " + (self._room_place(i) if i in self._rooms
+                                                 else self.words.place(i, rooms_first=True))
                  for i in fixed]
         for g, found in zip(step.objects, movable, strict=True):
             for i in found:
@@ -134,12 +135,19 @@ class Goals:
                              f"{short(str(g.cls))} (confidence {g.confidence:.2f})")
         step.answer = capital(join_words(parts)) + "."
 
+    def _room_place(self, room: URIRef) -> str:
+        """Where a room is, said from its centre: 'a room of this home, around (2.5, 2.0)'."""
+        pose = self.kb.pose(room)
+        if pose is None:
+            return "a room of this home"
+        return f"a room of this home, around ({float(pose[0, 3]):.1f}, {float(pose[1, 3]):.1f})"
+
     def _put(self, clause: Clause, step: Step) -> None:
         for phrase, g in zip(clause.objects, step.objects, strict=False):
             self._select(phrase, g, step)
         if self._missing(step, clause.objects):
             return
-        objects = [i for g in step.objects for i in g.individuals]
+        objects = _chosen(step)
         if not self._receptacle(clause, step, objects):
             return
         target = step.target.individuals[0]  # type: ignore[union-attr]
@@ -211,12 +219,18 @@ class Goals:
         """Choose the target individual: the one the objects fit, nearest to them."""
         target = step.target
         assert target is not None and clause.target is not None
+        if not target.candidates and target.misfits:
+            step.status = IMPOSSIBLE
+            step.answer = (f"{capital(self.words.name(target.misfits[0]))} is no place to "
+                           f"put things: I put things in or on furniture.")
+            return False
         if not target.candidates:
             step.status = UNKNOWN
             said = clause.target.said()
+            verb = "throw it" if clause.intent == "dispose" else "put it"
             if target.cls is not None and target.confidence >= KNOWN:
                 step.answer = (f"There is no {head_noun(without_quantity(said))} here "
-                               f"({short(str(target.cls))}) to put it {clause.relation_words}.")
+                               f"({short(str(target.cls))}) to {verb} {clause.relation_words}.")
             else:
                 step.answer = (f"I don't know what '{said}' is"
                                + (f": {target.reason}" if target.reason else "") + ".")
@@ -265,10 +279,19 @@ class Goals:
                 where.update(wholes(self.kb, place))  # type: ignore[arg-type]
         return bool(where & allowed)
 
-    def _away_formula(self, obj: URIRef) -> tuple[str | None, str]:
-        """``(or (in o p1) ...)`` over the storage places ``obj`` fits, or why none."""
+    def _away_formula(self, obj: URIRef, avoid: URIRef | None = None
+                      ) -> tuple[str | None, str]:
+        """``(or (in o p1) ...)`` over the storage places ``obj`` fits (other than
+        ``avoid`` and its parts), or why none."""
         places = self._specific_storage(obj)
         name = local_name(str(obj))
+        if avoid is not None:
+            def elsewhere(found: list[URIRef]) -> list[URIRef]:
+                return [p for p in found if p != avoid and avoid not in wholes(self.kb, p)]
+            places = elsewhere(places) or elsewhere(sorted({p for p, _ in self._storage(obj)},
+                                                           key=str))
+            if not places:
+                return None, f"{name} has no storage place but {local_name(str(avoid))}"
         if not places:
             kinds = self._storage_kinds(obj)
             if kinds:
@@ -312,23 +335,54 @@ class Goals:
             return
         excluded = self._excluded(step)
         everything = any(p.everything for p in clause.objects)
+        if clause.form == "empty":
+            self._empty(clause, step, excluded)
+            return
         if everything and not excluded and all(p.location is None for p in clause.objects):
             for g in step.objects:
                 g.individuals = []
             step.goal = "tidy"
             step.answer = "I'll put everything that is out of place where it belongs."
             return
-        self._away_goal(step, [i for g in step.objects for i in g.individuals
+        self._away_goal(step, [i for i in _chosen(step)
                                if i not in excluded], everything, excluded)
 
+    def _empty(self, clause: Clause, step: Step, excluded: set[URIRef]) -> None:
+        """"Empty the dishwasher": what is in it goes to its other storage places (the
+        dishwasher is one for a cup: it must still leave)."""
+        grounded = step.objects[0]
+        assert clause.objects[0].location is not None
+        places = self._individuals(clause.objects[0].location[1].text)
+        if not places:
+            step.status = UNKNOWN
+            step.answer = f"I don't know a '{clause.objects[0].location[1].said()}' here."
+            return
+        place = places[0].iri
+        step.target = Grounded(clause.objects[0].location[1].said(), places[0].cls, [place],
+                               places[0].confidence, places[0].reason)
+        objects = [o for o in grounded.individuals if o not in excluded]
+        if not objects:
+            grounded.individuals = []
+            step.answer = f"{capital(self.words.name(place))} is already empty."
+            return
+        self._away_goal(step, objects, False, excluded, avoid=place)
+        if step.goal:
+            moved = [o for o in objects if f" {local_name(str(o))} " in step.goal]
+            left = join_words(sorted(local_name(str(e)) for e in excluded))
+            step.answer = (f"I'll take {join_words([local_name(str(o)) for o in moved])} out of "
+                           f"{self.words.name(place)} to where "
+                           f"{'it belongs' if len(moved) == 1 else 'they belong'}"
+                           + (f", leaving out {left}" if excluded else "") + ".")
+
     def _away_goal(self, step: Step, objects: list[URIRef], only_misplaced: bool,
-                   excluded: set[URIRef], where: str = "") -> None:
+                   excluded: set[URIRef], where: str = "", avoid: URIRef | None = None
+                   ) -> None:
         parts, done, impossible = [], [], []
         for obj in objects:
-            if self._in_place(obj):
+            if avoid is None and self._in_place(obj):
                 done.append(obj)
                 continue
-            formula, why = self._away_formula(obj)
+            formula, why = self._away_formula(obj, avoid)
             if formula is None:
                 if not only_misplaced or self._storage_kinds(obj):
                     impossible.append(why)
@@ -398,7 +452,7 @@ class Goals:
             self._select(phrase, g, step)
         if self._missing(step, clause.objects):
             return
-        objects = [i for g in step.objects for i in g.individuals]
+        objects = _chosen(step)
         if clause.target is not None:
             if not self._receptacle(clause, step, objects):
                 return
@@ -424,6 +478,21 @@ class Goals:
                                f"{join_words([self.words.name(o) for o in objects])} into.")
                 return
             bins_for = {}
+            if any(p.everything for p in clause.objects):
+                # "recycle everything": what is waste, not the mug beside it
+                kept = [o for o in objects if any(p in bins for p in self._specific_storage(o))]
+                if not kept:
+                    step.status = IMPOSSIBLE
+                    step.answer = "Nothing here belongs in a bin."
+                    return
+                left = [local_name(str(o)) for o in objects if o not in kept]
+                if left:
+                    step.notes.append(f"{join_words(left)} {'is' if len(left) == 1 else 'are'}"
+                                      " not waste: I leave " + ("it" if len(left) == 1 else
+                                                                "them"))
+                objects = kept
+                for g in step.objects:
+                    g.individuals = [i for i in g.individuals if i in kept]
             for obj in objects:
                 own = [p for p in self._specific_storage(obj) if p in bins]
                 general = [b for b in bins if any(
@@ -448,8 +517,13 @@ class Goals:
             atoms.append(parts[0] if len(parts) == 1 else "(or " + " ".join(parts) + ")")
         step.goal = atoms[0] if len(atoms) == 1 else "(and " + " ".join(atoms) + ")"
         chosen = sorted({local_name(str(b)) for o in objects for b in bins_for[o]})
-        step.answer = (f"I'll throw {join_words([local_name(str(o)) for o in objects])} into "
-                       f"{join_words(chosen, 'or')}.")
+        by_bin: dict[str, list[str]] = {}
+        for obj in objects:
+            options = sorted(local_name(str(b)) for b in bins_for[obj]
+                             if not self._fit_problem(obj, b))
+            by_bin.setdefault(join_words(options, "or"), []).append(local_name(str(obj)))
+        step.answer = "I'll throw " + join_words([f"{join_words(things)} into {where}"
+                                                  for where, things in by_bin.items()]) + "."
         if step.target is None and chosen:
             first = bins_for[objects[0]][0]
             step.target = Grounded("bin", next(iter(self.kb.map.objects(first, RDF.type)),
@@ -490,7 +564,11 @@ class Goals:
             self._select(phrase, g, step)
         if self._missing(step, clause.objects):
             return
-        obj = step.objects[0].individuals[0]
+        chosen = _chosen(step)
+        obj = chosen[0]
+        if len(chosen) > 1:
+            step.notes.append(f"I weigh one thing at a time: {local_name(str(obj))} first, "
+                              f"of {len(chosen)}")
         mass = self.kb.value(obj, KNOWROB.massOfObject)
         step.goal = f"(holding {local_name(str(obj))})"
         try:
@@ -569,7 +647,7 @@ class Goals:
             step.answer = f"I don't know a '{target.phrase}' here."
             return
         relation = clause.relation if clause.relation in ("in", "on") else "in"
-        objects = [i for g in step.objects for i in g.individuals]
+        objects = _chosen(step)
         holding = [o for o in objects if any(self._at(o, relation, p)
                                              for p in target.candidates)]
         target.individuals = sorted({p for o in holding for p in target.candidates
@@ -581,3 +659,8 @@ class Goals:
         else:
             step.answer = "No: " + join_words([f"{local_name(str(o))} is {self.words.place(o)}"
                                           for o in objects[:3]]) + "."
+
+
+def _chosen(step: Step) -> list[URIRef]:
+    """The individuals the step's phrases chose, each once ("the milk and the milk")."""
+    return list(dict.fromkeys(i for g in step.objects for i in g.individuals))

@@ -37,6 +37,9 @@ class Grounded:
     alternatives: list[tuple[URIRef, float]] = field(default_factory=list)
     #: Why a phrase with a stated place meant nothing: "I see 7 cups, but none next to ..."
     misses: str = ""
+    #: Individuals the phrase names that cannot play its part: furniture where a thing
+    #: to carry was meant ("put the sofa in the fridge"), a thing where a place was.
+    misfits: list[URIRef] = field(default_factory=list)
 
     def to_dicts(self) -> list[dict[str, Any]]:
         """One JSON entry per individual meant (one without an individual for a class)."""

@@ -63,6 +63,11 @@ class Wording:
         return "somewhere the map does not say"
 
 
+#: Nouns that name a collection ("take out the trash", "put the cutlery away"): all of
+#: what they name is meant, as with a plural.
+COLLECTIVE = frozenset("""trash garbage rubbish waste litter recycling junk clutter laundry
+cutlery silverware crockery tableware dishware groceries""".split())
+
 #: Quantifiers a phrase may start with, longest first where one starts another.
 QUANTITY = ("all of", "both of", "one of", "any of", "some of", "a couple of", "a few", "all",
             "every", "each", "both", "any", "some", "several", "a random", "random")

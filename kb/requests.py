@@ -75,6 +75,7 @@ from homekb.kb.request_types import (
     Step,
 )
 from homekb.kb.request_words import (
+    COLLECTIVE,
     PLACE_WORDS,
     Wording,
     head_noun,
@@ -267,6 +268,12 @@ class Interpreter(Goals):
             return Grounded(phrase.said(), reason=f"nothing was named before that "
                                                   f"'{phrase.said()}' could be")
         text = phrase.text
+        if phrase.number is not None:
+            # "two cups" is about cups: the number chooses, it is no part of the noun
+            said = text.split()
+            if str(phrase.number) in said:
+                said.remove(str(phrase.number))
+            text = " ".join(said)
         if head and any(w in ("one", "ones") for w in text.split()):
             text = " ".join(head if w in ("one", "ones") else w for w in text.split())
         if phrase.location is not None:
@@ -283,8 +290,13 @@ class Interpreter(Goals):
         if not analysis.groundings and within is not None:
             analysis = self._classes(without_quantity(text), None)
         classes = analysis.groundings
-        found = [c for c in self._individuals(without_quantity(text))
-                 if self._fits_role(c.iri, role)]
+        named = self._individuals(without_quantity(text))
+        if classes and classes[0].confidence < KNOWN:
+            # a weak reading of the words ("creme brulee" as some food) means no individual
+            # of it; one named by its label still counts
+            named = [c for c in named if c.confidence >= KNOWN]
+        found = [c for c in named if self._fits_role(c.iri, role)]
+        misfits = [c for c in named if not self._fits_role(c.iri, role)]
         if classes and found:
             # individuals of a weaker reading ("a drink of water": the milk is a drink, but
             # water was asked for) are not meant
@@ -305,6 +317,10 @@ class Interpreter(Goals):
                                       if c.cls is not None):
                 grounded.cls = kept[0].cls
             grounded.reason = kept[0].reason
+        elif misfits and role in ("object", "target"):
+            grounded.misfits = [c.iri for c in misfits]
+            grounded.reason = misfits[0].reason
+            grounded.cls = grounded.cls or misfits[0].cls
         elif not classes:
             grounded.reason = analysis.note
         else:
@@ -325,7 +341,7 @@ class Interpreter(Goals):
         noun = head_noun(" ".join(target))
         said = f"{len(others)} {plural(noun) if len(others) > 1 else noun}"
         where = " ".join(landmark)
-        if not self._individuals(where):
+        if not self._individuals(where) and not self._individuals(head_noun(where)):
             return f"I see {said}, but there is no {head_noun(where)} here"
         how = "in or on" if source else RELATION_WORDS.get(relation, relation)
         return (f"I see {said}, but none is {how} "
@@ -388,17 +404,15 @@ class Interpreter(Goals):
             candidates = sorted(candidates, key=lambda i: not prefer(i))
         if not candidates:
             return
-        if phrase.everything or phrase.quant == "all" or self._plural(phrase):
-            if phrase.number is not None:
-                grounded.individuals = candidates[:phrase.number]
-            else:
-                grounded.individuals = candidates
-            return
-        if phrase.quant == "number" and phrase.number is not None:
+        if phrase.number is not None:
             grounded.individuals = candidates[:phrase.number]
             if len(candidates) < phrase.number:
-                step.notes.append(f"you asked for {phrase.number}, there are only "
+                step.notes.append(f"you asked for {phrase.number}, there "
+                                  f"{'is' if len(candidates) == 1 else 'are'} only "
                                   f"{len(candidates)}")
+            return
+        if phrase.everything or phrase.quant == "all" or self._plural(phrase):
+            grounded.individuals = candidates
             return
         if phrase.quant == "random":
             grounded.individuals = [self.random.choice(sorted(candidates, key=str))]
@@ -433,6 +447,8 @@ class Interpreter(Goals):
         if not content:
             return False
         if words and words[0] in ("these", "those"):
+            return True
+        if any(w in COLLECTIVE for w in content):
             return True
         # the head noun is the last word before any place ("cups on the table")
         cut = next((k for k, w in enumerate(content) if w in PLACE_WORDS), len(content))
@@ -487,7 +503,13 @@ class Interpreter(Goals):
                 step.status = UNKNOWN
                 step.answer = grounded.misses + "."
                 return True
-            if search and grounded.cls is not None and grounded.confidence >= KNOWN:
+            if grounded.misfits:
+                step.status = IMPOSSIBLE
+                step.answer = (f"I can't move {self.words.name(grounded.misfits[0])}: it is "
+                               "furniture, not a thing I can carry.")
+                return True
+            if search and grounded.cls is not None and grounded.confidence >= KNOWN \
+                    and any(is_a(self.kb, grounded.cls, root) for root in OBJECTS):
                 step.status = SEARCH
                 step.search.append({"phrase": said, "class": str(grounded.cls),
                                     "confidence": grounded.confidence})
