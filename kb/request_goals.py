@@ -652,6 +652,9 @@ class Goals:
                                              for p in target.candidates)]
         target.individuals = sorted({p for o in holding for p in target.candidates
                                      if self._at(o, relation, p)}, key=str)
+        for phrase, g in zip(clause.objects, step.objects, strict=False):
+            if phrase.everything:
+                g.individuals = [o for o in g.individuals if o in holding]
         step.query = {"holds": bool(holding), "objects": [str(o) for o in holding]}
         if holding:
             step.answer = "Yes: " + join_words([f"{local_name(str(o))} is {self.words.place(o)}"

@@ -62,12 +62,19 @@ LEXICON: dict[str, tuple[str, ...]] = {
                "when you can", "if possible", "right now", "now", "soon", "could you please",
                "would you please", "can you please", "be so kind and", "thanks a lot",
                "would you be so kind as to", "could you be so kind as to",
-               "be so kind as to", "would you kindly", "could you kindly"),
+               "be so kind as to", "would you kindly", "could you kindly", "anymore",
+               "any more", "any longer"),
     "NEG": ("do not", "never", "no need to", "you must not", "you should not",
-            "please do not", "there is no need to"),
+            "please do not", "there is no need to", "i do not want you to",
+            "i would rather you did not"),
     "THEN": ("then", "and then", "and after that", "after that", "and afterwards",
              "afterwards", "and next", "next", "and also", "also", "followed by"),
-    "AND": ("and", "as well as", "plus", "or"),
+    "AND": ("and", "as well as", "plus"),
+    # "the cheese or the butter": one of them
+    "OR": ("or", "or else"),
+    "NEG_WANT": ("i do not want", "i do not need", "we do not want", "we do not need",
+                 "i would not like", "i no longer need", "i do not want any",
+                 "i do not need any"),
     "BRING": ("bring", "fetch", "get", "grab", "bringing", "fetching", "getting",
               "go get", "go fetch", "go and get"),
     "GIVE": ("give", "hand", "pass", "giving", "handing", "passing"),
@@ -123,7 +130,8 @@ LEXICON: dict[str, tuple[str, ...]] = {
     "CONTAIN": ("contain", "hold", "have in it", "have inside"),
     "EXCEPT": ("except", "except for", "but", "but not", "apart from", "other than",
                "excluding", "besides", "but leave", "and leave", "without", "not",
-               "but not the", "leaving out"),
+               "but not the", "leaving out", "instead of", "rather than", "but do not touch",
+               "and do not touch", "without touching", "do not touch"),
     "EVERYTHING": ("everything", "all things", "all the things", "all objects",
                    "all the objects", "all of it", "it all", "all the stuff", "all stuff",
                    "things", "stuff", "anything", "every object", "every thing"),
@@ -152,7 +160,7 @@ carry pop dump search lift empty""".split())
 DEMONSTRATIVES = frozenset({"this", "that", "these", "those"})
 #: Word classes that start a clause: a "but" before one of them joins two clauses
 #: ("don't recycle the cans but recycle the bottles"), it excepts nothing.
-VERBS = frozenset({"NEG", "BRING", "GIVE", "WANT", "NEED", "FIND", "WHERE", "WHERE_PUT",
+VERBS = frozenset({"NEG", "NEG_WANT", "BRING", "GIVE", "WANT", "NEED", "FIND", "WHERE", "WHERE_PUT",
                    "KNOW_WHERE", "PUT", "PICK", "STORE", "CLEAR", "EMPTY", "MAKE", "TIDY",
                    "THROW", "DISPOSE", "COUNT", "HOW_MANY", "WEIGH", "HOW_HEAVY", "POLITE"})
 _CLAUSE_OPENERS = frozenset({None, "POLITE", "NEG", "THEN", "AND"})
@@ -208,7 +216,7 @@ class Phrase:
     def said(self) -> str:
         """The phrase as a person would repeat it."""
         if self.everything:
-            return "everything"
+            return self.text
         if self.pronoun:
             return self.pronoun
         return f"{self.article} {self.text}" if self.article else self.text
@@ -231,6 +239,8 @@ class Clause:
     negated: bool = False
     form: str | None = None
     ellipsis: bool = False
+    #: The objects were joined by "or": one of them is meant.
+    either: bool = False
 
 
 def words(text: str) -> list[str]:
@@ -442,7 +452,7 @@ def _except(tree: Tree | None) -> list[Phrase]:
 _INTENTS = {"bring": "bring", "pick": "bring", "find": "find", "put": "put",
             "put_away": "put-away", "clear": "put-away", "empty": "put-away", "tidy": "tidy",
             "dispose": "dispose", "count": "count", "weigh": "weigh", "contents": "query",
-            "exists": "query", "check": "query"}
+            "exists": "query", "check": "query", "unwanted": "bring"}
 
 
 def _clause(tree: Tree) -> Clause:
@@ -452,6 +462,8 @@ def _clause(tree: Tree) -> Clause:
     kind = str(tree.data)
     clause = Clause(intent=_INTENTS[kind], negated=negated)
     clause.objects, excepted = _objects(_child(tree, "objects"))
+    holder_of_objects = _child(tree, "objects")
+    clause.either = holder_of_objects is not None and _token(holder_of_objects, "OR") is not None
     clause.excepted = excepted + _except(_child(tree, "except"))
     holder = _child(tree, "relation_target") or tree
     said = _token(holder, "REL")

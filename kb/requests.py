@@ -341,10 +341,13 @@ class Interpreter(Goals):
         noun = head_noun(" ".join(target))
         said = f"{len(others)} {plural(noun) if len(others) > 1 else noun}"
         where = " ".join(landmark)
+        if len(others) == 1:
+            said = self.words.name(others[0])
         if not self._individuals(where) and not self._individuals(head_noun(where)):
             return f"I see {said}, but there is no {head_noun(where)} here"
         how = "in or on" if source else RELATION_WORDS.get(relation, relation)
-        return (f"I see {said}, but none is {how} "
+        return (f"I see {said}, but {'it' if len(others) == 1 else 'none'} is "
+                f"{'not ' if len(others) == 1 else ''}{how} "
                 f"{strip_det(where) and 'the ' + strip_det(where)}")
 
     def _fits_role(self, iri: URIRef, role: str) -> bool:
@@ -468,6 +471,8 @@ class Interpreter(Goals):
                 # "the cup from the kitchen", "the plate from the table": in or on it
                 phrase.location = ("from", clause.source)
             step.objects.append(self._ground(phrase, role, context, head))
+        if clause.either and len(step.objects) > 1:
+            self._one_of(clause, step)
         for phrase in clause.excepted:
             step.excepted.append(self._ground(phrase, "object", context, head))
         excluded = self._excluded(step)
@@ -491,6 +496,15 @@ class Interpreter(Goals):
         if step.notes and step.status in (OK, AMBIGUOUS, SEARCH):
             step.answer = (step.answer + " (" + "; ".join(step.notes) + ")").strip()
         return step
+
+    def _one_of(self, clause: Clause, step: Step) -> None:
+        """"the cheese or the butter": the first that the home has (the first said, when
+        none is there)."""
+        pairs = list(zip(clause.objects, step.objects, strict=False))
+        chosen = next(((p, g) for p, g in pairs if g.candidates), pairs[0])
+        said = [g.phrase for _, g in pairs]
+        clause.objects, step.objects = [chosen[0]], [chosen[1]]
+        step.notes.append(f"you said {join_words(said, 'or')}: I took {chosen[1].phrase}")
 
     def _missing(self, step: Step, phrases: Sequence[Phrase], *, search: bool = False
                  ) -> bool:

@@ -216,7 +216,7 @@ requests:
     goal: (holding Cheese25)
   - text: take the milk out of the fridge
     error: true
-    answer: [none is in or on the fridge]
+    answer: [I see the milk (CowsMilk-Product101), but it is not in or on the fridge]
   - text: put the cup under the table
     intent: put
     status: impossible
