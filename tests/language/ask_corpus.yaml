@@ -109,6 +109,7 @@ requests:
   - text: give me two cups
     intent: bring
     goal: (then (bring Cup114) (bring Cup46))
+    objects: [{class: knowrob:Cup, min_confidence: 0.9}, {class: knowrob:Cup}]
   - text: pick up the fork on the counter
     intent: bring
     goal: (holding DinnerFork83)
@@ -533,6 +534,169 @@ requests:
     negated: put
     goal: null
     answer: [won't]
+  # ---------------------------------------------- found by a second reader (each was wrong)
+  - text: put the sofa in the fridge
+    intent: put
+    status: impossible
+    goal: null
+    answer: ["I can't move the sofa (Sofa110): it is furniture"]
+  - text: bring me the sofa
+    intent: bring
+    status: impossible
+    answer: ["I can't move the sofa"]
+  - text: throw away the table
+    map: recycling
+    intent: dispose
+    status: impossible
+    answer: [it is furniture]
+  - text: put the milk next to the cheese
+    intent: put
+    status: impossible
+    goal: null
+    answer: [Cheese25 is no place to put things]
+  - text: bring me the crème brûlée
+    error: true
+    answer: [I don't see any creme brulees here, confidence 0.41]
+  - text: bring me the cup cup cup cup cup cup cup
+    error: true
+    answer: [I don't see any]
+  - text: where is the robot
+    error: true
+    answer: [I don't see any robots here]
+  - text: throw that away
+    error: true
+    answer: [I don't know what 'that' means here]
+  - text: bring me 20 cups
+    intent: bring
+    objects: [{class: knowrob:Cup, min_confidence: 0.9}]
+    answer: [you asked for 20, there are only 7]
+  - text: recycle three bottles
+    map: recycling
+    intent: dispose
+    goal: (and (in Bottle1 BottleBin1) (in Bottle2 BottleBin1))
+    answer: [you asked for 3, there are only 2]
+  - text: bring me the milk and the milk
+    intent: bring
+    goal: bring CowsMilk-Product101
+  - text: bring me the cheese or the butter
+    intent: bring
+    goal: bring Cheese25
+    answer: [you said the cheese or the butter]
+  - text: bring me the unicorn or the butter
+    intent: bring
+    goal: bring Butter26
+  - text: bring me the cheese instead of the milk
+    intent: bring
+    goal: bring Cheese25
+    except: [CowsMilk-Product101]
+  - text: pass the salt
+    intent: bring
+    status: search
+    goal: bring knowrob:TableSalt
+    search: true
+  - text: give me something to drink
+    intent: bring
+    goal: bring CowsMilk-Product101
+    objects: [{individual: CowsMilk-Product101, class: knowrob:Drink}]
+  - text: would you be so kind as to bring me the milk
+    intent: bring
+    goal: bring CowsMilk-Product101
+  - text: Bring me the “milk”
+    intent: bring
+    goal: bring CowsMilk-Product101
+  - text: BRING ME THE MILK!!!
+    intent: bring
+    goal: bring CowsMilk-Product101
+  - text: put the milk in the fridge. Then bring me the cheese!
+    intent: put
+    steps: [put, bring]
+    goal: (then (in CowsMilk-Product101 Refrigerator20) (bring Cheese25))
+  - text: find a cup
+    intent: find
+    goal: find Cup114
+    answer: [To find a cup I'll]
+  - text: where is the kitchen?
+    intent: find
+    goal: null
+    answer: [The kitchen (Kitchen1) is a room of this home]
+  - text: weigh the cups
+    intent: weigh
+    goal: (holding Cup114)
+    answer: [one thing at a time]
+  - text: is anything on the sofa
+    intent: query
+    objects: [{individual: Book111}]
+    query: {holds: true}
+  - text: what do we have in the fridge
+    intent: query
+    target: Refrigerator20
+    answer: [Butter26, Cheese25 and Yogurt27]
+  - text: empty the dishwasher
+    intent: put-away
+    target: Dishwasher30
+    goal: >-
+      (or (in Cup34 Cupboard90) (in Cup34 Drawer13) (in Cup34 Cupboard40) (in Cup34 Drawer50)
+      (in Cup34 Drawer57) (in Cup34 Drawer61))
+    answer: [I'll take Cup34 out of the dishwasher]
+  - text: unload the cupboard except the cereal
+    intent: put-away
+    target: Cupboard40
+    except: [BreakfastCereal45]
+    goal: >-
+      (and (or (in Cup46 Cupboard90) (in Cup46 Dishwasher30) (in Cup46 Drawer50) (in Cup46
+      Drawer57) (in Cup46 Drawer61) (in Cup46 Drawer13)) (or (in DinnerPlate44 Cupboard90) (in
+      DinnerPlate44 Dishwasher30) (in DinnerPlate44 Drawer50) (in DinnerPlate44 Drawer57) (in
+      DinnerPlate44 Drawer61) (in DinnerPlate44 Drawer13)))
+  - text: make the kitchen tidy
+    intent: tidy
+    target: Kitchen1
+    goal: >-
+      (and (in CowsMilk-Product101 Refrigerator20) (or (in Cup81 Cupboard90) (in Cup81
+      Dishwasher30) (in Cup81 Cupboard40) (in Cup81 Drawer13) (in Cup81 Drawer50) (in Cup81
+      Drawer57) (in Cup81 Drawer61)) (or (in DinnerFork83 Drawer50) (in DinnerFork83 Drawer57) (in
+      DinnerFork83 Drawer61) (in DinnerFork83 Drawer13)) (or (in DinnerPlate102 Cupboard40) (in
+      DinnerPlate102 Drawer50) (in DinnerPlate102 Drawer57) (in DinnerPlate102 Drawer61) (in
+      DinnerPlate102 Dishwasher30) (in DinnerPlate102 Cupboard90) (in DinnerPlate102 Drawer13)))
+  - text: tidy up but don't touch the books
+    intent: tidy
+    except: [Book111, Book116, Book117]
+  - text: take out the trash
+    map: recycling
+    intent: dispose
+    goal: >-
+      (and (in Bottle1 BottleBin1) (in Bottle2 BottleBin1) (in Can1 CanBin1) (in Can2 CanBin1)
+      (in Pouch1 CanBin1))
+  - text: recycle everything
+    map: recycling
+    intent: dispose
+    goal: >-
+      (and (in Bottle1 BottleBin1) (in Bottle2 BottleBin1) (in Can1 CanBin1) (in Can2 CanBin1)
+      (in Pouch1 CanBin1))
+    answer: [Bottle1 and Bottle2 into BottleBin1, Mug1 is not waste]
+  - text: throw everything away except the pouch
+    map: recycling
+    intent: dispose
+    except: [Pouch1]
+    goal: >-
+      (and (in Bottle1 BottleBin1) (in Bottle2 BottleBin1) (in Can1 CanBin1) (in Can2 CanBin1))
+  - text: don't recycle the cans but recycle the bottles
+    map: recycling
+    steps: [none, dispose]
+    negated: dispose
+    goal: (and (in Bottle1 BottleBin1) (in Bottle2 BottleBin1))
+  - text: I don't want the milk
+    intent: none
+    status: negated
+    negated: bring
+    goal: null
+    answer: [won't bring the milk]
+  - text: don't bring me anything
+    intent: none
+    negated: bring
+    answer: [won't bring anything]
+  - text: find the milk in the fridge
+    error: true
+    answer: [I see the milk (CowsMilk-Product101), but it is not in the fridge]
   # ------------------------------------------------------------------ a real KnowRob map
   - text: put the buttermilk away
     map: ccrl2
