@@ -31,14 +31,17 @@ import unicodedata
 from dataclasses import dataclass, field
 from functools import lru_cache
 from importlib import resources
+from itertools import chain, islice, product
 
 from lark import Lark, Token, Tree
 from lark.exceptions import LarkError
 from lark.lexer import Lexer
-from lark.visitors import CollapseAmbiguities
 
 #: Readings of one request looked at, at most (an Earley forest can be large).
 MAX_READINGS = 24
+#: Words of one request, at most: Earley parsing grows with the cube of the length, and
+#: a longer request is better said in parts.
+MAX_WORDS = 60
 
 _CONTRACTIONS = {
     "don't": "do not", "dont": "do not", "doesn't": "does not", "didn't": "did not",
@@ -332,6 +335,9 @@ def parse(text: str) -> list[list[Clause]]:
     tokens = lex(text)
     if not tokens:
         raise NotUnderstood("there are no words in the request")
+    if len(words(text)) > MAX_WORDS:
+        raise NotUnderstood(f"The request has more than {MAX_WORDS} words; please say it in "
+                            "shorter parts")
     try:
         forest = parser().parse(tokens)
     except LarkError as exc:
@@ -357,7 +363,26 @@ def parse(text: str) -> list[list[Clause]]:
 def _trees(forest: Tree) -> list[Tree]:
     if not any(t.data == "_ambig" for t in forest.iter_subtrees()):
         return [forest]
-    return CollapseAmbiguities().transform(forest)
+    return _readings(forest, {})
+
+
+def _readings(node: Tree | Token, memo: dict[int, list]) -> list:
+    """lark's CollapseAmbiguities, but each node keeps only its first
+    :data:`MAX_READINGS` alternatives (the same first readings, without enumerating all
+    of them), and a subtree the forest shares is expanded once: a long ambiguous request
+    took seconds."""
+    if isinstance(node, Token):
+        return [node]
+    if id(node) in memo:
+        return memo[id(node)]
+    options = [_readings(child, memo) for child in node.children]
+    if node.data == "_ambig":
+        found = list(islice(chain.from_iterable(options), MAX_READINGS))
+    else:
+        found = [Tree(node.data, list(children), node.meta)
+                 for children in islice(product(*options), MAX_READINGS)]
+    memo[id(node)] = found
+    return found
 
 
 # ------------------------------------------------------------------- tree walking

@@ -697,6 +697,14 @@ requests:
   - text: find the milk in the fridge
     error: true
     answer: [I see the milk (CowsMilk-Product101), but it is not in the fridge]
+  # a verb left out only after a verb with a place: here every "and the cup on the
+  # counter" was also a clause of its own (2^n readings; 15 of them took 16 s)
+  - text: bring me the cup on the counter and the cup on the counter and the cup on the counter and the cup on the counter and the cup on the counter and the cup on the counter and the cup on the counter and the cup on the counter
+    intent: bring
+    goal: bring Cup81
+  - text: please please please please please please please please please please please please please please please please please please please please please please please please please please please please please please please please please please please please please please please please please please please please please please please please please please please please please please please please please please please please please bring me the milk
+    error: true
+    answer: [more than 60 words]
   # ------------------------------------------------------------------ a real KnowRob map
   - text: put the buttermilk away
     map: ccrl2
