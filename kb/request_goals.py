@@ -62,7 +62,11 @@ class Goals:
         verbs = {"dispose": "throw {} away", "bring": "bring {}", "find": "look for {}",
                  "put": "move {}", "put-away": "put {} away", "tidy": "tidy up",
                  "count": "count {}", "weigh": "weigh {}", "query": "look {} up"}
-        step.answer = f"All right, I won't {verbs[clause.intent].format(what)}."
+        said = verbs[clause.intent].format(what)
+        if clause.intent in ("put", "dispose") and clause.target is not None:
+            verb = "put" if clause.intent == "put" else "throw"
+            said = f"{verb} {what} {clause.relation_words} {clause.target.said()}"
+        step.answer = f"All right, I won't {said}."
         for g in step.objects:
             g.individuals = self._nearest(g.candidates)[:1] if not g.individuals else \
                 g.individuals
@@ -220,6 +224,7 @@ class Goals:
         target = step.target
         assert target is not None and clause.target is not None
         if not target.candidates and target.misfits:
+            target.individuals = target.misfits[:1]
             step.status = IMPOSSIBLE
             step.answer = (f"{capital(self.words.name(target.misfits[0]))} is no place to "
                            f"put things: I put things in or on furniture.")
@@ -655,6 +660,8 @@ class Goals:
         for phrase, g in zip(clause.objects, step.objects, strict=False):
             if phrase.everything:
                 g.individuals = [o for o in g.individuals if o in holding]
+        if not target.individuals:
+            target.individuals = self._nearest(target.candidates)[:1]
         step.query = {"holds": bool(holding), "objects": [str(o) for o in holding]}
         if holding:
             step.answer = "Yes: " + join_words([f"{local_name(str(o))} is {self.words.place(o)}"

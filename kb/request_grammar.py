@@ -541,6 +541,13 @@ def _body(tree: Tree) -> list[Clause]:
                                   target=_np(_child(_child(child, "target"), "np")),
                                   negated=previous.negated, form=previous.form,
                                   ellipsis=True))
+        elif child.data == "ellipsis" and clauses[-1].intent == "tidy" and \
+                clauses[-1].area is not None:
+            # "tidy the kitchen and then the living room": the next area, not objects
+            previous = clauses[-1]
+            objects, excepted = _objects(_child(child, "objects"))
+            clauses.append(Clause(intent="tidy", excepted=excepted, area=objects[0],
+                                  negated=previous.negated, ellipsis=True))
         elif child.data == "ellipsis":
             objects, excepted = _objects(_child(child, "objects"))
             previous = clauses[-1]

@@ -518,6 +518,7 @@ class Interpreter(Goals):
                 step.answer = grounded.misses + "."
                 return True
             if grounded.misfits:
+                grounded.individuals = grounded.misfits[:1]
                 step.status = IMPOSSIBLE
                 step.answer = (f"I can't move {self.words.name(grounded.misfits[0])}: it is "
                                "furniture, not a thing I can carry.")

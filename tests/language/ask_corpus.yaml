@@ -705,6 +705,22 @@ requests:
   - text: please please please please please please please please please please please please please please please please please please please please please please please please please please please please please please please please please please please please please please please please please please please please please please please please please please please please please please please please please please please please please bring me the milk
     error: true
     answer: [more than 60 words]
+  - text: don't put the milk in the fridge and the cheese in the cupboard
+    intent: none
+    steps: [none, none]
+    negated: put
+    goal: null
+    answer: [won't put the milk in the fridge, won't put the cheese in the cupboard]
+  - text: tidy the kitchen and then the living room
+    intent: tidy
+    steps: [tidy, tidy]
+    answer: [I'll put Book111 and Cup114 where they belong]
+  - text: is the pouch on the left table
+    map: recycling
+    intent: query
+    target: TableA
+    query: {holds: false}
+    answer: [Pouch1 is on the right table]
   # ------------------------------------------------------------------ a real KnowRob map
   - text: put the buttermilk away
     map: ccrl2
