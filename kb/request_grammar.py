@@ -459,6 +459,19 @@ def _item(tree: Tree) -> Phrase:
     return phrase
 
 
+def _target(tree: Tree) -> Phrase:
+    """Where to: a noun phrase, with "a" / "any" saying that any of them will do."""
+    phrase = _np(_child(tree, "np"))
+    said = _token(tree, "QUANT")
+    if said is not None:
+        phrase.definite = False
+        if said in ("a", "an"):
+            phrase.article = said
+        else:
+            phrase.text = f"{said} {phrase.text}"
+    return phrase
+
+
 def _location(tree: Tree) -> tuple[str, Phrase]:
     return RELATIONS[_token(tree, "REL") or "in"], _np(_child(tree, "np"))
 
@@ -496,7 +509,7 @@ def _clause(tree: Tree) -> Clause:
         clause.relation, clause.relation_words = RELATIONS[said], said
     target = _child(holder, "target")
     if target is not None:
-        clause.target = _np(_child(target, "np"))
+        clause.target = _target(target)
     source = _child(tree, "source")
     if source is not None:
         clause.source = _np(_child(source, "np"))
@@ -538,7 +551,7 @@ def _body(tree: Tree) -> list[Clause]:
             said = _token(child, "REL") or "in"
             clauses.append(Clause(intent=previous.intent, objects=objects, excepted=excepted,
                                   relation=RELATIONS[said], relation_words=said,
-                                  target=_np(_child(_child(child, "target"), "np")),
+                                  target=_target(_child(child, "target")),
                                   negated=previous.negated, form=previous.form,
                                   ellipsis=True))
         elif child.data == "ellipsis" and clauses[-1].intent == "tidy" and \

@@ -721,6 +721,13 @@ requests:
     target: TableA
     query: {holds: false}
     answer: [Pouch1 is on the right table]
+  - text: put the fork in a drawer
+    intent: put
+    goal: (in DinnerFork83 Drawer50)
+    target: Drawer50
+  - text: put the cups in a cupboard
+    intent: put
+    target: Cupboard40
   # ------------------------------------------------------------------ a real KnowRob map
   - text: put the buttermilk away
     map: ccrl2
