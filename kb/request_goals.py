@@ -600,6 +600,12 @@ class Goals:
             return
         place = self._nearest(target.candidates)[0]
         target.individuals = [place]
+        if clause.relation not in ("in", "on", None):
+            # the map's computed relations are in and on: 'under' would be answered wrongly
+            step.status = IMPOSSIBLE
+            step.answer = (f"I know what is in or on {self.words.name(place)}, not what is "
+                           f"{clause.relation_words} it.")
+            return
         relation = clause.relation if clause.relation in ("in", "on") else "in"
         inside = sorted({o for o in self._movable if self._at(o, relation, place)}, key=str)
         step.query = {"place": str(place), "relation": relation,

@@ -89,8 +89,10 @@ LEXICON: dict[str, tuple[str, ...]] = {
              "i am so thirsty", "i am so hungry"),
     "ME": ("me", "us"),
     "HERE": ("to me", "to us", "here", "over here"),
-    "FROM": ("from", "out of"),
+    "FROM": ("from", "out of", "off", "off of"),
     "FIND": ("find", "locate", "look for", "search for", "search", "looking for",
+             "i can not find", "we can not find", "i lost", "i have lost", "we lost",
+             "i misplaced", "show me", "i cannot find", "we cannot find",
              "go find", "i am looking for", "help me find", "finding"),
     "WHERE": ("where",),
     "BE": ("is", "are", "was", "were"),
@@ -99,7 +101,8 @@ LEXICON: dict[str, tuple[str, ...]] = {
                   "have you seen", "did you see", "where did i last see",
                   "where can i find", "where could i find", "where do i find",
                   "where do we keep", "where do you keep", "where would i find"),
-    "KNOW_WHERE": ("do you know where",),
+    "KNOW_WHERE": ("do you know where", "tell me where", "can you tell me where",
+                   "could you tell me where"),
     "PUT": ("put", "place", "move", "set", "stick", "take", "carry", "putting", "placing",
             "moving", "taking", "pop"),
     "PICK": ("pick", "pick up", "lift", "grasp", "picking", "lift up"),
@@ -107,14 +110,15 @@ LEXICON: dict[str, tuple[str, ...]] = {
     "CLEAR": ("clear",),
     "EMPTY": ("empty", "unload", "empty out", "clear out", "emptying", "unloading"),
     "MAKE": ("make",),
-    "OFF": ("off",),
     "TIDY": ("tidy", "straighten", "declutter", "clean", "tidying", "clear up", "sort out",
              "cleaning"),
     "UP": ("up",),
     "THROW": ("throw", "toss", "chuck", "throwing"),
     "DISPOSE": ("recycle", "discard", "trash", "bin", "dispose of", "get rid of",
                 "recycling", "dump"),
-    "AWAY": ("away",),
+    "AWAY": ("away", "where it belongs", "where they belong", "where it goes",
+             "where they go", "in its place", "in their place", "to its place",
+             "to their place", "back where it belongs", "back where they belong"),
     "OUT": ("out",),
     "BACK": ("back",),
     "COUNT": ("count", "counting"),
@@ -257,6 +261,9 @@ def words(text: str) -> list[str]:
     text = re.sub(r"[.;:!?]+(?=\s)", " , ", text)
     text = re.sub(r"[a-z]+'[a-z]+", lambda m: _CONTRACTIONS.get(m.group(0), m.group(0)), text)
     text = re.sub(r"n't\b", " not", text)
+    text = re.sub(r"'re\b", " are", text)
+    text = re.sub(r"'ll\b", " will", text)
+    text = re.sub(r"'ve\b", " have", text)
     text = re.sub(r"'s\b", "", text)
     found = re.findall(r"[a-z0-9][a-z0-9\-]*|,", text.replace("_", " ").replace("'", ""))
     return [_NUMBERS.get(w, w) for w in found]
@@ -297,6 +304,8 @@ def lex(text: str) -> list[tuple[str, str]]:
             kind = "PRONOUN"  # "throw that away"
         elif kind == "EXCEPT" and phrase == "but" and after in VERBS:
             kind = "AND"
+        if kind == "POLITE":
+            continue  # "bring me please the milk": polite words carry no meaning here
         if kind != ",":
             tokens.append((kind, phrase))
             continue
@@ -304,6 +313,8 @@ def lex(text: str) -> list[tuple[str, str]]:
                                                          "AND", ","):
             continue
         tokens.append(("AND", ","))
+    while tokens and tokens[-1][0] in ("AND", "THEN"):
+        tokens.pop()  # "... and thank you": the polite words went, the "and" goes too
     return tokens
 
 
@@ -334,7 +345,8 @@ def parse(text: str) -> list[list[Clause]]:
     :data:`MAX_READINGS`. Raises :class:`NotUnderstood` when there is none."""
     tokens = lex(text)
     if not tokens:
-        raise NotUnderstood("there are no words in the request")
+        raise NotUnderstood(f"I could not read a request in {text.strip()!r}"
+                            if words(text) else "There are no words in the request")
     if len(words(text)) > MAX_WORDS:
         raise NotUnderstood(f"The request has more than {MAX_WORDS} words; please say it in "
                             "shorter parts")

@@ -728,6 +728,40 @@ requests:
   - text: put the cups in a cupboard
     intent: put
     target: Cupboard40
+  - text: bring me please the milk
+    intent: bring
+    goal: bring CowsMilk-Product101
+  - text: bring me the milk and thank you
+    intent: bring
+    goal: bring CowsMilk-Product101
+  - text: can you tell me where the milk is?
+    intent: find
+    goal: find CowsMilk-Product101
+  - text: show me the cheese
+    intent: find
+    goal: find Cheese25
+  - text: I can't find my keys
+    intent: find
+    status: search
+    goal: find homekb:Keys
+    search: true
+  - text: where're my keys
+    intent: find
+    goal: find homekb:Keys
+    search: true
+  - text: take the cup off the counter
+    intent: bring
+    goal: (holding Cup81)
+  - text: get the fork off the counter
+    intent: bring
+    goal: bring DinnerFork83
+  - text: put the milk where it belongs
+    intent: put-away
+    goal: (in CowsMilk-Product101 Refrigerator20)
+  - text: what's under the table
+    intent: query
+    status: impossible
+    answer: [not what is under it]
   # ------------------------------------------------------------------ a real KnowRob map
   - text: put the buttermilk away
     map: ccrl2
