@@ -177,6 +177,8 @@ for _kind, _phrases in LEXICON.items():
         _PHRASES.setdefault(tuple(_phrase.split()), _kind)
 _LONGEST = max(len(p) for p in _PHRASES)
 
+#: Quantifiers that say how many: "one of the cups" is one, "a few" three.
+COUNTS = {"one of": 1, "both": 2, "both of": 2, "a couple of": 2, "a few": 3, "several": 3}
 #: What a need said as a state asks for.
 NEEDS = {"thirsty": "something to drink", "hungry": "something to eat"}
 #: Relations that say where something goes, not where it is: no part of a noun phrase.
@@ -457,8 +459,9 @@ def _item(tree: Tree) -> Phrase:
     if said is not None:
         if "random" in said:
             phrase.quant = "random"
-        elif said in ("all", "all of", "every", "each", "both", "both of", "a few",
-                      "several", "a couple of"):
+        elif said in COUNTS:
+            phrase.quant, phrase.number = "number", COUNTS[said]
+        elif said in ("all", "all of", "every", "each"):
             phrase.quant = "all"
         else:
             phrase.quant = "any"

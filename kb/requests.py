@@ -473,8 +473,9 @@ class Interpreter(Goals):
             step.objects.append(self._ground(phrase, role, context, head))
         if clause.either and len(step.objects) > 1:
             self._one_of(clause, step)
+        heads = [head_noun(p.text) for p in clause.objects if not p.everything]
         for phrase in clause.excepted:
-            step.excepted.append(self._ground(phrase, "object", context, head))
+            step.excepted.append(self._except_phrase(phrase, context, heads or [head]))
         excluded = self._excluded(step)
         for g in step.excepted:
             g.individuals = list(g.candidates)
@@ -496,6 +497,19 @@ class Interpreter(Goals):
         if step.notes and step.status in (OK, AMBIGUOUS, SEARCH):
             step.answer = (step.answer + " (" + "; ".join(step.notes) + ")").strip()
         return step
+
+    def _except_phrase(self, phrase: Phrase, context: list[Grounded],
+                       heads: list[str | None]) -> Grounded:
+        """An excepted phrase; "the one in the drawer" is one of the objects named, the
+        first whose noun finds one ("the plates and the forks except the one in ...")."""
+        first = self._ground(phrase, "object", context, heads[0])
+        if first.candidates or not any(w in ("one", "ones") for w in phrase.text.split()):
+            return first
+        for head in heads[1:]:
+            other = self._ground(phrase, "object", context, head)
+            if other.candidates:
+                return other
+        return first
 
     def _one_of(self, clause: Clause, step: Step) -> None:
         """"the cheese or the butter": the first that the home has (the first said, when

@@ -762,6 +762,16 @@ requests:
     intent: query
     status: impossible
     answer: [not what is under it]
+  - text: bring me one of the cups
+    intent: bring
+    goal: bring Cup114
+  - text: bring me a few cups
+    intent: bring
+    goal: (then (bring Cup114) (bring Cup46) (bring Cup81))
+  - text: bring me the plates and the forks except the one in the drawer
+    intent: bring
+    except: [DinnerFork54]
+    goal: (then (bring DinnerPlate102) (bring DinnerPlate44) (bring DinnerFork83))
   # ------------------------------------------------------------------ a real KnowRob map
   - text: put the buttermilk away
     map: ccrl2
