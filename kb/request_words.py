@@ -77,18 +77,21 @@ behind beside next near by at from of left right front""".split())
 
 
 def without_quantity(text: str) -> str:
-    """The phrase without its quantifier: 'all the cups' -> 'the cups'."""
+    """The phrase without its quantifier or number: 'all the cups' -> 'the cups',
+    '3 cups' -> 'cups'."""
     for q in QUANTITY:
         if text == q or text.startswith(q + " "):
             return text[len(q):].strip()
-    return text
+    first, _, rest = text.partition(" ")
+    return rest if first.isdigit() and rest else text
 
 
 def strip_det(text: str) -> str:
     """The phrase without its determiners: 'the cups' -> 'cups'."""
     words = text.split()
-    while words and words[0] in ("the", "my", "your", "our", "his", "her", "their", "its",
-                                 "these", "those", "this", "that", "a", "an"):
+    while words and (words[0] in ("the", "my", "your", "our", "his", "her", "their", "its",
+                                  "these", "those", "this", "that", "a", "an")
+                     or words[0].isdigit() and len(words) > 1):
         words = words[1:]
     return " ".join(words)
 

@@ -473,6 +473,11 @@ class Interpreter(Goals):
             step.objects.append(self._ground(phrase, role, context, head))
         if clause.either and len(step.objects) > 1:
             self._one_of(clause, step)
+        zero = next((p for p in clause.objects if p.number == 0), None)
+        if zero is not None:
+            step.status = NOT_UNDERSTOOD
+            step.answer = f"You asked for {zero.said()}: there is nothing to do."
+            return step
         heads = [head_noun(p.text) for p in clause.objects if not p.everything]
         for phrase in clause.excepted:
             step.excepted.append(self._except_phrase(phrase, context, heads or [head]))

@@ -772,6 +772,16 @@ requests:
     intent: bring
     except: [DinnerFork54]
     goal: (then (bring DinnerPlate102) (bring DinnerPlate44) (bring DinnerFork83))
+  - text: bring me 0 cups
+    error: true
+    answer: [You asked for 0 cups]
+  - text: recycle 1 bottle
+    error: true
+    answer: [I don't see any bottles here]
+  - text: count 3 cups
+    intent: count
+    query: {count: 7}
+    answer: [There are 7 cups]
   # ------------------------------------------------------------------ a real KnowRob map
   - text: put the buttermilk away
     map: ccrl2
