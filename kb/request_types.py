@@ -94,18 +94,21 @@ class Interpretation:
 
     @property
     def intent(self) -> str:
-        """The request's intent: its first step's (``none`` when nothing is asked)."""
-        return self.steps[0].intent if self.steps else "none"
+        """The request's intent: its first step's that asks for something ("don't recycle
+        the cans but recycle the bottles" is a dispose), else ``none``."""
+        return next((s.intent for s in self.steps if s.intent != "none"), "none")
 
     def to_dict(self) -> dict[str, Any]:
         """The JSON form ``homekb ask --json`` prints."""
-        first = self.steps[0] if self.steps else Step("none")
+        first = next((s for s in self.steps if s.intent != "none"),
+                     self.steps[0] if self.steps else Step("none"))
         return {"text": self.text, "intent": self.intent, "status": self.status,
                 "objects": [d for s in self.steps for g in s.objects for d in g.to_dicts()],
                 "target": target_iri(first.target),
                 "except": [d for s in self.steps for g in s.excepted for d in g.to_dicts()],
                 "steps": [s.to_dict() for s in self.steps], "goal": self.goal,
-                "answer": self.answer, "negated": first.negated,
+                "answer": self.answer,
+                "negated": next((s.negated for s in self.steps if s.negated), None),
                 "search": [t for s in self.steps for t in s.search],
                 "query": first.query, "readings": self.readings, "timing": self.timing}
 

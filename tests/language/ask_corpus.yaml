@@ -681,6 +681,7 @@ requests:
       (and (in Bottle1 BottleBin1) (in Bottle2 BottleBin1) (in Can1 CanBin1) (in Can2 CanBin1))
   - text: don't recycle the cans but recycle the bottles
     map: recycling
+    intent: dispose
     steps: [none, dispose]
     negated: dispose
     goal: (and (in Bottle1 BottleBin1) (in Bottle2 BottleBin1))
