@@ -205,13 +205,21 @@ class Interpreter(Goals):
             return Interpretation(text, [Step("none", status=NOT_UNDERSTOOD, answer=answer)],
                                   NOT_UNDERSTOOD, answer, None)
         best: list[Step] | None = None
+        best_reading: list[Clause] | None = None
         best_score = -math.inf
-        for reading in readings:
-            steps = self._reading(reading)
-            score = sum(s.score for s in steps)
-            if score > best_score + 1e-9:
-                best, best_score = steps, score
-        assert best is not None
+        # readings are compared without asking; only the chosen one asks which is meant
+        choose, self.choose = self.choose, None
+        try:
+            for reading in readings:
+                steps = self._reading(reading)
+                score = sum(s.score for s in steps)
+                if score > best_score + 1e-9:
+                    best, best_reading, best_score = steps, reading, score
+        finally:
+            self.choose = choose
+        assert best is not None and best_reading is not None
+        if choose is not None:
+            best = self._reading(best_reading)
         return self._combine(text, best, len(readings))
 
     def _combine(self, text: str, steps: list[Step], readings: int) -> Interpretation:

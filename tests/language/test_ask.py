@@ -158,6 +158,19 @@ def test_interactive_choice_is_asked(monkeypatch, capsys):
     assert data["goal"] == "bring Cup46" and data["status"] == "ok"
 
 
+def test_interactive_asks_only_for_the_reading_chosen(monkeypatch, capsys):
+    import io
+
+    # the reading "the drawer in the kitchen" would ask which cup and which drawer; the
+    # reading kept ("the cup in the drawer", unique, to the kitchen) asks nothing
+    monkeypatch.setattr("sys.stdin", io.StringIO("2\n2\n2\n"))
+    assert main(["ask", "put the cup in the drawer in the kitchen", "--interactive",
+                 "--json"]) == 0
+    out = capsys.readouterr()
+    assert "do you mean" not in out.err
+    assert json.loads(out.out)["objects"][0]["individual"].endswith("#Cup67")
+
+
 # ------------------------------------------------------------------ command line
 @pytest.mark.parametrize("text, words", [
     ("", "You did not ask anything"),
