@@ -152,6 +152,8 @@ class Goals:
         if self._missing(step, clause.objects):
             return
         objects = _chosen(step)
+        if self._unplaceable(clause, step, "put", "in or on"):
+            return
         if not self._receptacle(clause, step, objects):
             return
         target = step.target.individuals[0]  # type: ignore[union-attr]
@@ -219,6 +221,18 @@ class Goals:
             return "on"
         return None
 
+    def _unplaceable(self, clause: Clause, step: Step, verb: str, how: str) -> bool:
+        """A place said with a relation homekb does not plan with ("throw the can next to
+        the mug"): impossible, and this reading loses against one where the place belongs
+        to the noun ("the can next to the mug")."""
+        if clause.relation in ("in", "on", "to"):
+            return False
+        step.status = IMPOSSIBLE
+        step.score -= 2.0
+        step.answer = (f"I can {verb} things {how} something, not "
+                       f"{clause.relation_words} it.")
+        return True
+
     def _receptacle(self, clause: Clause, step: Step, objects: list[URIRef]) -> bool:
         """Choose the target individual: the one the objects fit, nearest to them."""
         target = step.target
@@ -246,6 +260,9 @@ class Goals:
             if pose is not None:
                 origin = (float(pose[0, 3]), float(pose[1, 3]))
         ranked = self._nearest(target.candidates, origin)
+        homes = {p for p, _ in self._storage(objects[0])} if objects else set()
+        # "put the can in the bin": the can bin before the nearer bottle bin
+        ranked = sorted(ranked, key=lambda c: c not in homes)
         if len(ranked) > 1:
             fitting = [c for c in ranked if all(not self._fit_problem(o, c) for o in objects)
                        or not relations_of(self.kb).is_container(c)]
@@ -256,10 +273,12 @@ class Goals:
                                      ranked)
             elif clause.target.definite:
                 step.status = AMBIGUOUS if step.status == OK else step.status
+                why = (f"where {local_name(str(objects[0]))} belongs" if objects
+                       and chosen in homes else
+                       "the nearest one it fits into" if fitting else "the nearest one")
                 step.notes.append(f"there are {len(ranked)} {plural(head_noun(clause.target.text))}"
                                   f" ({join_words([local_name(str(c)) for c in ranked])}); I took "
-                                  f"{local_name(str(chosen))}, the nearest one "
-                                  f"{'it fits into' if fitting else ''}".rstrip())
+                                  f"{local_name(str(chosen))}, {why}")
             target.individuals = [chosen]
         else:
             target.individuals = ranked
@@ -459,6 +478,8 @@ class Goals:
             return
         objects = _chosen(step)
         if clause.target is not None:
+            if self._unplaceable(clause, step, "throw", "into"):
+                return
             if not self._receptacle(clause, step, objects):
                 return
             chosen_bin = step.target.individuals[0]  # type: ignore[union-attr]

@@ -300,8 +300,8 @@ def lex(text: str) -> list[tuple[str, str]]:
     for index, (kind, phrase) in enumerate(out):
         after = out[index + 1][0] if index + 1 < len(out) else None
         before = out[index - 1][0] if index > 0 else None
-        if kind == "POLITE" and " " not in phrase and before in ("DET", "QUANT"):
-            kind = "WORD"  # "the robot"
+        if kind in VERBS and " " not in phrase and before in ("DET", "QUANT"):
+            kind = "WORD"  # "the robot", "the recycling"
         elif kind == "DET" and phrase in DEMONSTRATIVES and after not in ("WORD", "NUMBER"):
             kind = "PRONOUN"  # "throw that away"
         elif kind == "EXCEPT" and phrase == "but" and after in VERBS:

@@ -553,7 +553,7 @@ requests:
     intent: put
     status: impossible
     goal: null
-    answer: [Cheese25 is no place to put things]
+    answer: ["I can put things in or on something, not next to it"]
   - text: bring me the crème brûlée
     error: true
     answer: [I don't see any creme brulees here, confidence 0.41]
@@ -783,6 +783,20 @@ requests:
     intent: count
     query: {count: 7}
     answer: [There are 7 cups]
+  - text: put the can in the bin
+    map: recycling
+    intent: put
+    goal: (in Can1 CanBin1)
+    answer: [I took CanBin1, where Can1 belongs]
+  - text: throw away the can next to the mug
+    map: recycling
+    intent: dispose
+    status: impossible
+    answer: [not next to it]
+  - text: put the milk into the milk
+    intent: put
+    status: impossible
+    answer: [is no place to put things]
   # ------------------------------------------------------------------ a real KnowRob map
   - text: put the buttermilk away
     map: ccrl2
