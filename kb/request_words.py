@@ -111,7 +111,12 @@ def article(phrase: str) -> str:
 
 
 def capital(text: str) -> str:
-    """The text with its first letter in upper case."""
+    """The text with its first letter in upper case, unless it starts with a name of the
+    map ('milk1', 'cowsMilk'): a word with a digit or an inner capital is a name, and a
+    name keeps its spelling."""
+    first = text.split(" ", 1)[0]
+    if any(c.isdigit() for c in first) or any(c.isupper() for c in first[1:]):
+        return text
     return text[:1].upper() + text[1:]
 
 

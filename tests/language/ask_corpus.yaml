@@ -822,6 +822,11 @@ requests:
     intent: put
     goal: (in milk1 Oven19)
     answer: [usually kept in a refrigerator]
+  - text: put the sausage away
+    map: ccrl2
+    intent: put-away
+    goal: null
+    answer: [sausage1 is already where it belongs]
   # ------------------------------------------------------------------ nothing understood
   - text: ""
     error: true
