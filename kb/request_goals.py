@@ -375,14 +375,16 @@ class Goals:
         """"Empty the dishwasher": what is in it goes to its other storage places (the
         dishwasher is one for a cup: it must still leave)."""
         grounded = step.objects[0]
-        assert clause.objects[0].location is not None
-        places = self._individuals(clause.objects[0].location[1].text)
+        location = clause.objects[0].location
+        places = self._individuals(location[1].text) if location is not None else []
         if not places:
             step.status = UNKNOWN
-            step.answer = f"I don't know a '{clause.objects[0].location[1].said()}' here."
+            said = location[1].said() if location is not None else clause.objects[0].said()
+            step.answer = f"I don't know a '{said}' here."
             return
         place = places[0].iri
-        step.target = Grounded(clause.objects[0].location[1].said(), places[0].cls, [place],
+        assert location is not None
+        step.target = Grounded(location[1].said(), places[0].cls, [place],
                                places[0].confidence, places[0].reason)
         objects = [o for o in grounded.individuals if o not in excluded]
         if not objects:
@@ -571,7 +573,7 @@ class Goals:
                         f"{phrase.location[1].text}"
             if not g.individuals:
                 if g.cls is None or g.confidence < KNOWN:
-                    self._missing(step, [phrase])
+                    self._missing(step, [phrase], [g])
                     return
                 missing = g.misses.split(", but ")[-1] if "there is no" in g.misses else ""
                 lines.append(f"I see no {strip_det(noun)}{where}"
@@ -647,7 +649,7 @@ class Goals:
             g.individuals = self._nearest(g.candidates)
             found += g.individuals
             if not g.individuals and (g.cls is None or g.confidence < KNOWN):
-                self._missing(step, [phrase])
+                self._missing(step, [phrase], [g])
                 return
         said = join_words([strip_det(without_quantity(p.said())) for p in clause.objects])
         where = "here"
@@ -656,8 +658,9 @@ class Goals:
             where = f"{RELATION_WORDS.get(located[0], 'at')} {located[1].text}"
         step.query = {"exists": bool(found), "objects": [str(i) for i in found]}
         if found:
-            step.answer = "Yes: " + join_words([f"{local_name(str(i))} {self.words.place(i)}"
-                                           for i in found]) + "."
+            step.answer = "Yes: " + join_words([
+                f"{local_name(str(i))} " + (f"is {self._room_place(i)}" if i in self._rooms
+                                            else self.words.place(i)) for i in found]) + "."
         else:
             step.answer = f"No, I don't see any {said} {where}."
 

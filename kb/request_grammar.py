@@ -576,6 +576,14 @@ def _body(tree: Tree) -> list[Clause]:
             objects, excepted = _objects(_child(child, "objects"))
             clauses.append(Clause(intent="tidy", excepted=excepted, area=objects[0],
                                   negated=previous.negated, ellipsis=True))
+        elif child.data == "ellipsis" and clauses[-1].form == "empty":
+            # "empty the dishwasher and then the fridge": the next one to empty
+            previous = clauses[-1]
+            objects, excepted = _objects(_child(child, "objects"))
+            clauses.append(Clause(intent=previous.intent, excepted=excepted, form="empty",
+                                  objects=[Phrase(text="everything", everything=True,
+                                                  quant="all", location=("on", objects[0]))],
+                                  negated=previous.negated, ellipsis=True))
         elif child.data == "ellipsis":
             objects, excepted = _objects(_child(child, "objects"))
             previous = clauses[-1]

@@ -533,10 +533,14 @@ class Interpreter(Goals):
         clause.objects, step.objects = [chosen[0]], [chosen[1]]
         step.notes.append(f"you said {join_words(said, 'or')}: I took {chosen[1].phrase}")
 
-    def _missing(self, step: Step, phrases: Sequence[Phrase], *, search: bool = False
+    def _missing(self, step: Step, phrases: Sequence[Phrase],
+                 grounded_as: Sequence[Grounded] | None = None, *, search: bool = False
                  ) -> bool:
-        """Mark the step when an object phrase meant nothing; True when the step ends."""
-        for phrase, grounded in zip(phrases, step.objects, strict=False):
+        """Mark the step when an object phrase meant nothing; True when the step ends.
+        ``grounded_as``: the phrases' groundings (the step's objects when not given)."""
+        pairs = zip(phrases, step.objects if grounded_as is None else grounded_as,
+                    strict=False)
+        for phrase, grounded in pairs:
             if grounded.individuals or grounded.candidates:
                 continue
             said = without_quantity(phrase.said())

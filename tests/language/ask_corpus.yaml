@@ -797,6 +797,19 @@ requests:
     intent: put
     status: impossible
     answer: [is no place to put things]
+  # found by random requests: an empty answer and a traceback
+  - text: is there a kitchen and a dog
+    error: true
+    answer: [I don't see any dogs here]
+  - text: count the cups and the dogs
+    error: true
+    answer: [I don't see any dogs here]
+  - text: empty the cheese into the fridge and then thing
+    error: true
+  - text: empty the dishwasher and then the cupboard
+    intent: put-away
+    steps: [put-away, put-away]
+    answer: [out of the cupboard (Cupboard40)]
   # ------------------------------------------------------------------ a real KnowRob map
   - text: put the buttermilk away
     map: ccrl2
