@@ -38,6 +38,8 @@ examples:
 
 #: Search steps shown in the text answer.
 SHOWN_STEPS = 4
+#: Searches described in the answer (the others are in --json).
+SHOWN_SEARCHES = 2
 
 
 class AskError(InputError):
@@ -153,8 +155,16 @@ class Session:
                      f"{local_name(str(s.landmark))}" for s, _, _ in plan[:SHOWN_STEPS]]
             if shown:
                 more = " ..." if len(plan) > SHOWN_STEPS else ""
-                sentences.append(f"To find {entry['phrase']} I'll {', then '.join(shown)}"
+                same = sum(e["phrase"] == entry["phrase"] for e in searches) > 1
+                said = local_name(entry["individual"]) if same and entry.get("individual") \
+                    else entry["phrase"]
+                sentences.append(f"To find {said} I'll {', then '.join(shown)}"
                                  f"{more} (expected {entry['expected_cost']:.0f} s).")
+        if len(sentences) > SHOWN_SEARCHES:
+            # "where are the cups": seven plans; --json has them all
+            more = len(sentences) - SHOWN_SEARCHES
+            sentences = sentences[:SHOWN_SEARCHES] + [
+                f"({more} more search{'es' if more > 1 else ''} in --json.)"]
         return " ".join([answer, *sentences]).strip()
 
 

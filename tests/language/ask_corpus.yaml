@@ -810,6 +810,10 @@ requests:
     intent: put-away
     steps: [put-away, put-away]
     answer: [out of the cupboard (Cupboard40)]
+  - text: where are the cups
+    intent: find
+    search: true
+    answer: [To find Cup46 I'll, 5 more searches in --json]
   # ------------------------------------------------------------------ a real KnowRob map
   - text: put the buttermilk away
     map: ccrl2
