@@ -434,7 +434,7 @@ class Interpreter(Goals):
             grounded.individuals = candidates[:1]
             return
         # "the cup" and there are several: ambiguous
-        names = [f"{local_name(str(c))} ({self.words.place(c)})" for c in candidates]
+        names = [f"{local_name(str(c))} {self.words.place(c)}" for c in candidates]
         if self.choose is not None:
             question = f"Which {head_noun(phrase.text)} do you mean: {join_words(names, 'or')}?"
             chosen = self.choose(question, candidates)
@@ -445,8 +445,8 @@ class Interpreter(Goals):
         extra = "" if self.start is None else ", the nearest to me"
         if prefer is not None and prefer(candidates[0]):
             extra = f", the nearest {why}" if self.start is not None else f", {why}"
-        step.notes.append(f"there are {len(candidates)} {plural(head_noun(phrase.text))} "
-                          f"({join_words(names)}); I took {local_name(str(candidates[0]))}"
+        step.notes.append(f"there are {len(candidates)} {plural(head_noun(phrase.text))}: "
+                          f"{join_words(names)}; I took {local_name(str(candidates[0]))}"
                           f"{extra}")
         if "colour is not known" in grounded.reason:
             step.notes.append("the map records no colour for them")
