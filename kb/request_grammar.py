@@ -585,7 +585,7 @@ def _body(tree: Tree) -> list[Clause]:
                                                   quant="all", location=("on", objects[0]))],
                                   negated=previous.negated, ellipsis=True))
         elif child.data == "ellipsis":
-            objects, excepted = _objects(_child(child, "objects"))
+            objects, excepted = _objects(_child(child, "objects") or child)
             previous = clauses[-1]
             clauses.append(Clause(intent=previous.intent, objects=objects, excepted=excepted,
                                   relation=previous.relation,

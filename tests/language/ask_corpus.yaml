@@ -814,6 +814,13 @@ requests:
     intent: find
     search: true
     answer: [To find Cup46 I'll, 5 more searches in --json]
+  - text: put the milk in the fridge and the cheese
+    intent: put
+    steps: [put, put]
+    goal: (then (in CowsMilk-Product101 Refrigerator20) (in Cheese25 Refrigerator20))
+  - text: put the milk in the fridge and the cheese and the butter
+    intent: put
+    steps: [put, put, put]
   # ------------------------------------------------------------------ a real KnowRob map
   - text: put the buttermilk away
     map: ccrl2
