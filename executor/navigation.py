@@ -19,11 +19,13 @@ from __future__ import annotations
 
 import heapq
 import math
+import weakref
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 
 import numpy as np
 import pybullet as p
+import shapely
 from scipy import ndimage
 
 from homekb.executor.robot import FOOTPRINT_RADIUS
@@ -38,6 +40,8 @@ MARGIN = 0.08
 NEAR_COST = 4.0
 #: At most this many grid cells are expanded by one search.
 MAX_EXPANSIONS = 400_000
+#: The rooms' floor of each world (see :func:`room_floor`).
+_FLOORS: weakref.WeakKeyDictionary[World, shapely.Geometry | None] = weakref.WeakKeyDictionary()
 
 
 @dataclass
@@ -80,15 +84,16 @@ def world_bounds(world: World, margin: float = 1.5) -> tuple[float, float, float
 
 
 def occupancy(world: World, bounds: Sequence[float] | None = None,
-              resolution: float = RESOLUTION) -> Grid:
-    """The furniture occupancy grid of the world as it is now (see the module docstring)."""
+              resolution: float = RESOLUTION, top: float = RAY_TOP) -> Grid:
+    """The furniture occupancy grid of the world as it is now (see the module docstring);
+    a lower ``top`` leaves out what hangs higher (a wall cupboard over the base)."""
     x_min, y_min, x_max, y_max = world_bounds(world) if bounds is None else bounds
     nx = int(math.ceil((x_max - x_min) / resolution)) + 1
     ny = int(math.ceil((y_max - y_min) / resolution)) + 1
     xs = x_min + np.arange(nx) * resolution
     ys = y_min + np.arange(ny) * resolution
     gx, gy = np.meshgrid(xs, ys, indexing="ij")
-    starts = np.column_stack([gx.ravel(), gy.ravel(), np.full(gx.size, RAY_TOP)])
+    starts = np.column_stack([gx.ravel(), gy.ravel(), np.full(gx.size, top)])
     ends = starts.copy()
     ends[:, 2] = 0.005
     hits = np.zeros(gx.size, dtype=bool)
@@ -101,6 +106,18 @@ def occupancy(world: World, bounds: Sequence[float] | None = None,
     occupied = hits.reshape(nx, ny)
     clearance = ndimage.distance_transform_edt(~occupied) * resolution
     return Grid(x_min, y_min, resolution, occupied, clearance)
+
+
+def room_floor(world: World) -> shapely.Geometry | None:
+    """The union of the map's room footprints (None without rooms), computed once per
+    world. The grid has no walls (a unit may stand so near one that the base works at it
+    partly beyond the wall's line); the planner keeps the base inside the rooms."""
+    if world not in _FLOORS:
+        from homekb.planning.navigation import room_floor
+
+        floor = room_floor(world.kb)
+        _FLOORS[world] = None if floor is None or floor.is_empty else floor
+    return _FLOORS[world]
 
 
 def _line_clear(grid: Grid, a: tuple[float, float], b: tuple[float, float],

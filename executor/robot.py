@@ -70,6 +70,9 @@ HAND_LINK = 8
 TCP_LINK = 11  # panda_grasptarget, between the fingertips
 ARM_FORCES = (87.0, 87.0, 87.0, 87.0, 12.0, 12.0, 12.0)
 ARM_SPEED = 1.2  # rad/s per joint
+#: Along a straight hand motion, no joint may turn more than this (radians) between two
+#: waypoints (a 2 cm step): a larger turn is a change of the arm's branch.
+LINE_JUMP = 0.6
 #: A folded arm that keeps the hand above the chassis while driving.
 TUCKED = (0.0, -1.2, 0.0, -2.6, 0.0, 1.5, 0.785)
 #: Default joint configuration for inverse kinematics' null space (hand forward, level).
@@ -191,7 +194,8 @@ class Robot:
         """Drive through ``waypoints`` (turn in place, then straight), then turn to ``yaw``.
 
         Every physics step moves the base by at most ``DRIVE_SPEED`` or ``TURN_SPEED``
-        times the time step and the lift towards ``lift``. Stops, with a message
+        times the time step and the lift towards ``lift`` (up only once the base is
+        there). Stops, with a message
         naming what it touched, at the first contact with furniture, and after
         ``max_steps`` steps at the latest.
         """
@@ -202,9 +206,14 @@ class Robot:
         self._tolerated = set(self.base_collisions())
         self._tolerance_left = 0.25 if self._tolerated else 0.0
 
+        moving = [True]
+
         def advance() -> tuple[bool, str]:
             nonlocal taken
-            self.lift += float(np.clip(lift_goal - self.lift, -0.3 * dt, 0.3 * dt))
+            # the lift goes down on the way, up only once there: a folded arm raised
+            # while the base turned under a door opened over it hit the door
+            if lift_goal < self.lift or not moving[0]:
+                self.lift += float(np.clip(lift_goal - self.lift, -0.3 * dt, 0.3 * dt))
             taken += 1
             if taken > max_steps:
                 return False, "drive step bound reached"
@@ -242,6 +251,7 @@ class Robot:
             ok, message = turn(yaw)
             if not ok:
                 return ok, message
+        moving[0] = False
         while abs(lift_goal - self.lift) > 1e-4:
             ok, message = advance()
             if not ok:
@@ -275,11 +285,16 @@ class Robot:
 
     def ik(self, pose: np.ndarray, seed: Sequence[float] | None = None,
            arm_base: np.ndarray | None = None, tolerance: float = 0.01,
-           angle_tolerance: float = 0.1) -> list[float] | None:
+           angle_tolerance: float = 0.1, max_jump: float | None = None
+           ) -> list[float] | None:
         """Joint angles that put the grasp point at ``pose``, or None when out of reach.
 
         Solved on the kinematic copy with the arm base at ``arm_base`` (default:
-        where it is), seeded by ``seed`` (default: the current joints).
+        where it is), seeded by ``seed`` (default: the current joints). With
+        ``max_jump`` the solution must continue the seed's configuration: only the
+        seed is tried and no joint may be more than ``max_jump`` radians from it (the
+        other seeds give another branch of the arm, and a motion between two
+        branches sweeps the arm through what stands around the hand).
         """
         sc, shadow = self._shadow_client, self._shadow
         base = self.arm_base_pose() if arm_base is None else arm_base
@@ -289,8 +304,9 @@ class Robot:
         pos, quat = to_pos_quat(pose)
         best, best_err = None, float("inf")
         ranges = [u - lo for lo, u in zip(self._lower, self._upper, strict=True)]
-        for attempt, rest in enumerate((start, list(READY), list(TUCKED),
-                                         *map(list, EXTRA_SEEDS))):
+        seeds = [start] if max_jump is not None else [start, list(READY), list(TUCKED),
+                                                      *map(list, EXTRA_SEEDS)]
+        for attempt, rest in enumerate(seeds):
             for j, q in zip(ARM_JOINTS, rest if attempt else start, strict=True):
                 p.resetJointState(shadow, j, q, physicsClientId=sc)
             for _ in range(6):
@@ -315,6 +331,9 @@ class Robot:
                 if err < tolerance * 0.2 and angle < angle_tolerance * 0.2:
                     break
             if best is not None and best[1] < tolerance and best[2] < angle_tolerance:
+                if max_jump is not None and max(
+                        abs(a - b) for a, b in zip(best[0], start, strict=True)) > max_jump:
+                    return None
                 return best[0]
         return None
 
@@ -349,8 +368,10 @@ class Robot:
         return True, ""
 
     def move_hand_linear(self, pose: np.ndarray, step: float = 0.02,
-                         steps_per_waypoint: int = 120) -> tuple[bool, str]:
-        """Move the grasp point along a straight line to ``pose``, orientation held."""
+                         steps_per_waypoint: int = 120, continuous: bool = False
+                         ) -> tuple[bool, str]:
+        """Move the grasp point along a straight line to ``pose``, orientation held;
+        ``continuous``: fail rather than switch the arm's branch on the way."""
         start = self.hand_pose()
         distance = float(np.linalg.norm(pose[:3, 3] - start[:3, 3]))
         n = max(1, int(math.ceil(distance / step)))
@@ -358,7 +379,7 @@ class Robot:
         for k in range(1, n + 1):
             target = pose.copy()
             target[:3, 3] = start[:3, 3] + (pose[:3, 3] - start[:3, 3]) * k / n
-            q = self.ik(target, seed=seed)
+            q = self.ik(target, seed=seed, max_jump=LINE_JUMP if continuous else None)
             if q is None:
                 return False, f"line out of reach at {k}/{n}"
             self.drive_joints(q, max_steps=steps_per_waypoint, tolerance=0.02)
@@ -368,6 +389,69 @@ class Robot:
         if error > 0.03:
             return False, f"hand stopped {error:.3f} m from its target"
         return True, ""
+
+    def shift(self, offset: Sequence[float], speed: float = 0.2,
+              max_steps: int = 480) -> float:
+        """Translate the arm, joints held, by ``offset`` (world x, y, z; metres): the base
+        moves in x and y without turning, the lift in z (within its range), so the hand
+        moves straight where the arm cannot (at the edge of its reach). Stops when the
+        chassis or column would touch furniture; the distance moved."""
+        move = np.asarray(offset, dtype=float)
+        length = float(np.linalg.norm(move))
+        n = min(max_steps, max(1, int(math.ceil(length / (speed * TIME_STEP)))))
+        x0, y0, lift0 = self.x, self.y, self.lift
+        done = 0.0
+        for k in range(1, n + 1):
+            x, y, z = (x0, y0, lift0) + move * k / n
+            previous = (self.x, self.y, self.lift)
+            self.x, self.y, self.lift = float(x), float(y), float(np.clip(z, *LIFT_RANGE))
+            self._place_base()
+            if self.base_collisions(arm=False):
+                self.x, self.y, self.lift = previous
+                self._place_base()
+                break
+            self._hold_arm()
+            self.world.step()
+            done = length * k / n
+        return done
+
+    def line_ik(self, start: np.ndarray, end: np.ndarray, seed: Sequence[float],
+                arm_base: np.ndarray | None = None, step: float = 0.02
+                ) -> list[float] | None:
+        """The joints at ``end`` reached from ``seed`` (the joints at ``start``) along a
+        straight hand motion without a change of branch, or None."""
+        distance = float(np.linalg.norm(end[:3, 3] - start[:3, 3]))
+        n = max(1, int(math.ceil(distance / step)))
+        q: list[float] | None = list(seed)
+        for k in range(1, n + 1):
+            target = end.copy()
+            target[:3, 3] = start[:3, 3] + (end[:3, 3] - start[:3, 3]) * k / n
+            q = self.ik(target, seed=q, arm_base=arm_base, max_jump=LINE_JUMP)
+            if q is None:
+                return None
+        return q
+
+    def sweep_touches(self, q: Sequence[float], bodies: Sequence[int],
+                      samples: int = 24, margin: float = 0.03) -> bool:
+        """Whether moving the arm's motors to ``q`` would sweep a link of the arm through
+        one of ``bodies`` or within ``margin`` of it (checked kinematically: every joint
+        at one speed, as the motors turn them; the arm put back where it was after)."""
+        c = self.client
+        now = self.joint_positions()
+        steps = max(abs(a - b) for a, b in zip(q, now, strict=True))
+        touched = False
+        for k in range(1, samples + 1):
+            turn = steps * k / samples
+            for j, a, b in zip(ARM_JOINTS, now, q, strict=True):
+                p.resetJointState(self.arm, j, a + float(np.clip(b - a, -turn, turn)),
+                                  physicsClientId=c)
+            if any(p.getClosestPoints(self.arm, body, margin, physicsClientId=c)
+                   for body in bodies):
+                touched = True
+                break
+        for j, a in zip(ARM_JOINTS, now, strict=True):
+            p.resetJointState(self.arm, j, a, physicsClientId=c)
+        return touched
 
     def tuck(self) -> bool:
         """Fold the arm above the chassis (for driving)."""
