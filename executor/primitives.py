@@ -18,7 +18,9 @@ primitive always returns.
   hinge), to the joint limit or the wanted opening. The base follows the handle
   (base-assisted opening) and the lift its height, so long pulls and door arcs
   stay within the arm's reach. The drawer or door moves only because the hand
-  pulls it.
+  pulls it. A stance is chosen where approach and pull are in reach on one branch
+  of the arm; letting go, the hand backs off and the arm folds only where it sweeps
+  through no furniture (the base and lift back it off first).
 * ``pick``: a base pose from which the object is reachable, a top-down grasp
   whose finger yaw leaves the fingers free of neighbours (tried in pi/4 steps,
   MISSION.md section 5), the hand brought above the object from the robot's side
@@ -44,6 +46,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 import pybullet as p
+import shapely
+import shapely.ops
 from rdflib import URIRef
 
 from homekb.executor.navigation import (
@@ -52,12 +56,14 @@ from homekb.executor.navigation import (
     occupancy,
     path_length,
     plan_path,
+    room_floor,
 )
 from homekb.executor.robot import (
     ARM_FORWARD,
     FINGER_TRAVEL,
     FOOTPRINT_RADIUS,
     LIFT_RANGE,
+    TUCKED,
     Robot,
 )
 from homekb.executor.transforms import gripper_rotation, planar_pose
@@ -97,8 +103,29 @@ PULL_STEPS, PULL_TOLERANCE = 12, 0.02
 EDGE_GRASP_UPWARD, EDGE_INSET = 0.5, 0.015
 #: Pushing a door shut, the hand presses this share of the way from the hinge to its edge.
 PUSH_AT = 0.7
+#: The hand opens this much (metres) wider than the handle bar it takes.
+HANDLE_SLACK = 0.05
 #: Handle path resolution while opening (metres of handle travel per waypoint).
 PATH_STEP = 0.01
+#: A stance's pull (or push) is checked every this many waypoints, each joint solution
+#: continuing the last (the arm cannot switch its branch while it holds a handle).
+CHECK_EVERY = 3
+#: Pulling along a path, no joint may turn more than this (radians) between two
+#: waypoints: a larger turn is a change of the arm's branch, which tears at the handle.
+FOLLOW_JUMP = 0.6
+#: Letting go of a handle the hand backs off this far (metres), and moves this far
+#: towards the robot when it is then under furniture (a door let down).
+RETREAT, UNDER_EXIT = 0.10, 0.20
+#: When folding the arm from there would sweep it through furniture, the arm backs off
+#: this far (metres) at a time, this many times at most.
+SWEEP_SHIFT, SWEEP_SHIFTS = 0.1, 3
+#: The folded arm keeps this far (metres) under what hangs within this radius of the
+#: base's centre, the lift lowered for it.
+DUCK_CLEARANCE, DUCK_RADIUS = 0.08, 0.5
+#: Furniture higher than this (metres) is over the base (above the column at its highest).
+BASE_TOP = LIFT_RANGE[1] + 0.1
+#: The planner keeps the base centre this far (metres) inside the rooms' walls.
+INSIDE_WALLS = 0.36
 #: Farther than this from a manipulation pose, a primitive asks to navigate first.
 APPROACH_LIMIT = 3.0
 #: Clearance (metres) from furniture that a navigation goal needs: the folded arm reaches
@@ -442,33 +469,82 @@ class Primitives:
         closing = bool(values) and values[-1] < q0
         track_grid = self._grid_without(art) if closing else grid
         need = FOOTPRINT_RADIUS + grid.resolution
-        checks = sorted({0, len(points) // 3, (2 * len(points)) // 3, len(points) - 1})
-        for reach, lateral in ((r, side) for r in STANCE_REACHES for side in STANCE_LATERALS):
-            x, y, yaw, lift = self._base_for(handle, front, lateral, reach)
-            if grid.clearance_at(x, y) < need:
-                continue
-            start = np.array([x, y])
-            backup = self._free_backup(start, front)
-            arm = self.robot.arm_base_pose(x, y, yaw, lift)
-            if self.robot.ik(pre, arm_base=arm) is None:
-                continue
-            feasible = True
-            for k in checks if points else []:
-                bx, by, byaw, blift = self._tracking_base(points[k], front, lateral, start,
-                                                          backup, reach)
-                if track_grid.clearance_at(bx, by) < need - grid.resolution:
-                    feasible = False
-                    break
-                target = np.eye(4)
-                target[:3, :3] = self._hand_rotation(art, values[k], q0, rotation)
-                target[:3, 3] = points[k]
-                if self.robot.ik(target, arm_base=self.robot.arm_base_pose(
-                        bx, by, byaw, blift)) is None:
-                    feasible = False
-                    break
-            if feasible:
-                return lateral, backup, reach
+        grasp = pre.copy()
+        grasp[:3, 3] = handle
+        spots = [(r, side) for r in STANCE_REACHES for side in STANCE_LATERALS]
+        # first a stance from which the arm gets through approach and pull on one branch;
+        # else (as before there was that check) one where each of four points is in reach
+        for continuous in (True, False):
+            checks = (list(range(0, len(points), CHECK_EVERY)) + [len(points) - 1]
+                      if continuous else
+                      [0, len(points) // 3, (2 * len(points)) // 3, len(points) - 1])
+            for reach, lateral in spots:
+                x, y, yaw, lift = self._base_for(handle, front, lateral, reach)
+                if grid.clearance_at(x, y) < need:
+                    continue
+                start = np.array([x, y])
+                backup = self._free_backup(start, front)
+                arm = self.robot.arm_base_pose(x, y, yaw, lift)
+                if continuous:
+                    joints = self._approach_joints(pre, grasp, arm)
+                    if joints is None:
+                        continue
+                    q = joints[1]
+                elif self.robot.ik(pre, arm_base=arm) is None:
+                    continue
+                feasible = True
+                for k in sorted(set(checks)) if points else []:
+                    bx, by, byaw, blift = self._tracking_base(points[k], front, lateral, start,
+                                                              backup, reach)
+                    if track_grid.clearance_at(bx, by) < need - grid.resolution:
+                        feasible = False
+                        break
+                    target = np.eye(4)
+                    target[:3, :3] = self._hand_rotation(art, values[k], q0, rotation)
+                    target[:3, 3] = points[k]
+                    solution = self.robot.ik(
+                        target, seed=q if continuous else None,
+                        arm_base=self.robot.arm_base_pose(bx, by, byaw, blift),
+                        max_jump=FOLLOW_JUMP * CHECK_EVERY if continuous else None)
+                    if solution is None:
+                        feasible = False
+                        break
+                    q = solution
+                if feasible and self._within_drive(grid, x, y):
+                    return lateral, backup, reach
         return None
+
+    def _within_drive(self, grid: Grid, x: float, y: float) -> bool:
+        """Whether the base can drive to ``(x, y)`` within ``APPROACH_LIMIT`` (an opened
+        door and a table beside it may leave the floor in front of the door reachable
+        only the long way round, and the step then failed on every attempt)."""
+        robot = self.robot
+        if math.hypot(x - robot.x, y - robot.y) < 0.05:
+            return True
+        path = plan_path(grid, (robot.x, robot.y), (x, y))
+        return path is not None and path_length(path) <= APPROACH_LIMIT
+
+    def _approach_joints(self, pre: np.ndarray, grasp: np.ndarray,
+                         arm_base: np.ndarray | None = None
+                         ) -> tuple[list[float], list[float]] | None:
+        """Arm joints at ``pre`` and at ``grasp`` joined by a straight hand motion on one
+        branch of the arm (None when there are none): solved from ``pre`` forwards,
+        else from ``grasp`` backwards (the first solution at ``pre`` may lie on a branch
+        that folds up on the way in, and the arm swept the hand away from the handle)."""
+        robot = self.robot
+        q_pre = robot.ik(pre, arm_base=arm_base)
+        if q_pre is not None:
+            q_grasp = robot.line_ik(pre, grasp, q_pre, arm_base)
+            if q_grasp is not None:
+                return q_pre, q_grasp
+        q_grasp = robot.ik(grasp, arm_base=arm_base)
+        if q_grasp is None:
+            return None
+        q_back = robot.line_ik(grasp, pre, q_grasp, arm_base)
+        if q_back is None:
+            return None
+        q_again = robot.line_ik(pre, grasp, q_back, arm_base)
+        return None if q_again is None else (q_back, q_again)
 
     def _door_edge(self, art: Articulation) -> tuple[np.ndarray, np.ndarray, np.ndarray] | None:
         """A grasp on a door's free edge: the point (just inside the edge farthest from
@@ -588,12 +664,18 @@ class Primitives:
         if not ok:
             return False, f"cannot reach the handle of {name}: {message}", {}
         # grasp the handle
-        robot.set_fingers(2 * FINGER_TRAVEL, steps=10)
-        ok, message = robot.move_hand(pre)
+        robot.set_fingers(self._opening_for(art, rotation, edge is not None), steps=10)
+        joints = self._approach_joints(pre, grasp_pose)
+        if joints is not None:
+            robot.drive_joints(joints[0])
+            error = float(np.linalg.norm(robot.hand_pose()[:3, 3] - pre[:3, 3]))
+            ok, message = error <= 0.03, f"hand stopped {error:.3f} m from its target"
+        else:
+            ok, message = robot.move_hand(pre)
         if not ok:
             robot.tuck()
             return False, f"cannot reach the handle of {name}: {message}", {}
-        ok, message = robot.move_hand_linear(grasp_pose)
+        ok, message = robot.move_hand_linear(grasp_pose, continuous=joints is not None)
         if not ok or not robot.close_on(art.body, art.joint):
             robot.release()
             robot.move_hand_linear(pre)
@@ -604,24 +686,34 @@ class Primitives:
         stalled = self._follow(art, points, values, q0, rotation, tcp_offset, front, lateral,
                                backup, reach)
         world.step(30)
-        reached = world.joint_value(art)
         robot.release(steps=30)
-        retreat = robot.hand_pose()
-        retreat[:3, 3] += 0.10 * self._outward(art)
-        robot.move_hand_linear(retreat)
-        robot.tuck()
+        self._withdraw(self._outward(art), front)
+        reached = world.joint_value(art)  # where the door or drawer stays, let go of
         if edge is not None and reached > low + 0.05 * span:
             # the hand on the edge cannot fold the door up under a counter top: push it shut
             pushed = self._push_closed(art, front)
             if pushed is not None:
                 reached, stalled = pushed
                 used += ", then pushed shut"
+        self._back_inside()
         ok = abs(reached - goal) <= max(tolerance, 0.1 * span) if goal > q0 else \
             reached <= low + 0.05 * span
         why = {0: "", -1: "; the base would touch furniture", -2: "; the arm ran out of reach"}
         message = (f"{name}: joint {q0:.3f} -> {reached:.3f} (goal {goal:.3f}, limits "
                    f"{low:.2f}..{high:.2f}) along the {used}{why.get(stalled, '; stuck')}")
         return ok, message, {"joint": reached, "start": q0, "goal": goal, "path": used}
+
+    def _opening_for(self, art: Articulation, rotation: np.ndarray, edge: bool) -> float:
+        """How wide the hand opens to take the handle: the bar's width across the fingers
+        and ``HANDLE_SLACK`` (the hand fully open, a finger above a dishwasher's handle
+        hit the counter top 5 cm over it once the door stood 0.02 rad in)."""
+        box = self.world.box_links.get(art.handle) if art.handle is not None else None
+        if edge or box is None:
+            return 2 * FINGER_TRAVEL
+        ref, local, size = box
+        frame = (self.world.link_pose(ref) @ local)[:3, :3]
+        across = float(np.abs(frame.T @ rotation[:, 1]) @ np.asarray(size, dtype=float))
+        return float(min(2 * FINGER_TRAVEL, across + HANDLE_SLACK))
 
     def _follow(self, art: Articulation, points: list[np.ndarray], values: list[float],
                 q0: float, rotation: np.ndarray, offset: np.ndarray, front: np.ndarray,
@@ -641,7 +733,7 @@ class Primitives:
             robot.set_base(bx, by, byaw, blift)
             if robot.base_collisions(arm=not pushing):  # a pushing hand touches the door
                 return -1
-            solution = robot.ik(target)
+            solution = robot.ik(target, max_jump=FOLLOW_JUMP)
             if solution is None:
                 return -2
             if art.kind == PRISMATIC:
@@ -655,6 +747,99 @@ class Primitives:
             else:
                 stalled = 0
         return stalled
+
+    def _withdraw(self, away: np.ndarray, front: np.ndarray) -> None:
+        """Back the open hand off the handle (along ``away``), out from under any
+        furniture above it, then fold the arm.
+
+        Where the arm cannot back off (at the edge of its reach) the whole arm does,
+        joints held (base and lift), straight out along the fingers; a hand left under a
+        door let down first moves out towards the robot (``front``). Folding the arm from
+        the handle swung it through the door or drawer front (an oven door opened to
+        1.49 rad was pushed back to 1.02)."""
+        robot = self.robot
+        for distance in (RETREAT, RETREAT / 2):
+            retreat = robot.hand_pose()
+            retreat[:3, 3] += distance * away
+            ok, _ = robot.move_hand_linear(retreat, continuous=True)
+            if ok:
+                break
+        else:
+            robot.shift(-RETREAT * robot.hand_pose()[:3, 2])
+        hand = robot.hand_pose()
+        if self._furniture_above(hand[:3, 3]):
+            out = hand.copy()
+            out[:3, 3] += UNDER_EXIT * front
+            ok, _ = robot.move_hand_linear(out, continuous=True)
+            if not ok:
+                robot.shift(UNDER_EXIT * front)
+        # a door opened wide: the hand is on its far side, and folding the arm swings it
+        # through the door (a wall cupboard's, opened to 1.66 rad, was pushed to 1.36):
+        # back the arm off along the door's face first
+        flat = np.array([away[0], away[1], 0.0])
+        flat = flat / np.linalg.norm(flat) if np.linalg.norm(flat) > 0.5 else front
+        # (or, where the floor behind is taken, up: a low drawer pulled out towards a
+        # table was pushed back from 0.43 to 0.27 m)
+        low: Grid | None = None
+        for _ in range(SWEEP_SHIFTS):
+            if not robot.sweep_touches(TUCKED, self.world.furniture):
+                break
+            # the base ends where it can drive on (what hangs over it, a wall cupboard's
+            # door opened, does not count)
+            low = low or occupancy(self.world, top=BASE_TOP)
+            x, y = robot.x + SWEEP_SHIFT * flat[0], robot.y + SWEEP_SHIFT * flat[1]
+            if low.clearance_at(x, y) >= FOOTPRINT_RADIUS + low.resolution and \
+                    robot.shift(SWEEP_SHIFT * flat) >= SWEEP_SHIFT / 2:
+                continue
+            if robot.lift >= LIFT_RANGE[1] - 0.01 or \
+                    robot.shift((0.0, 0.0, SWEEP_SHIFT)) < SWEEP_SHIFT / 2:
+                break
+        robot.tuck()
+        self._duck()
+
+    def _duck(self) -> None:
+        """Lower the lift until the folded arm, turning, clears what hangs over the robot
+        (a wall cupboard's door opened over it: the arm hit it as the base turned away,
+        and the drive failed three times)."""
+        robot, client = self.robot, self.world.client
+        top = max(p.getAABB(robot.arm, link, physicsClientId=client)[1][2]
+                  for link in range(-1, p.getNumJoints(robot.arm, physicsClientId=client)))
+        low = [robot.x - DUCK_RADIUS, robot.y - DUCK_RADIUS, robot.lift]
+        high = [robot.x + DUCK_RADIUS, robot.y + DUCK_RADIUS, top + DUCK_CLEARANCE]
+        over = [p.getAABB(body, link, physicsClientId=client)[0][2]
+                for body, link in p.getOverlappingObjects(low, high, physicsClientId=client)
+                or [] if body in self.world.furniture]
+        # what starts above the arm's base hangs over the arm (the rest stands beside it)
+        lowest = min((z for z in over if z > robot.lift + 0.05), default=math.inf)
+        if lowest < top + DUCK_CLEARANCE:
+            robot.drive([], lift=max(LIFT_RANGE[0], robot.lift - (top + DUCK_CLEARANCE
+                                                                  - lowest)))
+
+    def _back_inside(self) -> None:
+        """Drive the base back onto the rooms' floor when working at a unit beside a wall
+        left it partly beyond the wall's line (closing the refrigerator, whose handle is
+        0.1 m from the west wall): the planner plans from inside the rooms only."""
+        floor = room_floor(self.world)
+        robot = self.robot
+        if floor is None:
+            return
+        inner = floor.buffer(-INSIDE_WALLS)
+        here = shapely.Point(robot.x, robot.y)
+        if inner.is_empty or inner.contains(here):
+            return
+        target = shapely.ops.nearest_points(inner.buffer(-0.02), here)[0]
+        grid = self.grid()
+        if grid.clearance_at(target.x, target.y) < FOOTPRINT_RADIUS + grid.resolution:
+            return
+        robot.tuck()
+        self._drive_to(float(target.x), float(target.y), robot.yaw, None)
+
+    def _furniture_above(self, point: np.ndarray, height: float = 0.4) -> bool:
+        """Whether furniture stands within ``height`` right above ``point``."""
+        top = [float(point[0]), float(point[1]), float(point[2]) + height]
+        hit = p.rayTest([float(v) for v in point], top, collisionFilterMask=FURNITURE_GROUP,
+                        physicsClientId=self.world.client)[0]
+        return hit[0] >= 0
 
     def _push_closed(self, art: Articulation, front: np.ndarray) -> tuple[float, int] | None:
         """Push a door that is nearly shut closed with the flat of the closed hand on its
