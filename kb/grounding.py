@@ -713,7 +713,9 @@ def _individual_label_matches(kb: KnowledgeBase, lex: Lexicon, words: list[str]
             found[subject] = (INFLECTED, f"its label is '{label}'")
     compact = "".join(words)
     for subject in kb.map.subjects(RDF.type, None):
-        if isinstance(subject, URIRef) and local_name(str(subject)).lower() == compact:
+        # names such as CowsMilk-Product101 split into words as the phrase did
+        if isinstance(subject, URIRef) and \
+                "".join(words_of(local_name(str(subject)))) == compact:
             found[subject] = (1.0, f"its name is {local_name(str(subject))}")
     return found
 

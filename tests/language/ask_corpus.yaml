@@ -141,6 +141,11 @@ requests:
     goal: find CowsMilk-Product101
     answer: [on the kitchen table]
     search: true
+  - text: where is CowsMilk-Product101
+    intent: find
+    goal: find CowsMilk-Product101
+    answer: [on the kitchen table]
+    search: true
   - text: find the remote
     intent: find
     goal: find RemoteControl113

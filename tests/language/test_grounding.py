@@ -178,6 +178,9 @@ def test_individual_by_label(demo: KnowledgeBase) -> None:
     assert names(found)[0] == "knowrob:Drawer50"
     assert found[0].confidence == 1.0
     assert names(ground_individual(demo, "milk"))[0] == "knowrob:CowsMilk-Product101"
+    # a KB name with a hyphen, as the map spells it
+    assert names(ground_individual(demo, "CowsMilk-Product101")) == \
+        ["knowrob:CowsMilk-Product101"]
 
 
 def test_individual_by_class_and_relation(demo: KnowledgeBase) -> None:
