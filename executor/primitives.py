@@ -173,6 +173,7 @@ class Primitives:
         self.kb = world.kb
         self._grid: Grid | None = None
         self._grid_key: tuple[float, ...] = ()
+        self._ducked = False  # the lift went down for what hangs over the robot
 
     # ----------------------------------------------------------- bookkeeping
     def _run(self, action: str, args: Sequence[URIRef | str | float],
@@ -272,7 +273,15 @@ class Primitives:
         if length > limit:
             return False, (f"the robot is {length:.1f} m away from ({x:.2f}, {y:.2f}); "
                            f"navigate there first"), length
-        ok, message = robot.drive(path[1:], yaw=yaw, lift=lift)
+        if self._ducked and lift is not None and lift > robot.lift:
+            # ducked under a door opened over the robot: up only once out from under it
+            # (the folded arm, raised as the base turned away, hit it)
+            ok, message = robot.drive(path[1:], yaw=yaw)
+            if ok:
+                ok, message = robot.drive([], lift=lift)
+        else:
+            ok, message = robot.drive(path[1:], yaw=yaw, lift=lift)
+        self._ducked = False
         if ok:
             message = f"drove {length:.2f} m to ({x:.2f}, {y:.2f})"
         return ok, message, length
@@ -814,6 +823,7 @@ class Primitives:
         if lowest < top + DUCK_CLEARANCE:
             robot.drive([], lift=max(LIFT_RANGE[0], robot.lift - (top + DUCK_CLEARANCE
                                                                   - lowest)))
+            self._ducked = True
 
     def _back_inside(self) -> None:
         """Drive the base back onto the rooms' floor when working at a unit beside a wall

@@ -194,8 +194,7 @@ class Robot:
         """Drive through ``waypoints`` (turn in place, then straight), then turn to ``yaw``.
 
         Every physics step moves the base by at most ``DRIVE_SPEED`` or ``TURN_SPEED``
-        times the time step and the lift towards ``lift`` (up only once the base is
-        there). Stops, with a message
+        times the time step and the lift towards ``lift``. Stops, with a message
         naming what it touched, at the first contact with furniture, and after
         ``max_steps`` steps at the latest.
         """
@@ -206,14 +205,9 @@ class Robot:
         self._tolerated = set(self.base_collisions())
         self._tolerance_left = 0.25 if self._tolerated else 0.0
 
-        moving = [True]
-
         def advance() -> tuple[bool, str]:
             nonlocal taken
-            # the lift goes down on the way, up only once there: a folded arm raised
-            # while the base turned under a door opened over it hit the door
-            if lift_goal < self.lift or not moving[0]:
-                self.lift += float(np.clip(lift_goal - self.lift, -0.3 * dt, 0.3 * dt))
+            self.lift += float(np.clip(lift_goal - self.lift, -0.3 * dt, 0.3 * dt))
             taken += 1
             if taken > max_steps:
                 return False, "drive step bound reached"
@@ -251,7 +245,6 @@ class Robot:
             ok, message = turn(yaw)
             if not ok:
                 return ok, message
-        moving[0] = False
         while abs(lift_goal - self.lift) > 1e-4:
             ok, message = advance()
             if not ok:
