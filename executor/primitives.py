@@ -1402,6 +1402,27 @@ class Primitives:
                         physicsClientId=self.world.client)[0]
         return hit[0] < 0 or hit[2] * length >= length - margin
 
+    @staticmethod
+    def in_frame(eye: Sequence[float], target: Sequence[float], point: Sequence[float],
+                 up: Sequence[float] = (0.0, 0.0, 1.0), width: int = 240, height: int = 180,
+                 border: float = 0.1) -> bool:
+        """Whether ``point`` projects into the image of a camera at ``eye`` looking at
+        ``target`` (the view and projection matrices :meth:`_look` renders with), at
+        least ``border`` (a share of the half-width and half-height) inside its edges
+        and between the near and far planes."""
+        view = p.computeViewMatrix([float(v) for v in eye], [float(v) for v in target],
+                                   [float(v) for v in up])
+        proj = p.computeProjectionMatrixFOV(CAMERA_FOV, width / height, CAMERA_NEAR,
+                                            CAMERA_FAR)
+        # pybullet's matrices are column-major lists
+        matrix = np.asarray(proj).reshape(4, 4).T @ np.asarray(view).reshape(4, 4).T
+        clip = matrix @ np.append(np.asarray(point, dtype=float), 1.0)
+        if clip[3] <= 1e-9:  # behind the camera
+            return False
+        ndc = clip[:3] / clip[3]
+        edge = 1.0 - border
+        return bool(abs(ndc[0]) <= edge and abs(ndc[1]) <= edge and -1.0 <= ndc[2] <= 1.0)
+
     def _seen(self, seg: np.ndarray, depth: np.ndarray, view: Sequence[float],
               proj: Sequence[float], eye: np.ndarray, min_pixels: int) -> dict[str, dict]:
         """Every movable object in a segmentation mask with its estimated centre."""

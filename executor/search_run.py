@@ -14,19 +14,25 @@ place the robot drives to the place's base place, opens a closed container with 
 that shows in the segmentation mask, its centre estimated from the depth image), and
 closes the container again. The strategy is told after each place whether the object
 was seen, and the search ends when it was (anywhere in view, not only at the place
-looked at) or when the strategy has nothing left (or ``max_places`` were searched).
+looked at) or when the strategy has nothing left (or ``max_places`` were tried). A
+place not looked at (the drive there failed, or its container did not open) is not
+counted as searched: its entry says ``skipped`` (``unreached``, ``not opened``) and a
+failure names it apart; the strategy takes no such answer (only what was found), so
+it marks the place visited and the search does not come back to it.
 Where the object really is in the simulation is never read to decide where to look:
 only what the camera shows reveals it.
 
 **What is seen updates the KB** through its write API (so the scene graph, Prolog and
 SPARQL see it): an object seen more than ``SEEN_TOLERANCE`` from its believed position
 gets the camera's estimate; an object the KB has in or on a place looked at and not
-seen there, though a camera had its believed position in view (no furniture in the
-line of sight), gets the ``homekb:NonDetection`` record of :mod:`homekb.kb.observe`,
-which a later sighting forgets. Objects the KB has inside a container move with its front
-in the KB when the robot opens or closes it (the robot knows what it pulled); after a
-container is closed, the objects seen inside are read back from the simulation, as
-the executor reads back what a step moved. The segmentation mask tells instances
+seen there, though a camera had its believed position in view (inside the image
+frame, and no furniture in the line of sight), gets the ``homekb:NonDetection``
+record of :mod:`homekb.kb.observe`, which a later sighting forgets. Objects the KB has
+inside a container move with its front in the KB when the robot opens or closes it
+(the robot knows what it pulled); so does the object searched for when it was seen
+inside (its pose, the camera's estimate, is never read from the simulation). After a
+container is closed, the other objects seen inside are read back from the
+simulation, as the executor reads back what a step moved. The segmentation mask tells instances
 apart, so detections need no association by position: Hungarian association on
 distance (:func:`homekb.kb.observe.apply_detections`) would give a cup found in a
 drawer to another cup 0.4 m away on the counter above it.
@@ -41,7 +47,8 @@ it. Putting it down on some furniture near the start is another goal, one ``home
 run "(on O Table)"`` states already, and one that may follow in a ``(then ...)``.
 
 **Verification** against the simulation: a find holds when the KB's pose of the
-found object is within ``SEEN_TOLERANCE`` of its simulated pose and every container
+found object (what the camera saw, moved with a container's front as above) is within
+``SEEN_TOLERANCE`` of its simulated pose and every container
 the search opened is closed; a bring when, in addition, the hand holds the object (read
 back) and the base stands within ``START_TOLERANCE`` of the start.
 """
@@ -221,6 +228,13 @@ class SearchPhase:
                                      "position": [round(float(v), 4) for v in
                                                   self.kb.pose(self.found)[:3, 3]]}
                     break
+                if "skipped" in entry:
+                    # the strategy takes no "not looked at": its answer (nothing found)
+                    # marks the place visited, so it is not tried again in this search
+                    entry["note"] = ("not looked at (" + entry["skipped"] + "); the "
+                                     "strategy moved on without it")
+                    self.ex._say(f"{local_name(str(place.landmark))} not looked at "
+                                 f"({entry['skipped']}): skipped")
                 if len(info["searched"]) >= bound:
                     raise _Stop("gave-up", f"phase {self.index}: {goal.name} not found after "
                                 f"{len(info['searched'])} places (the bound): "
@@ -231,10 +245,9 @@ class SearchPhase:
         if self.found is None:
             still = [local_name(str(c)) for c in dict.fromkeys(self.opened)
                      if self._open_share(c) > 0.05]
-            raise _Stop("failed", f"phase {self.index}: {goal.name} not found: searched "
-                        f"{len(info['searched'])} places ({self._searched_text(info)}); "
-                        "the KB records where it was not seen"
-                        + (f"; left open: {', '.join(still)}" if still else ""))
+            raise _Stop("failed", f"phase {self.index}: {goal.name} not found: "
+                        + self._searched_text(info) + "; the KB records where it was not "
+                        "seen" + (f"; left open: {', '.join(still)}" if still else ""))
         self.ex._say(f"found {local_name(str(self.found))} at "
                      f"{local_name(str(self.found_at))}")
         if goal.verb == BRING:
@@ -250,15 +263,28 @@ class SearchPhase:
 
     @staticmethod
     def _searched_text(info: dict) -> str:
-        return ", ".join(f"{e['action']} {local_name(e['place'])}" for e in info["searched"])
+        """The places looked at, then apart those not looked at (not reached, not
+        opened), which the search did not search."""
+        entries = info["searched"]
+        looked = [e for e in entries if "skipped" not in e]
+        text = f"searched {len(looked)} places (" + ", ".join(
+            f"{e['action']} {local_name(e['place'])}" for e in looked) + ")"
+        skipped = [e for e in entries if "skipped" in e]
+        if skipped:
+            text += f"; {len(skipped)} not looked at (" + ", ".join(
+                f"{e['action']} {local_name(e['place'])}: {e['skipped']}"
+                for e in skipped) + ")"
+        return text
 
     # ------------------------------------------------------------ one place
     def _search_place(self, place: Any, stage: str, closed: bool, space: Any) -> dict:
         landmark = place.landmark
         entry: dict[str, Any] = {"place": str(landmark), "action": place.action,
                                  "stage": stage, "reached": False, "opened": False,
-                                 "closed": None, "seen": [], "not_seen": [], "found": False}
+                                 "closed": None, "looked": False, "seen": [],
+                                 "not_seen": [], "found": False}
         if not self._go_to(place, space):
+            entry["skipped"] = "unreached"
             return entry
         entry["reached"] = True
         contents: list[URIRef] = []
@@ -285,8 +311,10 @@ class SearchPhase:
             if share < LOOK_OPENED:
                 if share > 0.02:
                     entry["closed"] = self._close(landmark, contents, [])
+                entry["skipped"] = "not opened"
                 return entry
         seen = self._look(landmark, closed)
+        entry["looked"] = True
         entry["seen"] = [local_name(k) for k in sorted(seen)]
         entry["not_seen"] = [local_name(str(o)) for o in self._missing]
         found = self._target_in(seen)
@@ -300,8 +328,14 @@ class SearchPhase:
             else:
                 inside = [URIRef(k) for k in seen
                           if (URIRef(k), IN, landmark) in self.kb.derived]
-                unseen = [o for o in contents if str(o) not in seen]
-                entry["closed"] = self._close(landmark, unseen, inside)
+                carried = [o for o in contents if str(o) not in seen]
+                if found is not None and found in inside:
+                    # the object searched for keeps the camera's estimate, moved with
+                    # the front as the robot closes it: the verification then compares
+                    # that belief with the simulation, not the simulation with itself
+                    inside.remove(found)
+                    carried.append(found)
+                entry["closed"] = self._close(landmark, carried, inside)
         return entry
 
     def _go_to(self, place: Any, space: Any) -> bool:
@@ -329,29 +363,36 @@ class SearchPhase:
         points = self._look_points(landmark, opened)
         seen: dict[str, dict] = {}
 
-        def take(result: ActionResult) -> None:
+        def take(result: ActionResult, target: np.ndarray,
+                 up: tuple[float, float, float] = (0.0, 0.0, 1.0)) -> None:
             messages.append(result.message)
             if "eye" in result.data:
-                eyes.append(result.data["eye"])
+                eye = result.data["eye"]
+                if up != (0.0, 0.0, 1.0):  # looking straight down on target's height
+                    target = np.array([eye[0], eye[1], float(target[2])])
+                eyes.append((eye, [float(v) for v in target], up))
             for key, value in result.data.get("seen", {}).items():
                 if key not in seen or value["pixels"] > seen[key]["pixels"]:
                     seen[key] = value
 
         messages: list[str] = []
-        eyes: list[list[float]] = []
+        eyes: list[tuple[list[float], list[float], tuple[float, float, float]]] = []
 
         def look() -> ActionResult:
             blocked = False
             for k, point in enumerate(points):
                 result = self.prims.look(point, above=CONTAINER_ABOVE if opened else
                                          CAMERA_ABOVE)
-                take(result)
+                take(result, point)
                 blocked |= opened and k == 0 and bool(result.data.get("blocked"))
             how = f"{len(points)} looks"
             if blocked:  # deep and narrow (a tall pull-out): look down from the hand
                 pose, size = self._box_and_size(landmark)
-                take(self.prims.look_down(points[0], float(pose[2, 3] + size[2] / 2
-                                                           + HAND_ABOVE), landmark))
+                down = self.prims.look_down(points[0], float(pose[2, 3] + size[2] / 2
+                                                             + HAND_ABOVE), landmark)
+                # the hand camera's image is upright along the robot's heading
+                take(down, points[0], (math.cos(self.robot.yaw), math.sin(self.robot.yaw),
+                                       0.0))
                 how += ", then down from the hand"
             names = ", ".join(local_name(k) for k in sorted(seen)) or "nothing"
             return ActionResult("look", (local_name(str(landmark)),), True,
@@ -398,12 +439,13 @@ class SearchPhase:
                 points.append(centre.copy())
         return points
 
-    def _observe(self, seen: dict[str, dict], landmark: URIRef, eyes: list[list[float]]
+    def _observe(self, seen: dict[str, dict], landmark: URIRef, eyes: list[tuple]
                  ) -> dict[str, list[float]]:
         """Write what a look saw into the KB; the objects given a new pose. An object the
         KB has at the place and no camera saw is recorded as not seen there when a
-        camera had it in view (else it may be hidden: under the drawer above a drawer
-        opened halfway, behind a door)."""
+        camera had it in view: its believed position inside the image frame and no
+        furniture in the line of sight (else it may be hidden: under the drawer above
+        a drawer opened halfway, behind a door; or the camera never pointed at it)."""
         kb = self.kb
         moved: dict[str, list[float]] = {}
         with kb.transaction():
@@ -425,9 +467,15 @@ class SearchPhase:
         kb.refresh()
         return moved
 
-    def _viewed(self, obj: URIRef, eyes: list[list[float]]) -> bool:
+    def _viewed(self, obj: URIRef, eyes: list[tuple]) -> bool:
+        """Whether some look had ``obj``'s believed position in its image frame and in
+        an unobstructed line of sight ((eye, target, up) of each look)."""
         pose = self.kb.pose(obj)
-        return pose is not None and any(self.prims.in_view(eye, pose[:3, 3]) for eye in eyes)
+        if pose is None:
+            return False
+        point = pose[:3, 3]
+        return any(self.prims.in_frame(eye, target, point, up)
+                   and self.prims.in_view(eye, point) for eye, target, up in eyes)
 
     def _believed_missing(self, landmark: URIRef, seen: dict[str, dict]) -> list[URIRef]:
         """Objects the KB has in or on ``landmark`` that the look did not see."""
@@ -489,8 +537,9 @@ class SearchPhase:
     def _close(self, container: URIRef, believed: list[URIRef], seen_inside: list[URIRef]
                ) -> bool:
         """Close a container the search opened (``CLOSE_TRIES`` tries). In the
-        KB, objects believed inside and not seen move back with its front; those seen
-        inside are read back from the simulation (the robot pushed them in)."""
+        KB, the objects ``believed`` inside (not seen, and the object found) move back
+        with its front; the others ``seen_inside`` are read back from the simulation
+        (the robot pushed them in)."""
         before = self._box(container)
         ok = False
         for _ in range(CLOSE_TRIES):

@@ -228,7 +228,16 @@ def test_the_hand_camera_looks_down_into_a_tall_pull_out_the_mast_camera_cannot(
     world, _ = load_world(kb)
     robot = place_robot(world)
     try:
-        report = Executor(world, robot, RunOptions()).run("find Cup67")
+        executor = Executor(world, robot, RunOptions())
+        synced: list[URIRef] = []  # what the run reads back from the simulation
+        sync = executor._sync
+
+        def recorded_sync(moved):
+            synced.extend(moved)
+            return sync(moved)
+
+        executor._sync = recorded_sync  # type: ignore[method-assign]
+        report = executor.run("find Cup67")
         assert report.status == "success" and report.verified, report.reason
         look = next(s for s in report.steps if s.action == "look")
         assert "then down from the hand" in look.message
@@ -237,8 +246,48 @@ def test_the_hand_camera_looks_down_into_a_tall_pull_out_the_mast_camera_cannot(
         assert report.searched[0]["opened"] and report.searched[0]["closed"]
         art = world.articulation_of(KNOWROB.Drawer13)
         assert world.joint_value(art) < 0.01
+        # the KB's cup is what the camera saw, moved back with the drawer's front as
+        # the robot closed it, never read back from the simulation: so this compares
+        # the robot's belief with the truth
+        assert CUP not in synced
         truth = world.object_pose(CUP)[:3, 3]
         assert np.linalg.norm(kb.pose(CUP)[:3, 3] - truth) < 0.05
+    finally:
+        robot.close()
+        world.close()
+
+
+def test_a_place_outside_the_image_frame_is_not_in_view():
+    # a NonDetection needs the believed point in the image, not only a free line of sight
+    from homekb.executor.primitives import Primitives
+
+    eye, target = (0.0, 0.0, 1.5), (1.0, 0.0, 0.8)
+    assert Primitives.in_frame(eye, target, target)
+    assert Primitives.in_frame(eye, target, (1.0, 0.3, 0.8))
+    assert not Primitives.in_frame(eye, target, (-1.0, 0.0, 0.8))  # behind the camera
+    assert not Primitives.in_frame(eye, target, (1.0, 1.5, 0.8))   # beside the frame
+    assert not Primitives.in_frame(eye, target, (1.0, 0.0, 3.0))   # above it
+    # looking straight down (the hand camera), upright along the heading
+    down, up = (1.0, 1.0, 0.7), (1.0, 0.0, 0.0)
+    assert Primitives.in_frame((1.0, 1.0, 1.5), down, (1.2, 1.1, 0.7), up)
+    assert not Primitives.in_frame((1.0, 1.0, 1.5), down, (2.5, 1.0, 0.7), up)
+
+
+def test_a_container_that_does_not_open_is_not_counted_as_searched(homes):
+    kb = open_kb([str(homes["small"])])
+    world, _ = load_world(kb)
+    robot = place_robot(world)
+    try:
+        faults = Faults(stuck=["Drawer50"])
+        report = Executor(world, robot, RunOptions(), faults).run("find tennis ball")
+        assert report.status == "failed" and not report.verified
+        drawer = [e for e in report.searched if local_name(e["place"]) == "Drawer50"]
+        assert drawer and drawer[0]["skipped"] == "not opened"
+        assert not drawer[0]["looked"] and not drawer[0]["seen"]
+        assert "searched 3 places" in report.reason, report.reason
+        assert "1 not looked at (open Drawer50: not opened)" in report.reason, report.reason
+        # nothing recorded as not seen in a drawer the camera never looked into
+        assert not not_seen(kb, KNOWROB.DinnerFork54)
     finally:
         robot.close()
         world.close()
