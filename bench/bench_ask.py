@@ -38,7 +38,8 @@ from homekb.kb.namespaces import local_name, short  # noqa: E402
 CORPUS = ROOT / "tests" / "language" / "ask_corpus.yaml"
 PASSES = 3
 
-#: Paraphrases not in the corpus: (text, map, intent, goal or None, bad input).
+#: Paraphrases not in the corpus: (text, map, intent, goal, bad input); a goal of None
+#: means the request must give no goal (a count, a question, a negation).
 HELD_OUT = [
     ("grab me the cheese please", "demo", "bring", "bring Cheese25", False),
     ("I would like the yogurt", "demo", "bring", "bring Yogurt27", False),
@@ -55,7 +56,15 @@ HELD_OUT = [
      "(in DinnerFork83 Drawer50)", False),
     ("put away the milk", "demo", "put-away", "(in CowsMilk-Product101 Refrigerator20)",
      False),
-    ("could you tidy up the kitchen for me", "demo", "tidy", None, False),
+    # the goal of "tidy up the kitchen" in the corpus: the kitchen's misplaced objects
+    ("could you tidy up the kitchen for me", "demo", "tidy",
+     "(and (in CowsMilk-Product101 Refrigerator20) (or (in Cup81 Cupboard90) (in Cup81 "
+     "Dishwasher30) (in Cup81 Cupboard40) (in Cup81 Drawer13) (in Cup81 Drawer50) (in Cup81 "
+     "Drawer57) (in Cup81 Drawer61)) (or (in DinnerFork83 Drawer50) (in DinnerFork83 "
+     "Drawer57) (in DinnerFork83 Drawer61) (in DinnerFork83 Drawer13)) (or (in "
+     "DinnerPlate102 Cupboard40) (in DinnerPlate102 Drawer50) (in DinnerPlate102 Drawer57) "
+     "(in DinnerPlate102 Drawer61) (in DinnerPlate102 Dishwasher30) (in DinnerPlate102 "
+     "Cupboard90) (in DinnerPlate102 Drawer13)))", False),
     ("straighten up", "demo", "tidy", "tidy", False),
     ("throw the bottles away", "recycling", "dispose",
      "(and (in Bottle1 BottleBin1) (in Bottle2 BottleBin1))", False),
@@ -172,7 +181,8 @@ def main() -> int:
                              else f"{data['intent']} {data['goal']}"))
                 continue
             got_intent = data is not None and data["intent"] == intent
-            got_goal = data is not None and (goal is None or data["goal"] == goal)
+            # an expected goal of None is checked too: the request must give no goal
+            got_goal = data is not None and data["goal"] == goal
             held.append((text, got_intent, got_intent and got_goal,
                          "refused" if data is None else f"{data['intent']} {data['goal']}"))
 

@@ -617,6 +617,8 @@ class Goals:
         step.objects = []
         target = step.target
         assert target is not None
+        if self._no_place(step, target):
+            return
         if not target.candidates:
             step.status = UNKNOWN
             step.answer = f"I don't know a '{target.phrase}' here."
@@ -642,6 +644,17 @@ class Goals:
                            f"{join_words([local_name(str(o)) for o in inside])}.")
         else:
             step.answer = f"There is nothing {relation} {self.words.name(place)}."
+
+    def _no_place(self, step: Step, target: Grounded) -> bool:
+        """A thing asked about as a place ("what is in the milk", "... what is in it"
+        after the milk): impossible, as putting something into it is."""
+        if target.candidates or not target.misfits:
+            return False
+        target.individuals = target.misfits[:1]
+        step.status = IMPOSSIBLE
+        step.answer = (f"{capital(self.words.name(target.misfits[0]))} is no place things "
+                       "are kept in or on: I know what is in or on furniture.")
+        return True
 
     def _exists(self, clause: Clause, step: Step) -> None:
         found = []
@@ -676,6 +689,8 @@ class Goals:
             step.answer = f"No, I don't see any {said} in the map."
             return
         if self._missing(step, clause.objects):
+            return
+        if self._no_place(step, target):
             return
         if not target.candidates:
             step.status = UNKNOWN

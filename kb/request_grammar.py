@@ -147,7 +147,7 @@ LEXICON: dict[str, tuple[str, ...]] = {
               "a couple of"),
     "DET": ("the", "my", "your", "our", "his", "her", "their", "its", "this", "that",
             "these", "those"),
-    "PRONOUN": ("it", "them"),
+    "PRONOUN": ("it", "them", "they"),
     "OF": ("of",),
     # what a need asks for, said as a noun ("give me something to drink"): one open word
     "WORD": ("something to drink", "something to eat", "anything to drink",

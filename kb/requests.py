@@ -268,10 +268,19 @@ class Interpreter(Goals):
             if context:
                 inherited = context[0]
                 named = join_words([local_name(str(i)) for i in inherited.individuals])
-                grounded = Grounded(phrase.said(), inherited.cls, list(inherited.individuals),
+                meant = list(inherited.individuals or inherited.candidates)
+                # "it" plays the part the new clause gives it, as a named phrase does:
+                # the fridge found before cannot be brought, a cup is no place to put into
+                fits = [i for i in meant if self._fits_role(i, role)]
+                grounded = Grounded(phrase.said(), inherited.cls, [],
                                     inherited.confidence, f"'{phrase.said()}' is "
                                     f"{named or inherited.phrase}, named before")
-                grounded.candidates = list(inherited.individuals or inherited.candidates)
+                grounded.candidates = fits
+                grounded.individuals = [i for i in inherited.individuals if i in fits]
+                if not fits and role in ("object", "target"):
+                    grounded.misfits = meant
+                elif meant and not fits:
+                    grounded.reason += f", and it cannot be {_ROLE_WORDS.get(role, role)}"
                 return grounded
             return Grounded(phrase.said(), reason=f"nothing was named before that "
                                                   f"'{phrase.said()}' could be")
@@ -445,13 +454,16 @@ class Interpreter(Goals):
         extra = "" if self.start is None else ", the nearest to me"
         if prefer is not None and prefer(candidates[0]):
             extra = f", the nearest {why}" if self.start is not None else f", {why}"
-        step.notes.append(f"there are {len(candidates)} {plural(head_noun(phrase.text))}: "
+        nouns = "things it could be" if phrase.pronoun else plural(head_noun(phrase.text))
+        step.notes.append(f"there are {len(candidates)} {nouns}: "
                           f"{join_words(names)}; I took {local_name(str(candidates[0]))}"
                           f"{extra}")
         if "colour is not known" in grounded.reason:
             step.notes.append("the map records no colour for them")
 
     def _plural(self, phrase: Phrase) -> bool:
+        if phrase.pronoun:
+            return phrase.pronoun in PLURAL_PRONOUNS
         words = without_quantity(phrase.text).split()
         content = [w for w in words if w not in ("the", "my", "your", "our", "his", "her",
                                                  "their", "its", "these", "those")]
@@ -492,9 +504,21 @@ class Interpreter(Goals):
         excluded = self._excluded(step)
         for g in step.excepted:
             g.individuals = list(g.candidates)
+        emptied = []
         for g in step.objects:
+            had = bool(g.candidates)
             g.candidates = [c for c in g.candidates if c not in excluded]
+            if had and not g.candidates:
+                emptied.append(g)
         step.score = sum(_score(g) for g in step.objects + step.excepted)
+        if emptied and len(emptied) == len(step.objects):
+            # "bring me the cup except the cup": nothing named is left, nothing to search
+            step.status = NOT_UNDERSTOOD
+            step.score -= 3.0
+            said = join_words([g.phrase for g in emptied])
+            step.answer = (f"You excepted all of {said}: nothing is left, there is "
+                           "nothing to do.")
+            return step
         if clause.target is not None:
             step.target = self._ground(clause.target, "target", context, head)
             step.relation = clause.relation
@@ -578,6 +602,11 @@ class Interpreter(Goals):
                 step.answer = f"I don't see any {noun} here{nearest}."
             return True
         return False
+
+
+#: Pronouns that stand for all of what was named before ("count the cups and bring them").
+PLURAL_PRONOUNS = ("them", "they", "those", "these")
+_ROLE_WORDS = {"area": "a room or a piece of furniture to tidy"}
 
 
 def _score(g: Grounded) -> float:

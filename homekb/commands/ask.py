@@ -8,9 +8,11 @@ search plan from :mod:`homekb.planning.search` (the staged strategy). ``--run`` 
 the goal out through ``homekb run``'s own code; ``--batch FILE.jsonl`` answers one
 ``{"text": ..., "map": ...}`` per line in one process, with a KB per map.
 
-Exit status: 0 when the request is understood (and, with ``--run``, reached), 1 when
-it is impossible (nothing fits, no bin) or the run failed, 2 on bad input: nothing
-understood, or nothing the home has (one line on stderr).
+Exit status: 0 when the request is understood (and, with ``--run``, reached; an
+understood request without a goal, "count the cups", has nothing to carry out: its
+answer, a note on stderr, exit 0), 1 when it is impossible (nothing fits, no bin) or
+the run failed, 2 on bad input: nothing understood, or nothing the home has (one line
+on stderr).
 """
 
 from __future__ import annotations
@@ -218,10 +220,13 @@ def run(args: argparse.Namespace) -> int:
         emit(args, data, lambda: _text(data))
         return 1 if data["status"] == IMPOSSIBLE else 0
     if not data["goal"]:
+        # "count the cups" --run: answered, nothing for the robot to do; not an error
         emit(args, data, lambda: _text(data))
         if data["status"] == IMPOSSIBLE:
             return 1
-        raise InputError("nothing to run: the request has no goal for the robot")
+        print("homekb ask: note: nothing to carry out: the request has no goal for the "
+              "robot", file=sys.stderr)
+        return 0
     return _run_goal(args, data)
 
 

@@ -826,6 +826,59 @@ requests:
   - text: put the milk in the fridge and the cheese and the butter
     intent: put
     steps: [put, put, put]
+  # ------------------------------------------- pronouns play the part their clause gives
+  # "it" / "them" are checked as a named phrase is (review: they skipped the role check)
+  - text: find the fridge and then bring it
+    intent: find
+    status: impossible
+    steps: [find, bring]
+    goal: null
+    answer: ["I can't move the fridge (Refrigerator20): it is furniture"]
+  - text: where is the kitchen and then bring it
+    intent: find
+    status: impossible
+    steps: [find, bring]
+    goal: null
+    answer: ["I can't move the kitchen (Kitchen1)"]
+  - text: bring me the cup and then put it in it
+    intent: bring
+    status: impossible
+    steps: [bring, put]
+    goal: null
+    answer: [Cup114 is no place to put things]
+  - text: bring me the milk and then what is in it
+    intent: bring
+    status: impossible
+    steps: [bring, query]
+    goal: null
+    answer: [The milk (CowsMilk-Product101) is no place things are kept in or on]
+  - text: what is in the milk
+    intent: query
+    status: impossible
+    goal: null
+    answer: [no place things are kept in or on]
+  # "them" is plural: all of what was named, not one of several
+  - text: count the cups and then bring them
+    intent: count
+    status: ok
+    steps: [count, bring]
+    goal: >-
+      (then (bring Cup114) (bring Cup46) (bring Cup81) (bring Cup95) (bring Cup34)
+      (bring Cup94) (bring Cup67))
+  - text: find the cups and then where are they
+    intent: find
+    status: ok
+    steps: [find, find]
+    search: true
+  - text: count the cups and then bring it
+    intent: count
+    status: ambiguous
+    goal: bring Cup114
+    answer: [there are 7 things it could be]
+  # everything named excepted: nothing is left, no search for what was excepted
+  - text: bring me the cup except the cup
+    error: true
+    answer: [nothing is left]
   # ------------------------------------------------------------------ a real KnowRob map
   - text: put the buttermilk away
     map: ccrl2

@@ -225,3 +225,12 @@ def test_run_carries_a_put_goal_out(capsys):
     assert status == 0
     actions = [step["action"] for step in data["run"]["steps"]]
     assert "pick-up" in actions and "place-on" in actions
+
+
+def test_run_without_a_goal_answers_and_exits_0(capsys):
+    # "count the cups" --run: understood, nothing for the robot to carry out; not bad input
+    status = main(["ask", "count the cups", "--run"])
+    out = capsys.readouterr()
+    assert status == 0
+    assert "There are 7 cups" in out.out and "goal:" not in out.out
+    assert "nothing to carry out" in out.err
