@@ -165,6 +165,10 @@ class Analysis:
 
 
 # ------------------------------------------------------------------- words
+#: What :func:`words_of` splits words at (and drops).
+_NOT_WORD = re.compile(r"[^a-z0-9]+")
+
+
 def words_of(text: str) -> list[str]:
     """Lower-case word tokens of ``text`` (possessive 's dropped, _ and - split words)."""
     text = text.lower().replace("\u2019", "'")
@@ -711,13 +715,25 @@ def _individual_label_matches(kb: KnowledgeBase, lex: Lexicon, words: list[str]
             found[subject] = (1.0, f"its label is '{label}'")
         elif tokens and lex.lemma_key(tokens) == lemma_key:
             found[subject] = (INFLECTED, f"its label is '{label}'")
-    compact = "".join(words)
-    for subject in kb.map.subjects(RDF.type, None):
-        # names such as CowsMilk-Product101 split into words as the phrase did
-        if isinstance(subject, URIRef) and \
-                "".join(words_of(local_name(str(subject)))) == compact:
-            found[subject] = (1.0, f"its name is {local_name(str(subject))}")
+    for subject in _name_index(kb).get("".join(words), ()):
+        found[subject] = (1.0, f"its name is {local_name(str(subject))}")
     return found
+
+
+def _name_index(kb: KnowledgeBase) -> dict[str, list[URIRef]]:
+    """The map's individuals by their KB name without the characters :func:`words_of`
+    drops (CowsMilk-Product101 under "cowsmilkproduct101"), kept until the map changes."""
+    stamp = (kb.changes.generation, len(kb.changes), len(kb.map))
+    cached = getattr(kb, "_homekb_name_index", None)
+    if cached is not None and cached[0] == stamp:
+        return cached[1]
+    index: dict[str, list[URIRef]] = {}
+    for subject in set(kb.map.subjects(RDF.type, None)):
+        if isinstance(subject, URIRef):
+            key = _NOT_WORD.sub("", local_name(str(subject)).lower())
+            index.setdefault(key, []).append(subject)
+    kb._homekb_name_index = (stamp, index)  # type: ignore[attr-defined]
+    return index
 
 
 def _types(kb: KnowledgeBase, iri: URIRef) -> list[URIRef]:
