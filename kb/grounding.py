@@ -229,6 +229,7 @@ class Lexicon:
         self._anchors: dict[int, list[tuple[URIRef, float, str, str]]] | None = None
         self._descendants: dict[tuple[URIRef, ...], frozenset[URIRef]] = {}
         self._ancestors: dict[URIRef, frozenset[URIRef]] = {}
+        self._ancestor_distances: dict[URIRef, dict[URIRef, int]] = {}
 
     @staticmethod
     def _add(index: dict, key: str, entry: tuple) -> None:
@@ -360,6 +361,25 @@ class Lexicon:
                         frontier.append(parent)
             cached = frozenset(found)
             self._ancestors[cls] = cached
+        return cached
+
+    def ancestor_distances(self, cls: URIRef) -> dict[URIRef, int]:
+        """The class and its superclasses, each with its fewest subclass steps up from
+        ``cls`` (0 for itself). The dict is shared: do not change it."""
+        cached = self._ancestor_distances.get(cls)
+        if cached is None:
+            cached = {cls: 0}
+            frontier, depth = [cls], 0
+            while frontier:
+                depth += 1
+                following = []
+                for current in frontier:
+                    for parent in self.parents.get(current, ()):
+                        if parent not in cached:
+                            cached[parent] = depth
+                            following.append(parent)
+                frontier = following
+            self._ancestor_distances[cls] = cached
         return cached
 
     def name(self, cls: URIRef) -> str:

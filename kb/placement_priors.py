@@ -147,20 +147,7 @@ def room_purposes(kb: KnowledgeBase, cls: URIRef) -> list[str]:
 
 # ------------------------------------------------------------ representation
 def _ancestor_distances(kb: KnowledgeBase, cls: URIRef) -> dict[URIRef, int]:
-    lex = lexicon(kb)
-    distances = {cls: 0}
-    frontier = [cls]
-    depth = 0
-    while frontier:
-        depth += 1
-        following = []
-        for current in frontier:
-            for parent in lex.parents.get(current, ()):
-                if parent not in distances:
-                    distances[parent] = depth
-                    following.append(parent)
-        frontier = following
-    return distances
+    return lexicon(kb).ancestor_distances(cls)
 
 
 def represent(kb: KnowledgeBase, name: str) -> dict[str, float]:
@@ -395,11 +382,18 @@ class PlacementModel:
                     break
         return found
 
+    def _storage_places(self, kb: KnowledgeBase, cls: URIRef) -> list[tuple[URIRef, URIRef]]:
+        """The ontology's storage places for ``cls`` with their reasons, once per class."""
+        from homekb.kb.storage import storage_classes_for
+
+        places = self._storage_cache.get(cls)
+        if places is None:
+            places = self._storage_cache[cls] = storage_classes_for(kb, cls)
+        return places
+
     def axiom_places(self, kb: KnowledgeBase, objects: list[Grounding]
                      ) -> list[tuple[URIRef, URIRef]]:
         """The storage place classes the ontology gives the object's best readings."""
-        from homekb.kb.storage import storage_classes_for
-
         if not objects:
             return []
         top = objects[0].confidence
@@ -407,10 +401,7 @@ class PlacementModel:
         for obj in objects:
             if obj.confidence < 0.5 * top:
                 continue
-            places = self._storage_cache.get(obj.cls)
-            if places is None:
-                places = storage_classes_for(kb, obj.cls)
-                self._storage_cache[obj.cls] = places
+            places = self._storage_places(kb, obj.cls)
             found.extend(p for p in places if p not in found)
         return found
 
@@ -418,8 +409,6 @@ class PlacementModel:
                 receptacle_classes: list[Grounding]) -> tuple[float, str | None]:
         """Whether a class of the receptacle is a storage place for a class of the
         object: (strength, explanation)."""
-        from homekb.kb.storage import storage_classes_for
-
         if not objects or not receptacle_classes:
             return 0.0, None
         lex = lexicon(kb)
@@ -428,11 +417,7 @@ class PlacementModel:
         for obj in objects:
             if obj.confidence < 0.5 * top:
                 continue
-            places = self._storage_cache.get(obj.cls)
-            if places is None:
-                places = storage_classes_for(kb, obj.cls)
-                self._storage_cache[obj.cls] = places
-            for place, reason in places:
+            for place, reason in self._storage_places(kb, obj.cls):
                 for rec in receptacle_classes:
                     if place in lex.ancestors(rec.cls):
                         strength = obj.confidence * rec.confidence

@@ -119,18 +119,7 @@ def _categories(kb: KnowledgeBase, cls: URIRef) -> list[tuple[URIRef, int]]:
     most specific first."""
     lex = lexicon(kb)
     allowed = lex.descendants([HOMEKB.EverydayObject])
-    distances = {cls: 0}
-    frontier = [cls]
-    depth = 0
-    while frontier:
-        depth += 1
-        following = []
-        for current in frontier:
-            for parent in lex.parents.get(current, ()):
-                if parent not in distances:
-                    distances[parent] = depth
-                    following.append(parent)
-        frontier = following
+    distances = lex.ancestor_distances(cls)
     found = [(c, d) for c, d in distances.items() if c in allowed and c != HOMEKB.EverydayObject]
     found.sort(key=lambda cd: (cd[1], len(lex.descendants([cd[0]])), str(cd[0])))
     return found

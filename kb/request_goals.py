@@ -74,9 +74,7 @@ class Goals:
 
     # ------------------------------------------------------------------ intents
     def _bring(self, clause: Clause, step: Step) -> None:
-        for phrase, g in zip(clause.objects, step.objects, strict=False):
-            self._select(phrase, g, step)
-        if self._missing(step, clause.objects, search=True):
+        if self._select_objects(clause, step, search=True):
             return
         names = list(dict.fromkeys(n for g in step.objects for n in self._goal_names(g)))
         if clause.form == "pick":
@@ -109,9 +107,7 @@ class Goals:
         return [short(str(g.cls))] if g.cls is not None else []
 
     def _find(self, clause: Clause, step: Step) -> None:
-        for phrase, g in zip(clause.objects, step.objects, strict=False):
-            self._select(phrase, g, step)
-        if self._missing(step, clause.objects, search=True):
+        if self._select_objects(clause, step, search=True):
             return
         # furniture does not move: the map says where it is; things are searched for
         fixed = [i for g in step.objects for i in g.individuals if i not in self._movable]
@@ -147,9 +143,7 @@ class Goals:
         return f"a room of this home, around ({float(pose[0, 3]):.1f}, {float(pose[1, 3]):.1f})"
 
     def _put(self, clause: Clause, step: Step) -> None:
-        for phrase, g in zip(clause.objects, step.objects, strict=False):
-            self._select(phrase, g, step)
-        if self._missing(step, clause.objects):
+        if self._select_objects(clause, step):
             return
         objects = _chosen(step)
         if self._unplaceable(clause, step, "put", "in or on"):
@@ -474,9 +468,7 @@ class Goals:
                        if isinstance(s, URIRef)}, key=str)
 
     def _dispose(self, clause: Clause, step: Step) -> None:
-        for phrase, g in zip(clause.objects, step.objects, strict=False):
-            self._select(phrase, g, step)
-        if self._missing(step, clause.objects):
+        if self._select_objects(clause, step):
             return
         objects = _chosen(step)
         if clause.target is not None:
@@ -588,9 +580,7 @@ class Goals:
         step.answer = capital("; ".join(lines)) + "."
 
     def _weigh(self, clause: Clause, step: Step) -> None:
-        for phrase, g in zip(clause.objects, step.objects, strict=False):
-            self._select(phrase, g, step)
-        if self._missing(step, clause.objects):
+        if self._select_objects(clause, step):
             return
         chosen = _chosen(step)
         obj = chosen[0]
@@ -619,10 +609,6 @@ class Goals:
         assert target is not None
         if self._no_place(step, target):
             return
-        if not target.candidates:
-            step.status = UNKNOWN
-            step.answer = f"I don't know a '{target.phrase}' here."
-            return
         place = self._nearest(target.candidates)[0]
         target.individuals = [place]
         if clause.relation not in ("in", "on", None):
@@ -646,10 +632,15 @@ class Goals:
             step.answer = f"There is nothing {relation} {self.words.name(place)}."
 
     def _no_place(self, step: Step, target: Grounded) -> bool:
-        """A thing asked about as a place ("what is in the milk", "... what is in it"
-        after the milk): impossible, as putting something into it is."""
-        if target.candidates or not target.misfits:
+        """Whether the step ends because the place asked about is none: a thing asked
+        about as a place ("what is in the milk", "... what is in it" after the milk) is
+        impossible, as putting something into it is; a place the map lacks is unknown."""
+        if target.candidates:
             return False
+        if not target.misfits:
+            step.status = UNKNOWN
+            step.answer = f"I don't know a '{target.phrase}' here."
+            return True
         target.individuals = target.misfits[:1]
         step.status = IMPOSSIBLE
         step.answer = (f"{capital(self.words.name(target.misfits[0]))} is no place things "
@@ -691,10 +682,6 @@ class Goals:
         if self._missing(step, clause.objects):
             return
         if self._no_place(step, target):
-            return
-        if not target.candidates:
-            step.status = UNKNOWN
-            step.answer = f"I don't know a '{target.phrase}' here."
             return
         relation = clause.relation if clause.relation in ("in", "on") else "in"
         objects = _chosen(step)

@@ -557,6 +557,13 @@ class Interpreter(Goals):
         clause.objects, step.objects = [chosen[0]], [chosen[1]]
         step.notes.append(f"you said {join_words(said, 'or')}: I took {chosen[1].phrase}")
 
+    def _select_objects(self, clause: Clause, step: Step, *, search: bool = False) -> bool:
+        """Select what each object phrase of the clause means; True when one meant
+        nothing and the step ends (see :meth:`_missing`)."""
+        for phrase, grounded in zip(clause.objects, step.objects, strict=False):
+            self._select(phrase, grounded, step)
+        return self._missing(step, clause.objects, search=search)
+
     def _missing(self, step: Step, phrases: Sequence[Phrase],
                  grounded_as: Sequence[Grounded] | None = None, *, search: bool = False
                  ) -> bool:
