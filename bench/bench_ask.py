@@ -10,7 +10,10 @@ bench/RESULTS.md.
   what start-up builds once per home stays: lexicon, WordNet anchors, storage places
   of each kind of object, the parser); object-search planning for the requests that
   need one, separately (it is planning, not language).
-* Start-up: loading the home and building what every request shares.
+* Start-up: loading the home and building what every request shares. As in
+  ``homekb ask --batch``, what start-up built is then frozen out of the garbage
+  collector's sight (``Session(freeze=True)``): a full collection over a loaded home
+  took about 70 ms in the middle of a request.
 
 Run: ``.venv/bin/python bench/bench_ask.py``.
 """
@@ -144,13 +147,14 @@ def main() -> int:
         files = _maps(Path(folder))
         corpus = [e for e in yaml.safe_load(CORPUS.read_text("utf-8"))["requests"]
                   if _map_list(files, e.get("map", "demo")) is not None]
-        session = Session(argparse.Namespace(start=None, seed=0, knowrob_owl=None))
+        session = Session(argparse.Namespace(start=None, seed=0, knowrob_owl=None), freeze=True)
         startup = {}
         for name in files:
             began = time.perf_counter()
             session.home(_map_list(files, name))
             startup[name] = time.perf_counter() - began
         parse_ground, whole, searches = [], [], []
+        slowest: dict[str, float] = {}
         results = []
         for entry in corpus:
             maps = _map_list(files, entry.get("map", "demo"))
@@ -160,6 +164,8 @@ def main() -> int:
                 timing = interpreter.interpret(entry["text"]).timing
                 parse_ground.append(timing["parse_ms"] + timing["ground_ms"])
                 whole.append(timing["total_ms"])
+                slowest[entry["text"]] = max(slowest.get(entry["text"], 0.0),
+                                             timing["total_ms"])
             interpreter.forget_phrases()
             began = time.perf_counter()
             try:
@@ -218,11 +224,16 @@ def main() -> int:
              f"{pg[2]:.1f} ms |",
              f"| whole interpretation (goal or answer included) | {tot[0]:.1f} ms | "
              f"{tot[1]:.1f} ms | {tot[2]:.1f} ms |"]
+    top = sorted(slowest.items(), key=lambda item: -item[1])[:3]
+    after_table = ["", "Slowest whole interpretations (beyond parsing and grounding they "
+                   "build the goal: a tidy goal judges every object of the room): "
+                   + "; ".join(f'"{text}" {ms:.1f} ms' for text, ms in top) + "."]
     if searches:
         sm = _quantiles(searches)
         lines.append(f"| search plan (planning.search, {len(searches)} requests; the first of "
                      "a home builds its search space) | "
                      f"{sm[0]:.0f} ms | {sm[1]:.0f} ms | {sm[2]:.0f} ms |")
+    lines += after_table
     lines += ["", "Start-up (load the home, lexicon, WordNet anchors, storage places of "
               "each kind of object, parser): " + ", ".join(
                   f"{name} {seconds:.2f} s" for name, seconds in startup.items())

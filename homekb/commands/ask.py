@@ -19,6 +19,7 @@ from __future__ import annotations
 
 import argparse
 import contextlib
+import gc
 import io
 import json
 import sys
@@ -76,12 +77,29 @@ def register(commands: Any) -> None:
     parser.set_defaults(handler=run)
 
 
-class Session:
-    """KBs, interpreters and search spaces per set of maps, built once (for --batch)."""
+def _freeze_start_up() -> None:
+    """Move what start-up built (KB, lexicon, parser, search space) out of the garbage
+    collector's sight. It lives as long as the process, yet every full collection walked
+    it: with a home loaded, one took about 70 ms in the middle of a request (the
+    slowest requests of bench/bench_ask.py were exactly those). Garbage is collected
+    first so that none of it is kept."""
+    gc.collect()
+    gc.freeze()
 
-    def __init__(self, args: argparse.Namespace, choose: Any = None) -> None:
+
+class Session:
+    """KBs, interpreters and search spaces per set of maps, built once (for --batch).
+
+    With ``freeze`` (``--batch``, the benchmark) what each home's start-up built is
+    frozen out of the garbage collector's sight (:func:`_freeze_start_up`); a
+    process that builds and drops many homes (the test suite) must not freeze them,
+    since frozen objects are never freed."""
+
+    def __init__(self, args: argparse.Namespace, choose: Any = None,
+                 freeze: bool = False) -> None:
         self.args = args
         self.choose = choose
+        self.freeze = freeze
         self._homes: dict[tuple[str, ...], tuple[Any, Any]] = {}
         self._searchers: dict[tuple[str, ...], Any] = {}
 
@@ -101,6 +119,8 @@ class Session:
             interpreter = Interpreter(kb, start, seed=self.args.seed, choose=self.choose)
             interpreter.warm()
             self._homes[key] = (kb, interpreter)
+            if self.freeze:
+                _freeze_start_up()
         return self._homes[key]
 
     def searcher(self, maps: list[str] | None) -> Any:
@@ -113,6 +133,8 @@ class Session:
             kb, _ = self.home(maps)
             space = SearchSpace(kb)
             self._searchers[key] = (space, PriorModel(kb))
+            if self.freeze:
+                _freeze_start_up()
         return self._searchers[key]
 
     def answer(self, text: Any, maps: list[str] | None = None) -> dict[str, Any]:
@@ -203,7 +225,8 @@ def run(args: argparse.Namespace) -> int:
         raise InputError('give a request: homekb ask "bring me the milk", or --batch FILE')
     if args.batch is not None and (args.run or args.interactive):
         raise InputError("--batch answers requests; it does not take --run or --interactive")
-    session = Session(args, _chooser if args.interactive else None)
+    session = Session(args, _chooser if args.interactive else None,
+                      freeze=args.batch is not None)
     if args.batch is not None:
         def handle(request: dict[str, Any]) -> dict[str, Any]:
             maps = request.get("map")

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import gc
 import json
 from pathlib import Path
 
@@ -207,7 +208,13 @@ def test_batch_answers_each_line_with_a_kb_per_map(tmp_path, capsys, home_files)
              {"text": "bring me the dog"}, {"text": 3},
              {"text": "count the cans", "map": [home_files["recycling"]]}]
     batch.write_text("\n".join(json.dumps(x) for x in lines) + "\nnot json\n")
-    assert main(["ask", "--batch", str(batch)]) == 2
+    frozen = gc.get_freeze_count()
+    try:
+        assert main(["ask", "--batch", str(batch)]) == 2
+        # a batch process keeps its homes: they are frozen out of the collector's sight
+        assert gc.get_freeze_count() > frozen
+    finally:
+        gc.unfreeze()  # the test process builds and drops many homes
     answers = [json.loads(line) for line in capsys.readouterr().out.splitlines()]
     assert [a["line"] for a in answers] == [1, 2, 3, 4, 5, 6]
     assert answers[0]["query"] == {"count": 7}
@@ -215,6 +222,12 @@ def test_batch_answers_each_line_with_a_kb_per_map(tmp_path, capsys, home_files)
     assert "I don't see any dogs here" in answers[2]["error"]
     assert "text" in answers[3]["error"] and "not JSON" in answers[5]["error"]
     assert answers[4]["query"] == {"count": 2}
+
+
+def test_a_session_freezes_its_homes_only_when_asked():
+    frozen = gc.get_freeze_count()
+    Session(argparse.Namespace(start=None, seed=0, knowrob_owl=None)).home(None)
+    assert gc.get_freeze_count() == frozen
 
 
 def test_run_carries_a_put_goal_out(capsys):
