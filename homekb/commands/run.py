@@ -45,6 +45,22 @@ class RunSetupError(HomekbError):
     """The world or robot could not be set up (printed as one line, exit status 2)."""
 
 
+
+def search_line(search: dict) -> str:
+    """One search of a run in a line: the places looked at out of those planned, and
+    apart the places the robot could not look into (a container that did not open)."""
+    from homekb.kb.namespaces import local_name  # rdflib only once a command runs
+
+    entries = search["searched"]
+    places = ", ".join(f"{e['action']} {local_name(e['place'])}" + (
+        f" (not looked at: {e['skipped']})" if "skipped" in e else
+        " (found)" if e["found"] else "") for e in entries)
+    looked = sum("skipped" not in e for e in entries)
+    skipped = f" ({len(entries) - looked} not looked at)" if looked < len(entries) else ""
+    return (f"searched {looked} of {len(search['plan'])} planned places for "
+            f"{local_name(search['target'])}{skipped}: {places}")
+
+
 def register(commands: Any) -> None:
     """Add the ``run`` subcommand to the CLI's subparsers."""
     parser = commands.add_parser(
@@ -138,8 +154,6 @@ def run(args: argparse.Namespace) -> int:
         place_robot,
         world_maps,
     )
-    from homekb.kb.namespaces import local_name
-
     for flag in ("timeout",):
         if getattr(args, flag) <= 0:
             raise InputError(f"--{flag} must be positive")
@@ -188,11 +202,7 @@ def run(args: argparse.Namespace) -> int:
                  f"{report.sim_seconds:.1f} s simulated, {report.timing['total']:.1f} s wall"]
         if report.reason:
             lines.append(report.reason)
-        for search in report.searches:
-            places = ", ".join(f"{e['action']} {local_name(e['place'])}"
-                               + (" (found)" if e["found"] else "") for e in search["searched"])
-            lines.append(f"searched {len(search['searched'])} of {len(search['plan'])} "
-                         f"planned places for {local_name(search['target'])}: {places}")
+        lines += [search_line(search) for search in report.searches]
         lines.append("verified: the goal holds in the simulation" if report.verified else
                      "not verified" + (f": {', '.join(report.unmet)} does not hold"
                                        if report.unmet else ""))
