@@ -374,7 +374,7 @@ class Goals:
         if not places:
             step.status = UNKNOWN
             said = location[1].said() if location is not None else clause.objects[0].said()
-            step.answer = f"I don't know a '{said}' here."
+            step.answer = f"I don't know any {strip_det(said)} here."
             return
         place = places[0].iri
         assert location is not None
@@ -631,6 +631,43 @@ class Goals:
         else:
             step.answer = f"There is nothing {relation} {self.words.name(place)}."
 
+    def _is_empty(self, clause: Clause, step: Step) -> None:
+        """"Is the dishwasher empty?": whether anything is in or on the place, yes or no;
+        "are the drawers empty?" answers for each of them."""
+        step.objects = []
+        target = step.target
+        assert target is not None and clause.target is not None
+        if self._no_place(step, target):
+            return
+        places = sorted(target.candidates, key=str) if self._plural(clause.target) \
+            else self._nearest(target.candidates)[:1]
+        target.individuals = places
+        holding = {p: sorted({o for o in self._movable if self._at(o, "in", p) or (
+            self._at(o, "on", p) and not any(self.kb.derived.objects(o, IN)))}, key=str)
+            for p in places}  # what lies in another drawer is not "on" the one below
+        step.query = {"empty": not any(holding.values()), "places": [
+            {"place": str(p), "objects": [str(o) for o in holding[p]]} for p in places]}
+        if len(target.candidates) > 1 and len(places) == 1 and clause.target.definite:
+            step.status = AMBIGUOUS
+            step.notes.append(f"I looked at {local_name(str(places[0]))}, the nearest of "
+                              f"{join_words([local_name(str(c)) for c in target.candidates])}")
+        full = [p for p in places if holding[p]]
+        if not full:
+            step.answer = "Yes, there is nothing in or on " + join_words(
+                [self.words.name(p) for p in places]) + "."
+            return
+        said = "; ".join(
+            f"{self._where_word(p, holding[p])} {self.words.name(p)}: "
+            f"{join_words([local_name(str(o)) for o in holding[p]])}" for p in full)
+        empty = [p for p in places if not holding[p]]
+        rest = (f"; {join_words([local_name(str(p)) for p in empty])} "
+                f"{'is' if len(empty) == 1 else 'are'} empty") if empty else ""
+        step.answer = f"No: {said}{rest}."
+
+    def _where_word(self, place: URIRef, objects: list[URIRef]) -> str:
+        """"In" when something is inside the place, else "on"."""
+        return "in" if any(self._at(o, "in", place) for o in objects) else "on"
+
     def _no_place(self, step: Step, target: Grounded) -> bool:
         """Whether the step ends because the place asked about is none: a thing asked
         about as a place ("what is in the milk", "... what is in it" after the milk) is
@@ -639,7 +676,7 @@ class Goals:
             return False
         if not target.misfits:
             step.status = UNKNOWN
-            step.answer = f"I don't know a '{target.phrase}' here."
+            step.answer = f"I don't know any {strip_det(target.phrase)} here."
             return True
         target.individuals = target.misfits[:1]
         step.status = IMPOSSIBLE

@@ -235,7 +235,7 @@ class Phrase:
 class Clause:
     """One request: its intent, the objects, what is excepted, where to (relation and
     target), the area (a room to tidy), a location the objects must be at, and whether
-    it is negated. ``form`` says which query (contents, exists, check)."""
+    it is negated. ``form`` says which query (contents, exists, check, is_empty)."""
 
     intent: str
     objects: list[Phrase] = field(default_factory=list)
@@ -306,6 +306,8 @@ def lex(text: str) -> list[tuple[str, str]]:
             kind = "PRONOUN"  # "throw that away"
         elif kind == "EXCEPT" and phrase == "but" and after in VERBS:
             kind = "AND"
+        elif phrase == "empty" and after in (None, ",", "AND", "THEN") and out[0][0] == "BE":
+            kind = "EMPTY"  # "is the dishwasher empty": the adjective ends the question
         if kind == "POLITE":
             continue  # "bring me please the milk": polite words carry no meaning here
         if kind != ",":
@@ -505,7 +507,7 @@ def _except(tree: Tree | None) -> list[Phrase]:
 _INTENTS = {"bring": "bring", "pick": "bring", "find": "find", "put": "put",
             "put_away": "put-away", "clear": "put-away", "empty": "put-away", "tidy": "tidy",
             "dispose": "dispose", "count": "count", "weigh": "weigh", "contents": "query",
-            "exists": "query", "check": "query", "unwanted": "bring"}
+            "exists": "query", "check": "query", "is_empty": "query", "unwanted": "bring"}
 
 
 def _clause(tree: Tree) -> Clause:
@@ -540,7 +542,7 @@ def _clause(tree: Tree) -> Clause:
         clause.objects = [Phrase(text="everything", everything=True, quant="all",
                                  location=("on", _np(_child(tree, "np"))))]
         clause.form = "empty" if kind == "empty" else None
-    elif kind in ("contents", "check"):
+    elif kind in ("contents", "check", "is_empty"):
         clause.form = kind
         clause.target = _np(_child(tree, "np"))
     elif kind == "exists":

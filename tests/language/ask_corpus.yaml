@@ -470,6 +470,34 @@ requests:
   - text: what's on the kitchen table
     intent: query
     answer: [CowsMilk-Product101, DinnerPlate102]
+  - text: is the oven empty?
+    intent: query
+    goal: null
+    target: Oven70
+    query: {empty: true}
+    answer: ["Yes, there is nothing in or on the oven (Oven70)"]
+  - text: is the fridge empty
+    intent: query
+    target: Refrigerator20
+    query: {empty: false}
+    answer: ["No: in the fridge (Refrigerator20): Butter26, Cheese25 and Yogurt27"]
+  # what lies in the drawer above is not on the one below
+  - text: are the drawers empty?
+    intent: query
+    query: {empty: false}
+    answer: [Cup67, DinnerFork54, Saucer65, "Drawer57 is empty"]
+  - text: is the kitchen table empty
+    intent: query
+    answer: ["on the kitchen table (KitchenTable100): CowsMilk-Product101 and DinnerPlate102"]
+  - text: is the milk empty
+    intent: query
+    status: impossible
+    answer: [no place things are kept in or on]
+  - text: is the dishwasher empty and then bring me the milk
+    intent: query
+    steps: [query, bring]
+    goal: bring CowsMilk-Product101
+    answer: ["No: in the dishwasher (Dishwasher30): Cup34"]
   - text: is there milk in the fridge?
     intent: query
     query: {exists: false}
