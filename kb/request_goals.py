@@ -568,6 +568,8 @@ class Goals:
                     self._missing(step, [phrase], [g])
                     return
                 missing = g.misses.split(", but ")[-1] if "there is no" in g.misses else ""
+                if clause.form == "amount":  # "how much milk": no "milks"
+                    noun = without_quantity(phrase.said())
                 lines.append(f"I see no {strip_det(noun)}{where}"
                              + (f" ({missing})" if missing else ""))
             else:
@@ -578,6 +580,8 @@ class Goals:
                              + join_words([local_name(str(i)) for i in g.individuals]))
         step.query = {"count": total}
         step.answer = capital("; ".join(lines)) + "."
+        if clause.form == "amount" and total:
+            step.notes.append("the map says how many there are, not how much is in each")
 
     def _weigh(self, clause: Clause, step: Step) -> None:
         if self._select_objects(clause, step):

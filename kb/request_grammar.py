@@ -127,7 +127,8 @@ LEXICON: dict[str, tuple[str, ...]] = {
     "HAVE_Q": ("do we have", "do i have", "do you have", "have we got", "do we still have",
                "have you got"),
     "SEE": ("do you see", "can you see", "see"),
-    "ARE_LEFT": ("are left", "are there left", "remain", "are remaining"),
+    "ARE_LEFT": ("are left", "are there left", "remain", "are remaining", "is left",
+                 "is there left", "remains"),
     "WEIGH": ("weigh",),
     "HOW_HEAVY": ("how heavy",),
     "HOW_MUCH": ("how much",),
@@ -551,6 +552,8 @@ def _clause(tree: Tree) -> Clause:
         clause.form = "back"
     if kind == "pick":
         clause.form = "pick"
+    if kind == "count" and _token(tree, "HOW_MUCH") is not None:
+        clause.form = "amount"
     need = _token(tree, "NEED")
     if need is not None:
         clause.objects = [Phrase(text=NEEDS[need.split()[-1]], quant="any")]

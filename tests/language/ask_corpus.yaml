@@ -470,6 +470,20 @@ requests:
   - text: what's on the kitchen table
     intent: query
     answer: [CowsMilk-Product101, DinnerPlate102]
+  # "how much": the things are counted, and the answer says the map has no amounts
+  - text: how much milk is there?
+    intent: count
+    goal: null
+    query: {count: 1}
+    answer: [CowsMilk-Product101, not how much is in each]
+  - text: how much cheese is left
+    intent: count
+    query: {count: 1}
+    answer: [Cheese25]
+  - text: how much milk is in the fridge
+    intent: count
+    query: {count: 0}
+    answer: [I see no milk in the fridge]
   - text: is the oven empty?
     intent: query
     goal: null
