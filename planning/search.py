@@ -27,7 +27,13 @@ plan (:func:`plan_steps`). The strategies of MISSION.md:
   term dropped (single-object search from then on); with ``mode="region"`` it drives
   to observable regions instead of base places. ``Dist`` is the path length; for a
   closed container, which the papers' landmarks never are, the extra time of opening
-  it is added in metres at the robot's speed (:func:`effort`).
+  it is added in metres at the robot's speed (:func:`effort`);
+* :func:`rollout`: ``H`` improved by one-step lookahead on the expected search cost:
+  at each step the ``ROLLOUT_K`` best places by ``H`` are each costed as "go there,
+  then ``H``'s choices for ``ROLLOUT_HORIZON`` steps, then the order kept so far", by
+  the exact expected cost of a fixed order for independent targets
+  (:func:`fixed_order_cost`), against the kept order itself; re-planned after every
+  step. Under the model it never costs more than ``H``'s own order (see the function).
 
 Every strategy looks at the last-seen place first when the scene graph has one (the
 spatial stage is a property of the map, not of the ordering), skips closed
@@ -449,11 +455,296 @@ def room_first(prob: SearchProblem) -> Generator[Step, set[int], None]:
     yield from walker.sweep()
 
 
+# ------------------------------------------------------- expected-cost rollout
+#: Candidates (the best by ``H``) whose expected cost the rollout computes at each step.
+ROLLOUT_K = 5
+#: Steps of ``H`` a candidate's rollout follows before the kept order takes over. K and
+#: the horizon bound the planning time (a full plan on the benchmark's 101-landmark home
+#: in < 50 ms; ``horizon=None``, H to the end, takes 2-3 times as long). K was set before
+#: any result; horizons 1, 10 and None gave two-object distances within 10% of each other.
+ROLLOUT_HORIZON = 10
+
+
+def fixed_order_cost(seconds: Sequence[float], masses: np.ndarray,
+                     weights: Sequence[float] | None = None) -> float:
+    """Expected cost of following a fixed order of places, targets independent.
+
+    ``seconds[k]``: the cost of step ``k`` (driving there and acting); ``masses[t, k]``:
+    the probability that target ``t`` is at step ``k``'s place (its belief over the
+    order's places; a row may sum to less than 1 when it may be elsewhere). With
+    ``F_t(k)`` the mass of target ``t`` over steps ``0..k``:
+
+    * equal (or no) weights: ``E[time until every target is found] = sum_k seconds[k] *
+      (1 - prod_t F_t(k-1))``, ``F_t(-1) = 0``;
+    * unequal priority weights: the weighted mean of the targets' expected times,
+      ``sum_t w_t sum_k seconds[k] (1 - F_t(k-1)) / sum_t w_t``.
+
+    O(targets x steps).
+    """
+    c = np.asarray(seconds, dtype=float)
+    m = np.atleast_2d(np.asarray(masses, dtype=float))
+    before = np.zeros_like(m)
+    if m.shape[1] > 1:
+        before[:, 1:] = np.cumsum(m, axis=1)[:, :-1]
+    w = None if weights is None else np.asarray(weights, dtype=float)
+    if w is None or w.max() - w.min() <= 1e-12 * w.max():
+        return float(np.sum(c * (1.0 - np.prod(before, axis=0))))
+    return float(np.sum(w[:, None] * c[None, :] * (1.0 - before)) / w.sum())
+
+
+class _Rollout:
+    """The arrays a rollout needs, from the problem's distance fields (cell-major)."""
+
+    def __init__(self, prob: SearchProblem) -> None:
+        space = prob.space
+        cost = space.cost
+        self.p = prob
+        self.speed = cost.speed
+        self.base = space._mode_fields(BASE)
+        self.region = space._mode_fields(REGION) if prob.mode == REGION else None
+        self.inspect = np.array([pl.action == INSPECT for pl in space.places], dtype=bool)
+        self.act = np.array([cost.action(pl.action) for pl in space.places])
+        self.extra = effort(prob, np.zeros(prob.n))
+        # with base places only, the robot stands at the same cell after acting at a
+        # place wherever it came from: place-to-place path lengths are one matrix
+        self.matrix = None
+        if self.region is None:
+            cells = np.array([space.cell_of(pl.base) for pl in space.places], dtype=np.int64)
+            self.matrix = self.base[0][cells]
+
+    def rows(self, cells: np.ndarray, idx: np.ndarray) -> np.ndarray:
+        """Path lengths from each cell to the places ``idx`` (as each is approached)."""
+        d = self.base[0][cells[:, None], idx[None, :]]
+        if self.region is not None:
+            d = np.where(self.inspect[idx][None, :], self.region[0][cells[:, None], idx[None, :]],
+                         d)
+        return d
+
+    def arrive(self, cells: np.ndarray, places: np.ndarray) -> np.ndarray:
+        """The cells reached acting at ``places[k]`` from ``cells[k]``."""
+        nxt = self.base[1][cells, places]
+        if self.region is not None:
+            nxt = np.where(self.inspect[places], self.region[1][cells, places], nxt)
+        return nxt
+
+    def seconds(self, cells: np.ndarray, idx: np.ndarray, orders: np.ndarray
+                ) -> np.ndarray:
+        """Seconds of each step of each row of ``orders`` (positions into ``idx``), row
+        ``k`` starting from ``cells[k]``."""
+        k, length = orders.shape
+        out = np.zeros((k, length))
+        if length == 0:
+            return out
+        ar = np.arange(k)
+        if self.matrix is not None:
+            d = np.empty((k, length))
+            d[:, 0] = self.rows(cells, idx)[ar, orders[:, 0]]
+            if length > 1:
+                d[:, 1:] = self.matrix[idx[orders[:, :-1]], idx[orders[:, 1:]]]
+        else:
+            d = np.empty((k, length))
+            for s in range(length):
+                places = idx[orders[:, s]]
+                d[:, s] = self.rows(cells, idx)[ar, orders[:, s]]
+                cells = self.arrive(cells, places)
+        return np.where(np.isfinite(d), d, 0.0) / self.speed + self.act[idx[orders]]
+
+    def beliefs(self, walker: _Walker, idx: np.ndarray) -> np.ndarray:
+        """(remaining targets, candidates): each remaining target's prior over the
+        candidate places it fits, renormalised (uniform there if its prior is zero)."""
+        out = []
+        for t in walker.remaining:
+            support = self.p.fit[t, idx]
+            b = np.where(support, self.p.priors[t, idx], 0.0)
+            total = b.sum()
+            if total <= 0 and support.any():
+                b, total = support.astype(float), float(support.sum())
+            out.append(b / total if total > 0 else b)
+        return np.array(out).reshape(len(out), len(idx))
+
+    def h_orders(self, walker: _Walker, idx: np.ndarray, firsts: np.ndarray,
+                 horizon: int | None = None, tail: np.ndarray | None = None,
+                 exact: bool = False) -> tuple[np.ndarray, np.ndarray]:
+        """For each first place (positions into ``idx``), the order that visits it and
+        then follows ``H``'s greedy choices if nothing more is found, for ``horizon``
+        steps in all, then the places left in the order ``tail`` (without a ``tail``:
+        ``H`` to the end); every candidate once. Returns (K, m) positions into ``idx``
+        and the (K, m) seconds of the steps. ``exact``: renormalise as
+        :meth:`_Walker.combined` does, so that ties between like places (drawers of
+        one chest) break as in :func:`multi_object` (slower); else by subtraction."""
+        prob = self.p
+        k, m = len(firsts), len(idx)
+        steps = m if tail is None or horizon is None else min(m, max(1, horizon))
+        rem = walker.remaining
+        w = prob.weights[rem]
+        # H's renormalisation over the places not yet looked at, computed as
+        # :meth:`_Walker.combined` computes it (ties between like places break alike)
+        unseen = [np.tile(np.where(walker._seen, 0.0, prob.priors[t]), (k, 1)) for t in rem]
+        masses = np.array([u.sum(axis=1) for u in unseen]).reshape(len(rem), k)   # (T, K)
+        p_idx = prob.priors[rem][:, idx]                                  # (T, m)
+        cells = np.full(k, walker.p.space.cell_of(walker.position), dtype=np.int64)
+        blocked = np.zeros((k, m))                                        # inf: visited
+        orders = np.zeros((k, m), dtype=np.int64)
+        seconds = np.zeros((k, m))
+        ar = np.arange(k)
+        extra = self.extra[idx][None, :]
+        act = self.act[idx]
+        sub = self.matrix[np.ix_(idx, idx)] if self.matrix is not None and steps > 1 else None
+        if sub is not None:
+            sub_e = np.maximum(sub + extra, 1e-6)
+        j = firsts
+        d = self.rows(cells, idx)
+        for step in range(steps):
+            if step > 0:
+                prev = j
+                if sub is None:
+                    d = self.rows(cells, idx)
+                    e = np.maximum(d + extra, 1e-6)
+                else:
+                    e = sub_e[prev]
+                if not exact and masses.min() > 0:
+                    comb = (w[None, :] / masses.T) @ p_idx                 # (K, m)
+                else:
+                    comb = np.zeros((k, m))
+                    for t in range(len(rem)):
+                        total = (unseen[t].sum(axis=1) if exact else masses[t])[:, None]
+                        comb += w[t] * np.divide(p_idx[t], total, out=np.zeros((k, m)),
+                                                 where=total > 0)
+                if comb.min() > 0:
+                    h = e / comb
+                    h += blocked
+                    j = np.argmin(h, axis=1)
+                else:
+                    h = np.divide(e, comb, out=np.full((k, m), np.inf), where=comb > 0)
+                    h += blocked
+                    j = np.argmin(h, axis=1)
+                    stuck = ~np.isfinite(h[ar, j])
+                    if stuck.any():  # no prior left on any place: the nearest next
+                        j = np.where(stuck, np.argmin(e + blocked, axis=1), j)
+                dj = d[ar, j] if sub is None else sub[prev, j]
+            else:
+                dj = d[ar, j]
+            seconds[:, step] = np.where(np.isfinite(dj), dj, 0.0) / self.speed + act[j]
+            orders[:, step] = j
+            if sub is None or step == 0:
+                cells = self.arrive(cells, idx[j])
+            blocked[ar, j] = np.inf
+            if exact:
+                for t in range(len(rem)):
+                    unseen[t][ar, idx[j]] = 0.0
+            else:
+                masses = masses - p_idx[:, j]
+        avail = ~np.isinf(blocked)
+        if steps < m:
+            left = avail[:, tail]
+            rest = np.broadcast_to(tail, (k, m))[left].reshape(k, m - steps)
+            orders[:, steps:] = rest
+            if self.matrix is not None:
+                prev = idx[orders[:, steps - 1:m - 1]]
+                d = self.matrix[prev, idx[rest]]
+                seconds[:, steps:] = (np.where(np.isfinite(d), d, 0.0) / self.speed
+                                      + self.act[idx[rest]])
+            else:
+                seconds[:, steps:] = self.seconds(cells, idx, rest)
+        return orders, seconds
+
+
+def _h_ranking(walker: _Walker, idx: np.ndarray) -> np.ndarray:
+    """The candidate places ``idx`` ranked by ``H`` (positions into ``idx``, best first),
+    as :func:`_greedy_tradeoff` ranks them."""
+    d = effort(walker.p, walker.distances())[idx]
+    combined = walker.combined()[idx]
+    positive = combined > 0
+    if positive.any():
+        h = np.where(positive, np.maximum(d, 1e-6) / np.where(positive, combined, 1.0), np.inf)
+    else:
+        h = d
+    return np.argsort(h, kind="stable")
+
+
+def _costs(orders: np.ndarray, seconds: np.ndarray, beliefs: np.ndarray,
+           weights: np.ndarray) -> np.ndarray:
+    """:func:`fixed_order_cost` of each row of ``orders`` (positions into the candidates)."""
+    masses = beliefs[:, orders]                                     # (T, K, m)
+    before = np.zeros_like(masses)
+    before[:, :, 1:] = np.cumsum(masses, axis=2)[:, :, :-1]
+    if weights.max() - weights.min() <= 1e-12 * weights.max():
+        return np.sum(seconds * (1.0 - np.prod(before, axis=0)), axis=1)
+    return np.einsum("t,km,tkm->k", weights, seconds, 1.0 - before) / weights.sum()
+
+
+def rollout(prob: SearchProblem, k: int = ROLLOUT_K, horizon: int | None = ROLLOUT_HORIZON
+            ) -> Generator[Step, set[int], None]:
+    """One-step lookahead on the expected search cost over a kept order built by ``H``.
+
+    The robot keeps an order of every candidate place: at the start, and whenever a
+    target is found, the order ``H`` (:func:`multi_object`) would follow if nothing more
+    were found (or the rest of the order kept so far, without places only a found
+    target fits, when that is cheaper). At each step, for each of the ``k`` best
+    candidates by ``H``, it costs the order "go there, follow ``H``'s choices for
+    ``horizon`` steps in all, then the kept order's remaining places" (``horizon=None``:
+    ``H`` to the end) exactly by :func:`fixed_order_cost` (seconds of the cost model;
+    beliefs: each remaining target's prior over the candidate places it fits,
+    renormalised over those not yet looked at), and the kept order itself; it goes to
+    the first place of the cheapest and keeps the rest. It re-plans after every step.
+    The kept order is always one of the options, so under the model the expected cost
+    never exceeds that of ``H``'s own order from the start (a fortified rollout; with
+    observable regions only nearly: dropping a place from an order there need not shorten
+    it). ``H`` itself re-plans after a find, which its order does not: against ``H`` there
+    is no such bound. Equal weights minimise the expected time until every target is
+    found; unequal priority weights the weighted mean of the targets' expected times
+    (what a priority asks for: the first target sooner), both exact in O(places).
+    """
+    walker = _Walker(prob)
+    yield from walker.memory_steps()
+    ctx = _Rollout(prob)
+    kept: list[int] = []
+    found = -1
+    while not walker.done:
+        mask = walker.candidates()
+        idx = np.flatnonzero(mask)
+        if not len(idx):
+            break
+        w = prob.weights[walker.remaining]
+        b = ctx.beliefs(walker, idx)
+        pos = np.full(prob.n, -1, dtype=np.int64)
+        pos[idx] = np.arange(len(idx))
+        kept = [i for i in kept if mask[i]]
+        cell = np.array([prob.space.cell_of(walker.position)], dtype=np.int64)
+        if len(walker.found) != found or len(kept) != len(idx):
+            # at the start or after a find: H's own order from here, unless the rest of
+            # the kept order is cheaper
+            first = _h_ranking(walker, idx)[:1]
+            order, secs = ctx.h_orders(walker, idx, first, exact=True)
+            h_cost = _costs(order, secs, b, w)[0]
+            if len(kept) == len(idx):
+                tail = pos[np.array(kept)][None, :]
+                if _costs(tail, ctx.seconds(cell, idx, tail), b, w)[0] > h_cost:
+                    kept = [int(idx[q]) for q in order[0]]
+            else:
+                kept = [int(idx[q]) for q in order[0]]
+            found = len(walker.found)
+        tail = pos[np.array(kept)]
+        kept_cost = _costs(tail[None, :], ctx.seconds(cell, idx, tail[None, :]), b, w)[0]
+        firsts = _h_ranking(walker, idx)[:max(1, k)]
+        orders, secs = ctx.h_orders(walker, idx, firsts, horizon, tail)
+        costs = _costs(orders, secs, b, w)
+        best = int(np.argmin(costs))
+        if kept_cost <= costs[best] + 1e-9:
+            note = f"rollout: kept order, expected {kept_cost:.0f} s"
+        else:
+            kept = [int(idx[q]) for q in orders[best]]
+            note = f"rollout: expected {costs[best]:.0f} s"
+        nxt, kept = kept[0], kept[1:]
+        yield from walker.step(nxt, SEMANTIC, note)
+    yield from walker.sweep()
+
 STRATEGIES: dict[str, Strategy] = {
     "staged": staged,
     "semantic-only": semantic_only,
     "room-first": room_first,
     "multi-object": multi_object,
+    "rollout": rollout,
 }
 
 
@@ -637,7 +928,8 @@ def ptpo_position(space: SearchSpace, landmark_weights: np.ndarray,
     return best
 
 
-__all__ = ["BATCH", "LAST_SEEN_WEIGHT", "Outcome", "STRATEGIES", "SearchProblem", "Step",
-           "Waypoint", "belief", "expected_cost", "fit_table", "last_seen_place",
-           "effort", "multi_object", "plan_steps", "problem", "ptpo_position", "room_first",
+__all__ = ["BATCH", "LAST_SEEN_WEIGHT", "Outcome", "ROLLOUT_HORIZON", "ROLLOUT_K",
+           "STRATEGIES", "SearchProblem", "Step", "Waypoint", "belief", "expected_cost",
+           "fit_table", "fixed_order_cost", "last_seen_place", "effort", "multi_object",
+           "plan_steps", "problem", "ptpo_position", "rollout", "room_first",
            "semantic_only", "simulate", "staged"]

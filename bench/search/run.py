@@ -15,7 +15,8 @@ What it does (the design is argued in the README's benchmark section):
    between: return to a dock (the same central point), or wait at the PTPO position
    (both readings of the formula), with base places and with observable regions;
 4. times search planning (:func:`homekb.planning.search.problem` plus the full plan
-   of the multi-object heuristic) per query on a home of at least 100 landmarks.
+   of the multi-object heuristic, and of its expected-cost rollout) per query on a home
+   of at least 100 landmarks.
 
 Everything is seeded: the same command gives the same tables (times of step 4 vary
 with the machine).
@@ -41,6 +42,7 @@ from trials import (  # noqa: E402
     CONDITIONS,
     Result,
     Trial,
+    expected_time,
     housekeep_weights,
     open_pair_trials,
     pair_trials,
@@ -61,6 +63,7 @@ SINGLE = {
     "semantic-only": (search.semantic_only, BASE),
     "room-first (section 3)": (search.room_first, BASE),
     "H heuristic (section 4)": (search.multi_object, BASE),
+    "H rollout (expected cost)": (search.rollout, BASE),
     "greedy on prior": (baselines.greedy_prior, BASE),
     "distance-only TSP": (baselines.distance_tsp, BASE),
     "nearest neighbour": (baselines.nearest_neighbour, BASE),
@@ -69,6 +72,8 @@ SINGLE = {
 PAIRS = {
     "H heuristic (ours)": (search.multi_object, BASE),
     "H heuristic + observable regions": (search.multi_object, REGION),
+    "H rollout (expected cost)": (search.rollout, BASE),
+    "H rollout + observable regions": (search.rollout, REGION),
     "greedy on prior": (baselines.greedy_prior, BASE),
     "distance-only TSP": (baselines.distance_tsp, BASE),
     "nearest neighbour": (baselines.nearest_neighbour, BASE),
@@ -76,6 +81,13 @@ PAIRS = {
     "staged (section 2)": (search.staged, BASE),
     "random": (None, BASE),
 }
+
+
+#: Whole-home pairs per home whose expected time under the robot's model is computed
+#: exactly (2n + 1 simulations each), for the strategies below.
+MODEL_PAIRS = 4
+MODELLED = {"H heuristic (ours)": search.multi_object,
+            "H rollout (expected cost)": search.rollout}
 
 
 class World:
@@ -189,20 +201,29 @@ def planning_time(seed: int = 1000) -> dict:
                 ["frisbee"]]
     for q in queries:  # first sight of each phrase: grounding, cached per KB afterwards
         world.model.target(q[0])
-    times = []
-    steps = []
-    for q in queries:
-        t0 = time.perf_counter()
-        prob = search.problem(world.space, world.model, q, start=world.start, memory=False)
-        plan = search.plan_steps(prob, search.multi_object)
-        times.append(time.perf_counter() - t0)
-        steps.append(len(plan))
-    times_ms = sorted(1000 * t for t in times)
-    return {"landmarks": len(world.space.places), "rooms": len(world.home.rooms),
-            "cells": world.space.grid.n, "build_s": build, "warm_s": warm,
-            "queries": len(queries), "median_ms": statistics.median(times_ms),
+    out = {"landmarks": len(world.space.places), "rooms": len(world.home.rooms),
+           "cells": world.space.grid.n, "build_s": build, "warm_s": warm,
+           "queries": len(queries), "strategies": {}}
+    for name, strategy in TIMED.items():
+        times = []
+        steps = []
+        for q in queries:
+            t0 = time.perf_counter()
+            prob = search.problem(world.space, world.model, q, start=world.start, memory=False)
+            plan = search.plan_steps(prob, strategy)
+            times.append(time.perf_counter() - t0)
+            steps.append(len(plan))
+        times_ms = sorted(1000 * t for t in times)
+        out["strategies"][name] = {
+            "median_ms": statistics.median(times_ms),
             "p95_ms": times_ms[int(0.95 * (len(times_ms) - 1))], "max_ms": times_ms[-1],
             "plan_steps": statistics.median(steps)}
+    return out
+
+
+TIMED = {"the H heuristic": search.multi_object,
+         f"the H rollout (K = {search.ROLLOUT_K}, horizon {search.ROLLOUT_HORIZON})":
+             search.rollout}
 
 
 # -------------------------------------------------------------------- output
@@ -267,6 +288,7 @@ def run_world(world: str, args: argparse.Namespace, counter: list[int], t_start:
     ptpo: dict[str, dict[str, list[dict]]] = {}
     stats = {"homes": 0, "landmarks": [], "containers": [], "rooms": [], "objects": 0,
              "dropped": 0, "lift": [], "fit": []}
+    model: list[dict[str, float]] = []
     for seed in range(args.homes):
         w = World(seed, world=world)
         rng = np.random.default_rng(10_000 + seed)
@@ -283,6 +305,10 @@ def run_world(world: str, args: argparse.Namespace, counter: list[int], t_start:
                              counter)
         chosen = pair_trials(w.home, w.objects, rng, args.pairs)
         pairs += run_trials(w, chosen, PAIRS, counter)
+        for trial in chosen[:MODEL_PAIRS]:
+            prob = w.problem(trial, BASE)
+            model.append({name: expected_time(prob, strategy)
+                          for name, strategy in MODELLED.items()})
         opened = open_pair_trials(w.home, chosen, rng, w.weigh())
         open_pairs += run_trials(w, opened, PAIRS, counter)
         for setting, sets in (("full", chosen), ("open", opened)):
@@ -295,7 +321,7 @@ def run_world(world: str, args: argparse.Namespace, counter: list[int], t_start:
         print(f"{world} home {seed}: {n} landmarks, {len(w.objects)} objects, "
               f"{time.perf_counter() - t_start:.0f} s", flush=True)
     return {"single": single, "pairs": pairs, "open_pairs": open_pairs, "ptpo": ptpo,
-            "stats": stats}
+            "stats": stats, "model": model}
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -353,11 +379,14 @@ def report(runs: dict, timing: dict, args: argparse.Namespace, seconds: float) -
     out.append(f"Home of {timing['landmarks']} landmarks in {timing['rooms']} rooms "
                f"({timing['cells']} grid cells): building the search space, distance fields and "
                f"priors once takes {timing['build_s']:.1f} s, the dictionary's priors for "
-               f"task-driven queries {timing['warm_s']:.2f} s. **Per query (problem + full plan "
-               f"of the H heuristic, {timing['plan_steps']:.0f} steps; {timing['queries']} "
-               f"queries of one or two objects, five of them phrases outside the dictionary): "
-               f"median {timing['median_ms']:.1f} ms, p95 {timing['p95_ms']:.1f} ms, max "
-               f"{timing['max_ms']:.1f} ms (target < 50 ms: {_ok(timing['p95_ms'] < 50)}).**")
+               f"task-driven queries {timing['warm_s']:.2f} s. Per query: the problem and the "
+               f"full plan; {timing['queries']} queries of one or two objects, five of them "
+               f"phrases outside the dictionary.")
+    out.append("")
+    for name, t in timing["strategies"].items():
+        out.append(f"- **{name[0].upper() + name[1:]} ({t['plan_steps']:.0f} steps): median "
+                   f"{t['median_ms']:.1f} ms, p95 {t['p95_ms']:.1f} ms, max {t['max_ms']:.1f} ms "
+                   f"(target < 50 ms: {_ok(t['p95_ms'] < 50)}).**")
     return "\n".join(out)
 
 
@@ -419,15 +448,31 @@ def world_report(world: str, run: dict) -> list[str]:
              {"two objects": rows}, ("time", "distance", "spl"))
         out.append(f"![two-object search](search/figures/{world}-{key}.png)")
         out.append("")
-        h = rows["H heuristic (ours)"]
         tsp, greedy = rows["distance-only TSP"], rows["greedy on prior"]
-        r_tsp, r_greedy = h["distance"] / tsp["distance"], h["distance"] / greedy["distance"]
-        out.append(f"**Multi-object ({'whole homes' if key == 'pairs' else 'open landmarks'}): "
-                   f"distance {r_tsp:.2f}x the distance-only TSP (target <= 0.81: "
-                   f"{_ok(r_tsp <= 0.81)}), {r_greedy:.2f}x greedy on prior (target <= 0.76: "
-                   f"{_ok(r_greedy <= 0.76)}), SPL {h['spl']:.3f} (target >= 0.57: "
-                   f"{_ok(h['spl'] >= 0.57)}); landmarks {h['landmarks']:.2f}, CP "
-                   f"{h['cp']:.3f}.**")
+        where = "whole homes" if key == "pairs" else "open landmarks"
+        for name in ("H heuristic (ours)", "H heuristic + observable regions",
+                     "H rollout (expected cost)", "H rollout + observable regions"):
+            h = rows[name]
+            r_tsp = h["distance"] / tsp["distance"]
+            r_greedy = h["distance"] / greedy["distance"]
+            out.append(f"**Multi-object ({where}), {name}: distance {r_tsp:.2f}x the "
+                       f"distance-only TSP (target <= 0.81: {_ok(r_tsp <= 0.81)}), "
+                       f"{r_greedy:.2f}x greedy on prior (target <= 0.76: "
+                       f"{_ok(r_greedy <= 0.76)}), SPL {h['spl']:.3f} (target >= 0.57: "
+                       f"{_ok(h['spl'] >= 0.57)}); time {h['time']:.1f} s; landmarks "
+                       f"{h['landmarks']:.2f}, CP {h['cp']:.3f}.**")
+            out.append("")
+    if run["model"]:
+        h = np.array([m["H heuristic (ours)"] for m in run["model"]])
+        r = np.array([m["H rollout (expected cost)"] for m in run["model"]])
+        out.append(f"**Expected time under the robot's own model** (exact: each object "
+                   f"independently at a reachable place it fits, with its renormalised "
+                   f"prior; the first {MODEL_PAIRS} whole-home pairs of each home, "
+                   f"{len(h)} pairs): H heuristic {h.mean():.1f} s, H rollout {r.mean():.1f} s "
+                   f"({100 * (1 - r.mean() / h.mean()):.1f}% less; the rollout cheaper in "
+                   f"{int(np.sum(r < h - 1e-9))} of {len(h)} pairs, dearer in "
+                   f"{int(np.sum(r > h + 1e-9))}). The rollout costs orders as if nothing more "
+                   f"were found; H also re-plans after a find, so it has no bound against H.")
         out.append("")
     for setting, sets in run["ptpo"].items():
         label = "whole homes" if setting == "full" else "open landmarks only"

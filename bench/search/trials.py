@@ -191,6 +191,68 @@ def score(name: str, trial: Trial, prob: SearchProblem, strategy: Strategy,
                   outcome.end, share)
 
 
+def model_beliefs(prob: SearchProblem) -> list[np.ndarray]:
+    """The robot's model of where each target is: its prior over the reachable places it
+    fits (allowed by the problem), renormalised."""
+    ok = np.array([p.reachable for p in prob.space.places], dtype=bool)
+    if prob.allowed is not None:
+        ok &= prob.allowed
+    out = []
+    for t in range(len(prob.targets)):
+        b = np.where(prob.fit[t] & ok, prob.priors[t], 0.0)
+        out.append(b / b.sum() if b.sum() > 0 else b)
+    return out
+
+
+def _times(prob: SearchProblem, outcome) -> list[float]:
+    """Seconds from the start until each step of ``outcome`` is done."""
+    cost, position, t, out = prob.space.cost, prob.start, 0.0, []
+    for step in outcome.steps:
+        d, position = prob.arrive(step.place, position, step.action)
+        t += cost.travel(d if math.isfinite(d) else 0.0) + cost.action(step.action)
+        out.append(t)
+    return out
+
+
+def expected_time(prob: SearchProblem, strategy: Strategy) -> float:
+    """The strategy's exact expected time until every target (one or two) is found, over
+    every placement of the targets drawn independently from :func:`model_beliefs`.
+
+    The strategy only changes course on a find, so the path with nothing found and,
+    for two targets, the paths after the first find at each of its steps cover every
+    placement: 2n + 1 simulations instead of n^2.
+    """
+    beliefs = model_beliefs(prob)
+    if len(beliefs) not in (1, 2):
+        raise ValueError("expected_time takes one or two targets")
+    path = simulate(prob, strategy, [None] * len(beliefs))
+    places = [s.place for s in path.steps]
+    done = _times(prob, path)
+    if len(beliefs) == 1:
+        return float(sum(beliefs[0][p] * c for p, c in zip(places, done, strict=True)))
+    total, seen = 0.0, set()
+    left = [1.0, 1.0]   # probability mass of each target not yet looked at
+    for k, p in enumerate(places):
+        seen.add(p)
+        q = [beliefs[0][p], beliefs[1][p]]
+        total += q[0] * q[1] * done[k]
+        for first in (0, 1):
+            other = 1 - first
+            rest = left[other] - q[other]           # the other is still elsewhere
+            if q[first] <= 0 or rest <= 1e-12:
+                continue
+            truth: list[int | None] = [None, None]
+            truth[first] = p
+            branch = simulate(prob, strategy, truth)
+            times = _times(prob, branch)
+            tail = sum(beliefs[other][s.place] * c for s, c in
+                       zip(branch.steps[k + 1:], times[k + 1:], strict=True)
+                       if s.place not in seen)
+            total += q[first] * tail
+        left = [left[0] - q[0], left[1] - q[1]]
+    return float(total)
+
+
 def summarise(results: list[Result]) -> dict[str, float]:
     """Means of the metrics over results (success as a rate)."""
     if not results:
@@ -221,6 +283,6 @@ def target_refs(home: Home, trial: Trial) -> tuple[list[URIRef], list[URIRef]]:
     return refs, ignore
 
 
-__all__ = ["CONDITIONS", "Result", "Trial", "Weigh", "housekeep_weights", "open_pair_trials",
-           "optimal_length", "pair_trials", "score", "single_trials", "summarise",
-           "target_refs"]
+__all__ = ["CONDITIONS", "Result", "Trial", "Weigh", "expected_time", "housekeep_weights",
+           "model_beliefs", "open_pair_trials", "optimal_length", "pair_trials", "score",
+           "single_trials", "summarise", "target_refs"]

@@ -7,8 +7,9 @@ task-driven similarity, fit) and the visiting plan (each place with ``inspect`` 
 ``open`` and its cost in seconds) with its expected cost. One object is searched by the
 staged strategy of Stretch-Compose (last-seen place, furniture by prior, then the
 concealed spaces it fits into); several by the multi-object heuristic
-``H = Dist / (alpha P1 + beta P2)`` with ``--priority`` weights. Nothing moves: the plan
-is what the robot would do if it found nothing on the way.
+``H = Dist / (alpha P1 + beta P2)`` with ``--priority`` weights, improved by a rollout
+on the expected search cost (``rollout``; ``--strategy multi-object`` for ``H`` alone).
+Nothing moves: the plan is what the robot would do if it found nothing on the way.
 """
 
 from __future__ import annotations
@@ -28,8 +29,8 @@ examples:
   homekb search Cup67 --strategy semantic-only
 """
 
-STRATEGY_NAMES = ("staged", "semantic-only", "room-first", "multi-object", "greedy-prior",
-                  "d-tsp", "nearest-neighbour")
+STRATEGY_NAMES = ("staged", "semantic-only", "room-first", "multi-object", "rollout",
+                  "greedy-prior", "d-tsp", "nearest-neighbour")
 
 
 def register(commands: Any) -> None:
@@ -52,8 +53,8 @@ def register(commands: Any) -> None:
                         default=None, help="where the robot starts (default: the middle of "
                                            "the rooms)")
     parser.add_argument("--strategy", choices=STRATEGY_NAMES, default=None,
-                        help="search strategy (default: staged for one object, multi-object "
-                             "for several)")
+                        help="search strategy (default: staged for one object, rollout "
+                             "(the H heuristic improved on the expected cost) for several)")
     parser.add_argument("--regions", action="store_true",
                         help="drive to observable regions for inspections, not base places")
     parser.add_argument("--no-memory", action="store_true",
@@ -84,6 +85,7 @@ def _strategy(name: str):
 
     return {"staged": search.staged, "semantic-only": search.semantic_only,
             "room-first": search.room_first, "multi-object": search.multi_object,
+            "rollout": search.rollout,
             "greedy-prior": baselines.greedy_prior, "d-tsp": baselines.distance_tsp,
             "nearest-neighbour": baselines.nearest_neighbour}[name]
 
@@ -117,7 +119,7 @@ def run(args: argparse.Namespace) -> int:
     mode = REGION if args.regions else BASE
     prob = problem(space, model, phrases, weights=weights, start=start,
                    memory=not args.no_memory, mode=mode)
-    name = args.strategy or ("staged" if len(phrases) == 1 else "multi-object")
+    name = args.strategy or ("staged" if len(phrases) == 1 else "rollout")
     plan = plan_steps(prob, _strategy(name))
     expected = expected_cost(prob, plan)
 

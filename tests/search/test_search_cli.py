@@ -39,15 +39,23 @@ def test_search_two_phrases_with_priority(capsys):
                        "--from", "7", "2", "--json")
     assert code == 0
     data = json.loads(out)
-    assert data["strategy"] == "multi-object" and data["priority"] == [0.7, 0.3]
+    assert data["strategy"] == "rollout" and data["priority"] == [0.7, 0.3]
     assert [t["text"] for t in data["targets"]] == ["tennis ball", "water bottle"]
     assert data["targets"][0]["class"] == K + "Ball"
     assert {h["object"] for h in data["hypotheses"]} == {"tennis ball", "water bottle"}
     places = [s["place"] for s in data["plan"]]
     assert len(places) == len(set(places)) == 14
     code, out, _ = run(capsys, "search", "tennis ball", "water bottle")
-    assert code == 0 and "combined order (multi-object):" in out
+    assert code == 0 and "combined order (rollout):" in out
     assert "expected cost until found:" in out
+    # the paper's heuristic alone, on request: the same places, in its own order
+    code, out, _ = run(capsys, "search", "tennis ball", "water bottle", "--json")
+    rollout = json.loads(out)
+    code, out, _ = run(capsys, "search", "tennis ball", "water bottle", "--strategy",
+                       "multi-object", "--json")
+    h = json.loads(out)
+    assert code == 0 and h["strategy"] == "multi-object"
+    assert sorted(s["place"] for s in h["plan"]) == sorted(s["place"] for s in rollout["plan"])
 
 
 @pytest.mark.parametrize("argv, message", [

@@ -163,7 +163,7 @@ def test_baselines_visit_every_candidate_once(demo):
     prob = search.problem(space, model, ["book"], start=(5.0, 2.0), memory=False)
     for strategy in (baselines.distance_tsp, baselines.nearest_neighbour,
                      baselines.greedy_prior, baselines.seeded_random(4), search.room_first,
-                     search.staged, search.multi_object):
+                     search.staged, search.multi_object, search.rollout):
         plan = search.plan_steps(prob, strategy)
         places = [s.place for s, _, _ in plan]
         assert sorted(places) == list(range(prob.n)), strategy
