@@ -189,7 +189,8 @@ def bench_placement(kb: KnowledgeBase) -> tuple[list[str], dict]:
         + ", ".join(f"{v} {n}" for v, n in counts.items())
         + f"). Priors from the {len(model.objects)} train objects only "
         f"(`python -m homekb.kb.build_priors`; {how}; k={model.k}, power={model.power:g}, "
-        f"shrinkage={model.shrinkage:g}, storage-axiom trust {model.trust:g} for matches "
+        f"shrinkage={model.shrinkage:g}, receptacle-type residual denoised to rank "
+        f"{model.rank}, storage-axiom trust {model.trust:g} for matches "
         f"of strength >= {model.strong:g}; choices by 10-fold cross-validation over the "
         f"train objects on leave-one-out features). mAP over the {groups} (object, room) "
         f"pairs with a positive.",

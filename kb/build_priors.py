@@ -22,8 +22,9 @@ train objects (each train object judged from the other 109, popularity and posit
 rate included): a binary logistic model of "correct" with the popularity as offset
 (:func:`fit_correct`), a three-way logistic regression on soft labels (the vote
 fractions) that splits the rest (:func:`fit`), the storage-axiom threshold, and
-per-verdict offsets that maximise macro-F1. Every choice (neighbours, the "correct"
-model's target, listwise weight and regularisation, the threshold, the offsets) is
+per-verdict offsets that maximise macro-F1. Every choice (neighbours, the rank of the
+receptacle-type residual's denoising, the "correct" model's target, listwise weight
+and regularisation, the threshold, the offsets) is
 scored by 10-fold cross-validation over the train objects on those rows, keeping the
 one with the best macro-F1 plus the lower bound (gain less one bootstrap standard
 error) of its mAP gain over the popularity baseline. Nothing here reads the val
@@ -77,6 +78,11 @@ PROCTHOR_ROOM_CLASSES = {"inKitchens": KNOWROB.Kitchen, "inLivingRooms": HOMEKB.
 NEIGHBOURS = (20, 110)
 POWERS = (1.0,)
 SHRINKAGE = (0.1,)
+#: Ranks of the denoising of the receptacle-type residual tried (see
+#: :meth:`PlacementModel.receptacle_residual`; 0: none). On train cross-validation rank
+#: 16 and no denoising did worse than 4 and 8 (mAP gain over popularity +0.008 and
+#: +0.006 against +0.009 and +0.010) and cost build time, so they are not tried.
+RANKS = (4, 8)
 L2 = 1e-4
 #: "correct" models tried: None (the three-way model alone), or (target, listwise weight)
 #: of :func:`fit_correct`.
@@ -412,10 +418,11 @@ def cross_validate(data: dict[str, Any], x: np.ndarray, y: np.ndarray,
 
 
 def build(data_dir: Path, output: Path, log: Any = sys.stderr,
-          grid: list[tuple[int, float, float]] | None = None) -> dict[str, Any]:
+          grid: list[tuple[Any, ...]] | None = None) -> dict[str, Any]:
     """Build, fit and write the priors file; returns its content. ``grid`` lists the
-    (neighbours, power, shrinkage) to try (default: every combination of
-    :data:`NEIGHBOURS`, :data:`POWERS` and :data:`SHRINKAGE`); for each, the
+    (neighbours, power, shrinkage[, residual rank]) to try (default: every combination
+    of :data:`NEIGHBOURS`, :data:`POWERS`, :data:`SHRINKAGE` and :data:`RANKS`; the rank
+    is 0 when not given); for each, the
     "correct" models of :data:`CORRECT_MODELS` and the trusts of :data:`TRUSTS` are
     scored by cross-validation over train objects, and the one with the best sum of
     macro-F1 and the lower bound (gain less one bootstrap standard error) of its mAP
@@ -428,9 +435,11 @@ def build(data_dir: Path, output: Path, log: Any = sys.stderr,
           f"types ({time.perf_counter() - started:.1f} s)", file=log)
     best: dict[str, Any] | None = None
     if grid is None:
-        grid = [(k, p, a) for k in NEIGHBOURS for p in POWERS for a in SHRINKAGE]
-    for k, power, shrinkage in grid:
-        data["model"] = {"neighbours": k, "power": power, "shrinkage": shrinkage}
+        grid = [(k, p, a, r) for k in NEIGHBOURS for p in POWERS for a in SHRINKAGE
+                for r in RANKS]
+    for k, power, shrinkage, rank in (tuple(g) if len(g) == 4 else (*g, 0) for g in grid):
+        data["model"] = {"neighbours": k, "power": power, "shrinkage": shrinkage,
+                         "residual_rank": rank}
         x, y, keys = leave_one_out(kb, PlacementModel(data))
         popularity = np.exp(x[:, FEATURES.index("log_pop_correct")])
         cache: dict[int, Any] = {}
@@ -440,7 +449,7 @@ def build(data_dir: Path, output: Path, log: Any = sys.stderr,
                 scores = result["scores"]
                 name = "three-way only" if correct is None else (
                     f"correct by {correct[0]}, listwise {correct[1]:g}, l2 {correct[2]:g}")
-                print(f"  k={k:3d} power={power:.0f} shrinkage={shrinkage:.2f} {name}, "
+                print(f"  k={k:3d} power={power:.0f} shrinkage={shrinkage:.2f} rank={rank} {name}, "
                       f"trust {result['trust']:.1f} from {result['threshold']:.1f}: CV mAP "
                       f"{scores['map']:.4f}, macro-F1 {scores['macro_f1']:.4f}, accuracy "
                       f"{scores['accuracy']:.4f}",
@@ -502,7 +511,8 @@ def build(data_dir: Path, output: Path, log: Any = sys.stderr,
     output.parent.mkdir(parents=True, exist_ok=True)
     output.write_text(json.dumps(ordered, separators=(",", ":")) + "\n", encoding="utf-8")
     print(f"chose k={best['model']['neighbours']} power={best['model']['power']:.0f} "
-          f"shrinkage={best['model']['shrinkage']}; wrote "
+          f"shrinkage={best['model']['shrinkage']} residual rank "
+          f"{best['model']['residual_rank']}; wrote "
           f"{output} ({output.stat().st_size // 1024} kB, {time.perf_counter() - started:.1f} s)",
           file=log)
     return ordered

@@ -16,6 +16,13 @@ Evidence (:mod:`homekb.kb.build_priors` regenerates everything, into
   and, beside it, the place's popularity over all train objects (the share of
   annotators who called it correct, misplaced, implausible) and its positive rate
   (the share of train objects most annotators called it correct for);
+* Housekeep receptacle types (train objects only): how much more or less than a
+  room's other receptacles the train objects like it (all of them, weighted by the
+  square of the similarity, shrunk towards no deviation) were called correct on the
+  receptacle's type in any room, in logits: pooling over rooms, and projecting the
+  estimate onto the few directions in which the train objects' type residuals vary
+  most, average away much of the annotator noise of a single object and place
+  (:meth:`PlacementModel.receptacle_residual`);
 * room priors: the same neighbours' judgement of the room as a whole, the
   ontology's purposes of the object and the room, and ProcTHOR's placement
   annotations (how likely an object type is in kitchens, living rooms, bedrooms,
@@ -43,8 +50,9 @@ The model:
   "correct" (:meth:`PlacementModel.with_knowledge`);
 * the verdict is the most probable after per-verdict offsets.
 
-The target, listwise weight, regularisation, neighbours, the storage threshold and
-the verdict offsets are chosen by cross-validation over the train objects (see
+The target, listwise weight, regularisation, neighbours, the rank of the
+receptacle-type denoising, the storage threshold and the verdict offsets are chosen
+by cross-validation over the train objects (see
 :func:`homekb.kb.build_priors.build`; the file's ``model`` records the choice).
 
 Rooms and receptacles are matched to Housekeep's by name, or through their
@@ -98,7 +106,8 @@ FEATURES = ("bias", "log_knn_correct", "log_knn_misplaced", "log_knn_implausible
             "knn_room",
             "similarity", "knn_x_similarity", "storage", "storage_elsewhere", "purpose_room",
             "purpose_known",
-            "procthor_room", "procthor_room_known", "procthor_on", "procthor_on_known")
+            "procthor_room", "procthor_room_known", "procthor_on", "procthor_on_known",
+            "receptacle_residual")
 #: How far the ontology's storage axioms move the fitted model's probabilities (see
 #: :meth:`PlacementModel.with_knowledge`) when the priors file names no trust fitted
 #: on the train objects.
@@ -109,6 +118,13 @@ RATE_SMOOTHING = 2.0
 #: broader class than the storage place (a "cabinet" may be a bathroom cabinet; a
 #: "furnishing" is only remotely a cupboard).
 BROADER_DECAY = 0.5
+#: The receptacle-type residual (:meth:`PlacementModel.receptacle_residual`): similarity
+#: weights are cosine ** this over all train objects, and the weighted mean is shrunk
+#: towards no deviation by this many units of weight. Both were set on train
+#: cross-validation (powers 1 to 3 and shrinkages 0.3 to 3 gave mAP gains over
+#: popularity from +0.0085 to +0.0101, these the most); the build chooses the rank.
+RESIDUAL_POWER = 2.0
+RESIDUAL_SHRINKAGE = 1.0
 PURPOSES = ("Entertainment", "Work", "Hygiene", "Consumable", "Essentials")
 MEMBERSHIP = {"LOW": 0.0, "MEDIUM": 0.5, "HIGH": 1.0}
 _FLOOR = 0.02
@@ -235,6 +251,7 @@ class Profile:
     procthor: list[tuple[str, float]]  # (ProcTHOR type, weight)
     popularity: np.ndarray | None = None  # (pairs, 3) vote shares over the other objects
     positive_rate: np.ndarray | None = None  # (pairs,) smoothed share of positives
+    receptacle_residual: np.ndarray | None = None  # (receptacles,) see receptacle_residual
 
 
 class PlacementModel:
@@ -273,6 +290,9 @@ class PlacementModel:
         self.k = int(model.get("neighbours", 10))
         self.power = float(model.get("power", 2.0))
         self.shrinkage = float(model.get("shrinkage", 0.0))
+        self.rank = int(model.get("residual_rank", 0))
+        self.receptacle_index = {c: i for i, c in enumerate(self.receptacles)}
+        self._residual_cache: dict[int | None, tuple[np.ndarray, np.ndarray | None]] = {}
         self.weights = np.asarray(model["weights"], dtype=float) if "weights" in model else None
         self.correct_weights = (np.asarray(model["correct_weights"], dtype=float)
                                 if model.get("correct_weights") is not None else None)
@@ -309,6 +329,9 @@ class PlacementModel:
                         self.idf, self.default_idf)
         sims = [(i, cosine(rep, v)) for i, v in enumerate(self.vectors)
                 if self.objects[i] != exclude]
+        everyone = np.zeros(len(self.objects))
+        for i, s in sims:
+            everyone[i] = s
         sims.sort(key=lambda x: (-x[1], self.objects[x[0]]))
         top = [(i, s) for i, s in sims[: self.k] if s > 0]
         neighbours = [(i, s ** self.power) for i, s in top]
@@ -320,7 +343,53 @@ class PlacementModel:
         left_out = self.objects.index(exclude) if exclude in self.objects else None
         popularity, rate = self._without(left_out)
         return Profile(name, ground(kb, name, limit=4), neighbours, similarity, pt,
-                       popularity, rate)
+                       popularity, rate, self.receptacle_residual(everyone, left_out))
+
+    def _type_residuals(self, index: int | None) -> tuple[np.ndarray, np.ndarray | None]:
+        """The train objects' (but ``index``'s) receptacle-type residuals and the basis
+        that denoises an estimate of them, once per left-out object.
+
+        An object's residual at a pair is the logit of its correct share less the pair's
+        mean logit over the objects, less its mean over the pair's room (only the order
+        within a room counts); averaging it over the rooms with a receptacle type gives
+        the type's residual (a receptacle's suitability is mostly shared across rooms,
+        and the average reduces annotator noise: on the train objects about 84% of the
+        variance of an object's correct share at a place around the place's mean is
+        what the binomial noise of 10 annotators gives). The basis is the top
+        :attr:`rank` right singular vectors of the objects x types matrix (None: no
+        denoising)."""
+        cached = self._residual_cache.get(index)
+        if cached is not None:
+            return cached
+        keep = np.array([i != index for i in range(len(self.objects))])
+        shares = np.clip(self.fractions[keep, :, 0], _FLOOR, 1.0 - _FLOOR)
+        logits = np.log(shares / (1.0 - shares))
+        residual = logits - logits.mean(axis=0)
+        for members in self.room_pairs.values():
+            residual[:, members] -= residual[:, members].mean(axis=1, keepdims=True)
+        types = np.zeros((residual.shape[0], len(self.receptacles)))
+        for c, members in enumerate(self.receptacle_pairs.values()):
+            types[:, c] = residual[:, members].mean(axis=1)
+        basis = None
+        if 0 < self.rank < min(types.shape):
+            basis = np.linalg.svd(types, full_matrices=False)[2][: self.rank].T
+        self._residual_cache[index] = (types, basis)
+        return types, basis
+
+    def receptacle_residual(self, similarities: np.ndarray, index: int | None = None
+                            ) -> np.ndarray:
+        """How much more (positive) or less than usual an object with these cosine
+        similarities to the train objects belongs on each receptacle type, against the
+        other receptacles of a room, in logits: the similarity-weighted
+        (:data:`RESIDUAL_POWER`) mean of the train objects' receptacle-type residuals
+        (:meth:`_type_residuals`), shrunk towards 0 by :data:`RESIDUAL_SHRINKAGE`,
+        projected onto their top singular vectors (``index``: the train object left
+        out)."""
+        types, basis = self._type_residuals(index)
+        keep = [i for i in range(len(self.objects)) if i != index]
+        weights = np.clip(similarities[keep], 0.0, None) ** RESIDUAL_POWER
+        estimate = weights @ types / (weights.sum() + RESIDUAL_SHRINKAGE)
+        return basis @ (basis.T @ estimate) if basis is not None else estimate
 
     def _popularity(self, profile: Profile) -> np.ndarray:
         return profile.popularity if profile.popularity is not None else self.popularity
@@ -508,10 +577,13 @@ class PlacementModel:
             pt_on = max(sum(s * self.pt_on[t].get(r, 0.0) for t, s in on_types) / total
                         for r in pt_recs)
             pt_on_known = 1.0
+        residual = 0.0
+        if profile.receptacle_residual is not None and receptacle in self.receptacle_index:
+            residual = float(profile.receptacle_residual[self.receptacle_index[receptacle]])
         x = np.array([1.0, *_log(knn), *_log(pop), math.log(max(rate, 1e-3)), knn_room,
                       profile.similarity,
                       knn[0] * profile.similarity, storage[0], elsewhere, purpose, purpose_known,
-                      pt_room, pt_room_known, pt_on, pt_on_known])
+                      pt_room, pt_room_known, pt_on, pt_on_known, residual])
         if not explain:
             return x, evidence
 
@@ -531,6 +603,12 @@ class PlacementModel:
                          "detail": f"share of train objects most annotators (>= "
                                    f"{POSITIVE_VOTES} of 10) called {where} correct for",
                          "value": round(rate, 3)})
+        if profile.receptacle_residual is not None and receptacle in self.receptacle_index:
+            evidence.append({"source": "housekeep co-occurrence (receptacle type)",
+                             "detail": f"how much more (+) or less (-) than a room's other "
+                                       f"receptacles the train objects like it were called "
+                                       f"correct on a {receptacle} in any room (logits, "
+                                       f"denoised)", "value": round(residual, 3)})
         if room_indices:
             evidence.append({"source": "room prior (housekeep)",
                              "detail": f"share of the {room}'s receptacles the similar "

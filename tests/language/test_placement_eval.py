@@ -158,3 +158,34 @@ def test_storage_boost_only_for_strong_matches() -> None:
     assert p[0] == pytest.approx([0.2, 0.4, 0.4])
     assert p[1, 0] == pytest.approx(0.2 + 0.4 * 0.8)
     assert p[1].sum() == pytest.approx(1.0)
+
+
+def test_receptacle_residual_leaves_the_object_out_and_needs_similar_objects() -> None:
+    import numpy as np
+
+    data = json.loads((Path(__file__).resolve().parents[2] / "kb" / "data"
+                       / "placement_priors.json").read_text())
+    data["model"]["residual_rank"] = 4
+    model = PlacementModel(data)
+    n = len(model.objects)
+    similarities = np.linspace(0.0, 1.0, n)
+    assert model.receptacle_residual(np.zeros(n)) == pytest.approx(0.0)
+    left_out = model.receptacle_residual(similarities, index=0)
+    changed = json.loads(json.dumps(data))
+    changed["housekeep"]["fractions"][0] = [[1.0, 0.0, 0.0]] * len(model.pairs)
+    assert PlacementModel(changed).receptacle_residual(similarities, index=0) == (
+        pytest.approx(left_out))  # the left-out object's votes are not used
+    assert PlacementModel(changed).receptacle_residual(similarities) != (
+        pytest.approx(model.receptacle_residual(similarities)))
+    # an object like one train object only: that object's preferences, against the
+    # other receptacles of a room
+    one = np.zeros(n)
+    one[3] = 1.0
+    data["model"]["residual_rank"] = 0
+    plain = PlacementModel(data)
+    shares = np.clip(plain.fractions[3, :, 0], 0.02, 0.98)
+    residual = plain.receptacle_residual(one)
+    best = int(np.argmax(residual))
+    pairs = plain.receptacle_pairs[plain.receptacles[best]]
+    mean = np.log(shares / (1 - shares)).mean()
+    assert np.log(shares[pairs] / (1 - shares[pairs])).mean() > mean
