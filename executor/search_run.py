@@ -4,7 +4,9 @@
 which may be phases of ``(then ...)``) are goals of :class:`homekb.executor.run.Executor`.
 OBJECT is a map individual (``Cup67``), a class (``knowrob:Cup``, ``Cup``) or a noun
 phrase ("the cup", grounded by :mod:`homekb.kb.grounding`); a class or phrase is found
-by any instance of the class.
+by any instance of the class. ``find OBJECT within PLACE`` looks only in that room or
+piece of furniture (:func:`homekb.planning.search.places_within`), as ``homekb search
+OBJECT --within PLACE`` plans it.
 
 **The search** follows :func:`homekb.planning.search.staged` on the KB's belief, the
 plan ``homekb search OBJECT --from X Y`` prints for the robot's position: the last-seen
@@ -111,6 +113,7 @@ class SearchGoal:
     text: str
     target: URIRef
     instance: bool  # an individual (else a class: any instance will do)
+    within: URIRef | None = None  # "find X within Kitchen1": look only there
 
     @property
     def name(self) -> str:
@@ -118,7 +121,8 @@ class SearchGoal:
 
     def to_dict(self) -> dict[str, Any]:
         return {"verb": self.verb, "text": self.text, "target": str(self.target),
-                "instance": self.instance}
+                "instance": self.instance,
+                "within": None if self.within is None else str(self.within)}
 
 
 def resolve_target(kb: KnowledgeBase, text: str) -> tuple[URIRef, bool]:
@@ -162,8 +166,23 @@ def parse_search_goal(kb: KnowledgeBase, goal: Any) -> SearchGoal | None:
     opened, verb, what, closed = match.groups()
     if bool(opened) != bool(closed):
         raise InputError(f"unbalanced parenthesis in {goal.strip()!r}", source="goal")
-    target, instance = resolve_target(kb, what or "")
-    return SearchGoal(verb.lower(), (what or "").strip(), target, instance)
+    if re.search(r"(^|\s)within$", (what or "").strip(), re.IGNORECASE):
+        raise InputError("'within' needs a room or piece of furniture after it", source="goal")
+    what, *where = re.split(r"\s+within\s+", what or "", maxsplit=1, flags=re.IGNORECASE)
+    within = _search_area(kb, where[0]) if where else None
+    target, instance = resolve_target(kb, what)
+    return SearchGoal(verb.lower(), what.strip(), target, instance, within)
+
+
+def _search_area(kb: KnowledgeBase, text: str) -> URIRef:
+    """The room or piece of furniture of ``find X within PLACE`` (a map name)."""
+    from homekb.kb.names import resolve
+
+    iri = resolve(kb, text.strip(), kind="room or furniture")
+    if iri in set(scene_graph(kb).objects()):
+        raise InputError(f"{local_name(str(iri))} is a thing, not a room or furniture to "
+                         "search within", source="goal")
+    return iri
 
 
 # ====================================================================== the search
@@ -193,7 +212,7 @@ class SearchPhase:
         """Search, then (bring) fetch and return; raises the executor's stop on failure."""
         from homekb.executor.run import _Stop
         from homekb.planning.priors import PriorModel
-        from homekb.planning.search import plan_steps, problem, staged
+        from homekb.planning.search import places_within, plan_steps, problem, staged
         from homekb.planning.search_space import OPEN, SearchSpace
 
         goal, kb = self.goal, self.kb
@@ -202,7 +221,14 @@ class SearchPhase:
         if not space.places:
             raise _Stop("failed", f"phase {self.index}: the map has no furniture to search")
         model = PriorModel(kb)
-        prob = problem(space, model, [goal.target], start=(self.robot.x, self.robot.y))
+        places = None
+        if goal.within is not None:
+            try:
+                places = places_within(space, goal.within)
+            except ValueError as exc:
+                raise _Stop("failed", f"phase {self.index}: {exc}") from exc
+        prob = problem(space, model, [goal.target], start=(self.robot.x, self.robot.y),
+                       places=places)
         plan = plan_steps(prob, staged)
         self.ex._timing["planning"] += time.perf_counter() - started
         info = {"phase": self.index, "verb": goal.verb, "target": str(goal.target),

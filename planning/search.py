@@ -201,6 +201,20 @@ def last_seen_place(space: SearchSpace, target: Target, start: Sequence[float]
     return best
 
 
+def places_within(space: SearchSpace, where: URIRef) -> list[int]:
+    """The places a search restricted to ``where`` may look at: those of a room, or a
+    piece of furniture and its parts (a cupboard's drawers), or the one place itself.
+    Raises ``ValueError`` when ``where`` holds none of the home's places."""
+    from homekb.kb.verify import wholes
+
+    found = [p.index for p in space.places
+             if where in (p.room, p.unit, p.landmark) or where in wholes(space.kb, p.landmark)]
+    if not found:
+        raise ValueError(f"{local_name(str(where))} is no room or furniture with places to "
+                         "search")
+    return found
+
+
 def problem(space: SearchSpace, model: PriorModel, targets: Sequence[str | URIRef | Target],
             weights: Sequence[float] | None = None, start: Sequence[float] | None = None,
             memory: bool | Sequence[int | None] = True, mode: str = BASE,

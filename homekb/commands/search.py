@@ -27,6 +27,7 @@ examples:
   homekb search "tennis ball" --from 7 2
   homekb search "remote control" "water bottle" --priority 0.7,0.3 --json
   homekb search Cup67 --strategy semantic-only
+  homekb search cup --within LivingRoom1
 """
 
 STRATEGY_NAMES = ("staged", "semantic-only", "room-first", "multi-object", "rollout",
@@ -55,6 +56,9 @@ def register(commands: Any) -> None:
     parser.add_argument("--strategy", choices=STRATEGY_NAMES, default=None,
                         help="search strategy (default: staged for one object, rollout "
                              "(the H heuristic improved on the expected cost) for several)")
+    parser.add_argument("--within", metavar="PLACE", default=None,
+                        help="look only in this room or piece of furniture (a map name: "
+                             "LivingRoom1, Cupboard40); priors renormalised over its places")
     parser.add_argument("--regions", action="store_true",
                         help="drive to observable regions for inspections, not base places")
     parser.add_argument("--no-memory", action="store_true",
@@ -117,8 +121,19 @@ def run(args: argparse.Namespace) -> int:
         notes.append(f"start ({start[0]:g}, {start[1]:g}) is not on the free floor; starting "
                      f"from ({snapped[0]:.2f}, {snapped[1]:.2f})")
     mode = REGION if args.regions else BASE
+    within = None
+    if args.within is not None:
+        from homekb.kb.names import resolve
+        from homekb.planning.search import places_within
+
+        within = resolve(kb, args.within, kind="room or furniture")
+        try:
+            places = places_within(space, within)
+        except ValueError as exc:
+            raise InputError(f"--within: {exc}") from exc
     prob = problem(space, model, phrases, weights=weights, start=start,
-                   memory=not args.no_memory, mode=mode)
+                   memory=not args.no_memory, mode=mode,
+                   places=None if within is None else places)
     name = args.strategy or ("staged" if len(phrases) == 1 else "rollout")
     plan = plan_steps(prob, _strategy(name))
     expected = expected_cost(prob, plan)
@@ -147,6 +162,7 @@ def run(args: argparse.Namespace) -> int:
     data = {"targets": [t.to_dict() for t in prob.targets], "strategy": name,
             "approach": mode, "start": [round(float(v), 4) for v in start],
             "priority": None if weights is None else weights,
+            "within": None if within is None else str(within),
             "hypotheses": hypotheses, "plan": steps,
             "expected_cost": round(expected, 3),
             "plan_cost": round(sum(s["cost"] for s in steps), 3),
@@ -169,7 +185,9 @@ def run(args: argparse.Namespace) -> int:
             order = ", ".join(f"{local_name(str(p.landmark))}" for p, _, _ in plan[:8])
             lines.append(f"combined order ({name}): {order}{' ...' if len(plan) > 8 else ''}")
         lines.append(f"plan ({name}, {'observable regions' if args.regions else 'base places'}, "
-                     f"from ({start[0]:.2f}, {start[1]:.2f})):")
+                     f"from ({start[0]:.2f}, {start[1]:.2f})"
+                     + ("" if within is None else f", within {local_name(str(within))}")
+                     + "):")
         width = len(str(len(steps)))
         for k, s in enumerate(steps, 1):
             lines.append(f"  {k:>{width}}. {s['action']:<7} {local_name(s['place']):<22} "

@@ -291,3 +291,39 @@ def test_a_container_that_does_not_open_is_not_counted_as_searched(homes):
     finally:
         robot.close()
         world.close()
+
+
+def test_find_within_a_room_looks_only_there_as_search_within_plans_it():
+    from homekb.planning.search import places_within
+
+    kb = open_kb(["demo"])
+    world, _ = load_world(kb)
+    robot = place_robot(world)
+    start = (robot.x, robot.y)
+    try:
+        # the kitchen's cups are nearer the start; the search may only look in the room
+        report = Executor(world, robot, RunOptions()).run("find cup within LivingRoom1")
+        assert report.status == "success" and report.verified, report.reason
+        search = report.searches[0]
+        planned = [local_name(p["place"]) for p in search["plan"]]
+        assert sorted(planned) == ["CoffeeTable112", "Shelf115", "Sofa110"]
+        assert local_name(search["found"]["object"]) == "Cup114"
+        fresh = open_kb(["demo"])
+        space = SearchSpace(fresh)
+        alone = plan_steps(problem(space, PriorModel(fresh), ["cup"], start=start,
+                                   places=places_within(space, KNOWROB.LivingRoom1)), staged)
+        assert planned == [local_name(str(step.landmark)) for step, _, _ in alone]
+    finally:
+        robot.close()
+        world.close()
+
+
+@pytest.mark.parametrize("goal, words", [
+    ("find cup within Cup81", "Cup81 is a thing, not a room or furniture"),
+    ("find cup within", "'within' needs a room or piece of furniture"),
+    ("find cup within Garage", "unknown room or furniture 'Garage'"),
+])
+def test_a_bad_search_area_is_refused_before_simulation(goal, words):
+    with pytest.raises(HomekbError) as info:
+        parse_search_goal(open_kb(["demo"]), goal)
+    assert words in str(info.value)

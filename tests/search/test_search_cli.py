@@ -58,11 +58,27 @@ def test_search_two_phrases_with_priority(capsys):
     assert sorted(s["place"] for s in h["plan"]) == sorted(s["place"] for s in rollout["plan"])
 
 
+def test_search_within_a_room_looks_only_there(capsys):
+    code, out, _ = run(capsys, "search", "Cup81", "--within", "LivingRoom1", "--json")
+    assert code == 0
+    data = json.loads(out)
+    assert data["within"] == K + "LivingRoom1"
+    # Cup81 was last seen on the kitchen counter: that is outside, so no spatial stage
+    assert sorted(s["place"] for s in data["plan"]) == [
+        K + "CoffeeTable112", K + "Shelf115", K + "Sofa110"]
+    assert all(s["stage"] != "spatial" for s in data["plan"])
+    inside = {h["place"] for h in data["hypotheses"] if h["prior"] > 0}
+    assert inside <= {K + "CoffeeTable112", K + "Shelf115", K + "Sofa110"}
+    assert abs(sum(h["prior"] for h in data["hypotheses"]) - 1.0) < 1e-3
+
+
 @pytest.mark.parametrize("argv, message", [
     (["search", "cup", "--priority", "0.5,0.5"], "2 weights for 1 objects"),
     (["search", "cup", "mug", "--priority", "a,b"], "numbers separated by commas"),
     (["search", "cup", "mug", "--priority", "0,0"], "not all zero"),
     (["search", "  "], "empty"),
+    (["search", "cup", "--within", "Garage"], "unknown room or furniture 'Garage'"),
+    (["search", "cup", "--within", "Cup81"], "Cup81 is no room or furniture with places"),
 ])
 def test_search_bad_input(capsys, argv, message):
     code, _, err = run(capsys, *argv)
