@@ -17,7 +17,7 @@ from rdflib import RDF, URIRef
 
 from homekb.kb.computables import IN, ON, relations_of
 from homekb.kb.fit import fits, object_size
-from homekb.kb.grounding import Lexicon, is_a, lexicon
+from homekb.kb.grounding import Lexicon, is_a, lexicon, split_relation
 from homekb.kb.namespaces import HOMEKB, KNOWROB, local_name, short
 from homekb.kb.request_grammar import RELATION_WORDS, Clause
 from homekb.kb.request_types import (
@@ -107,32 +107,56 @@ class Goals:
         return [short(str(g.cls))] if g.cls is not None else []
 
     def _find(self, clause: Clause, step: Step) -> None:
-        if self._select_objects(clause, step, search=True):
+        if self._select_objects(clause, step, search=True, in_area=True):
             return
         # furniture does not move: the map says where it is; things are searched for
         fixed = [i for g in step.objects for i in g.individuals if i not in self._movable]
         movable = [[i for i in g.individuals if i in self._movable] for g in step.objects]
-        names = [local_name(str(i)) for found in movable for i in found]
-        names += [short(str(g.cls)) for g in step.objects if not g.individuals and g.cls]
+        areas = [self._search_area(p) for p in clause.objects]
+        areas += [None] * (len(step.objects) - len(areas))
+        for g, found, area in zip(step.objects, movable, areas, strict=True):
+            for i in found:
+                step.search.append({"phrase": g.phrase, "individual": str(i),
+                                    "class": None if g.cls is None else str(g.cls),
+                                    "confidence": g.confidence,
+                                    "within": None if area is None else str(area)})
+        # what the map shows, then what it does not (searched as the class), in order
+        shown = [e for e in step.search if e.get("individual")]
+        searched = [e for e in step.search if not e.get("individual")]
+        names = [(local_name(e["individual"]), e.get("within")) for e in shown]
+        names += [(short(e["class"]), e.get("within")) for e in searched]
         if names:
-            step.goal = f"find {names[0]}" if len(names) == 1 else \
-                "(then " + " ".join(f"(find {n})" for n in names) + ")"
+            finds = [f"find {n}" + (f" within {local_name(w)}" if w else "") for n, w in names]
+            step.goal = finds[0] if len(finds) == 1 else \
+                "(then " + " ".join(f"({f})" for f in finds) + ")"
         parts = [f"{self.words.name(i)} is " + (self._room_place(i) if i in self._rooms
                                                  else self.words.place(i, rooms_first=True))
                  for i in fixed]
-        for g, found in zip(step.objects, movable, strict=True):
+        for found in movable:
             for i in found:
                 parts.append(f"{self.words.name(i)} was last seen {self.words.place(i)}")
-                step.search.append({"phrase": g.phrase, "individual": str(i),
-                                    "class": None if g.cls is None else str(g.cls),
-                                    "confidence": g.confidence})
-            if not g.individuals:
-                said = strip_det(without_quantity(g.phrase))
-                phrase = next((p for p in clause.objects if p.said() == g.phrase), None)
-                what = f"any {said}" if phrase is not None and self._plural(phrase) else \
-                    article(g.phrase)
-                parts.append(f"I don't see {what} in the map; I'll search for it as "
-                             f"{short(str(g.cls))} (confidence {g.confidence:.2f})")
+        for g in step.objects:
+            if g.individuals:
+                continue
+            said = strip_det(without_quantity(g.phrase))
+            phrase = next((p for p in clause.objects if p.said() == g.phrase), None)
+            plural_said = phrase is not None and self._plural(phrase)
+            entry = next((e for e in searched if e["phrase"] == without_quantity(g.phrase)),
+                         {})
+            as_class = f"as {short(str(g.cls))} (confidence {g.confidence:.2f})"
+            area = self.words.name(URIRef(entry["within"])) if entry.get("within") else None
+            if area and entry.get("elsewhere"):
+                # "find a book in the kitchen": the books the map shows are elsewhere
+                one = "them" if plural_said else "it" if phrase is not None and \
+                    phrase.definite else "one"
+                parts.append(f"{entry['elsewhere']}; I'll search {area} for {one} {as_class}")
+                continue
+            if area:  # "where is my tennis ball in the living room"
+                said = " ".join(split_relation(said.split())[0])
+            what = f"any {said}" if plural_said else article(said)
+            parts.append(f"I don't see {what} in the map; I'll search "
+                         + (f"{area} " if area else "") + f"for {'them' if plural_said else 'it'}"
+                         f" {as_class}")
         step.answer = capital(join_words(parts)) + "."
 
     def _room_place(self, room: URIRef) -> str:

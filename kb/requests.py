@@ -81,6 +81,7 @@ from homekb.kb.request_words import (
     head_noun,
     join_words,
     plural,
+    singular,
     strip_det,
     without_quantity,
 )
@@ -355,7 +356,7 @@ class Interpreter(Goals):
                   if self._fits_role(c.iri, role)]
         if not others:
             return ""
-        noun = head_noun(" ".join(target))
+        noun = singular(self.lexicon, head_noun(" ".join(target)))  # "books" -> "book"
         said = f"{len(others)} {plural(noun) if len(others) > 1 else noun}"
         where = " ".join(landmark)
         if len(others) == 1:
@@ -366,6 +367,19 @@ class Interpreter(Goals):
         return (f"I see {said}, but {'it' if len(others) == 1 else 'none'} is "
                 f"{'not ' if len(others) == 1 else ''}{how} "
                 f"{strip_det(where) and 'the ' + strip_det(where)}")
+
+    def _search_area(self, phrase: Phrase) -> URIRef | None:
+        """The room or piece of furniture a phrase places its object in ("a book in the
+        kitchen", "the cup on the shelf"): a search for it looks only there."""
+        if phrase.location is not None:
+            relation, where = phrase.location[0], phrase.location[1].text
+        else:
+            _, relation, landmark = split_relation(words_of(without_quantity(phrase.text)))
+            where = " ".join(landmark)
+        if relation not in ("in", "on", "from"):
+            return None
+        places = [c.iri for c in self._individuals(where) if c.iri not in self._movable]
+        return places[0] if places else None
 
     def _fits_role(self, iri: URIRef, role: str) -> bool:
         if role == "object":
@@ -557,24 +571,38 @@ class Interpreter(Goals):
         clause.objects, step.objects = [chosen[0]], [chosen[1]]
         step.notes.append(f"you said {join_words(said, 'or')}: I took {chosen[1].phrase}")
 
-    def _select_objects(self, clause: Clause, step: Step, *, search: bool = False) -> bool:
+    def _select_objects(self, clause: Clause, step: Step, *, search: bool = False,
+                        in_area: bool = False) -> bool:
         """Select what each object phrase of the clause means; True when one meant
         nothing and the step ends (see :meth:`_missing`)."""
         for phrase, grounded in zip(clause.objects, step.objects, strict=False):
             self._select(phrase, grounded, step)
-        return self._missing(step, clause.objects, search=search)
+        return self._missing(step, clause.objects, search=search, in_area=in_area)
 
     def _missing(self, step: Step, phrases: Sequence[Phrase],
-                 grounded_as: Sequence[Grounded] | None = None, *, search: bool = False
-                 ) -> bool:
+                 grounded_as: Sequence[Grounded] | None = None, *, search: bool = False,
+                 in_area: bool = False) -> bool:
         """Mark the step when an object phrase meant nothing; True when the step ends.
-        ``grounded_as``: the phrases' groundings (the step's objects when not given)."""
+        ``grounded_as``: the phrases' groundings (the step's objects when not given).
+        ``search``: a thing the map does not show is searched for; ``in_area``: a
+        search looks only in the room or furniture the phrase names (a find: "find a
+        book in the kitchen" searches the kitchen even when the map shows books
+        elsewhere)."""
         pairs = zip(phrases, step.objects if grounded_as is None else grounded_as,
                     strict=False)
         for phrase, grounded in pairs:
             if grounded.individuals or grounded.candidates:
                 continue
             said = without_quantity(phrase.said())
+            area = self._search_area(phrase) if search and in_area else None
+            if grounded.misses and area is not None and grounded.cls is not None \
+                    and grounded.confidence >= KNOWN:
+                # "find a book in the kitchen": none there that the map shows; look there
+                step.status = SEARCH
+                step.search.append({"phrase": said, "class": str(grounded.cls),
+                                    "confidence": grounded.confidence, "within": str(area),
+                                    "elsewhere": grounded.misses})
+                continue
             if grounded.misses:
                 step.status = UNKNOWN
                 step.answer = grounded.misses + "."
@@ -589,7 +617,8 @@ class Interpreter(Goals):
                     and any(is_a(self.kb, grounded.cls, root) for root in OBJECTS):
                 step.status = SEARCH
                 step.search.append({"phrase": said, "class": str(grounded.cls),
-                                    "confidence": grounded.confidence})
+                                    "confidence": grounded.confidence,
+                                    "within": None if area is None else str(area)})
                 continue
             step.status = UNKNOWN
             noun = head_noun(said) if phrase.everything is False else "things"

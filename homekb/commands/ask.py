@@ -161,7 +161,13 @@ class Session:
         from rdflib import URIRef
 
         from homekb.kb.namespaces import local_name
-        from homekb.planning.search import expected_cost, plan_steps, problem, staged
+        from homekb.planning.search import (
+            expected_cost,
+            places_within,
+            plan_steps,
+            problem,
+            staged,
+        )
 
         space, model = self.searcher(maps)
         _, interpreter = self.home(maps)
@@ -169,7 +175,13 @@ class Session:
         sentences = []
         for entry in searches:
             what = URIRef(entry.get("individual") or entry["class"])
-            prob = problem(space, model, [what], start=start)
+            places = None
+            if entry.get("within"):
+                try:
+                    places = places_within(space, URIRef(entry["within"]))
+                except ValueError:  # a place with nothing to search: the whole home
+                    entry["within"] = None
+            prob = problem(space, model, [what], start=start, places=places)
             plan = plan_steps(prob, staged)
             entry["plan"] = [{"place": str(step.landmark), "action": step.action,
                               "stage": step.stage, "cost": round(seconds, 3)}

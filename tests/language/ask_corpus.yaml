@@ -742,9 +742,32 @@ requests:
     intent: none
     negated: bring
     answer: [won't bring anything]
+  # the map may be out of date: a find looks where it was told to, and only there
   - text: find the milk in the fridge
+    intent: find
+    status: search
+    goal: find knowrob:Milk within Refrigerator20
+    answer: ["I see the milk (CowsMilk-Product101), but it is not in the fridge; I'll search the fridge (Refrigerator20) for it"]
+    search: true
+  - text: look for a book in the kitchen
+    intent: find
+    status: search
+    goal: find knowrob:BookCopy within Kitchen1
+    answer: ["I see 3 books, but none is in the kitchen; I'll search the kitchen (Kitchen1) for one"]
+    search: true
+  - text: where is my tennis ball in the living room?
+    intent: find
+    goal: find knowrob:Ball within LivingRoom1
+    answer: ["I don't see a tennis ball in the map; I'll search the living room (LivingRoom1) for it"]
+    search: true
+  - text: look for a cup in the living room
+    intent: find
+    goal: find Cup114 within LivingRoom1
+    answer: [Cup114 was last seen on the coffee table]
+    search: true
+  - text: find a book in the garage
     error: true
-    answer: [I see the milk (CowsMilk-Product101), but it is not in the fridge]
+    answer: [I see 3 books, but there is no garage here]
   # a verb left out only after a verb with a place: here every "and the cup on the
   # counter" was also a clause of its own (2^n readings; 15 of them took 16 s)
   - text: bring me the cup on the counter and the cup on the counter and the cup on the counter and the cup on the counter and the cup on the counter and the cup on the counter and the cup on the counter and the cup on the counter

@@ -135,6 +135,17 @@ def test_tennis_ball_grounds_by_its_nearest_class_with_a_confidence(session):
     assert data["search"][0]["plan"] and data["search"][0]["expected_cost"] > 0
 
 
+def test_a_find_in_a_room_searches_only_that_room(session):
+    living_room = {"CoffeeTable112", "Sofa110", "Shelf115"}
+    for text in ("look for a cup in the living room", "where is my tennis ball in the living room",
+                 "find the milk in the living room"):
+        data = session.answer(text)
+        assert data["goal"].endswith(" within LivingRoom1"), (text, data["goal"])
+        (search,) = data["search"]
+        assert local_name(search["within"]) == "LivingRoom1"
+        assert {local_name(s["place"]) for s in search["plan"]} == living_room, text
+
+
 def test_polite_and_indirect_forms_mean_the_same(session):
     a = session.answer("could you get me some water?")
     b = session.answer("I need a drink of water")
