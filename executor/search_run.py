@@ -100,6 +100,9 @@ FLOOR_LOOK = 0.15
 #: When furniture hides an opened container's floor from the mast camera, the hand's
 #: camera looks down into it from this far above its top (metres).
 HAND_ABOVE = 0.12
+#: How far beyond a piece of furniture's footprint a sighting still counts as on or in
+#: it, for ``find X within FURNITURE`` (metres).
+AREA_MARGIN = 0.10
 
 _GOAL = re.compile(r"^\s*(\()?\s*(find|bring)(?:\s+(.*?))?\s*(\))?\s*$", re.IGNORECASE | re.DOTALL)
 _INDIVIDUAL = re.compile(r"^[\w:.-]*\d$")
@@ -206,6 +209,7 @@ class SearchPhase:
         self.found: URIRef | None = None
         self.found_at: URIRef | None = None
         self._missing: list[URIRef] = []  # what the last look expected and did not see
+        self._area: tuple[Any, list[int]] | None = None  # (space, places) of "within"
 
     # ------------------------------------------------------------ entry point
     def run(self) -> None:
@@ -227,6 +231,7 @@ class SearchPhase:
                 places = places_within(space, goal.within)
             except ValueError as exc:
                 raise _Stop("failed", f"phase {self.index}: {exc}") from exc
+            self._area = (space, places)
         prob = problem(space, model, [goal.target], start=(self.robot.x, self.robot.y),
                        places=places)
         plan = plan_steps(prob, staged)
@@ -512,9 +517,10 @@ class SearchPhase:
 
     def _target_in(self, seen: dict[str, dict]) -> URIRef | None:
         if self.goal.instance:
-            return self.goal.target if str(self.goal.target) in seen else None
+            hit = self.goal.target if str(self.goal.target) in seen else None
+            return hit if hit is not None and self._in_area(seen[str(hit)]) else None
         members = set(scene_graph(self.kb).instances_of(self.goal.target))
-        hits = [URIRef(k) for k in seen if URIRef(k) in members]
+        hits = [URIRef(k) for k in seen if URIRef(k) in members and self._in_area(seen[k])]
         if not hits:
             return None
         return max(hits, key=lambda o: seen[str(o)]["pixels"])
@@ -533,6 +539,25 @@ class SearchPhase:
         depth = float(np.abs(pose[:3, :3].T @ out) @ size)
         travel = min(max(self.world.joint_value(art) - art.limits[0], 0.0), depth)
         return centre + out * (depth - travel) / 2
+
+    def _in_area(self, sighting: dict) -> bool:
+        """Whether what the camera saw (its estimated position) lies where the search
+        was told to look (``find X within PLACE``): in the room, or on or in one of the
+        furniture's places (its footprint grown by ``AREA_MARGIN``). Without an area,
+        anywhere in view counts; with one, a cup seen through the door in the next
+        room is not what was asked for."""
+        if self.goal.within is None or self._area is None:
+            return True
+        space, places = self._area
+        point = np.asarray(sighting["position"], dtype=float)
+        if any(space.places[i].room == self.goal.within for i in places):
+            return space.room_at(point[:2]) == self.goal.within
+        for i in places:
+            pose, size = self._box_and_size(space.places[i].landmark)
+            local = pose[:3, :3].T @ (point - pose[:3, 3])
+            if np.all(np.abs(local[:2]) <= np.asarray(size)[:2] / 2 + AREA_MARGIN):
+                return True
+        return False
 
     # ------------------------------------------------------------ containers
     def _box(self, iri: URIRef) -> np.ndarray:

@@ -327,3 +327,20 @@ def test_a_bad_search_area_is_refused_before_simulation(goal, words):
     with pytest.raises(HomekbError) as info:
         parse_search_goal(open_kb(["demo"]), goal)
     assert words in str(info.value)
+
+
+def test_what_the_camera_sees_outside_the_area_is_not_found():
+    kb = open_kb(["demo"])
+    world, _ = load_world(kb)
+    robot = place_robot(world)
+    try:
+        # the kitchen table's look also takes in the living room's book (Book111)
+        report = Executor(world, robot, RunOptions(max_places=1)).run(
+            "find book within Kitchen1")
+        search = report.searches[0]
+        assert local_name(search["searched"][0]["place"]) == "KitchenTable100"
+        assert "Book111" in search["searched"][0]["seen"]
+        assert report.status == "gave-up" and search["found"] is None, report.reason
+    finally:
+        robot.close()
+        world.close()
