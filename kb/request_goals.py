@@ -41,6 +41,7 @@ from homekb.kb.request_words import (
     strip_det,
     without_quantity,
 )
+from homekb.kb.scene_graph import scene_graph
 from homekb.kb.store import KnowledgeBase
 from homekb.kb.verify import wholes
 
@@ -658,6 +659,20 @@ class Goals:
                            f"{join_words([local_name(str(o)) for o in inside])}.")
         else:
             step.answer = f"There is nothing {relation} {self.words.name(place)}."
+
+    def _robot_place(self, clause: Clause, step: Step) -> None:
+        """"Where are you?": where the robot stands (where requests are planned from)."""
+        step.objects = []
+        if self.start is None:
+            step.status = UNKNOWN
+            step.answer = "I don't know where I am: the map has no floor to stand on."
+            return
+        x, y = float(self.start[0]), float(self.start[1])
+        room = scene_graph(self.kb).room_at((x, y))
+        step.query = {"robot": [round(x, 3), round(y, 3)],
+                      "room": None if room is None else str(room)}
+        where = f", in {self.words.name(room)}" if room is not None else ""
+        step.answer = f"I'm at ({x:.2f}, {y:.2f}){where}."
 
     def _is_empty(self, clause: Clause, step: Step) -> None:
         """"Is the dishwasher empty?": whether anything is in or on the place, yes or no;

@@ -95,6 +95,8 @@ LEXICON: dict[str, tuple[str, ...]] = {
              "i misplaced", "show me", "i cannot find", "we cannot find",
              "go find", "i am looking for", "help me find", "finding"),
     "WHERE": ("where",),
+    # "where are you?", "where is the robot?": the robot itself, not a thing of the map
+    "YOU": ("you", "the robot"),
     "BE": ("is", "are", "was", "were"),
     "WHERE_PUT": ("where did i put", "where did i leave", "where have i left",
                   "where did you put", "where did we put", "where have you put",
@@ -236,7 +238,8 @@ class Phrase:
 class Clause:
     """One request: its intent, the objects, what is excepted, where to (relation and
     target), the area (a room to tidy), a location the objects must be at, and whether
-    it is negated. ``form`` says which query (contents, exists, check, is_empty)."""
+    it is negated. ``form`` says which query (contents, exists, check, is_empty,
+    robot_place)."""
 
     intent: str
     objects: list[Phrase] = field(default_factory=list)
@@ -508,7 +511,8 @@ def _except(tree: Tree | None) -> list[Phrase]:
 _INTENTS = {"bring": "bring", "pick": "bring", "find": "find", "put": "put",
             "put_away": "put-away", "clear": "put-away", "empty": "put-away", "tidy": "tidy",
             "dispose": "dispose", "count": "count", "weigh": "weigh", "contents": "query",
-            "exists": "query", "check": "query", "is_empty": "query", "unwanted": "bring"}
+            "exists": "query", "check": "query", "is_empty": "query", "robot_place": "query",
+            "unwanted": "bring"}
 
 
 def _clause(tree: Tree) -> Clause:
@@ -546,6 +550,8 @@ def _clause(tree: Tree) -> Clause:
     elif kind in ("contents", "check", "is_empty"):
         clause.form = kind
         clause.target = _np(_child(tree, "np"))
+    elif kind == "robot_place":
+        clause.form = kind
     elif kind == "exists":
         clause.form = "exists"
     if kind == "put_away" and _token(tree, "BACK") is not None:

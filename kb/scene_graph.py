@@ -144,6 +144,18 @@ class SceneGraph:
         """The everyday objects (what is searched for)."""
         return self.nodes_of_kind(OBJECT)
 
+    def room_at(self, xy: Sequence[float], rooms: Iterable[URIRef] | None = None
+                ) -> URIRef | None:
+        """The smallest room (of ``rooms``, default all) whose box holds the point."""
+        g = self.graph
+        holding = []
+        for room in self.rooms() if rooms is None else rooms:
+            if room in g:
+                low, high = g.nodes[room]["mins"], g.nodes[room]["maxs"]
+                if low[0] <= xy[0] <= high[0] and low[1] <= xy[1] <= high[1]:
+                    holding.append(((high[0] - low[0]) * (high[1] - low[1]), str(room), room))
+        return min(holding)[2] if holding else None
+
     def instances_of(self, cls: URIRef) -> list[URIRef]:
         """Everyday objects that are individuals of ``cls`` or of a subclass of it."""
         wanted = subclasses(self.kb, [cls])

@@ -390,15 +390,9 @@ class SearchSpace:
     # ------------------------------------------------------------------ rooms
     def room_at(self, xy: Sequence[float]) -> URIRef | None:
         """The room whose box holds ``xy`` (the smallest such), else the nearest place's."""
-        g = scene_graph(self.kb).graph
-        holding = []
-        for room in self.env.rooms:
-            if room in g:
-                low, high = g.nodes[room]["mins"], g.nodes[room]["maxs"]
-                if low[0] <= xy[0] <= high[0] and low[1] <= xy[1] <= high[1]:
-                    holding.append(((high[0] - low[0]) * (high[1] - low[1]), str(room), room))
-        if holding:
-            return min(holding)[2]
+        room = scene_graph(self.kb).room_at(xy, self.env.rooms)
+        if room is not None:
+            return room
         if not self.places:
             return None
         nearest = min(self.places, key=lambda p: math.dist(p.base, xy))

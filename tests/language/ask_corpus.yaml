@@ -484,6 +484,15 @@ requests:
     intent: count
     query: {count: 0}
     answer: [I see no milk in the fridge]
+  # the robot itself: where requests are planned from (the demo home's start)
+  - text: where are you?
+    intent: query
+    goal: null
+    query: {robot: [5.0, 2.0]}
+    answer: ["I'm at (5.00, 2.00), in the kitchen (Kitchen1)"]
+  - text: robot, where is the robot
+    intent: query
+    answer: ["I'm at (5.00, 2.00)"]
   - text: is the oven empty?
     intent: query
     goal: null
@@ -607,9 +616,9 @@ requests:
   - text: bring me the cup cup cup cup cup cup cup
     error: true
     answer: [I don't see any]
-  - text: where is the robot
+  - text: bring me the robot
     error: true
-    answer: [I don't see any robots here]
+    answer: [I could not read a request]
   - text: throw that away
     error: true
     answer: [I don't know what 'that' means here]
