@@ -103,6 +103,8 @@ HAND_ABOVE = 0.12
 #: How far beyond a piece of furniture's footprint a sighting still counts as on or in
 #: it, for ``find X within FURNITURE`` (metres).
 AREA_MARGIN = 0.10
+#: How high over a surface's top a sighting still counts as on it (metres).
+ABOVE_SURFACE = 0.5
 
 _GOAL = re.compile(r"^\s*(\()?\s*(find|bring)(?:\s+(.*?))?\s*(\))?\s*$", re.IGNORECASE | re.DOTALL)
 _INDIVIDUAL = re.compile(r"^[\w:.-]*\d$")
@@ -172,20 +174,13 @@ def parse_search_goal(kb: KnowledgeBase, goal: Any) -> SearchGoal | None:
     if re.search(r"(^|\s)within$", (what or "").strip(), re.IGNORECASE):
         raise InputError("'within' needs a room or piece of furniture after it", source="goal")
     what, *where = re.split(r"\s+within\s+", what or "", maxsplit=1, flags=re.IGNORECASE)
-    within = _search_area(kb, where[0]) if where else None
+    from homekb.planning.search import resolve_area
+
+    within = resolve_area(kb, where[0], source="goal") if where else None
     target, instance = resolve_target(kb, what)
     return SearchGoal(verb.lower(), what.strip(), target, instance, within)
 
 
-def _search_area(kb: KnowledgeBase, text: str) -> URIRef:
-    """The room or piece of furniture of ``find X within PLACE`` (a map name)."""
-    from homekb.kb.names import resolve
-
-    iri = resolve(kb, text.strip(), kind="room or furniture")
-    if iri in set(scene_graph(kb).objects()):
-        raise InputError(f"{local_name(str(iri))} is a thing, not a room or furniture to "
-                         "search within", source="goal")
-    return iri
 
 
 # ====================================================================== the search
@@ -542,10 +537,13 @@ class SearchPhase:
 
     def _in_area(self, sighting: dict) -> bool:
         """Whether what the camera saw (its estimated position) lies where the search
-        was told to look (``find X within PLACE``): in the room, or on or in one of the
-        furniture's places (its footprint grown by ``AREA_MARGIN``). Without an area,
+        was told to look (``find X within PLACE``): in the room, or in one of the
+        furniture's containers (inside its box, the footprint grown by ``AREA_MARGIN``)
+        or on one of its surfaces (up to ``ABOVE_SURFACE`` over it). Without an area,
         anywhere in view counts; with one, a cup seen through the door in the next
         room is not what was asked for."""
+        from homekb.planning.search_space import OPEN
+
         if self.goal.within is None or self._area is None:
             return True
         space, places = self._area
@@ -554,8 +552,14 @@ class SearchPhase:
             return space.room_at(point[:2]) == self.goal.within
         for i in places:
             pose, size = self._box_and_size(space.places[i].landmark)
+            half = np.asarray(size, dtype=float) / 2
             local = pose[:3, :3].T @ (point - pose[:3, 3])
-            if np.all(np.abs(local[:2]) <= np.asarray(size)[:2] / 2 + AREA_MARGIN):
+            if np.any(np.abs(local[:2]) > half[:2] + AREA_MARGIN) or local[2] < -half[2]:
+                continue
+            # in a container: below its top (what stands on the counter above a drawer is
+            # not in the drawer); on a surface: up to ABOVE_SURFACE over it
+            top = half[2] + (0.0 if space.places[i].action == OPEN else ABOVE_SURFACE)
+            if local[2] <= top:
                 return True
         return False
 

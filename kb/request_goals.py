@@ -95,7 +95,11 @@ class Goals:
         for i in _chosen(step):
             parts.append(f"{self.words.name(i)}, {self.words.place(i)}")
         for g in step.objects:
-            if not g.individuals:
+            if not g.individuals and g.area is not None:
+                # "find a book in the kitchen and then bring it"
+                missing.append(f"I'll bring you the {self.lexicon.name(g.cls)} I find in "
+                               f"{self.words.name(g.area)} ({short(str(g.cls))})")
+            elif not g.individuals:
                 missing.append(f"I don't see any {self.lexicon.name(g.cls)} in the map "
                                f"({short(str(g.cls))}, confidence {g.confidence:.2f}); I'll "
                                "search for it and bring it to you")
@@ -105,7 +109,9 @@ class Goals:
     def _goal_names(self, g: Grounded) -> list[str]:
         if g.individuals:
             return [local_name(str(i)) for i in g.individuals]
-        return [short(str(g.cls))] if g.cls is not None else []
+        if g.cls is None:
+            return []
+        return [short(str(g.cls)) + (f" within {local_name(str(g.area))}" if g.area else "")]
 
     def _find(self, clause: Clause, step: Step) -> None:
         if self._select_objects(clause, step, search=True, in_area=True):
@@ -113,17 +119,21 @@ class Goals:
         # furniture does not move: the map says where it is; things are searched for
         fixed = [i for g in step.objects for i in g.individuals if i not in self._movable]
         movable = [[i for i in g.individuals if i in self._movable] for g in step.objects]
-        areas = [self._search_area(p) for p in clause.objects]
-        areas += [None] * (len(step.objects) - len(areas))
-        for g, found, area in zip(step.objects, movable, areas, strict=True):
+        phrases = list(clause.objects) + [None] * (len(step.objects) - len(clause.objects))
+        for g, found, phrase in zip(step.objects, movable, phrases, strict=True):
             for i in found:
+                # only the named place that holds it: "the saucer in the drawers" is
+                # searched for in the drawer the map has it in
+                area = self._search_area(phrase, holding=i) if phrase is not None else None
                 step.search.append({"phrase": g.phrase, "individual": str(i),
                                     "class": None if g.cls is None else str(g.cls),
                                     "confidence": g.confidence,
                                     "within": None if area is None else str(area)})
-        # what the map shows, then what it does not (searched as the class), in order
+        # what the map shows, then what it does not (searched as the class): the plans
+        # in the order of the goal's phases
         shown = [e for e in step.search if e.get("individual")]
         searched = [e for e in step.search if not e.get("individual")]
+        step.search[:] = shown + searched
         names = [(local_name(e["individual"]), e.get("within")) for e in shown]
         names += [(short(e["class"]), e.get("within")) for e in searched]
         if names:
@@ -682,7 +692,10 @@ class Goals:
         assert target is not None and clause.target is not None
         if self._no_place(step, target):
             return
-        places = sorted(target.candidates, key=str) if self._plural(clause.target) \
+        # "are the drawers empty" and "is a drawer empty" look at all of them (the
+        # second asks whether any is); "is the drawer empty" at the nearest
+        every = self._plural(clause.target) or not clause.target.definite
+        places = sorted(target.candidates, key=str) if every \
             else self._nearest(target.candidates)[:1]
         target.individuals = places
         holding = {p: sorted({o for o in self._movable if self._at(o, "in", p) or (
@@ -695,15 +708,21 @@ class Goals:
             step.notes.append(f"I looked at {local_name(str(places[0]))}, the nearest of "
                               f"{join_words([local_name(str(c)) for c in target.candidates])}")
         full = [p for p in places if holding[p]]
+        empty = [p for p in places if not holding[p]]
         if not full:
             step.answer = "Yes, there is nothing in or on " + join_words(
                 [self.words.name(p) for p in places]) + "."
             return
+        if empty and not self._plural(clause.target) and not clause.target.definite:
+            # "is a drawer empty?": yes, when one of them is
+            step.query["empty"] = True
+            step.answer = "Yes: " + join_words([self.words.name(p) for p in empty]) + \
+                f" {'is' if len(empty) == 1 else 'are'} empty."
+            return
         said = "; ".join(
             f"{self._where_word(p, holding[p])} {self.words.name(p)}: "
             f"{join_words([local_name(str(o)) for o in holding[p]])}" for p in full)
-        empty = [p for p in places if not holding[p]]
-        rest = (f"; {join_words([local_name(str(p)) for p in empty])} "
+        rest = (f"; {join_words([self.words.name(p) for p in empty])} "
                 f"{'is' if len(empty) == 1 else 'are'} empty") if empty else ""
         step.answer = f"No: {said}{rest}."
 

@@ -95,8 +95,8 @@ LEXICON: dict[str, tuple[str, ...]] = {
              "i misplaced", "show me", "i cannot find", "we cannot find",
              "go find", "i am looking for", "help me find", "finding"),
     "WHERE": ("where",),
-    # "where are you?", "where is the robot?": the robot itself, not a thing of the map
-    "YOU": ("you", "the robot"),
+    # "where are you?" (and "where is the robot?", see lex): the robot itself
+    "YOU": ("you",),
     "BE": ("is", "are", "was", "were"),
     "WHERE_PUT": ("where did i put", "where did i leave", "where have i left",
                   "where did you put", "where did we put", "where have you put",
@@ -310,7 +310,8 @@ def lex(text: str) -> list[tuple[str, str]]:
             kind = "PRONOUN"  # "throw that away"
         elif kind == "EXCEPT" and phrase == "but" and after in VERBS:
             kind = "AND"
-        elif phrase == "empty" and after in (None, ",", "AND", "THEN") and out[0][0] == "BE":
+        elif phrase == "empty" and after in (None, ",", "AND", "THEN", "POLITE") \
+                and _clause_opener(out, index) == "BE":
             kind = "EMPTY"  # "is the dishwasher empty": the adjective ends the question
         if kind == "POLITE":
             continue  # "bring me please the milk": polite words carry no meaning here
@@ -323,7 +324,26 @@ def lex(text: str) -> list[tuple[str, str]]:
         tokens.append(("AND", ","))
     while tokens and tokens[-1][0] in ("AND", "THEN"):
         tokens.pop()  # "... and thank you": the polite words went, the "and" goes too
+    for i in range(2, len(tokens) - 1):
+        # "where is the robot" asks where the robot is; "the robot vacuum" is a thing
+        if [k for k, _ in tokens[i - 2:i]] == ["WHERE", "BE"] and tokens[i] == ("DET", "the") \
+                and tokens[i + 1] == ("WORD", "robot") and (
+                    i + 2 == len(tokens) or tokens[i + 2][0] in ("AND", "THEN")):
+            tokens[i:i + 2] = [("YOU", "the robot")]
+            break
     return tokens
+
+
+def _clause_opener(out: list[tuple[str, str]], index: int) -> str | None:
+    """The word class that opens the clause token ``index`` is in (polite words and a
+    leading "robot," skipped): clauses are separated by "and", "then" and commas."""
+    start = index
+    while start > 0 and out[start - 1][0] not in ("AND", "THEN", ","):
+        start -= 1
+    for kind, _ in out[start:index]:
+        if kind != "POLITE":
+            return kind
+    return None
 
 
 class _Lexer(Lexer):

@@ -40,6 +40,9 @@ class Grounded:
     #: Individuals the phrase names that cannot play its part: furniture where a thing
     #: to carry was meant ("put the sofa in the fridge"), a thing where a place was.
     misfits: list[URIRef] = field(default_factory=list)
+    #: The room or furniture a search for it is restricted to ("find a book in the
+    #: kitchen"), which "it" in a later clause inherits ("... and then bring it").
+    area: URIRef | None = None
 
     def to_dicts(self) -> list[dict[str, Any]]:
         """One JSON entry per individual meant (one without an individual for a class)."""

@@ -85,6 +85,7 @@ from homekb.kb.request_words import (
     strip_det,
     without_quantity,
 )
+from homekb.kb.scene_graph import scene_graph
 from homekb.kb.storage import storage_classes_for, storage_places
 from homekb.kb.store import KnowledgeBase
 from homekb.kb.verify import movable_objects, wholes
@@ -278,6 +279,7 @@ class Interpreter(Goals):
                                     f"{named or inherited.phrase}, named before")
                 grounded.candidates = fits
                 grounded.individuals = [i for i in inherited.individuals if i in fits]
+                grounded.area = inherited.area
                 if not fits and role in ("object", "target"):
                     grounded.misfits = meant
                 elif meant and not fits:
@@ -368,18 +370,35 @@ class Interpreter(Goals):
                 f"{'not ' if len(others) == 1 else ''}{how} "
                 f"{strip_det(where) and 'the ' + strip_det(where)}")
 
-    def _search_area(self, phrase: Phrase) -> URIRef | None:
-        """The room or piece of furniture a phrase places its object in ("a book in the
-        kitchen", "the cup on the shelf"): a search for it looks only there."""
+    def _search_areas(self, phrase: Phrase) -> tuple[str | None, list[URIRef]]:
+        """The relation and the rooms or pieces of furniture a phrase places its object
+        in ("a book in the kitchen": in, [Kitchen1]; "the saucer in the drawers": every
+        drawer), those a search could look at (with furniture in them)."""
         if phrase.location is not None:
             relation, where = phrase.location[0], phrase.location[1].text
         else:
             _, relation, landmark = split_relation(words_of(without_quantity(phrase.text)))
             where = " ".join(landmark)
-        if relation not in ("in", "on", "from"):
-            return None
-        places = [c.iri for c in self._individuals(where) if c.iri not in self._movable]
-        return places[0] if places else None
+        if relation not in ("in", "on", "from") or not where:
+            return None, []
+        found = [c for c in self._individuals(where) if c.iri not in self._movable]
+        if not found or found[0].confidence < KNOWN:
+            return relation, []
+        graph = scene_graph(self.kb)
+        return relation, [c.iri for c in found if c.confidence >= TIE * found[0].confidence
+                          and graph.has_furniture_in(c.iri)]
+
+    def _search_area(self, phrase: Phrase, holding: URIRef | None = None) -> URIRef | None:
+        """The one room or piece of furniture a search for the phrase's object looks in
+        ("find a book in the kitchen"), or None: no place named, several ("in the
+        drawers", "in the room"), or none with anything to search. With ``holding``: the
+        named place that holds that individual ("the saucer in the drawers": the drawer
+        it is in)."""
+        relation, areas = self._search_areas(phrase)
+        if holding is not None:
+            held = [a for a in areas if self._at(holding, relation or "in", a)]
+            return held[0] if len(held) == 1 else None
+        return areas[0] if len(areas) == 1 else None
 
     def _fits_role(self, iri: URIRef, role: str) -> bool:
         if role == "object":
@@ -595,9 +614,12 @@ class Interpreter(Goals):
                 continue
             said = without_quantity(phrase.said())
             area = self._search_area(phrase) if search and in_area else None
+            if area is None and search:
+                area = grounded.area  # "and then bring it": where the find looked
             if grounded.misses and area is not None and grounded.cls is not None \
                     and grounded.confidence >= KNOWN:
                 # "find a book in the kitchen": none there that the map shows; look there
+                grounded.area = area
                 step.status = SEARCH
                 step.search.append({"phrase": said, "class": str(grounded.cls),
                                     "confidence": grounded.confidence, "within": str(area),
@@ -616,6 +638,7 @@ class Interpreter(Goals):
             if search and grounded.cls is not None and grounded.confidence >= KNOWN \
                     and any(is_a(self.kb, grounded.cls, root) for root in OBJECTS):
                 step.status = SEARCH
+                grounded.area = area
                 step.search.append({"phrase": said, "class": str(grounded.cls),
                                     "confidence": grounded.confidence,
                                     "within": None if area is None else str(area)})

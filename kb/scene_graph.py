@@ -147,14 +147,19 @@ class SceneGraph:
     def room_at(self, xy: Sequence[float], rooms: Iterable[URIRef] | None = None
                 ) -> URIRef | None:
         """The smallest room (of ``rooms``, default all) whose box holds the point."""
+        candidates = self.rooms() if rooms is None else [r for r in rooms if r in self.graph]
+        return _room_by_box(self.graph, candidates, xy)
+
+    def has_furniture_in(self, area: URIRef) -> bool:
+        """Whether a search could look anywhere in ``area``: a room with furniture in it,
+        or a piece of furniture (or a part of one, a drawer)."""
         g = self.graph
-        holding = []
-        for room in self.rooms() if rooms is None else rooms:
-            if room in g:
-                low, high = g.nodes[room]["mins"], g.nodes[room]["maxs"]
-                if low[0] <= xy[0] <= high[0] and low[1] <= xy[1] <= high[1]:
-                    holding.append(((high[0] - low[0]) * (high[1] - low[1]), str(room), room))
-        return min(holding)[2] if holding else None
+        if area not in g:
+            return False
+        if g.nodes[area]["kind"] == ROOM:
+            return any(d["kind"] in (LANDMARK, PART) and d.get("room") == area
+                       for _, d in g.nodes(data=True))
+        return g.nodes[area]["kind"] in (LANDMARK, PART)
 
     def instances_of(self, cls: URIRef) -> list[URIRef]:
         """Everyday objects that are individuals of ``cls`` or of a subclass of it."""

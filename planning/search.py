@@ -58,6 +58,7 @@ from homekb.kb.fit import FILL_LIMIT, WALL_CLEARANCE, fits, object_size, orienta
 from homekb.kb.namespaces import local_name
 from homekb.kb.observe import not_seen
 from homekb.kb.scene_graph import scene_graph
+from homekb.kb.store import KnowledgeBase
 from homekb.planning.priors import D_MIN, PriorModel, Target
 from homekb.planning.search_space import BASE, INSPECT, OPEN, REGION, SearchSpace
 
@@ -199,6 +200,19 @@ def last_seen_place(space: SearchSpace, target: Target, start: Sequence[float]
         if dist[i] < best_d - 1e-9:
             best, best_d = i, float(dist[i])
     return best
+
+
+def resolve_area(kb: KnowledgeBase, text: str, source: str | None = None) -> URIRef:
+    """The room or piece of furniture a search is restricted to, by its map name
+    (``LivingRoom1``); a thing, or a name the map lacks, is an input error."""
+    from homekb.kb.errors import InputError
+    from homekb.kb.names import resolve
+
+    iri = resolve(kb, text.strip(), kind="room or furniture")
+    if iri in set(scene_graph(kb).objects()):
+        raise InputError(f"{local_name(str(iri))} is a thing, not a room or furniture to "
+                         "search within", source=source)
+    return iri
 
 
 def places_within(space: SearchSpace, where: URIRef) -> list[int]:

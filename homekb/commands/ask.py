@@ -22,6 +22,7 @@ import contextlib
 import gc
 import io
 import json
+import math
 import sys
 from typing import Any
 
@@ -179,8 +180,11 @@ class Session:
             if entry.get("within"):
                 try:
                     places = places_within(space, URIRef(entry["within"]))
-                except ValueError:  # a place with nothing to search: the whole home
-                    entry["within"] = None
+                except ValueError as exc:
+                    # the interpreter names only areas with furniture; the search space
+                    # disagreeing is answered plainly, not planned for the whole home
+                    # under a goal that says "within"
+                    raise AskError(f"I can't search there: {exc}.") from exc
             prob = problem(space, model, [what], start=start, places=places)
             plan = plan_steps(prob, staged)
             entry["plan"] = [{"place": str(step.landmark), "action": step.action,
@@ -237,6 +241,8 @@ def run(args: argparse.Namespace) -> int:
         raise InputError('give a request: homekb ask "bring me the milk", or --batch FILE')
     if args.batch is not None and (args.run or args.interactive):
         raise InputError("--batch answers requests; it does not take --run or --interactive")
+    if args.start is not None and not all(math.isfinite(v) for v in args.start):
+        raise InputError("--from needs finite coordinates")
     session = Session(args, _chooser if args.interactive else None,
                       freeze=args.batch is not None)
     if args.batch is not None:

@@ -123,10 +123,9 @@ def run(args: argparse.Namespace) -> int:
     mode = REGION if args.regions else BASE
     within = None
     if args.within is not None:
-        from homekb.kb.names import resolve
-        from homekb.planning.search import places_within
+        from homekb.planning.search import places_within, resolve_area
 
-        within = resolve(kb, args.within, kind="room or furniture")
+        within = resolve_area(kb, args.within, source="--within")
         try:
             places = places_within(space, within)
         except ValueError as exc:
@@ -143,6 +142,8 @@ def run(args: argparse.Namespace) -> int:
         prior = model.prior(target)
         values = belief(prob, t)
         for i in sorted(range(prob.n), key=lambda i: (-values[i], i)):
+            if prob.allowed is not None and not prob.allowed[i]:
+                continue  # --within: only the area's places are hypotheses
             place = space.places[i]
             reasons = []
             if prob.memory[t] == i:

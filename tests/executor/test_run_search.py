@@ -344,3 +344,21 @@ def test_what_the_camera_sees_outside_the_area_is_not_found():
     finally:
         robot.close()
         world.close()
+
+
+def test_what_stands_on_the_counter_is_not_in_the_drawer_below():
+    kb = open_kb(["demo"])
+    world, _ = load_world(kb)
+    robot = place_robot(world)
+    try:
+        # looking into Drawer57 the camera also sees DinnerFork83 on the counter above it
+        report = Executor(world, robot, RunOptions()).run("find fork within Drawer57")
+        search = report.searches[0]
+        assert [local_name(e["place"]) for e in search["searched"]] == ["Drawer57"]
+        assert "DinnerFork83" in search["searched"][0]["seen"]
+        assert report.status == "failed" and search["found"] is None, report.reason
+        # the drawer was closed again
+        assert search["searched"][0]["closed"]
+    finally:
+        robot.close()
+        world.close()

@@ -509,6 +509,23 @@ requests:
     intent: query
     query: {empty: false}
     answer: [Cup67, DinnerFork54, Saucer65, "Drawer57 is empty"]
+  - text: bring me the milk and is the dishwasher empty
+    intent: bring
+    steps: [bring, query]
+    goal: bring CowsMilk-Product101
+    answer: ["No: in the dishwasher (Dishwasher30): Cup34"]
+  - text: please, is the dishwasher empty
+    intent: query
+    query: {empty: false}
+  # "a drawer": whether any is
+  - text: is a drawer empty?
+    intent: query
+    query: {empty: true}
+    answer: ["Yes: Drawer57 is empty"]
+  - text: are all the drawers empty
+    intent: query
+    query: {empty: false}
+    answer: [Drawer57 is empty]
   - text: is the kitchen table empty
     intent: query
     answer: ["on the kitchen table (KitchenTable100): CowsMilk-Product101 and DinnerPlate102"]
@@ -618,7 +635,11 @@ requests:
     answer: [I don't see any]
   - text: bring me the robot
     error: true
-    answer: [I could not read a request]
+    answer: [I don't see any robots here]
+  - text: where is the robot vacuum
+    intent: find
+    goal: find knowrob:VacuumCleaner
+    search: true
   - text: throw that away
     error: true
     answer: [I don't know what 'that' means here]
@@ -777,6 +798,25 @@ requests:
   - text: find a book in the garage
     error: true
     answer: [I see 3 books, but there is no garage here]
+  # several places named: the one that holds it, or none to search
+  - text: find the saucer in the drawers
+    intent: find
+    goal: find Saucer65 within Drawer61
+    search: true
+  - text: find a cup in the room
+    intent: find
+    goal: find Cup114 within LivingRoom1
+    search: true
+  - text: find a book in the drawers
+    error: true
+    answer: [I see 3 books, but none is in the drawers]
+  # "it" keeps where the find looked
+  - text: find a book in the kitchen and then bring it
+    intent: find
+    steps: [find, bring]
+    goal: (then (find knowrob:BookCopy within Kitchen1) (bring knowrob:BookCopy within Kitchen1))
+    answer: [I'll bring you the book I find in the kitchen]
+    search: true
   # a verb left out only after a verb with a place: here every "and the cup on the
   # counter" was also a clause of its own (2^n readings; 15 of them took 16 s)
   - text: bring me the cup on the counter and the cup on the counter and the cup on the counter and the cup on the counter and the cup on the counter and the cup on the counter and the cup on the counter and the cup on the counter

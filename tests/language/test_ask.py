@@ -144,6 +144,46 @@ def test_a_find_in_a_room_searches_only_that_room(session):
         (search,) = data["search"]
         assert local_name(search["within"]) == "LivingRoom1"
         assert {local_name(s["place"]) for s in search["plan"]} == living_room, text
+    # two finds: the plans in the order of the goal's phases
+    data = session.answer("find a cup in the living room and a book in the kitchen")
+    assert data["goal"] == ("(then (find Cup114 within LivingRoom1) "
+                            "(find knowrob:BookCopy within Kitchen1))")
+    assert [local_name(s["within"]) for s in data["search"]] == ["LivingRoom1", "Kitchen1"]
+    assert data["answer"].index("To find a cup") < data["answer"].index("To find a book")
+
+
+#: Two rooms, the hallway without furniture: nothing there to search.
+HALLWAY_HOME = """\
+homekb: 1
+namespace: http://homekb.org/homes/hallway#
+map: HallwayMap
+label: a kitchen and an empty hallway
+time: 1700000000
+rooms:
+  - {name: Kitchen1, class: Kitchen, label: kitchen, box: {x: [0, 4], y: [0, 4]}}
+  - {name: Hallway1, class: Hallway, label: hallway, box: {x: [4, 8], y: [0, 4]}}
+furniture:
+  - {name: TableA, class: Table-PieceOfFurniture, label: table, pose: {x: 1.5, y: 3.4,
+     facing: -90}, size: {depth: 0.8, width: 1.2, height: 0.75}}
+objects:
+  - {name: Mug1, class: DrinkingMug, on: TableA, at: {x: -0.2, y: 0.2},
+     size: [0.09, 0.09, 0.10]}
+"""
+
+
+def test_a_room_with_nothing_to_search_restricts_nothing(session, tmp_path):
+    home = tmp_path / "hallway.yaml"
+    home.write_text(HALLWAY_HOME, encoding="utf-8")
+    with pytest.raises(AskError, match="I see Mug1, but it is not in the hallway"):
+        session.answer("find a mug in the hallway", [str(home)])
+    data = session.answer("where is my tennis ball in the hallway", [str(home)])
+    assert data["goal"] == "find knowrob:Ball" and data["search"][0]["within"] is None
+    assert [local_name(s["place"]) for s in data["search"][0]["plan"]] == ["TableA"]
+
+
+def test_start_coordinates_must_be_finite(capsys):
+    assert main(["ask", "where are you", "--from", "nan", "1"]) == 2
+    assert "--from needs finite coordinates" in capsys.readouterr().err
 
 
 def test_polite_and_indirect_forms_mean_the_same(session):

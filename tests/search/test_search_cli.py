@@ -67,8 +67,8 @@ def test_search_within_a_room_looks_only_there(capsys):
     assert sorted(s["place"] for s in data["plan"]) == [
         K + "CoffeeTable112", K + "Shelf115", K + "Sofa110"]
     assert all(s["stage"] != "spatial" for s in data["plan"])
-    inside = {h["place"] for h in data["hypotheses"] if h["prior"] > 0}
-    assert inside <= {K + "CoffeeTable112", K + "Shelf115", K + "Sofa110"}
+    assert {h["place"] for h in data["hypotheses"]} == {
+        K + "CoffeeTable112", K + "Shelf115", K + "Sofa110"}
     assert abs(sum(h["prior"] for h in data["hypotheses"]) - 1.0) < 1e-3
 
 
@@ -78,7 +78,7 @@ def test_search_within_a_room_looks_only_there(capsys):
     (["search", "cup", "mug", "--priority", "0,0"], "not all zero"),
     (["search", "  "], "empty"),
     (["search", "cup", "--within", "Garage"], "unknown room or furniture 'Garage'"),
-    (["search", "cup", "--within", "Cup81"], "Cup81 is no room or furniture with places"),
+    (["search", "cup", "--within", "Cup81"], "Cup81 is a thing, not a room or furniture"),
 ])
 def test_search_bad_input(capsys, argv, message):
     code, _, err = run(capsys, *argv)
