@@ -293,29 +293,34 @@ def test_a_container_that_does_not_open_is_not_counted_as_searched(homes):
         world.close()
 
 
-def test_find_within_a_room_looks_only_there_as_search_within_plans_it():
-    from homekb.planning.search import places_within
-
+def _run_on_demo(goal: str, options: RunOptions | None = None):
+    """Run ``goal`` on a fresh demo home: (the report, where the robot started)."""
     kb = open_kb(["demo"])
     world, _ = load_world(kb)
     robot = place_robot(world)
     start = (robot.x, robot.y)
     try:
-        # the kitchen's cups are nearer the start; the search may only look in the room
-        report = Executor(world, robot, RunOptions()).run("find cup within LivingRoom1")
-        assert report.status == "success" and report.verified, report.reason
-        search = report.searches[0]
-        planned = [local_name(p["place"]) for p in search["plan"]]
-        assert sorted(planned) == ["CoffeeTable112", "Shelf115", "Sofa110"]
-        assert local_name(search["found"]["object"]) == "Cup114"
-        fresh = open_kb(["demo"])
-        space = SearchSpace(fresh)
-        alone = plan_steps(problem(space, PriorModel(fresh), ["cup"], start=start,
-                                   places=places_within(space, KNOWROB.LivingRoom1)), staged)
-        assert planned == [local_name(str(step.landmark)) for step, _, _ in alone]
+        return Executor(world, robot, options or RunOptions()).run(goal), start
     finally:
         robot.close()
         world.close()
+
+
+def test_find_within_a_room_looks_only_there_as_search_within_plans_it():
+    from homekb.planning.search import places_within
+
+    # the kitchen's cups are nearer the start; the search may only look in the room
+    report, start = _run_on_demo("find cup within LivingRoom1")
+    assert report.status == "success" and report.verified, report.reason
+    search = report.searches[0]
+    planned = [local_name(p["place"]) for p in search["plan"]]
+    assert sorted(planned) == ["CoffeeTable112", "Shelf115", "Sofa110"]
+    assert local_name(search["found"]["object"]) == "Cup114"
+    fresh = open_kb(["demo"])
+    space = SearchSpace(fresh)
+    alone = plan_steps(problem(space, PriorModel(fresh), ["cup"], start=start,
+                               places=places_within(space, KNOWROB.LivingRoom1)), staged)
+    assert planned == [local_name(str(step.landmark)) for step, _, _ in alone]
 
 
 @pytest.mark.parametrize("goal, words", [
@@ -330,35 +335,19 @@ def test_a_bad_search_area_is_refused_before_simulation(goal, words):
 
 
 def test_what_the_camera_sees_outside_the_area_is_not_found():
-    kb = open_kb(["demo"])
-    world, _ = load_world(kb)
-    robot = place_robot(world)
-    try:
-        # the kitchen table's look also takes in the living room's book (Book111)
-        report = Executor(world, robot, RunOptions(max_places=1)).run(
-            "find book within Kitchen1")
-        search = report.searches[0]
-        assert local_name(search["searched"][0]["place"]) == "KitchenTable100"
-        assert "Book111" in search["searched"][0]["seen"]
-        assert report.status == "gave-up" and search["found"] is None, report.reason
-    finally:
-        robot.close()
-        world.close()
+    # the kitchen table's look also takes in the living room's book (Book111)
+    report, _ = _run_on_demo("find book within Kitchen1", RunOptions(max_places=1))
+    search = report.searches[0]
+    assert local_name(search["searched"][0]["place"]) == "KitchenTable100"
+    assert "Book111" in search["searched"][0]["seen"]
+    assert report.status == "gave-up" and search["found"] is None, report.reason
 
 
 def test_what_stands_on_the_counter_is_not_in_the_drawer_below():
-    kb = open_kb(["demo"])
-    world, _ = load_world(kb)
-    robot = place_robot(world)
-    try:
-        # looking into Drawer57 the camera also sees DinnerFork83 on the counter above it
-        report = Executor(world, robot, RunOptions()).run("find fork within Drawer57")
-        search = report.searches[0]
-        assert [local_name(e["place"]) for e in search["searched"]] == ["Drawer57"]
-        assert "DinnerFork83" in search["searched"][0]["seen"]
-        assert report.status == "failed" and search["found"] is None, report.reason
-        # the drawer was closed again
-        assert search["searched"][0]["closed"]
-    finally:
-        robot.close()
-        world.close()
+    # looking into Drawer57 the camera also sees DinnerFork83 on the counter above it
+    report, _ = _run_on_demo("find fork within Drawer57")
+    search = report.searches[0]
+    assert [local_name(e["place"]) for e in search["searched"]] == ["Drawer57"]
+    assert "DinnerFork83" in search["searched"][0]["seen"]
+    assert report.status == "failed" and search["found"] is None, report.reason
+    assert search["searched"][0]["closed"]  # the drawer was closed again
