@@ -616,9 +616,12 @@ class Interpreter(Goals):
             area = self._search_area(phrase) if search and in_area else None
             if area is None and search:
                 area = grounded.area  # "and then bring it": where the find looked
-            if grounded.misses and area is not None and grounded.cls is not None \
-                    and grounded.confidence >= KNOWN:
+            searchable = search and grounded.cls is not None and \
+                grounded.confidence >= KNOWN and any(is_a(self.kb, grounded.cls, root)
+                                                     for root in OBJECTS)
+            if grounded.misses and area is not None and searchable:
                 # "find a book in the kitchen": none there that the map shows; look there
+                # (furniture is not searched for: the map says where it stands)
                 grounded.area = area
                 step.status = SEARCH
                 step.search.append({"phrase": said, "class": str(grounded.cls),
@@ -635,8 +638,7 @@ class Interpreter(Goals):
                 step.answer = (f"I can't move {self.words.name(grounded.misfits[0])}: it is "
                                "furniture, not a thing I can carry.")
                 return True
-            if search and grounded.cls is not None and grounded.confidence >= KNOWN \
-                    and any(is_a(self.kb, grounded.cls, root) for root in OBJECTS):
+            if searchable:
                 step.status = SEARCH
                 grounded.area = area
                 step.search.append({"phrase": said, "class": str(grounded.cls),

@@ -810,6 +810,10 @@ requests:
   - text: find a book in the drawers
     error: true
     answer: [I see 3 books, but none is in the drawers]
+  # furniture is not searched for: the map says where it stands
+  - text: find the fridge in the living room
+    error: true
+    answer: [I see the fridge (Refrigerator20), but it is not in the living room]
   # "it" keeps where the find looked
   - text: find a book in the kitchen and then bring it
     intent: find
