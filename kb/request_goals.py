@@ -660,10 +660,8 @@ class Goals:
         inside = sorted({o for o in self._movable if self._at(o, relation, place)}, key=str)
         step.query = {"place": str(place), "relation": relation,
                       "objects": [str(o) for o in inside]}
-        if len(target.candidates) > 1 and clause.target is not None and clause.target.definite:
-            step.status = AMBIGUOUS
-            step.notes.append(f"I looked at {local_name(str(place))}, the nearest of "
-                              f"{join_words([local_name(str(c)) for c in target.candidates])}")
+        if clause.target is not None and clause.target.definite:
+            self._looked_at_nearest(step, place, target.candidates)
         if inside:
             step.answer = (f"{capital(relation)} {self.words.name(place)}: "
                            f"{join_words([local_name(str(o)) for o in inside])}.")
@@ -703,10 +701,8 @@ class Goals:
             for p in places}  # what lies in another drawer is not "on" the one below
         step.query = {"empty": not any(holding.values()), "places": [
             {"place": str(p), "objects": [str(o) for o in holding[p]]} for p in places]}
-        if len(target.candidates) > 1 and len(places) == 1 and clause.target.definite:
-            step.status = AMBIGUOUS
-            step.notes.append(f"I looked at {local_name(str(places[0]))}, the nearest of "
-                              f"{join_words([local_name(str(c)) for c in target.candidates])}")
+        if len(places) == 1 and clause.target.definite:
+            self._looked_at_nearest(step, places[0], target.candidates)
         full = [p for p in places if holding[p]]
         empty = [p for p in places if not holding[p]]
         if not full:
@@ -729,6 +725,14 @@ class Goals:
     def _where_word(self, place: URIRef, objects: list[URIRef]) -> str:
         """"In" when something is inside the place, else "on"."""
         return "in" if any(self._at(o, "in", place) for o in objects) else "on"
+
+    @staticmethod
+    def _looked_at_nearest(step: Step, place: URIRef, candidates: list[URIRef]) -> None:
+        """"The drawer" with several drawers: the answer is about the nearest, and says so."""
+        if len(candidates) > 1:
+            step.status = AMBIGUOUS
+            step.notes.append(f"I looked at {local_name(str(place))}, the nearest of "
+                              f"{join_words([local_name(str(c)) for c in candidates])}")
 
     def _no_place(self, step: Step, target: Grounded) -> bool:
         """Whether the step ends because the place asked about is none: a thing asked
