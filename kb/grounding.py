@@ -63,6 +63,9 @@ from homekb.kb.wordnet import WordNet, default_wordnet
 # ----------------------------------------------------------------- confidences
 LABEL, ALT_LABEL, LOCAL_NAME = 1.0, 0.95, 0.9
 INFLECTED = 0.95
+#: An individual of the phrase's class, when others are named by the phrase itself
+#: (below :data:`homekb.kb.request_types.TIE`: "the cupboard" is the one so labelled).
+UNLABELLED = 0.9
 MODIFIER_NOUN, MODIFIER_ADJECTIVE = 0.85, 0.98
 HEAD_OF_NAME = 0.75
 WORDNET_SYNONYM, WORDNET_STEP = 0.85, 0.8
@@ -797,6 +800,17 @@ def _holds(kb: KnowledgeBase, relation: str, subject: URIRef, landmark: URIRef,
     return bool(pairs(kb, prop, subject, landmark, viewpoint))
 
 
+def _add_members(kb: KnowledgeBase, lex: Lexicon,
+                 candidates: dict[URIRef, tuple[float, str, URIRef | None]], cls: URIRef,
+                 confidence: float, reason: str) -> None:
+    """Add the map's individuals of ``cls`` and its subclasses not yet in ``candidates``."""
+    for member in sorted(lex.descendants([cls]), key=str):
+        for iri in kb.map.subjects(RDF.type, member):
+            if isinstance(iri, URIRef) and iri not in candidates:
+                candidates[iri] = (confidence, f"a {lex.name(member)} "
+                                               f"({short(str(member))}); {reason}", member)
+
+
 def ground_individual(kb: KnowledgeBase, phrase: str, viewpoint: np.ndarray | None = None,
                       *, wordnet: WordNet | None | bool = True, limit: int = 8
                       ) -> list[IndividualCandidate]:
@@ -825,14 +839,16 @@ def ground_individual(kb: KnowledgeBase, phrase: str, viewpoint: np.ndarray | No
     attributes = list(analysis.attributes)
     if not labelled:
         for grounding in analysis.groundings:
-            members = lex.descendants([grounding.cls])
-            for member in sorted(members, key=str):
-                for iri in kb.map.subjects(RDF.type, member):
-                    if not isinstance(iri, URIRef) or iri in candidates:
-                        continue
-                    candidates[iri] = (grounding.confidence,
-                                       f"a {lex.name(member)} ({short(str(member))}); "
-                                       f"{grounding.reason}", member)
+            _add_members(kb, lex, candidates, grounding.cls, grounding.confidence,
+                         grounding.reason)
+    elif all(lex.lemma_key(words_of(lex.name(cls))) == lex.lemma_key(target)
+             for _conf, _why, cls in candidates.values() if cls is not None):
+        # a label that only restates the class ("cupboard" on one of two cupboards) makes
+        # that one "the cupboard", but the other is a cupboard too: "the cupboards" and "a
+        # cupboard" may mean it; a label of its own ("left table") names one table only
+        for cls in sorted({c for _conf, _why, c in candidates.values() if c is not None}, key=str):
+            _add_members(kb, lex, candidates, cls, UNLABELLED,
+                         f"its class is labelled '{' '.join(target)}'")
     if not candidates:
         return []
     relations_of(kb).refresh()

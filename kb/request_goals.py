@@ -648,8 +648,12 @@ class Goals:
         assert target is not None
         if self._no_place(step, target):
             return
-        place = self._nearest(target.candidates)[0]
-        target.individuals = [place]
+        # "what is in the drawers" looks into each of them, "... the drawer" the nearest
+        every = clause.target is not None and self._plural(clause.target)
+        places = sorted(target.candidates, key=str) if every \
+            else self._nearest(target.candidates)[:1]
+        place = places[0]
+        target.individuals = places
         if clause.relation not in ("in", "on", None):
             # the map's computed relations are in and on: 'under' would be answered wrongly
             step.status = IMPOSSIBLE
@@ -657,12 +661,25 @@ class Goals:
                            f"{clause.relation_words} it.")
             return
         relation = clause.relation if clause.relation in ("in", "on") else "in"
-        inside = sorted({o for o in self._movable if self._at(o, relation, place)}, key=str)
+        holding = {p: sorted({o for o in self._movable if self._at(o, relation, p)}, key=str)
+                   for p in places}
+        inside = sorted({o for p in places for o in holding[p]}, key=str)
         step.query = {"place": str(place), "relation": relation,
                       "objects": [str(o) for o in inside]}
-        if clause.target is not None and clause.target.definite:
+        if every:
+            step.query["places"] = [{"place": str(p), "objects": [str(o) for o in holding[p]]}
+                                    for p in places]
+        elif clause.target is not None and clause.target.definite:
             self._looked_at_nearest(step, place, target.candidates)
-        if inside:
+        if len(places) > 1:
+            said = [f"{relation} {self.words.name(p)}: "
+                    f"{join_words([local_name(str(o)) for o in holding[p]])}"
+                    for p in places if holding[p]]
+            bare = [self.words.name(p) for p in places if not holding[p]]
+            if bare:
+                said.append(f"nothing {relation} {join_words(bare)}")
+            step.answer = capital("; ".join(said)) + "."
+        elif inside:
             step.answer = (f"{capital(relation)} {self.words.name(place)}: "
                            f"{join_words([local_name(str(o)) for o in inside])}.")
         else:

@@ -331,6 +331,10 @@ class Interpreter(Goals):
         if found:
             top = found[0].confidence
             kept = [c for c in found if c.confidence >= TIE * top]
+            if classes and self._any_of_class(phrase):
+                # a labelled "cupboard" comes first, but "the cupboards" are all of them
+                kept += [c for c in found if c not in kept and c.cls is not None
+                         and is_a(self.kb, c.cls, classes[0].cls)]
             grounded.candidates = [c.iri for c in kept]
             grounded.confidence = top
             if not classes or not any(is_a(self.kb, c.cls, grounded.cls) for c in kept
@@ -493,6 +497,12 @@ class Interpreter(Goals):
                           f"{extra}")
         if "colour is not known" in grounded.reason:
             step.notes.append("the map records no colour for them")
+
+    def _any_of_class(self, phrase: Phrase) -> bool:
+        """Whether the phrase may mean any or all individuals of its class ("the cups",
+        "a cup", "two cups", "a random cup"), not one it names ("the cup")."""
+        return (phrase.number is not None or phrase.quant in ("all", "any", "random")
+                or not phrase.definite or self._plural(phrase))
 
     def _plural(self, phrase: Phrase) -> bool:
         if phrase.pronoun:

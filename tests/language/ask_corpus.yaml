@@ -509,6 +509,25 @@ requests:
     intent: query
     query: {empty: false}
     answer: [Cup67, DinnerFork54, Saucer65, "Drawer57 is empty"]
+  # one cupboard is labelled "cupboard", the other "wall cupboard": both are cupboards
+  - text: are the cupboards empty?
+    intent: query
+    query: {empty: false}
+    answer: ["in the cupboard (Cupboard40): BreakfastCereal45", "in the wall cupboard (Cupboard90): Cup94 and Cup95"]
+  - text: what is in the cupboards
+    intent: query
+    answer: ["In the cupboard (Cupboard40): BreakfastCereal45, Cup46 and DinnerPlate44; in the wall cupboard (Cupboard90): Cup94 and Cup95."]
+  - text: what's in the drawers?
+    intent: query
+    answer: ["in the cutlery drawer (Drawer50): DinnerFork54", "nothing in Drawer57"]
+  - text: what is in the cupboard
+    intent: query
+    status: ok
+    target: Cupboard40
+    answer: ["In the cupboard (Cupboard40): BreakfastCereal45, Cup46 and DinnerPlate44."]
+  - text: how many cupboards are there
+    intent: count
+    query: {count: 2}
   - text: bring me the milk and is the dishwasher empty
     intent: bring
     steps: [bring, query]
