@@ -248,8 +248,11 @@ class Interpreter(Goals):
         context: list[Grounded] = []
         for clause in clauses:
             step = self._step(clause, context)
-            if step.objects:
-                context = step.objects
+            # "it" may be the thing or the place named before: "what is in the fridge and
+            # then put the milk in it"
+            named = [*step.objects, *([step.target] if step.target is not None else [])]
+            if named:
+                context = named
             steps.append(step)
         return steps
 
@@ -268,7 +271,11 @@ class Interpreter(Goals):
                        head: str | None) -> Grounded:
         if phrase.pronoun:
             if context:
-                inherited = context[0]
+                # the first named before that can play the part: "put the milk in the
+                # fridge and then the cheese in it" puts the cheese in the fridge
+                inherited = next((g for g in context if any(
+                    self._fits_role(i, role) for i in g.individuals or g.candidates)),
+                    context[0])
                 named = join_words([local_name(str(i)) for i in inherited.individuals])
                 meant = list(inherited.individuals or inherited.candidates)
                 # "it" plays the part the new clause gives it, as a named phrase does:

@@ -174,6 +174,7 @@ class Session:
         _, interpreter = self.home(maps)
         start = interpreter.start or space.start()
         sentences = []
+        said_for: set[tuple[str, str | None]] = set()
         for entry in searches:
             what = URIRef(entry.get("individual") or entry["class"])
             places = None
@@ -193,7 +194,9 @@ class Session:
             entry["expected_cost"] = round(expected_cost(prob, plan), 3)
             shown = [f"{'open' if s.action == 'open' else 'look at'} "
                      f"{local_name(str(s.landmark))}" for s, _, _ in plan[:SHOWN_STEPS]]
-            if shown:
+            if shown and (str(what), entry.get("within")) not in said_for:
+                # "find a book and then bring it" searches once: one sentence
+                said_for.add((str(what), entry.get("within")))
                 more = " ..." if len(plan) > SHOWN_STEPS else ""
                 same = sum(e["phrase"] == entry["phrase"] for e in searches) > 1
                 said = local_name(entry["individual"]) if same and entry.get("individual") \

@@ -528,6 +528,20 @@ requests:
   - text: how many cupboards are there
     intent: count
     query: {count: 2}
+  # "it" is the place the query was about
+  - text: what is in the fridge and then put the milk in it
+    intent: query
+    steps: [query, put]
+    goal: (in CowsMilk-Product101 Refrigerator20)
+  # "it" is what can play the part: the fridge can take the cheese, the milk cannot
+  - text: put the milk in the fridge and then put the cheese in it
+    intent: put
+    steps: [put, put]
+    goal: (then (in CowsMilk-Product101 Refrigerator20) (in Cheese25 Refrigerator20))
+  - text: what is in the fridge and then bring it
+    intent: query
+    status: impossible
+    answer: ["can't move the fridge (Refrigerator20)"]
   - text: bring me the milk and is the dishwasher empty
     intent: bring
     steps: [bring, query]

@@ -151,6 +151,12 @@ def test_a_find_in_a_room_searches_only_that_room(session):
     assert [local_name(s["within"]) for s in data["search"]] == ["LivingRoom1", "Kitchen1"]
     assert data["answer"].index("To find a cup") < data["answer"].index("To find a book")
 
+    # a find and then a bring of what it found: one search, said once, planned for each
+    data = session.answer("find a book in the kitchen and then bring it")
+    assert [local_name(s["within"]) for s in data["search"]] == ["Kitchen1", "Kitchen1"]
+    assert all(s["plan"] for s in data["search"])
+    assert data["answer"].count("To find") == 1
+
 
 #: Two rooms, the hallway without furniture: nothing there to search.
 HALLWAY_HOME = """\
