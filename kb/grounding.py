@@ -55,6 +55,7 @@ from rdflib import OWL, RDF, RDFS, Literal, URIRef
 from rdflib.namespace import SKOS
 from rdflib.term import Node
 
+from homekb.kb.colours import COLOURS, colour_of, nearest_colour
 from homekb.kb.errors import InputError, UnknownTermError
 from homekb.kb.namespaces import HOMEKB, KNOWROB, local_name, short
 from homekb.kb.store import KnowledgeBase
@@ -100,13 +101,6 @@ POSITION_WORDS = {
 MEASURES = frozenset("""cup mug glass bottle can tin box bag pack packet jar bowl plate piece
 slice carton pair set bunch loaf bar tube roll sheet stack pile handful bit kind sort type
 deck drink sip serving portion""".split())
-COLOURS = {
-    "red": (1, 0, 0), "green": (0, 0.6, 0), "blue": (0, 0, 1), "yellow": (1, 1, 0),
-    "black": (0, 0, 0), "white": (1, 1, 1), "grey": (0.5, 0.5, 0.5), "gray": (0.5, 0.5, 0.5),
-    "brown": (0.55, 0.35, 0.15), "pink": (1, 0.6, 0.75), "purple": (0.5, 0, 0.5),
-    "violet": (0.5, 0, 0.5), "orange": (1, 0.55, 0), "silver": (0.75, 0.75, 0.75),
-    "golden": (0.85, 0.65, 0.1), "beige": (0.9, 0.85, 0.7), "turquoise": (0.25, 0.88, 0.82),
-}
 #: WordNet synsets too general to name a class by ("every household thing is an artifact").
 GENERIC_SYNSETS = frozenset("""entity physical_entity abstraction object whole artifact
 instrumentality matter thing unit part device container covering structure equipment
@@ -763,22 +757,6 @@ def _types(kb: KnowledgeBase, iri: URIRef) -> list[URIRef]:
     return sorted((t for t in kb.map.objects(iri, RDF.type) if isinstance(t, URIRef)), key=str)
 
 
-def _colour_of(kb: KnowledgeBase, iri: URIRef) -> tuple[float, ...] | None:
-    value = kb.dataset.value(iri, KNOWROB.mainColorOfObject)
-    if value is None:
-        return None
-    try:
-        numbers = [float(x) for x in str(value).replace(",", " ").split()]
-    except ValueError:
-        return None
-    return tuple(numbers[:3]) if len(numbers) >= 3 else None
-
-
-def _nearest_colour(rgb: tuple[float, ...]) -> str:
-    return min(COLOURS, key=lambda name: sum((a - b) ** 2 for a, b in
-                                             zip(COLOURS[name], rgb, strict=False)))
-
-
 def _holds(kb: KnowledgeBase, relation: str, subject: URIRef, landmark: URIRef,
            viewpoint: np.ndarray | None) -> bool:
     from homekb.kb.computables import IN, ON
@@ -857,13 +835,13 @@ def ground_individual(kb: KnowledgeBase, phrase: str, viewpoint: np.ndarray | No
         if word not in COLOURS:
             continue
         for iri, (conf, why, cls) in list(candidates.items()):
-            rgb = _colour_of(kb, iri)
+            rgb = colour_of(kb, iri)
             if rgb is None:
                 candidates[iri] = (conf * 0.7, why + f"; its colour is not known ({word}?)", cls)
-            elif _nearest_colour(rgb) == word:
+            elif nearest_colour(rgb) == word:
                 candidates[iri] = (conf, why + f"; it is {word}", cls)
             else:
-                candidates[iri] = (conf * 0.3, why + f"; it is {_nearest_colour(rgb)}, "
+                candidates[iri] = (conf * 0.3, why + f"; it is {nearest_colour(rgb)}, "
                                                      f"not {word}", cls)
     # a stated relation must hold
     if relation is not None:
@@ -913,5 +891,5 @@ def is_a(kb: KnowledgeBase, cls: Node, ancestor: Node) -> bool:
 
 
 __all__ = ["ALT_LABEL", "Analysis", "FURNITURE", "Grounding", "IndividualCandidate", "LABEL",
-           "Lexicon", "OBJECTS", "ROOMS", "analyse", "ground", "ground_individual",
+           "Lexicon", "OBJECTS", "ROOMS", "UNLABELLED", "analyse", "ground", "ground_individual",
            "ground_or_fail", "is_a", "lexicon", "split_relation", "words_of"]

@@ -6,6 +6,7 @@ handles one representation:
 
 * each room, piece of furniture, part and object is an individual with
   ``rdf:type`` its class (and ``owl:NamedIndividual``), ``rdfs:label`` when given,
+  ``knowrob:mainColorOfObject`` ("r g b a") when a ``colour`` is given,
   ``knowrob:depthOfObject`` / ``widthOfObject`` / ``heightOfObject`` (x, y, z
   extents in metres, ``xsd:double``);
 * rooms, furniture and loose objects are ``knowrob:describedInMap`` the home's
@@ -110,6 +111,7 @@ optional and what the default is):
     objects:
       - name: Cup7
         class: Cup
+        colour: red              # optional: a colour word or [r, g, b] from 0 to 1
         on: CounterTop6          # stands on its top; at: offset in its frame (x, y, yaw)
         at: {x: 0.0, y: 0.3}
         size: {depth: 0.08, width: 0.08, height: 0.1}
@@ -157,6 +159,7 @@ from rdflib import OWL, RDF, RDFS, XSD, Literal, Namespace, URIRef
 from rdflib.term import Node
 
 from homekb.kb import geometry
+from homekb.kb.colours import COLOURS, colour_literal
 from homekb.kb.errors import InputError
 from homekb.kb.knowrob_map import LoadReport
 from homekb.kb.namespaces import (
@@ -257,6 +260,22 @@ class _Y:
         return [item.number(f"{what}[{i}]") for i, item in enumerate(items)]
 
 
+def _colour(node: _Y) -> tuple[float, float, float]:
+    """A colour word of :data:`COLOURS` or ``[r, g, b]`` (each 0 to 1)."""
+    if isinstance(node.node, yaml.ScalarNode):
+        word = node.text("colour").strip().lower()
+        if word not in COLOURS:
+            close = difflib.get_close_matches(word, COLOURS, n=2, cutoff=0.6)
+            hint = f" (did you mean: {', '.join(close)}?)" if close else ""
+            raise node.error(f"unknown colour {word!r}{hint}; give one of "
+                             f"{', '.join(COLOURS)} or [r, g, b] from 0 to 1")
+        return COLOURS[word]
+    rgb = node.numbers("colour", 3)
+    if not all(0.0 <= v <= 1.0 for v in rgb):
+        raise node.error(f"colour {rgb} must have red, green and blue from 0 to 1")
+    return (rgb[0], rgb[1], rgb[2])
+
+
 # --------------------------------------------------------------- compiled model
 @dataclass
 class _Entity:
@@ -293,10 +312,12 @@ class _Entity:
 ROOT_KEYS = ("homekb", "namespace", "map", "label", "time", "prefixes", "rooms", "furniture",
              "objects")
 ROOM_KEYS = ("name", "class", "label", "floor", "box", "height")
-FURNITURE_KEYS = ("name", "class", "label", "room", "pose", "size", "parts",
+FURNITURE_KEYS = ("name", "class", "label", "colour", "room", "pose", "size", "parts",
                   "opening_trajectory")
-PART_KEYS = ("name", "class", "label", "size", "at", "joint", "parts", "opening_trajectory")
-OBJECT_KEYS = ("name", "class", "label", "room", "pose", "on", "in", "at", "size", "parts",
+PART_KEYS = ("name", "class", "label", "colour", "size", "at", "joint", "parts",
+             "opening_trajectory")
+OBJECT_KEYS = ("name", "class", "label", "colour", "room", "pose", "on", "in", "at", "size",
+               "parts",
                "opening_trajectory")
 POSE_KEYS = ("x", "y", "z", "yaw", "facing", "matrix")
 AT_KEYS = ("x", "y", "z", "yaw", "level")
@@ -861,6 +882,9 @@ class _Compiler:
         self.add(entity.iri, RDF.type, OWL.NamedIndividual)
         if "label" in entity.keys:
             self.add(entity.iri, RDFS.label, Literal(entity.keys["label"].text("label")))
+        if "colour" in entity.keys:
+            self.add(entity.iri, KNOWROB.mainColorOfObject,
+                     Literal(colour_literal(_colour(entity.keys["colour"]))))
         if entity.size is not None:
             for prop, value in zip((KNOWROB.depthOfObject, KNOWROB.widthOfObject,
                                     KNOWROB.heightOfObject), entity.size, strict=True):

@@ -43,9 +43,11 @@ from typing import Any
 
 from rdflib import RDF, URIRef
 
+from homekb.kb.colours import COLOURS, colour_of, nearest_colour
 from homekb.kb.computables import IN, ON, relations_of
 from homekb.kb.grounding import (
     OBJECTS,
+    UNLABELLED,
     IndividualCandidate,
     analyse,
     ground_individual,
@@ -335,12 +337,18 @@ class Interpreter(Goals):
             grounded.cls, grounded.confidence = classes[0].cls, classes[0].confidence
             grounded.reason = classes[0].reason
             grounded.alternatives = [(g.cls, g.confidence) for g in classes[1:4]]
-        if found:
+        wrong_colour = self._colour_missed(analysis.attributes, found)
+        if wrong_colour:
+            # "the green mug" where every mug has another colour: none is meant
+            grounded.misses = wrong_colour
+        elif found:
             top = found[0].confidence
             kept = [c for c in found if c.confidence >= TIE * top]
             if classes and self._any_of_class(phrase):
                 # a labelled "cupboard" comes first, but "the cupboards" are all of them
+                # (not those an attribute ruled out: "the blue cups")
                 kept += [c for c in found if c not in kept and c.cls is not None
+                         and c.confidence >= TIE * UNLABELLED * top
                          and is_a(self.kb, c.cls, classes[0].cls)]
             grounded.candidates = [c.iri for c in kept]
             grounded.confidence = top
@@ -483,8 +491,13 @@ class Interpreter(Goals):
             step.notes.append(f"picked {local_name(str(grounded.individuals[0]))} at random "
                               f"of {len(candidates)}")
             return
+        unseen = "colour is not known" in grounded.reason
         if len(candidates) == 1 or phrase.quant == "any" or not phrase.definite:
             grounded.individuals = candidates[:1]
+            if unseen:
+                # "the green mug": none is known to be green, this one may be
+                step.notes.append(f"none is known to be {self._colour_said(phrase)}; the map "
+                                  f"records no colour for {local_name(str(candidates[0]))}")
             return
         # "the cup" and there are several: ambiguous
         names = [f"{local_name(str(c))} {self.words.place(c)}" for c in candidates]
@@ -498,12 +511,37 @@ class Interpreter(Goals):
         extra = "" if self.start is None else ", the nearest to me"
         if prefer is not None and prefer(candidates[0]):
             extra = f", the nearest {why}" if self.start is not None else f", {why}"
-        nouns = "things it could be" if phrase.pronoun else plural(head_noun(phrase.text))
+        noun = head_noun(phrase.text)
+        if unseen:
+            # "the blue cup" among cups of no known colour: they are cups, not blue cups
+            noun = " ".join(w for w in noun.split() if w not in COLOURS) or noun
+        nouns = "things it could be" if phrase.pronoun else plural(noun)
         step.notes.append(f"there are {len(candidates)} {nouns}: "
                           f"{join_words(names)}; I took {local_name(str(candidates[0]))}"
                           f"{extra}")
-        if "colour is not known" in grounded.reason:
+        if unseen:
             step.notes.append("the map records no colour for them")
+
+    def _colour_missed(self, attributes: Sequence[str], found: list[IndividualCandidate]
+                       ) -> str:
+        """When the phrase asks for a colour and every candidate is known to have another:
+        what they are instead ("I see 2 mugs, but none is green: Mug1 is red ..."), else
+        ""."""
+        colour = next((w for w in attributes if w in COLOURS), None)
+        if colour is None or not found:
+            return ""
+        seen = [(c, colour_of(self.kb, c.iri)) for c in found]
+        if any(rgb is None or nearest_colour(rgb) == colour for _, rgb in seen):
+            return ""
+        noun = self.lexicon.name(found[0].cls) if found[0].cls is not None else "thing"
+        said = f"{len(found)} {plural(noun)}" if len(found) > 1 else f"a {noun}"
+        return (f"I see {said}, but none is {colour}: " + join_words(
+            [f"{local_name(str(c.iri))} is {nearest_colour(rgb)}" for c, rgb in seen[:6]
+             if rgb is not None]))
+
+    @staticmethod
+    def _colour_said(phrase: Phrase) -> str:
+        return next((w for w in phrase.text.split() if w in COLOURS), "of that colour")
 
     def _any_of_class(self, phrase: Phrase) -> bool:
         """Whether the phrase may mean any or all individuals of its class ("the cups",

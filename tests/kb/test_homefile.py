@@ -297,6 +297,7 @@ def test_docstring_example_is_a_valid_home() -> None:
                                kb.pose(KNOWROB.Cupboard1), size_of(kb, KNOWROB.Cupboard1))
     assert len(trajectory_points(kb, KNOWROB.ArmTrajectory5)) == 3
     assert kb.value(KNOWROB.Cup7, HOMEKB.inRoom) == KNOWROB.Kitchen1
+    assert str(kb.value(KNOWROB.Cup7, KNOWROB.mainColorOfObject)) == "1 0 0 1"
 
 
 # ------------------------------------------------------------------ the format
@@ -479,6 +480,10 @@ def test_bad_number_names_the_line_and_term(tmp_path: Path, loaded: KnowledgeBas
      "My Cup", ("'My Cup'", "letters, digits")),
     ("objects:\n  - {name: A1, class: nope:Cup, pose: {x: 1, y: 1}, size: [0.1, 0.1, 0.1]}\n",
      "A1", ("unknown prefix 'nope'",)),
+    ("objects:\n  - name: A1\n    class: Cup\n    colour: rde\n    pose: {x: 1, y: 1}\n"
+     "    size: [0.1, 0.1, 0.1]\n", "rde", ("unknown colour 'rde'", "did you mean: red")),
+    ("objects:\n  - {name: A1, class: Cup, colour: [1, 0.5, 2], pose: {x: 1, y: 1},\n"
+     "     size: [0.1, 0.1, 0.1]}\n", "A1", ("from 0 to 1",)),
 ])
 def test_semantic_errors_name_file_line_and_term(tmp_path: Path, loaded: KnowledgeBase,
                                                  text: str, fragment: str,

@@ -91,7 +91,7 @@ requests:
     intent: bring
     status: ambiguous
     goal: bring Cup114
-    answer: [the map records no colour for them]
+    answer: [there are 7 cups, the map records no colour for them]
   - text: hand me the cheese
     intent: bring
     goal: bring Cheese25

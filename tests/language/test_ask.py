@@ -187,6 +187,39 @@ def test_a_room_with_nothing_to_search_restricts_nothing(session, tmp_path):
     assert [local_name(s["place"]) for s in data["search"][0]["plan"]] == ["TableA"]
 
 
+#: Three mugs: a red one, a blue one (given as RGB) and one of no recorded colour.
+COLOUR_HOME = HALLWAY_HOME.replace("""objects:
+  - {name: Mug1, class: DrinkingMug, on: TableA, at: {x: -0.2, y: 0.2},
+     size: [0.09, 0.09, 0.10]}
+""", """objects:
+  - {name: Mug1, class: DrinkingMug, colour: red, on: TableA, at: {x: -0.2, y: 0.2},
+     size: [0.09, 0.09, 0.10]}
+  - {name: Mug2, class: DrinkingMug, colour: [0.1, 0.2, 0.9], on: TableA,
+     at: {x: 0.2, y: 0.2}, size: [0.09, 0.09, 0.10]}
+  - {name: Mug3, class: DrinkingMug, on: TableA, at: {x: 0.0, y: -0.2},
+     size: [0.09, 0.09, 0.10]}
+""")
+
+
+def test_colours_in_a_home_file_pick_the_mug(session, tmp_path):
+    assert "colour: red" in COLOUR_HOME
+    home = tmp_path / "colours.yaml"
+    home.write_text(COLOUR_HOME, encoding="utf-8")
+    assert session.answer("bring me the red mug", [str(home)])["goal"] == "bring Mug1"
+    assert session.answer("bring me the blue mug", [str(home)])["goal"] == "bring Mug2"
+    assert session.answer("count the blue mugs", [str(home)])["query"] == {"count": 1}
+    # no mug is known to be green; the one of no known colour may be, and the answer says so
+    data = session.answer("bring me the green mug", [str(home)])
+    assert data["goal"] == "bring Mug3"
+    assert "none is known to be green; the map records no colour for Mug3" in data["answer"]
+    # with the colours of all known, a green one is none of them
+    known = tmp_path / "known.yaml"
+    known.write_text(COLOUR_HOME.split("  - {name: Mug3")[0], encoding="utf-8")
+    with pytest.raises(AskError, match="I see 2 mugs, but none is green: Mug1 is red and "
+                                       "Mug2 is blue"):
+        session.answer("bring me the green mug", [str(known)])
+    assert session.answer("count the green mugs", [str(known)])["query"] == {"count": 0}
+
 def test_start_coordinates_must_be_finite(capsys):
     assert main(["ask", "where are you", "--from", "nan", "1"]) == 2
     assert "--from needs finite coordinates" in capsys.readouterr().err
