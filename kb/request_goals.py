@@ -178,7 +178,11 @@ class Goals:
         return f"a room of this home, around ({float(pose[0, 3]):.1f}, {float(pose[1, 3]):.1f})"
 
     def _put(self, clause: Clause, step: Step) -> None:
-        if self._select_objects(clause, step):
+        # "move the plate to the table": of several plates, one not on the table already
+        places = step.target.candidates if step.target is not None else []
+        if self._select_objects(clause, step, prefer=lambda o: not any(
+                self._at(o, relation, p) for p in places for relation in ("in", "on")),
+                why="not there already"):
             return
         objects = _chosen(step)
         if self._unplaceable(clause, step, "put", "in or on"):
@@ -204,6 +208,9 @@ class Goals:
                 step.answer = f"{capital(self.words.name(obj))} does not fit: {problem}."
                 return
             atoms.append(f"({relation} {local_name(str(obj))} {local_name(str(target))})")
+            if self._at(obj, relation, target):
+                step.notes.append(f"{local_name(str(obj))} already is {relation} "
+                                  f"{self.words.name(target)}")
             kinds = self._storage_kinds(obj)
             if kinds and not any(p == target for p, _ in self._storage(obj)):
                 step.notes.append(f"{local_name(str(obj))} is usually kept in a "

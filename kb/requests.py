@@ -646,11 +646,13 @@ class Interpreter(Goals):
         step.notes.append(f"you said {join_words(said, 'or')}: I took {chosen[1].phrase}")
 
     def _select_objects(self, clause: Clause, step: Step, *, search: bool = False,
-                        in_area: bool = False) -> bool:
-        """Select what each object phrase of the clause means; True when one meant
-        nothing and the step ends (see :meth:`_missing`)."""
+                        in_area: bool = False, prefer: Callable[[URIRef], bool] | None = None,
+                        why: str = "") -> bool:
+        """Select what each object phrase of the clause means (``prefer`` and ``why`` as
+        in :meth:`_select`); True when one meant nothing and the step ends (see
+        :meth:`_missing`)."""
         for phrase, grounded in zip(clause.objects, step.objects, strict=False):
-            self._select(phrase, grounded, step)
+            self._select(phrase, grounded, step, prefer, why)
         return self._missing(step, clause.objects, search=search, in_area=in_area)
 
     def _missing(self, step: Step, phrases: Sequence[Phrase],

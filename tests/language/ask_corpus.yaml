@@ -542,6 +542,15 @@ requests:
     intent: query
     status: impossible
     answer: ["can't move the fridge (Refrigerator20)"]
+  # of two plates, the one not on the table already
+  - text: move the plate to the kitchen table
+    intent: put
+    goal: (on DinnerPlate44 KitchenTable100)
+    answer: [the nearest not there already]
+  - text: put the milk on the kitchen table
+    intent: put
+    goal: (on CowsMilk-Product101 KitchenTable100)
+    answer: [already is on the kitchen table]
   - text: bring me the milk and is the dishwasher empty
     intent: bring
     steps: [bring, query]
