@@ -14,11 +14,16 @@ MAP_HELP = ("a map to load: a built-in name (demo), a homekb home file (.yaml), 
 
 
 def add_map_options(parser: argparse.ArgumentParser) -> None:
-    """``--map M`` (repeatable) and ``--knowrob-owl FILE``."""
+    """``--map M`` (repeatable), ``--knowrob-owl FILE`` and ``--preferences FILE.yml``."""
     parser.add_argument("--map", "-m", dest="maps", action="append", metavar="M", help=MAP_HELP)
     parser.add_argument("--knowrob-owl", metavar="FILE",
                         help="use this KnowRob OWL file for KnowRob's vocabulary instead of "
                              "homekb's own definitions of it (never fetched from the network)")
+    parser.add_argument("--preferences", metavar="FILE.yml",
+                        help="a person's placement preferences (receptacles: [...], "
+                             "examples: [[object, receptacle], ...], as for homekb prefer): "
+                             "where they teach a rule, it overrides the storage axioms in "
+                             "verify, tidy, put-away and belongs")
 
 
 def add_json(parser: argparse.ArgumentParser) -> None:
@@ -31,7 +36,8 @@ def open_kb(args: argparse.Namespace):
     from homekb.kb.maps import open_kb as open_maps
 
     kb = open_maps(getattr(args, "maps", None) or ["demo"],
-                   knowrob_owl=getattr(args, "knowrob_owl", None))
+                   knowrob_owl=getattr(args, "knowrob_owl", None),
+                   preferences=getattr(args, "preferences", None))
     for warning in kb.warnings:
         print(f"warning: {warning}", file=sys.stderr)
     return kb

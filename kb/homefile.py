@@ -108,6 +108,10 @@ optional and what the default is):
         pose: {x: 2.5, y: 2.7, z: 0.88, facing: -90}
         size: [0.6, 1.6, 0.04]
 
+    preferences:                 # optional: a person's placements (as for homekb prefer)
+      receptacles: [cupboard, counter top]
+      examples: [[cup, cupboard], [cheese, counter top]]
+
     objects:
       - name: Cup7
         class: Cup
@@ -310,7 +314,7 @@ class _Entity:
 
 
 ROOT_KEYS = ("homekb", "namespace", "map", "label", "time", "prefixes", "rooms", "furniture",
-             "objects")
+             "objects", "preferences")
 ROOM_KEYS = ("name", "class", "label", "floor", "box", "height")
 FURNITURE_KEYS = ("name", "class", "label", "colour", "room", "pose", "size", "parts",
                   "opening_trajectory")
@@ -339,6 +343,8 @@ def load_home(kb: KnowledgeBase, path: str | Path) -> LoadReport:
     triples, report = compile_home(kb, text, source)
     with kb.transaction():
         report.added = kb.add_triples(triples, MAP_GRAPH)
+    if report.preferences is not None:
+        kb.preferences = report.preferences
     kb.sources.append(source)
     kb.warnings.extend(report.warnings)
     return report
@@ -395,6 +401,8 @@ class _Compiler:
             for prefix, value in top["prefixes"].mapping("prefixes", _Anything()).items():
                 self.prefixes[prefix] = value.text(f"prefix {prefix}")
         self.time = top["time"].integer("time") if "time" in top else DEFAULT_TIME
+        if "preferences" in top:
+            self.report.preferences = self.preferences(top["preferences"])
         map_name = top["map"].text("map") if "map" in top else DEFAULT_MAP
         self.map_iri = self.map_individual(map_name, top.get("map", self.root))
         self.timepoint = self.ns[f"timepoint_{self.time}"]
@@ -864,6 +872,34 @@ class _Compiler:
             raise where.error(f"{entity.name} would stand beside {support_name}, not on it "
                               f"(x, y must lie within its top)")
         return pose
+
+    def preferences(self, node: _Y) -> Any:
+        """The ``preferences`` section, learned against the ontology (it changes nothing
+        of the KB; :func:`load_home` attaches it once the map is in)."""
+        from homekb.kb.preferences import Preferences, ground_example, ground_receptacle
+
+        keys = node.mapping("preferences", ("receptacles", "examples"))
+        for key in ("receptacles", "examples"):
+            if key not in keys:
+                raise node.error(f"preferences need '{key}'")
+        items = keys["receptacles"].sequence("preferences: receptacles")
+        prefs = Preferences([item.text("a receptacle") for item in items], [])
+        for item, receptacle in zip(items, prefs.receptacles, strict=True):
+            try:
+                prefs.receptacle_classes[receptacle] = ground_receptacle(self.kb, receptacle)
+            except InputError as exc:
+                raise item.error(f"preferences: {exc}") from None
+        for number, item in enumerate(keys["examples"].sequence("preferences: examples"), 1):
+            pair = item.sequence("an example")
+            example = [p.text("an example's object or receptacle") for p in pair]
+            try:
+                prefs.examples.append(ground_example(self.kb, number, example,
+                                                     prefs.receptacles))
+            except InputError as exc:
+                raise item.error(f"preferences: {exc}") from None
+        if not prefs.receptacles or not prefs.examples:
+            raise node.error("preferences need receptacles and [object, receptacle] examples")
+        return prefs
 
     # -- emitting triples
     def add(self, s: Node, p: Node, o: Node) -> None:

@@ -113,6 +113,8 @@ class LoadReport:
     warnings: list[str] = field(default_factory=list)
     maps: list[URIRef] = field(default_factory=list)
     imports: list[str] = field(default_factory=list)
+    #: A home file's placement preferences, learned (:mod:`homekb.kb.preferences`).
+    preferences: Any = None
 
     def warn(self, message: str, line: int | None = None) -> None:
         """Record a warning, prefixed with ``source:line:`` like an InputError."""

@@ -77,13 +77,14 @@ def load_map(kb: KnowledgeBase, spec: str | Path) -> LoadReport:
 
 def load_maps(kb: KnowledgeBase, specs: Sequence[str | Path]) -> list[LoadReport]:
     """Load several map specs in order, all or nothing."""
-    sources, warnings = len(kb.sources), len(kb.warnings)
+    sources, warnings, preferences = len(kb.sources), len(kb.warnings), kb.preferences
     try:
         with kb.transaction():
             return [load_map(kb, spec) for spec in specs]
     except BaseException:
         del kb.sources[sources:]
         del kb.warnings[warnings:]
+        kb.preferences = preferences
         raise
 
 
@@ -115,19 +116,27 @@ def load_saved_kb(kb: KnowledgeBase, path: str | Path) -> LoadReport:
 
 
 def open_kb(specs: Sequence[str | Path], knowrob_owl: str | Path | None = None, *,
-            ontology: bool = True) -> KnowledgeBase:
+            ontology: bool = True, preferences: str | Path | None = None) -> KnowledgeBase:
     """A KB with homekb's ontology (or ``knowrob_owl`` for KnowRob's vocabulary) and the maps.
 
     A single saved KB (``.trig``) without ``knowrob_owl`` is reopened exactly as saved.
     ``ontology=False`` builds a KB without any ontology (classes are then not checked).
+    ``preferences``: a preferences file (:func:`homekb.kb.preferences.load_preferences`),
+    which replaces any the maps carry.
     """
     if (len(specs) == 1 and knowrob_owl is None
             and Path(str(specs[0])).suffix.lower() in SAVED_SUFFIXES):
-        return KnowledgeBase.open(specs[0])
-    kb = KnowledgeBase(ontology=ontology, knowrob_owl=knowrob_owl)
-    if knowrob_owl is not None:
-        kb.sources.append(str(knowrob_owl))
-    load_maps(kb, specs)
+        kb = KnowledgeBase.open(specs[0])
+    else:
+        kb = KnowledgeBase(ontology=ontology, knowrob_owl=knowrob_owl)
+        if knowrob_owl is not None:
+            kb.sources.append(str(knowrob_owl))
+        load_maps(kb, specs)
+    if preferences is not None:
+        from homekb.kb.preferences import load_preferences
+
+        load_preferences(kb, preferences)
+        kb.sources.append(str(preferences))
     return kb
 
 

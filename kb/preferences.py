@@ -37,7 +37,7 @@ from pathlib import Path
 from typing import Any
 
 import yaml
-from rdflib import URIRef
+from rdflib import RDF, URIRef
 
 from homekb.kb.errors import InputError
 from homekb.kb.grounding import FURNITURE, Grounding, ground, ground_or_fail, lexicon, words_of
@@ -61,6 +61,8 @@ class Preferences:
     receptacles: list[str]
     examples: list[Example]
     receptacle_classes: dict[str, list[Grounding]] = field(default_factory=dict)
+    #: :func:`preferred_storage` per object class, for one state of the map ("stamp").
+    cache: dict[Any, Any] = field(default_factory=dict, repr=False)
 
 
 @dataclass
@@ -94,24 +96,34 @@ def learn(kb: KnowledgeBase, receptacles: list[str], examples: list[Any]) -> Pre
         raise InputError("receptacles must be a list of names")
     prefs = Preferences(list(receptacles), [])
     for receptacle in receptacles:
-        found = ground(kb, receptacle, FURNITURE) or ground(kb, receptacle)
-        if not found:
-            ground_or_fail(kb, receptacle, FURNITURE, kind="receptacle")
-        prefs.receptacle_classes[receptacle] = found
+        prefs.receptacle_classes[receptacle] = ground_receptacle(kb, receptacle)
     for number, example in enumerate(examples or [], 1):
-        if (not isinstance(example, list | tuple) or len(example) != 2
-                or not all(isinstance(x, str) for x in example)):
-            raise InputError(f"example {number} must be [object, receptacle], got {example!r}")
-        obj, receptacle = example
-        matches = [r for r in receptacles if _same(r, receptacle)]
-        if not matches:
-            raise InputError(f"example {number} ({obj} -> {receptacle}): {receptacle!r} is "
-                             f"not one of the receptacles ({', '.join(receptacles)})")
-        grounding = ground_or_fail(kb, obj, kind="object")[0]
-        prefs.examples.append(Example(obj, matches[0], grounding))
+        prefs.examples.append(ground_example(kb, number, example, receptacles))
     if not prefs.examples:
         raise InputError("no examples given: preferences need [object, receptacle] pairs")
     return prefs
+
+
+def ground_receptacle(kb: KnowledgeBase, receptacle: str) -> list[Grounding]:
+    """A receptacle's classes (furniture first); :class:`InputError` when none."""
+    found = ground(kb, receptacle, FURNITURE) or ground(kb, receptacle)
+    if not found:
+        ground_or_fail(kb, receptacle, FURNITURE, kind="receptacle")
+    return found
+
+
+def ground_example(kb: KnowledgeBase, number: int, example: Any, receptacles: list[str]
+                   ) -> Example:
+    """Example ``number``, ``[object, receptacle]``, checked and grounded."""
+    if (not isinstance(example, list | tuple) or len(example) != 2
+            or not all(isinstance(x, str) for x in example)):
+        raise InputError(f"example {number} must be [object, receptacle], got {example!r}")
+    obj, receptacle = example
+    matches = [r for r in receptacles if _same(r, receptacle)]
+    if not matches:
+        raise InputError(f"example {number} ({obj} -> {receptacle}): {receptacle!r} is "
+                         f"not one of the receptacles ({', '.join(receptacles)})")
+    return Example(obj, matches[0], ground_or_fail(kb, obj, kind="object")[0])
 
 
 def _categories(kb: KnowledgeBase, cls: URIRef) -> list[tuple[URIRef, int]]:
@@ -133,8 +145,18 @@ def _purposes(kb: KnowledgeBase, cls: URIRef) -> dict[str, float]:
 
 def place(kb: KnowledgeBase, prefs: Preferences, obj: str) -> Placement:
     """Where ``obj`` goes by the preferences (see the module docstring)."""
-    lex = lexicon(kb)
     grounding = ground_or_fail(kb, obj, kind="object")[0]
+    learned = learned_place(kb, prefs, obj, grounding)
+    if learned is not None:
+        return learned
+    return _fallback(kb, prefs, obj, grounding.cls)
+
+
+def learned_place(kb: KnowledgeBase, prefs: Preferences, obj: str, grounding: Grounding
+                  ) -> Placement | None:
+    """Where ``obj`` (of the grounded class) goes by a rule the examples teach (steps 2
+    to 4 of the module docstring: a category, else an attribute), or None."""
+    lex = lexicon(kb)
     cls = grounding.cls
     for category, distance in _categories(kb, cls):
         covered = [e for e in prefs.examples if category in lex.ancestors(e.grounding.cls)]
@@ -170,8 +192,12 @@ def place(kb: KnowledgeBase, prefs: Preferences, obj: str) -> Placement:
                               round(grounding.confidence * 0.8, 3))
         if best is None or len(names) > len(best.examples):
             best = candidate
-    if best is not None:
-        return best
+    return best
+
+
+def _fallback(kb: KnowledgeBase, prefs: Preferences, obj: str, cls: URIRef) -> Placement:
+    """No rule of the examples: the storage axioms, else the placement priors, choose
+    among the receptacles."""
     from homekb.kb.placement_priors import judge, load_model
 
     model = load_model()
@@ -220,10 +246,166 @@ def read_examples(path: str | Path) -> tuple[list[str], list[Any]]:
     return data["receptacles"], data["examples"]
 
 
+def attach(kb: KnowledgeBase, receptacles: Any, examples: Any, *, source: str | None = None,
+           line: int | None = None) -> Preferences:
+    """Learn preferences and give them to ``kb``: from then on :func:`preferred_storage`
+    answers for its objects (``source`` and ``line`` name where they were written, for
+    errors)."""
+    try:
+        prefs = learn(kb, receptacles, examples)
+    except InputError as exc:
+        if exc.source is None and source is not None:
+            raise InputError(f"preferences: {exc}", source=source, line=line) from None
+        raise
+    kb.preferences = prefs
+    return prefs
+
+
+def load_preferences(kb: KnowledgeBase, path: str | Path) -> Preferences:
+    """Read a preferences file (``receptacles`` and ``examples``) and attach it to ``kb``."""
+    receptacles, examples = read_examples(path)
+    return attach(kb, receptacles, examples, source=str(path))
+
+
+#: Kinds of placement a person's examples teach; the others (the ontology's storage
+#: axioms and the placement priors choosing among the receptacles) are no preference.
+LEARNED = ("example", "class", "attribute")
+
+
+@dataclass
+class PreferredStorage:
+    """Where a map object belongs by the preferences: the rule, and the map's places
+    that are the preferred receptacle (none when the home has no such receptacle)."""
+
+    placement: Placement
+    places: list[URIRef]
+    classes: list[URIRef]
+
+    @property
+    def reason(self) -> URIRef:
+        """The class the rule is about (the example's category), as a storage reason."""
+        category = self.placement.category or ""
+        return URIRef(category) if category.startswith("http") else HOMEKB.PreferredPlace
+
+
+def _object_class(kb: KnowledgeBase, obj: URIRef) -> URIRef | None:
+    lex = lexicon(kb)
+    everyday = lex.descendants([HOMEKB.EverydayObject])
+    types = sorted((t for t in kb.dataset.objects(obj, RDF.type)
+                    if isinstance(t, URIRef) and t in everyday), key=str)
+    # the most specific of its classes
+    return max(types, key=lambda t: (len(lex.ancestors(t)), str(t)), default=None)
+
+
+def preferred_storage(kb: KnowledgeBase, obj: URIRef) -> PreferredStorage | None:
+    """Where ``obj`` (a map individual) belongs by ``kb``'s preferences, when they teach
+    a rule for it; None without preferences or rule (then the storage axioms decide)."""
+    prefs: Preferences | None = kb.preferences
+    if prefs is None:
+        return None
+    cls = _object_class(kb, obj)
+    if cls is None:
+        return None
+    stamp = (kb.changes.generation, len(kb.map))  # furniture added or removed: again
+    if prefs.cache.get("stamp") != stamp:
+        prefs.cache = {"stamp": stamp}
+    cache = prefs.cache
+    if cls not in cache:
+        name = lexicon(kb).name(cls)
+        learned = learned_place(kb, prefs, name, Grounding(cls, 1.0, f"its class {short(cls)}"))
+        cache[cls] = None if learned is None or learned.kind not in LEARNED else \
+            PreferredStorage(learned, *_receptacle_places(kb, prefs, learned.receptacle))
+    return cache[cls]
+
+
+def preferred_or_storage_places(kb: KnowledgeBase, obj: URIRef
+                                ) -> list[tuple[URIRef, URIRef]]:
+    """Where ``obj`` belongs, (place, reason): by the preferences when they teach a rule
+    for it, else by the storage axioms (:func:`homekb.kb.storage.storage_places`)."""
+    from homekb.kb.storage import storage_places
+
+    preferred = preferred_storage(kb, obj)
+    if preferred is None:
+        return storage_places(kb, obj)
+    return [(p, preferred.reason) for p in preferred.places]
+
+
+def preferred_or_storage_classes(kb: KnowledgeBase, obj: URIRef
+                                 ) -> list[tuple[URIRef, URIRef]]:
+    """The classes of place ``obj`` belongs in, (class, reason), as
+    :func:`preferred_or_storage_places` decides."""
+    from homekb.kb.storage import storage_classes_for
+
+    preferred = preferred_storage(kb, obj)
+    if preferred is None:
+        return storage_classes_for(kb, obj)
+    return [(c, preferred.reason) for c in preferred.classes]
+
+
+def _receptacle_places(kb: KnowledgeBase, prefs: Preferences, receptacle: str
+                       ) -> tuple[list[URIRef], list[URIRef]]:
+    """The map's furniture (and parts) that a receptacle of the preferences names, by
+    label or class ("upper cabinet": the cabinets so labelled, else of its class), and
+    the receptacle's classes."""
+    from homekb.kb.grounding import ground_individual
+    from homekb.kb.verify import movable_objects
+
+    classes = prefs.receptacle_classes.get(receptacle) or []
+    top = classes[0].confidence if classes else 0.0
+    best = [g.cls for g in classes if g.confidence >= top - 1e-9]
+    movable = set(movable_objects(kb))
+    found = [c for c in ground_individual(kb, receptacle, limit=64) if c.iri not in movable]
+    if found:
+        most = found[0].confidence
+        found = [c for c in found if c.confidence >= 0.97 * most]
+    return sorted((c.iri for c in found), key=str), best
+
+
+#: How far a preference moves a judgement (the share of the way to certainty), as far as
+#: a strong storage axiom does (:data:`homekb.kb.placement_priors.KNOWLEDGE_TRUST`).
+PREFERENCE_TRUST = 0.8
+
+
+def with_preferences(kb: KnowledgeBase, obj: str, judgements: list[Any]) -> list[Any]:
+    """``homekb belongs`` under ``kb``'s preferences: when they teach a rule for ``obj``,
+    the candidates whose receptacle is the preferred one (by its words, else by its
+    class) become correct and score higher; the other candidates judged correct become
+    misplaced (found there, but not where this person keeps it) and score lower. Each
+    changed judgement names the rule in its evidence. Best first."""
+    from homekb.kb.placement_priors import parse_candidate
+
+    prefs: Preferences | None = kb.preferences
+    if prefs is None or not judgements:
+        return judgements
+    learned = learned_place(kb, prefs, obj, ground_or_fail(kb, obj, kind="object")[0])
+    if learned is None or learned.kind not in LEARNED:
+        return judgements
+    wanted = {g.cls for g in prefs.receptacle_classes.get(learned.receptacle, [])[:1]}
+    texts = [parse_candidate(j.candidate)[1].replace("_", " ") for j in judgements]
+    matched = [_same(t, learned.receptacle) for t in texts]
+    if not any(matched):
+        matched = [bool(wanted & {g.cls for g in (ground(kb, t, FURNITURE) or [])[:1]})
+                   for t in texts]
+    for judgement, preferred in zip(judgements, matched, strict=True):
+        if preferred:
+            judgement.score = round(judgement.score + PREFERENCE_TRUST * (1 - judgement.score), 3)
+            judgement.verdict = "correct"
+        elif judgement.verdict == "correct":
+            judgement.score = round(judgement.score * (1 - PREFERENCE_TRUST), 3)
+            judgement.verdict = "misplaced"
+        else:
+            continue
+        judgement.evidence.append({"source": "preference", "detail": learned.rule,
+                                   "value": learned.receptacle})
+    return sorted(judgements, key=lambda j: -j.score)
+
+
 def split_objects(text: str) -> list[str]:
     """``"a, b, c"`` -> ``["a", "b", "c"]`` (each name kept as written)."""
     return [part.strip() for part in text.split(",") if part.strip()]
 
 
-__all__ = ["Example", "Placement", "Preferences", "learn", "place", "prefer", "read_examples",
-           "split_objects"]
+__all__ = ["LEARNED", "Example", "Placement", "PreferredStorage", "Preferences", "attach",
+           "ground_example", "ground_receptacle", "learn", "learned_place", "load_preferences",
+           "place", "prefer", "preferred_or_storage_classes", "preferred_or_storage_places",
+           "preferred_storage", "read_examples", "split_objects", "with_preferences"]

@@ -57,6 +57,7 @@ from homekb.kb.grounding import (
     words_of,
 )
 from homekb.kb.namespaces import HOMEKB, KNOWROB, local_name, short
+from homekb.kb.preferences import preferred_or_storage_classes, preferred_or_storage_places
 from homekb.kb.request_goals import Goals
 from homekb.kb.request_grammar import RELATION_WORDS, Clause, NotUnderstood, Phrase, parse
 from homekb.kb.request_types import (
@@ -88,7 +89,6 @@ from homekb.kb.request_words import (
     without_quantity,
 )
 from homekb.kb.scene_graph import scene_graph
-from homekb.kb.storage import storage_classes_for, storage_places
 from homekb.kb.store import KnowledgeBase
 from homekb.kb.verify import movable_objects, wholes
 
@@ -159,7 +159,7 @@ class Interpreter(Goals):
 
     def _storage(self, obj: URIRef) -> list[tuple[URIRef, URIRef]]:
         key = ("storage", frozenset(self.kb.dataset.objects(obj, RDF.type)))
-        return self._cached(key, lambda: storage_places(self.kb, obj))
+        return self._cached(key, lambda: preferred_or_storage_places(self.kb, obj))
 
     def _specific_storage(self, obj: URIRef) -> list[URIRef]:
         """The storage places of ``obj`` by its most specific rules: a can goes to the can
@@ -172,7 +172,7 @@ class Interpreter(Goals):
 
     def _storage_kinds(self, obj: URIRef) -> list[tuple[URIRef, URIRef]]:
         key = ("kinds", frozenset(self.kb.dataset.objects(obj, RDF.type)))
-        return self._cached(key, lambda: storage_classes_for(self.kb, obj))
+        return self._cached(key, lambda: preferred_or_storage_classes(self.kb, obj))
 
     # ------------------------------------------------------------------ entry point
     def interpret(self, text: str) -> Interpretation:

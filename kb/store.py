@@ -26,6 +26,7 @@ from collections.abc import Callable, Iterable, Iterator
 from contextlib import contextmanager
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 from rdflib import RDF, XSD, Dataset, Graph, Literal, URIRef
@@ -114,6 +115,9 @@ class KnowledgeBase:
         self._latest_time: float | None = None  # the latest startTime, kept as told
         self.sources: list[str] = []
         self.warnings: list[str] = []
+        #: A person's placement preferences (:mod:`homekb.kb.preferences`), from a
+        #: preferences file or the home file; they override the storage axioms.
+        self.preferences: Any = None
         self.computables = computables
         if computables:
             from homekb.kb.computables import relations_of

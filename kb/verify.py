@@ -21,6 +21,7 @@ from rdflib import RDF, URIRef
 from homekb.kb.computables import IN, ON, relations_of, subclasses
 from homekb.kb.fit import fits, object_size
 from homekb.kb.namespaces import HOMEKB, KNOWROB, local_name
+from homekb.kb.preferences import preferred_storage
 from homekb.kb.storage import storage_classes_for, storage_places
 from homekb.kb.store import KnowledgeBase
 
@@ -39,6 +40,8 @@ class Verdict:
     suggestions: list[dict] = field(default_factory=list)
     message: str = ""
     evidence: dict | None = None
+    #: The rule of the person's preferences that says where it belongs, when one does.
+    preference: str | None = None
 
 
 def wholes(kb: KnowledgeBase, part: URIRef) -> list[URIRef]:
@@ -104,10 +107,17 @@ def verify(kb: KnowledgeBase, obj: URIRef) -> Verdict:
     supports = sorted(kb.derived.objects(obj, ON), key=str)
     verdict.located = ([{"relation": "in", "place": str(c)} for c in containers]
                        + [{"relation": "on", "place": str(s)} for s in supports])
-    places = storage_places(kb, obj)
-    classes = storage_classes_for(kb, obj)
+    preferred = preferred_storage(kb, obj)
+    if preferred is not None:
+        # a person's preference is more specific than the ontology's storage axioms
+        places = [(p, preferred.reason) for p in preferred.places]
+        classes = [(c, preferred.reason) for c in preferred.classes]
+        verdict.preference = preferred.placement.rule
+    else:
+        places = storage_places(kb, obj)
+        classes = storage_classes_for(kb, obj)
     verdict.belongs = [{"place": str(p), "reason": str(r)} for p, r in places]
-    if not classes:
+    if preferred is None and not classes:
         return _judge_by_priors(kb, obj, verdict, containers + supports)
     allowed = {p for p, _ in places}
     where = set(containers)
@@ -119,14 +129,18 @@ def verify(kb: KnowledgeBase, obj: URIRef) -> Verdict:
             where.update(wholes(kb, s))
     good = sorted(where & allowed, key=str)
     name = local_name(str(obj))
+    rule = f" (by your preferences: {preferred.placement.rule})" if preferred else ""
     if good:
         verdict.verdict = CORRECT
-        verdict.message = f"{name} is in its storage place {local_name(str(good[0]))}"
+        verdict.message = f"{name} is in its storage place {local_name(str(good[0]))}{rule}"
         return verdict
     verdict.verdict = MISPLACED
-    kinds = ", ".join(sorted({local_name(str(c)) for c, _ in classes}))
+    kinds = (preferred.placement.receptacle if preferred is not None
+             else ", ".join(sorted({local_name(str(c)) for c, _ in classes})))
     here = ", ".join(f"{e['relation']} {local_name(e['place'])}" for e in verdict.located)
-    verdict.message = f"{name} is {here or 'nowhere known'}, but belongs in a {kinds}"
+    verdict.message = f"{name} is {here or 'nowhere known'}, but belongs in a {kinds}{rule}"
+    if preferred is not None and not places:
+        verdict.message += ", and this home has none"
     if object_size(kb, obj) is None:
         return verdict
     for place in sorted(allowed, key=lambda p: (_distance(kb, obj, p), str(p))):

@@ -41,7 +41,7 @@ from homekb.kb.computables import IN, ON, relations_of
 from homekb.kb.errors import InputError, UnknownTermError
 from homekb.kb.names import resolve
 from homekb.kb.namespaces import local_name
-from homekb.kb.storage import storage_classes_for, storage_places
+from homekb.kb.preferences import preferred_or_storage_classes, preferred_or_storage_places
 from homekb.kb.store import KnowledgeBase
 from homekb.kb.verify import movable_objects, wholes
 
@@ -290,17 +290,19 @@ class StorageCache:
         return frozenset(self.kb.dataset.objects(obj, RDF.type))
 
     def places(self, obj: URIRef) -> list[tuple[URIRef, URIRef]]:
-        """``storage_places(kb, obj)``, computed once per class set."""
+        """Where ``obj`` belongs (the person's preferences, else the storage axioms:
+        :func:`homekb.kb.preferences.preferred_or_storage_places`), once per class set."""
         key = self._key(obj)
         if key not in self._places:
-            self._places[key] = storage_places(self.kb, obj)
+            self._places[key] = preferred_or_storage_places(self.kb, obj)
         return self._places[key]
 
     def classes(self, obj: URIRef) -> list[tuple[URIRef, URIRef]]:
-        """``storage_classes_for(kb, obj)``, computed once per class set."""
+        """The classes of place ``obj`` belongs in (preferences, else storage axioms),
+        once per class set."""
         key = self._key(obj)
         if key not in self._classes:
-            self._classes[key] = storage_classes_for(self.kb, obj)
+            self._classes[key] = preferred_or_storage_classes(self.kb, obj)
         return self._classes[key]
 
 

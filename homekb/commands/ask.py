@@ -112,7 +112,8 @@ class Session:
 
         key = tuple(maps or ["demo"])
         if key not in self._homes:
-            kb = open_kb(list(key), knowrob_owl=getattr(self.args, "knowrob_owl", None))
+            kb = open_kb(list(key), knowrob_owl=getattr(self.args, "knowrob_owl", None),
+                         preferences=getattr(self.args, "preferences", None))
             for warning in kb.warnings:
                 print(f"warning: {warning}", file=sys.stderr)
             start = self.args.start if getattr(self.args, "start", None) else \
@@ -283,6 +284,8 @@ def _run_goal(args: argparse.Namespace, data: dict[str, Any]) -> int:
         argv += ["--map", m]
     if args.knowrob_owl:
         argv += ["--knowrob-owl", args.knowrob_owl]
+    if getattr(args, "preferences", None):
+        argv += ["--preferences", args.preferences]
     if args.start:
         argv += ["--robot-at", f"{args.start[0]},{args.start[1]}"]
     if args.json:

@@ -48,7 +48,8 @@ def register(commands: Any) -> None:
 
 def knowledge_base(args: argparse.Namespace):
     """The ontology-only KB, or the maps' KB when --map or --knowrob-owl is given."""
-    if getattr(args, "maps", None) or getattr(args, "knowrob_owl", None):
+    if (getattr(args, "maps", None) or getattr(args, "knowrob_owl", None)
+            or getattr(args, "preferences", None)):
         from homekb.cli_common import open_kb
 
         return open_kb(args)
@@ -61,12 +62,13 @@ def answer(kb: Any, obj: str, candidates: list[str], model: Any) -> dict[str, An
     """The JSON answer for one object and its candidates."""
     from homekb.kb.grounding import ground_or_fail
     from homekb.kb.placement_priors import judge
+    from homekb.kb.preferences import with_preferences
 
     if not isinstance(obj, str) or not isinstance(candidates, list) or not all(
             isinstance(c, str) for c in candidates):
         raise InputError('a request needs "object" (text) and "candidates" (a list of text)')
     classes = ground_or_fail(kb, obj, kind="object")
-    judged = judge(kb, obj, candidates, model=model)
+    judged = with_preferences(kb, obj, judge(kb, obj, candidates, model=model))
     return {"object": obj,
             "classes": [{"class": str(g.cls), "confidence": g.confidence, "reason": g.reason}
                         for g in classes[:3]],
