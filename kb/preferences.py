@@ -289,8 +289,12 @@ class PreferredStorage:
 
 
 def _object_class(kb: KnowledgeBase, obj: URIRef) -> URIRef | None:
+    """The most specific everyday-object class of an individual (or ``obj`` itself when
+    it is such a class)."""
     lex = lexicon(kb)
     everyday = lex.descendants([HOMEKB.EverydayObject])
+    if obj in everyday:
+        return obj
     types = sorted((t for t in kb.dataset.objects(obj, RDF.type)
                     if isinstance(t, URIRef) and t in everyday), key=str)
     # the most specific of its classes
@@ -298,8 +302,9 @@ def _object_class(kb: KnowledgeBase, obj: URIRef) -> URIRef | None:
 
 
 def preferred_storage(kb: KnowledgeBase, obj: URIRef) -> PreferredStorage | None:
-    """Where ``obj`` (a map individual) belongs by ``kb``'s preferences, when they teach
-    a rule for it; None without preferences or rule (then the storage axioms decide)."""
+    """Where ``obj`` (a map individual, or an object class) belongs by ``kb``'s
+    preferences, when they teach a rule for it; None without preferences or rule (then the
+    storage axioms decide)."""
     prefs: Preferences | None = kb.preferences
     if prefs is None:
         return None

@@ -13,7 +13,10 @@ and the caches.
 
 from __future__ import annotations
 
-from rdflib import RDF, URIRef
+from dataclasses import dataclass
+from typing import Any
+
+from rdflib import OWL, RDF, URIRef
 
 from homekb.kb.computables import IN, ON, relations_of
 from homekb.kb.fit import fits, object_size
@@ -44,6 +47,22 @@ from homekb.kb.request_words import (
 from homekb.kb.scene_graph import scene_graph
 from homekb.kb.store import KnowledgeBase
 from homekb.kb.verify import wholes
+
+#: Things a "where does it go" answer names at most (the JSON has the same rows).
+SHOWN_PLACES = 5
+
+
+@dataclass
+class Belonging:
+    """Where a thing belongs: its places in the map (nearest first), why ("by the
+    ontology's storage rules (...)"; "" when nothing says), the kind of place wanted
+    when the home has none, the JSON row, and "in" or "on" the places."""
+
+    places: list[URIRef]
+    why: str
+    wanted: str
+    row: dict
+    relation: str = "in"
 
 
 class Goals:
@@ -705,6 +724,128 @@ class Goals:
                       "room": None if room is None else str(room)}
         where = f", in {self.words.name(room)}" if room is not None else ""
         step.answer = f"I'm at ({x:.2f}, {y:.2f}){where}."
+
+    def _belongs_where(self, clause: Clause, step: Step) -> None:
+        """"Where does the milk go?": where each thing belongs, by the person's preferences,
+        else the ontology's storage rules, else the placement judgement over the home's
+        furniture; and whether it is there now. A thing the map does not show ("where
+        does a vase go") is answered for its class."""
+        for phrase, g in zip(clause.objects, step.objects, strict=False):
+            if not g.candidates and g.cls is not None and g.confidence >= KNOWN \
+                    and not g.misses and not g.misfits:
+                g.candidates = [g.cls]  # the class stands for the things of it
+            self._select(phrase, g, step, prefer=lambda i: not self._in_place(i),
+                         why="one out of place")
+        if self._missing(step, clause.objects):
+            return
+        groups: dict[tuple, list[tuple[URIRef, Belonging]]] = {}
+        for obj in _chosen(step):
+            found = self._belonging(obj)
+            groups.setdefault((tuple(sorted(map(str, found.places))), found.why), []).append(
+                (obj, found))
+        sentences = [self._belonging_sentence(members)
+                     for members in list(groups.values())[:SHOWN_PLACES]]
+        if len(groups) > SHOWN_PLACES:
+            sentences.append(f"({len(groups) - SHOWN_PLACES} more in --json.)")
+        step.query = {"belongs": [found.row for members in groups.values()
+                                  for _, found in members]}
+        step.answer = " ".join(sentences)
+
+    def _belonging(self, obj: URIRef) -> Belonging:
+        """Where ``obj`` (an individual or a class) belongs, its places in the map nearest
+        first, and why."""
+        from homekb.kb.preferences import (
+            preferred_or_storage_classes,
+            preferred_or_storage_places,
+            preferred_storage,
+        )
+
+        individual = obj in self._movable
+        places = sorted(self._specific_storage(obj) if individual else
+                        {p for p, _ in preferred_or_storage_places(self.kb, obj)},
+                        key=lambda p: (self._distance(p, self._xy(obj)), str(p)))
+        preferred = preferred_storage(self.kb, obj)
+        row: dict = {"object": str(obj), "places": [str(p) for p in places],
+                     "by": "preference" if preferred else "storage rule", "rule": None}
+        if preferred is not None:
+            row["rule"] = preferred.placement.rule
+            return Belonging(places, f"by your preferences ({preferred.placement.rule})",
+                             preferred.placement.receptacle, row)
+        kinds = self._storage_kinds(obj) if individual else \
+            preferred_or_storage_classes(self.kb, obj)
+        if kinds:
+            reasons = join_words(sorted({short(str(r)) for _, r in kinds}))
+            wanted = " or ".join(sorted({self.lexicon.name(c) for c, _ in kinds}))
+            return Belonging(places, f"by the ontology's storage rules ({reasons})", wanted,
+                             row)
+        judged = self._judged_places(obj)
+        row.update(by="placement judgement", places=[str(f) for _, f in judged[:3]],
+                   scores=[j.score for j, _ in judged[:3]])
+        if not judged:
+            return Belonging([], "", "", row)
+        best, place = judged[0]
+        return Belonging([place], f"by the placement priors (score {best.score:.2f}, "
+                                  f"{best.verdict})", "", row,
+                         "in" if relations_of(self.kb).is_container(place) else "on")
+
+    def _belonging_sentence(self, members: list[tuple[URIRef, Belonging]]) -> str:
+        """One sentence for things that belong in the same places for the same reason."""
+        first, found = members[0]
+        individual = first in self._movable
+        names = [capital(self.words.name(m)) if individual else f"A {self.lexicon.name(m)}"
+                 for m, _ in members]
+        subject = join_words(names if len(names) <= 6 else
+                             [*names[:6], f"{len(names) - 6} more"])
+        verb = "belongs" if len(members) == 1 else "belong"
+        if not found.why:
+            return f"I know no place where {subject} {verb}."
+        if not found.places:
+            return f"{subject} {verb} in a {found.wanted} {found.why}, and this home has none."
+        shown = [self.words.name(p) for p in found.places[:4]]
+        more = f" (and {len(found.places) - 4} more)" if len(found.places) > 4 else ""
+        sentence = (f"{subject} {verb} {found.relation} {join_words(shown, 'or')}{more}, "
+                    f"{found.why}.")
+        if len(members) == 1 and individual:
+            here = join_words([f"{r} {self.words.name(p)}" for r, p in self._located(first)])
+            sentence += " It is there now." if self._in_place(first) else (
+                f" It is {here} now." if here else "")
+        return sentence
+
+    def _judged_places(self, obj: URIRef) -> list[tuple[Any, URIRef]]:
+        """No rule covers ``obj``: the home's furniture, best first by the placement
+        priors (:func:`homekb.kb.placement_priors.judge` over "room|furniture")."""
+        from homekb.kb.placement_priors import judge
+
+        cls = obj if obj not in self._movable else next(
+            (t for t in sorted(self.kb.map.objects(obj, RDF.type), key=str)
+             if isinstance(t, URIRef) and t != OWL.NamedIndividual), None)
+        if cls is None:
+            return []
+        furniture = sorted({f for f in self.kb.dataset.subjects(HOMEKB.inRoom, None)
+                            if isinstance(f, URIRef) and f not in self._movable
+                            and f not in self._rooms}, key=str)
+        candidates = {}
+        for place in furniture:
+            room = self.kb.dataset.value(place, HOMEKB.inRoom)
+            kinds = [t for t in sorted(self.kb.map.objects(place, RDF.type), key=str)
+                     if isinstance(t, URIRef) and t != OWL.NamedIndividual]
+            if kinds:
+                where = [t for t in sorted(self.kb.map.objects(room, RDF.type), key=str)
+                         if isinstance(t, URIRef) and t != OWL.NamedIndividual]
+                said = self.lexicon.name(kinds[0])
+                candidates[place] = f"{self.lexicon.name(where[0])}|{said}" if where else said
+        if not candidates:
+            return []
+        judged = judge(self.kb, self.lexicon.name(cls), list(candidates.values()))
+        by_text = {j.candidate: j for j in judged}
+        return sorted(((by_text[text], place) for place, text in candidates.items()),
+                      key=lambda jp: (-jp[0].score, str(jp[1])))
+
+    def _located(self, obj: URIRef) -> list[tuple[str, URIRef]]:
+        """Where ``obj`` is now: ("in", container) and ("on", support) pairs."""
+        return ([("in", c) for c in sorted(self.kb.derived.objects(obj, IN), key=str)]
+                + [("on", s) for s in sorted(self.kb.derived.objects(obj, ON), key=str)
+                   if not any(self.kb.derived.objects(obj, IN))])
 
     def _is_empty(self, clause: Clause, step: Step) -> None:
         """"Is the dishwasher empty?": whether anything is in or on the place, yes or no;

@@ -103,6 +103,15 @@ LEXICON: dict[str, tuple[str, ...]] = {
                   "have you seen", "did you see", "where did i last see",
                   "where can i find", "where could i find", "where do i find",
                   "where do we keep", "where do you keep", "where would i find"),
+    # "where does the milk go?": where it belongs (see BELONG, SHOULD, KEPT)
+    "WHERE_STORE": ("where should i put", "where do i put", "where shall i put",
+                    "where should i keep", "where should i store", "where do i store",
+                    "where should we put", "where should we keep", "where do we put"),
+    "BELONG": ("go", "belong", "goes", "belongs", "be kept", "be stored", "be put away",
+               "go back", "be put"),
+    "SHOULD": ("should", "shall", "must", "ought to"),
+    "KEPT": ("kept", "stored", "usually kept", "normally kept", "supposed to go",
+             "supposed to be kept", "meant to go", "supposed to be"),
     "KNOW_WHERE": ("do you know where", "tell me where", "can you tell me where",
                    "could you tell me where"),
     "PUT": ("put", "place", "move", "set", "stick", "take", "carry", "putting", "placing",
@@ -170,8 +179,9 @@ carry pop dump search lift empty""".split())
 DEMONSTRATIVES = frozenset({"this", "that", "these", "those"})
 #: Word classes that start a clause: a "but" before one of them joins two clauses
 #: ("don't recycle the cans but recycle the bottles"), it excepts nothing.
-VERBS = frozenset({"NEG", "NEG_WANT", "BRING", "GIVE", "WANT", "NEED", "FIND", "WHERE", "WHERE_PUT",
-                   "KNOW_WHERE", "PUT", "PICK", "STORE", "CLEAR", "EMPTY", "MAKE", "TIDY",
+VERBS = frozenset({"NEG", "NEG_WANT", "BRING", "GIVE", "WANT", "NEED", "FIND", "WHERE",
+                   "WHERE_PUT", "WHERE_STORE", "KNOW_WHERE", "PUT", "PICK", "STORE", "CLEAR",
+                   "EMPTY", "MAKE", "TIDY",
                    "THROW", "DISPOSE", "COUNT", "HOW_MANY", "WEIGH", "HOW_HEAVY", "POLITE"})
 _CLAUSE_OPENERS = frozenset({None, "POLITE", "NEG", "THEN", "AND"})
 _PHRASES: dict[tuple[str, ...], str] = {}
@@ -239,7 +249,7 @@ class Clause:
     """One request: its intent, the objects, what is excepted, where to (relation and
     target), the area (a room to tidy), a location the objects must be at, and whether
     it is negated. ``form`` says which query (contents, exists, check, is_empty,
-    robot_place)."""
+    robot_place, belongs_where)."""
 
     intent: str
     objects: list[Phrase] = field(default_factory=list)
@@ -532,6 +542,7 @@ _INTENTS = {"bring": "bring", "pick": "bring", "find": "find", "put": "put",
             "put_away": "put-away", "clear": "put-away", "empty": "put-away", "tidy": "tidy",
             "dispose": "dispose", "count": "count", "weigh": "weigh", "contents": "query",
             "exists": "query", "check": "query", "is_empty": "query", "robot_place": "query",
+            "belongs_where": "query",
             "unwanted": "bring"}
 
 
@@ -570,7 +581,7 @@ def _clause(tree: Tree) -> Clause:
     elif kind in ("contents", "check", "is_empty"):
         clause.form = kind
         clause.target = _np(_child(tree, "np"))
-    elif kind == "robot_place":
+    elif kind in ("robot_place", "belongs_where"):
         clause.form = kind
     elif kind == "exists":
         clause.form = "exists"

@@ -551,6 +551,32 @@ requests:
     intent: put
     goal: (on CowsMilk-Product101 KitchenTable100)
     answer: [already is on the kitchen table]
+  # where a thing belongs (not where it is): the storage rules, else the placement priors
+  - text: where does the milk go?
+    intent: query
+    goal: null
+    answer: ["The milk (CowsMilk-Product101) belongs in the fridge (Refrigerator20), by the ontology's storage rules (knowrob:Perishable). It is on the kitchen table (KitchenTable100) now."]
+  - text: where do the books belong
+    intent: query
+    answer: ["Book111, Book116 and Book117 belong in the bookshelf (Shelf115)"]
+  - text: where should I put the remote?
+    intent: query
+    answer: [belongs in a tv stand, and this home has none]
+  - text: where is the yogurt usually kept
+    intent: query
+    answer: [belongs in the fridge (Refrigerator20), It is there now]
+  - text: where should the fork go
+    intent: query
+    objects: [{individual: DinnerFork83}]
+    answer: [the nearest one out of place]
+  - text: where does a vase go
+    intent: query
+    answer: ["A vase belongs in the bookshelf (Shelf115), by the placement priors"]
+  - text: where does the dog belong
+    intent: query
+    status: unknown
+    error: true
+    answer: [I don't see any dogs here]
   - text: bring me the milk and is the dishwasher empty
     intent: bring
     steps: [bring, query]

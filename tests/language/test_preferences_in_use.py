@@ -81,6 +81,10 @@ def test_ask_puts_away_by_the_preferences(preferences_file: Path) -> None:
                                          preferences=str(preferences_file)))
     data = session.answer("put away the cup on the counter")
     assert data["goal"] == "(in Cup81 Cupboard90)"
+    data = session.answer("where do the cups belong?")
+    assert {local_name(p) for row in data["query"]["belongs"] for p in row["places"]} == {
+        "Cupboard90"}
+    assert "belong in the wall cupboard (Cupboard90), by your preferences" in data["answer"]
     plain = Session(argparse.Namespace(start=None, seed=0, knowrob_owl=None))
     assert plain.answer("put away the cup on the counter")["goal"].startswith("(or ")
 
