@@ -138,7 +138,8 @@ def verify(kb: KnowledgeBase, obj: URIRef) -> Verdict:
     kinds = (preferred.placement.receptacle if preferred is not None
              else ", ".join(sorted({local_name(str(c)) for c, _ in classes})))
     here = ", ".join(f"{e['relation']} {local_name(e['place'])}" for e in verdict.located)
-    verdict.message = f"{name} is {here or 'nowhere known'}, but belongs in a {kinds}{rule}"
+    an = "an" if kinds[:1].lower() in tuple("aeiou") else "a"
+    verdict.message = f"{name} is {here or 'nowhere known'}, but belongs in {an} {kinds}{rule}"
     if preferred is not None and not places:
         verdict.message += ", and this home has none"
     if object_size(kb, obj) is None:
