@@ -166,6 +166,17 @@ def _ancestor_distances(kb: KnowledgeBase, cls: URIRef) -> dict[URIRef, int]:
     return lexicon(kb).ancestor_distances(cls)
 
 
+# Variants of this representation tried on the train objects only (2026-12-18), in the
+# build's cross-validation at its chosen configuration (k=20, residual rank 8, "correct" by
+# share, listwise 0.5, l2 0.001), as the mAP gain over popularity less the current one's
+# (+0.0101), paired bootstrap standard error over objects: the content words of the WordNet
+# gloss at weight 0.3 +0.0001 (0.0011); the WordNet lexicographer file (noun.food,
+# noun.artifact ...) at 0.3 -0.0013 (0.0007), at 0.6 -0.0021 (0.0011); both -0.0017
+# (0.0014); hypernym decay 0.9 instead of 0.8 -0.0032 (0.0016); the first physical sense
+# only -0.0021 (0.0014); words at 0.25 instead of 0.5 +0.0011 (0.0010). A cheaper
+# diagnostic (each train object ranked by the vote shares of its nearest other train
+# objects, with and without the near-twins that share its head word or have cosine > 0.6)
+# agreed: no variant moved it by more than its noise. None is adopted.
 def represent(kb: KnowledgeBase, name: str) -> dict[str, float]:
     """An object name as weighted features: its ontology classes and their ancestors
     (``c:``), its WordNet hypernyms (``w:``, also those of the nouns in front of the
