@@ -103,19 +103,19 @@ BOOTSTRAP = 200
 TRUSTS = (0.8,)
 #: Least strengths of a storage-axiom match that moves probabilities, tried.
 THRESHOLDS = (0.0, 0.5)
+# Two things were checked on these folds and not adopted (2026-12-18, train objects
+# only). (1) Averaging the out-of-fold P(correct) of the top configurations by the
+# objective does worse than the best alone: mAP gain over popularity +0.0101 (one),
+# +0.0099 (two), +0.0076 (three), +0.0087 (five), +0.0082 (eight); choosing on nine folds
+# and scoring the tenth, the best alone keeps +0.0090 (0.0034), so selection inflates
+# the chosen gain by only about 0.001, while the top three or five give +0.0068 and
+# +0.0062. (2) Leaving out, beside the object itself, the train objects that share its
+# head word or have cosine > 0.6 to it (near-twins: 42 of the 110 have some), as a test
+# for novel objects: the chosen "correct" model (out of fold, axioms left aside) keeps
+# +0.0069 (0.0030) on such rows against +0.0102 (0.0034) on the leave-one-out rows;
+# fitting it on such rows as well gives +0.0061 (0.0024), so fitting on leave-one-out
+# rows stays.
 #: Folds of the cross-validation over train objects that scores each choice.
-#: Two things were checked on these folds and not adopted (2026-12-18, train objects
-#: only). (1) Averaging the out-of-fold P(correct) of the top configurations by the
-#: objective does worse than the best alone: mAP gain over popularity +0.0101 (one),
-#: +0.0099 (two), +0.0076 (three), +0.0087 (five), +0.0082 (eight); choosing on nine folds
-#: and scoring the tenth, the best alone keeps +0.0090 (0.0034), so selection inflates
-#: the chosen gain by only about 0.001, while the top three or five give +0.0068 and
-#: +0.0062. (2) Leaving out, beside the object itself, the train objects that share its
-#: head word or have cosine > 0.6 to it (near-twins: 42 of the 110 have some), as a test
-#: for novel objects: the chosen "correct" model (out of fold, axioms left aside) keeps
-#: +0.0069 (0.0030) on such rows against +0.0102 (0.0034) on the leave-one-out rows;
-#: fitting it on such rows as well gives +0.0061 (0.0024), so fitting on leave-one-out
-#: rows stays.
 FOLDS = 10
 
 
