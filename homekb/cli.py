@@ -90,7 +90,7 @@ def build_parser() -> argparse.ArgumentParser:
                     "that it fits into, nearest first. Exit status 1 when any is misplaced.")
     verify.add_argument("objects", nargs="*", metavar="OBJECT",
                         help="objects to verify (default: every movable object)")
-    add_map_options(verify)
+    add_map_options(verify, preferences=True)
     add_json(verify)
     verify.set_defaults(handler=_cmd_verify)
 

@@ -13,12 +13,15 @@ MAP_HELP = ("a map to load: a built-in name (demo), a homekb home file (.yaml), 
             "(default: demo)")
 
 
-def add_map_options(parser: argparse.ArgumentParser) -> None:
-    """``--map M`` (repeatable), ``--knowrob-owl FILE`` and ``--preferences FILE.yml``."""
+def add_map_options(parser: argparse.ArgumentParser, *, preferences: bool = False) -> None:
+    """``--map M`` (repeatable), ``--knowrob-owl FILE`` and, for the commands that judge
+    where things belong, ``--preferences FILE.yml``."""
     parser.add_argument("--map", "-m", dest="maps", action="append", metavar="M", help=MAP_HELP)
     parser.add_argument("--knowrob-owl", metavar="FILE",
                         help="use this KnowRob OWL file for KnowRob's vocabulary instead of "
                              "homekb's own definitions of it (never fetched from the network)")
+    if not preferences:
+        return
     parser.add_argument("--preferences", metavar="FILE.yml",
                         help="a person's placement preferences (receptacles: [...], "
                              "examples: [[object, receptacle], ...], as for homekb prefer): "

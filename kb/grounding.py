@@ -780,18 +780,37 @@ def _holds(kb: KnowledgeBase, relation: str, subject: URIRef, landmark: URIRef,
 
 def _add_members(kb: KnowledgeBase, lex: Lexicon,
                  candidates: dict[URIRef, tuple[float, str, URIRef | None]], cls: URIRef,
-                 confidence: float, reason: str) -> None:
-    """Add the map's individuals of ``cls`` and its subclasses not yet in ``candidates``."""
+                 confidence: float, reason: str, ending: list[str] | None = None) -> None:
+    """Add the map's individuals of ``cls`` and its subclasses not yet in ``candidates``
+    (with ``ending``, the words of a label: of those with a label only those whose label
+    ends in these words, since a "wall cupboard" is a "cupboard" but a "cupboard" is no
+    "wall cupboard"; of those without, all when the words name ``cls``, else none)."""
+    key = lex.lemma_key(ending) if ending else None
+    # one with no label is of the kind the words say when they name its class: by its
+    # label, or by another name of one word ("fridge"); a compound other name ("cutlery
+    # drawer" for a drawer) names a sort of it, which an unlabelled one need not be
+    ancestors = lex.ancestors(cls)
+    names_class = ending is None or any(
+        hit[0] in ancestors and (hit[2] == "label" or len(ending) == 1)
+        for hit in lex.lookup(ending))
     for member in sorted(lex.descendants([cls]), key=str):
         for iri in kb.map.subjects(RDF.type, member):
-            if isinstance(iri, URIRef) and iri not in candidates:
-                candidates[iri] = (confidence, f"a {lex.name(member)} "
-                                               f"({short(str(member))}); {reason}", member)
+            if not isinstance(iri, URIRef) or iri in candidates:
+                continue
+            label = kb.map.value(iri, RDFS.label)
+            if key is not None and label is None and not names_class:
+                continue
+            if key is not None and label is not None:
+                said = words_of(str(label))
+                if len(said) < len(ending) or lex.lemma_key(said[-len(ending):]) != key:
+                    continue
+            candidates[iri] = (confidence, f"a {lex.name(member)} "
+                                           f"({short(str(member))}); {reason}", member)
 
 
 def ground_individual(kb: KnowledgeBase, phrase: str, viewpoint: np.ndarray | None = None,
-                      *, wordnet: WordNet | None | bool = True, limit: int = 8
-                      ) -> list[IndividualCandidate]:
+                      *, wordnet: WordNet | None | bool = True, limit: int = 8,
+                      others: bool = True) -> list[IndividualCandidate]:
     """The map individuals ``phrase`` may mean, best first.
 
     Individuals match by their ``rdfs:label`` or name (confidence 1.0) or by their
@@ -802,6 +821,11 @@ def ground_individual(kb: KnowledgeBase, phrase: str, viewpoint: np.ndarray | No
     the sink", "on the counter") must hold, by the computed in/on relations (and
     ``homekb:inRoom`` for rooms) or :func:`homekb.kb.directional.pairs` with the
     ``viewpoint``; individuals for which it does not hold are left out.
+
+    When the phrase is the label of one individual that only restates its class ("the
+    cupboard" with one cupboard so labelled), the class's other individuals follow at
+    :data:`UNLABELLED` (``others=False`` leaves them out: a stated place "in the
+    cupboard" is the labelled one, "in the cupboards" all of them).
     """
     from homekb.kb.computables import relations_of
 
@@ -819,14 +843,14 @@ def ground_individual(kb: KnowledgeBase, phrase: str, viewpoint: np.ndarray | No
         for grounding in analysis.groundings:
             _add_members(kb, lex, candidates, grounding.cls, grounding.confidence,
                          grounding.reason)
-    elif all(lex.lemma_key(words_of(lex.name(cls))) == lex.lemma_key(target)
-             for _conf, _why, cls in candidates.values() if cls is not None):
-        # a label that only restates the class ("cupboard" on one of two cupboards) makes
-        # that one "the cupboard", but the other is a cupboard too: "the cupboards" and "a
-        # cupboard" may mean it; a label of its own ("left table") names one table only
-        for cls in sorted({c for _conf, _why, c in candidates.values() if c is not None}, key=str):
+    elif others:
+        # the one labelled "cupboard" is "the cupboard", but the one labelled "wall
+        # cupboard" is a cupboard too, as is one with no label: "the cupboards" and "a
+        # cupboard" may mean them; "the left table" is not the one labelled "table"
+        for cls in sorted({c for _conf, _why, c in candidates.values() if c is not None},
+                          key=str):
             _add_members(kb, lex, candidates, cls, UNLABELLED,
-                         f"its class is labelled '{' '.join(target)}'")
+                         f"a kind of {' '.join(target)}", ending=target)
     if not candidates:
         return []
     relations_of(kb).refresh()
@@ -845,8 +869,10 @@ def ground_individual(kb: KnowledgeBase, phrase: str, viewpoint: np.ndarray | No
                                                      f"not {word}", cls)
     # a stated relation must hold
     if relation is not None:
+        head = split_relation(landmark_words)[0][-1:]
         landmarks = ground_individual(kb, " ".join(landmark_words), viewpoint,
-                                      wordnet=wordnet, limit=limit)
+                                      wordnet=wordnet, limit=limit,
+                                      others=bool(head) and lex.lemma(head[0]) != head[0])
         if landmarks:
             top = landmarks[0].confidence
             landmarks = [lm for lm in landmarks if lm.confidence >= 0.5 * top]

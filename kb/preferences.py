@@ -40,7 +40,15 @@ import yaml
 from rdflib import RDF, URIRef
 
 from homekb.kb.errors import InputError
-from homekb.kb.grounding import FURNITURE, Grounding, ground, ground_or_fail, lexicon, words_of
+from homekb.kb.grounding import (
+    FURNITURE,
+    ROOMS,
+    Grounding,
+    ground,
+    ground_or_fail,
+    lexicon,
+    words_of,
+)
 from homekb.kb.namespaces import HOMEKB, short
 from homekb.kb.store import KnowledgeBase
 
@@ -94,6 +102,9 @@ def learn(kb: KnowledgeBase, receptacles: list[str], examples: list[Any]) -> Pre
         raise InputError("no receptacles given")
     if not isinstance(receptacles, list) or not all(isinstance(r, str) for r in receptacles):
         raise InputError("receptacles must be a list of names")
+    if examples is not None and not isinstance(examples, list):
+        raise InputError(f"examples must be a list of [object, receptacle] pairs, got "
+                         f"{examples!r}")
     prefs = Preferences(list(receptacles), [])
     for receptacle in receptacles:
         prefs.receptacle_classes[receptacle] = ground_receptacle(kb, receptacle)
@@ -105,10 +116,15 @@ def learn(kb: KnowledgeBase, receptacles: list[str], examples: list[Any]) -> Pre
 
 
 def ground_receptacle(kb: KnowledgeBase, receptacle: str) -> list[Grounding]:
-    """A receptacle's classes (furniture first); :class:`InputError` when none."""
+    """A receptacle's classes (furniture first); :class:`InputError` when none, or when it
+    is a room (a room holds receptacles; it is none)."""
     found = ground(kb, receptacle, FURNITURE) or ground(kb, receptacle)
     if not found:
         ground_or_fail(kb, receptacle, FURNITURE, kind="receptacle")
+    rooms = lexicon(kb).descendants(list(ROOMS))
+    if found[0].cls in rooms:
+        raise InputError(f"receptacle {receptacle!r} is a room ({short(str(found[0].cls))}): "
+                         f"name the furniture in it where things go")
     return found
 
 
@@ -311,16 +327,32 @@ def preferred_storage(kb: KnowledgeBase, obj: URIRef) -> PreferredStorage | None
     cls = _object_class(kb, obj)
     if cls is None:
         return None
-    stamp = (kb.changes.generation, len(kb.map))  # furniture added or removed: again
+    stamp = (kb.changes.generation, len(kb.changes), len(kb.map))  # the map changed: again
     if prefs.cache.get("stamp") != stamp:
         prefs.cache = {"stamp": stamp}
     cache = prefs.cache
     if cls not in cache:
-        name = lexicon(kb).name(cls)
-        learned = learned_place(kb, prefs, name, Grounding(cls, 1.0, f"its class {short(cls)}"))
-        cache[cls] = None if learned is None or learned.kind not in LEARNED else \
+        learned = _learned_rule(kb, prefs, lexicon(kb).name(cls),
+                                Grounding(cls, 1.0, f"its class {short(cls)}"))
+        cache[cls] = None if learned is None else \
             PreferredStorage(learned, *_receptacle_places(kb, prefs, learned.receptacle))
     return cache[cls]
+
+
+def _learned_rule(kb: KnowledgeBase, prefs: Preferences, obj: str, grounding: Grounding
+                  ) -> Placement | None:
+    """The placement the examples teach for the object, when it should override the
+    ontology: a category rule always (the person said so of things of that kind); an
+    attribute rule (a shared purpose, a weaker reason) only when no storage axiom covers
+    the object (cheese is for Consumable as a cup is, but belongs in the fridge)."""
+    from homekb.kb.storage import storage_classes_for
+
+    learned = learned_place(kb, prefs, obj, grounding)
+    if learned is None or learned.kind not in LEARNED:
+        return None
+    if learned.kind == "attribute" and storage_classes_for(kb, grounding.cls):
+        return None
+    return learned
 
 
 def preferred_or_storage_places(kb: KnowledgeBase, obj: URIRef
@@ -352,17 +384,21 @@ def _receptacle_places(kb: KnowledgeBase, prefs: Preferences, receptacle: str
     """The map's furniture (and parts) that a receptacle of the preferences names, by
     label or class ("upper cabinet": the cabinets so labelled, else of its class), and
     the receptacle's classes."""
-    from homekb.kb.grounding import ground_individual
+    from homekb.kb.grounding import UNLABELLED, ground_individual
     from homekb.kb.verify import movable_objects
 
     classes = prefs.receptacle_classes.get(receptacle) or []
     top = classes[0].confidence if classes else 0.0
     best = [g.cls for g in classes if g.confidence >= top - 1e-9]
     movable = set(movable_objects(kb))
-    found = [c for c in ground_individual(kb, receptacle, limit=64) if c.iri not in movable]
+    rooms = lexicon(kb).descendants(list(ROOMS))
+    found = [c for c in ground_individual(kb, receptacle, limit=64)
+             if c.iri not in movable and c.cls not in rooms]
     if found:
+        # a receptacle named by its kind ("cupboard") is every one of that kind, also when
+        # one of them is labelled so; an attribute ("upper cabinet") still picks
         most = found[0].confidence
-        found = [c for c in found if c.confidence >= 0.97 * most]
+        found = [c for c in found if c.confidence >= UNLABELLED * most - 1e-9]
     return sorted((c.iri for c in found), key=str), best
 
 
@@ -382,8 +418,8 @@ def with_preferences(kb: KnowledgeBase, obj: str, judgements: list[Any]) -> list
     prefs: Preferences | None = kb.preferences
     if prefs is None or not judgements:
         return judgements
-    learned = learned_place(kb, prefs, obj, ground_or_fail(kb, obj, kind="object")[0])
-    if learned is None or learned.kind not in LEARNED:
+    learned = _learned_rule(kb, prefs, obj, ground_or_fail(kb, obj, kind="object")[0])
+    if learned is None:
         return judgements
     wanted = {g.cls for g in prefs.receptacle_classes.get(learned.receptacle, [])[:1]}
     texts = [parse_candidate(j.candidate)[1].replace("_", " ") for j in judgements]

@@ -228,7 +228,7 @@ class Goals:
                 return
             atoms.append(f"({relation} {local_name(str(obj))} {local_name(str(target))})")
             if self._at(obj, relation, target):
-                step.notes.append(f"{local_name(str(obj))} already is {relation} "
+                step.notes.append(f"{local_name(str(obj))} is already {relation} "
                                   f"{self.words.name(target)}")
             kinds = self._storage_kinds(obj)
             if kinds and not any(p == target for p, _ in self._storage(obj)):
@@ -732,11 +732,21 @@ class Goals:
         does a vase go") is answered for its class."""
         for phrase, g in zip(clause.objects, step.objects, strict=False):
             if not g.candidates and g.cls is not None and g.confidence >= KNOWN \
-                    and not g.misses and not g.misfits:
+                    and not g.misses and not g.misfits \
+                    and is_a(self.kb, g.cls, HOMEKB.EverydayObject):
                 g.candidates = [g.cls]  # the class stands for the things of it
             self._select(phrase, g, step, prefer=lambda i: not self._in_place(i),
                          why="one out of place")
         if self._missing(step, clause.objects):
+            return
+        fixed = [i for i in _chosen(step) if any(self.kb.map.objects(i, RDF.type))
+                 and i not in self._movable]
+        if fixed:
+            # "where does the fridge go": furniture and rooms stay where the map has them
+            step.answer = " ".join(
+                f"{capital(self.words.name(i))} is "
+                f"{'a room' if i in self._rooms else 'furniture'}: it stays where it is, "
+                f"and I don't move it." for i in fixed)
             return
         groups: dict[tuple, list[tuple[URIRef, Belonging]]] = {}
         for obj in _chosen(step):
@@ -784,19 +794,20 @@ class Goals:
         if not judged:
             return Belonging([], "", "", row)
         best, place = judged[0]
-        return Belonging([place], f"by the placement priors (score {best.score:.2f}, "
-                                  f"{best.verdict})", "", row,
+        return Belonging([place], f"by what people say of such things (the placement "
+                                  f"priors score it {best.score:.2f} there)", "", row,
                          "in" if relations_of(self.kb).is_container(place) else "on")
 
     def _belonging_sentence(self, members: list[tuple[URIRef, Belonging]]) -> str:
         """One sentence for things that belong in the same places for the same reason."""
         first, found = members[0]
         individual = first in self._movable
-        names = [capital(self.words.name(m)) if individual else f"A {self.lexicon.name(m)}"
+        names = [capital(self.words.name(m)) if individual else self._class_said(m)
                  for m, _ in members]
         subject = join_words(names if len(names) <= 6 else
                              [*names[:6], f"{len(names) - 6} more"])
-        verb = "belongs" if len(members) == 1 else "belong"
+        several = len(members) > 1 or (not individual and not names[0].startswith("A"))
+        verb = "belong" if several else "belongs"
         if not found.why:
             return f"I know no place where {subject} {verb}."
         if not found.places:
@@ -810,6 +821,13 @@ class Goals:
             sentence += " It is there now." if self._in_place(first) else (
                 f" It is {here} now." if here else "")
         return sentence
+
+    def _class_said(self, cls: URIRef) -> str:
+        """A class as the subject of a sentence: "A vase", "Keys" (a plural name)."""
+        name = self.lexicon.name(cls)
+        if singular(self.lexicon, name) != name:
+            return capital(name)
+        return capital(article(name))
 
     def _judged_places(self, obj: URIRef) -> list[tuple[Any, URIRef]]:
         """No rule covers ``obj``: the home's furniture, best first by the placement

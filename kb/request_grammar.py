@@ -184,6 +184,9 @@ VERBS = frozenset({"NEG", "NEG_WANT", "BRING", "GIVE", "WANT", "NEED", "FIND", "
                    "EMPTY", "MAKE", "TIDY",
                    "THROW", "DISPOSE", "COUNT", "HOW_MANY", "WEIGH", "HOW_HEAVY", "POLITE"})
 _CLAUSE_OPENERS = frozenset({None, "POLITE", "NEG", "THEN", "AND"})
+#: Word classes that are closed words only in a clause opened by "where" ("where is the
+#: milk kept"); elsewhere they are open words ("bring me the stored milk").
+_WHERE_ONLY = frozenset({"BELONG", "SHOULD", "KEPT"})
 _PHRASES: dict[tuple[str, ...], str] = {}
 for _kind, _phrases in LEXICON.items():
     for _phrase in _phrases:
@@ -304,17 +307,23 @@ def lex(text: str) -> list[tuple[str, str]]:
                 break
         else:
             kind, n = ("NUMBER" if found[i].isdigit() else "WORD"), 1
+        opener = _clause_opener(out, len(out))
+        if kind == "POLITE" and found[i] == "go" and opener == "WHERE":
+            kind, n = "BELONG", 1  # "where does the milk go and then ...": not "go and"
         phrase = " ".join(found[i:i + n])
         previous = next((k for k, _ in reversed(out) if k != ","), None)
         if n == 1 and phrase in NOUN_VERBS and previous not in _CLAUSE_OPENERS:
             kind = "WORD"
+        elif kind in _WHERE_ONLY and opener != "WHERE":
+            kind = "WORD"  # "the stored milk": only "where is it stored" asks where it goes
         out.append((kind, phrase))
         i += n
     tokens: list[tuple[str, str]] = []
     for index, (kind, phrase) in enumerate(out):
         after = out[index + 1][0] if index + 1 < len(out) else None
         before = out[index - 1][0] if index > 0 else None
-        if kind in VERBS and " " not in phrase and before in ("DET", "QUANT"):
+        if (kind in VERBS or kind in _WHERE_ONLY) and " " not in phrase \
+                and before in ("DET", "QUANT"):
             kind = "WORD"  # "the robot", "the recycling"
         elif kind == "DET" and phrase in DEMONSTRATIVES and after not in ("WORD", "NUMBER"):
             kind = "PRONOUN"  # "throw that away"

@@ -253,6 +253,11 @@ class Interpreter(Goals):
             # "it" may be the thing or the place named before: "what is in the fridge and
             # then put the milk in it"
             named = [*step.objects, *([step.target] if step.target is not None else [])]
+            found = [URIRef(o) for o in (step.query or {}).get("objects", [])]
+            if found and not step.objects:
+                # "what is on the counter and then bring them": the things found there
+                named.insert(0, Grounded("what is there", None, found, 1.0,
+                                         "what I found there", candidates=found))
             if named:
                 context = named
             steps.append(step)
@@ -347,9 +352,10 @@ class Interpreter(Goals):
             if classes and self._any_of_class(phrase):
                 # a labelled "cupboard" comes first, but "the cupboards" are all of them
                 # (not those an attribute ruled out: "the blue cups")
+                kinds = {classes[0].cls, *(c.cls for c in kept if c.cls is not None)}
                 kept += [c for c in found if c not in kept and c.cls is not None
                          and c.confidence >= TIE * UNLABELLED * top
-                         and is_a(self.kb, c.cls, classes[0].cls)]
+                         and any(is_a(self.kb, c.cls, k) for k in kinds)]
             grounded.candidates = [c.iri for c in kept]
             grounded.confidence = top
             if not classes or not any(is_a(self.kb, c.cls, grounded.cls) for c in kept
@@ -533,9 +539,11 @@ class Interpreter(Goals):
         seen = [(c, colour_of(self.kb, c.iri)) for c in found]
         if any(rgb is None or nearest_colour(rgb) == colour for _, rgb in seen):
             return ""
+        if len(found) == 1:
+            return (f"I see {local_name(str(found[0].iri))}, but it is "
+                    f"{nearest_colour(seen[0][1])}, not {colour}")  # type: ignore[arg-type]
         noun = self.lexicon.name(found[0].cls) if found[0].cls is not None else "thing"
-        said = f"{len(found)} {plural(noun)}" if len(found) > 1 else f"a {noun}"
-        return (f"I see {said}, but none is {colour}: " + join_words(
+        return (f"I see {len(found)} {plural(noun)}, but none is {colour}: " + join_words(
             [f"{local_name(str(c.iri))} is {nearest_colour(rgb)}" for c, rgb in seen[:6]
              if rgb is not None]))
 

@@ -62,7 +62,7 @@ def register(commands: Any) -> None:
                     "for what the map does not show. --run carries the goal out on the "
                     "simulated robot as homekb run does.")
     parser.add_argument("text", nargs="?", metavar="TEXT", help="the request, in English")
-    add_map_options(parser)
+    add_map_options(parser, preferences=True)
     parser.add_argument("--run", action="store_true",
                         help="carry the goal out on the simulated robot (homekb run)")
     parser.add_argument("--interactive", action="store_true",

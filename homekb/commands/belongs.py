@@ -41,7 +41,7 @@ def register(commands: Any) -> None:
     parser.add_argument("--batch", metavar="FILE.jsonl",
                         help='one request per line: {"object": ..., "candidates": [...]}')
     parser.add_argument("--priors", metavar="FILE", help="another placement priors file")
-    add_map_options(parser)
+    add_map_options(parser, preferences=True)
     add_json(parser)
     parser.set_defaults(handler=run)
 

@@ -50,7 +50,7 @@ def register(commands: Any) -> None:
     parser.add_argument("goal", nargs="?", metavar="GOAL",
                         help="'(in Cup67 Dishwasher30)', a place-at task (JSON or .json "
                              "file), or 'tidy'")
-    add_map_options(parser)
+    add_map_options(parser, preferences=True)
     parser.add_argument("--domain", default=None, metavar="NAME|FILE",
                         help="domain: household (default with GOAL), recycle, or a file")
     parser.add_argument("--problem", default=None, metavar="FILE",

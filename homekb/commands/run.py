@@ -79,7 +79,7 @@ def register(commands: Any) -> None:
                         help="'(in Cup81 Drawer50)', a place-at task, 'tidy', 'find OBJECT', "
                              "'bring OBJECT' (a KB name, a class or a noun phrase), or "
                              "'(then G1 G2 ...)'")
-    add_map_options(parser)
+    add_map_options(parser, preferences=True)
     parser.add_argument("--world", default=None, metavar="iai-kitchen|URDF",
                         help="simulate this URDF (iai-kitchen: the real IAI kitchen, with "
                              "room.owl as the map unless --map is given) instead of building "

@@ -538,10 +538,36 @@ requests:
     intent: put
     steps: [put, put]
     goal: (then (in CowsMilk-Product101 Refrigerator20) (in Cheese25 Refrigerator20))
+  # "it" after a question about a place: what was found there (three things: ambiguous)
   - text: what is in the fridge and then bring it
     intent: query
-    status: impossible
-    answer: ["can't move the fridge (Refrigerator20)"]
+    status: ambiguous
+    steps: [query, bring]
+    answer: ["there are 3 things it could be"]
+  - text: what is in the dishwasher and then put it away
+    intent: query
+    steps: [query, put-away]
+    answer: [Cup34 is already where it belongs]
+  - text: what is on the counter and then bring them
+    intent: query
+    goal: (then (bring DinnerFork83) (bring Cup81))
+  - text: where does the milk go and then bring me the cheese
+    intent: query
+    steps: [query, bring]
+    goal: bring Cheese25
+  # "stored" and "kept" ask where a thing goes only after "where"
+  - text: bring me the stored milk
+    intent: bring
+    goal: bring CowsMilk-Product101
+  - text: where does the fridge go
+    intent: query
+    answer: ["The fridge (Refrigerator20) is furniture: it stays where it is"]
+  - text: count the cups in the cupboard
+    intent: count
+    query: {count: 1}
+  - text: count the cups in the cupboards
+    intent: count
+    query: {count: 3}
   # of two plates, the one not on the table already
   - text: move the plate to the kitchen table
     intent: put
@@ -550,7 +576,7 @@ requests:
   - text: put the milk on the kitchen table
     intent: put
     goal: (on CowsMilk-Product101 KitchenTable100)
-    answer: [already is on the kitchen table]
+    answer: [is already on the kitchen table]
   # where a thing belongs (not where it is): the storage rules, else the placement priors
   - text: where does the milk go?
     intent: query
@@ -571,7 +597,7 @@ requests:
     answer: [the nearest one out of place]
   - text: where does a vase go
     intent: query
-    answer: ["A vase belongs in the bookshelf (Shelf115), by the placement priors"]
+    answer: ["A vase belongs in the bookshelf (Shelf115), by what people say of such things (the placement priors score it"]
   - text: where does the dog belong
     intent: query
     status: unknown

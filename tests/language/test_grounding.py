@@ -18,7 +18,7 @@ from homekb.kb.grounding import (
     lexicon,
 )
 from homekb.kb.maps import open_kb
-from homekb.kb.namespaces import HOMEKB, KNOWROB, short
+from homekb.kb.namespaces import HOMEKB, KNOWROB, local_name, short
 from homekb.kb.store import KnowledgeBase
 from homekb.kb.wordnet import default_wordnet
 
@@ -226,3 +226,18 @@ def test_individual_colour(demo: KnowledgeBase) -> None:
 def test_individual_nothing_matches(demo: KnowledgeBase) -> None:
     assert ground_individual(demo, "the dog") == []
     assert ground_individual(demo, "the cup in the oven") == []
+
+
+def test_a_label_that_names_the_kind_leaves_the_others_of_it_below(demo: KnowledgeBase) -> None:
+    # Cupboard40 is labelled "cupboard", Cupboard90 "wall cupboard": both are cupboards,
+    # the labelled one first; a wall cupboard is a cupboard, not the other way round
+    found = {local_name(str(c.iri)): c.confidence
+             for c in ground_individual(demo, "the cupboard")}
+    assert found == {"Cupboard40": 1.0, "Cupboard90": 0.9}
+    assert names(ground_individual(demo, "the wall cupboard")) == ["knowrob:Cupboard90"]
+    # a compound other name of a class ("cutlery drawer") does not make every drawer one
+    assert names(ground_individual(demo, "the cutlery drawer")) == ["knowrob:Drawer50"]
+    # a stated place "in the cupboard" is the one so labelled, "in the cupboards" both
+    assert names(ground_individual(demo, "the cup in the cupboard")) == ["knowrob:Cup46"]
+    assert sorted(names(ground_individual(demo, "the cups in the cupboards"))) == [
+        "knowrob:Cup46", "knowrob:Cup94", "knowrob:Cup95"]

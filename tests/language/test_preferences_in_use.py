@@ -168,3 +168,48 @@ def test_belongs_ranks_the_preferred_receptacle_first(tmp_path: Path, capsys) ->
     assert main(["belongs", "fork", "--candidates", *candidates, "--preferences", str(path),
                  "--json"]) == 0
     assert json.loads(capsys.readouterr().out)["candidates"][0]["candidate"] == "kitchen|drawer"
+
+
+def test_a_shared_purpose_does_not_override_a_storage_axiom(tmp_path: Path) -> None:
+    path = tmp_path / "cups.yml"
+    path.write_text(yaml.safe_dump({"receptacles": ["cupboard", "fridge"],
+                                    "examples": [["cup", "cupboard"]]}), encoding="utf-8")
+    kb = open_kb(["demo"], preferences=path)
+    # cheese is for Consumable (HIGH) as a cup is, but the fridge is its storage place
+    assert preferred_storage(kb, KNOWROB.Cheese25) is None
+    assert verify(kb, KNOWROB.Cheese25).verdict == CORRECT
+    # "cupboard" names a kind: the wall cupboard is one too
+    cup = preferred_storage(kb, KNOWROB.Cup94)
+    assert cup is not None and sorted(map(local_name, cup.places)) == ["Cupboard40",
+                                                                         "Cupboard90"]
+    assert verify(kb, KNOWROB.Cup94).verdict == CORRECT
+
+
+def test_preferences_follow_a_changed_map(demo) -> None:
+    from rdflib import RDFS, Literal
+
+    assert [local_name(p) for p in preferred_storage(demo, KNOWROB.Cup46).places] == [
+        "Cupboard90"]
+    label = demo.value(KNOWROB.Cupboard90, RDFS.label)
+    demo.forget(KNOWROB.Cupboard90, RDFS.label)
+    demo.tell(KNOWROB.Cupboard40, RDFS.label, Literal("wall cupboard"))
+    try:
+        assert "Cupboard40" in [local_name(p)
+                                for p in preferred_storage(demo, KNOWROB.Cup46).places]
+    finally:
+        demo.forget(KNOWROB.Cupboard40, RDFS.label, Literal("wall cupboard"))
+        demo.tell(KNOWROB.Cupboard90, RDFS.label, label)
+
+
+@pytest.mark.parametrize(("data", "words"), [
+    ({"receptacles": ["kitchen", "shelf"], "examples": [["book", "kitchen"]]},
+     "'kitchen' is a room"),
+    ({"receptacles": ["shelf"], "examples": {"book": "shelf"}}, "examples must be a list"),
+    ({"receptacles": ["shelf"], "examples": [["flurble", "shelf"]]}, "flurble"),
+])
+def test_bad_preferences_files_are_refused(tmp_path: Path, data: dict, words: str) -> None:
+    path = tmp_path / "bad.yml"
+    path.write_text(yaml.safe_dump(data), encoding="utf-8")
+    with pytest.raises(InputError) as caught:
+        open_kb(["demo"], preferences=path)
+    assert str(caught.value).startswith(f"{path}: ") and words in str(caught.value)
