@@ -559,6 +559,9 @@ requests:
   - text: bring me the stored milk
     intent: bring
     goal: bring CowsMilk-Product101
+  - text: where do we keep the cereal?
+    intent: query
+    answer: [BreakfastCereal45 belongs in the cupboard (Cupboard40) or the wall cupboard (Cupboard90)]
   - text: where does the fridge go
     intent: query
     answer: ["The fridge (Refrigerator20) is furniture: it stays where it is"]
