@@ -78,7 +78,7 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-from rdflib import URIRef
+from rdflib import OWL, URIRef
 
 from homekb.kb.errors import InputError
 from homekb.kb.grounding import (
@@ -832,34 +832,41 @@ def judge(kb: KnowledgeBase, obj: str, candidates: list[str], *,
     return results
 
 
-def judge_place(kb: KnowledgeBase, obj: URIRef, place: URIRef, *,
-                model: PlacementModel | None = None) -> Judgement:
-    """Judge a map object where it is: ``place`` is the furniture (or part) it is in
-    or on; its room is the place's ``homekb:inRoom``. For ``homekb verify`` on objects
-    whose class has no storage axiom."""
+def place_candidate(kb: KnowledgeBase, place: URIRef) -> str:
+    """A map's piece of furniture (or part) as a ``ROOM|RECEPTACLE`` candidate, by the
+    names of its class and its room's (``homekb:inRoom``) class: ``kitchen|drawer``."""
     from rdflib import RDF, RDFS
 
     from homekb.kb.namespaces import HOMEKB, local_name
 
     lex = lexicon(kb)
 
-    def name_of(node: URIRef) -> str:
-        label = kb.dataset.value(node, RDFS.label)
-        if label is not None:
-            return str(label)
-        types = [t for t in kb.dataset.objects(node, RDF.type) if isinstance(t, URIRef)]
-        return lex.name(types[0]) if types else local_name(str(node))
-
     def class_name(node: URIRef) -> str:
         types = sorted((t for t in kb.dataset.objects(node, RDF.type)
-                        if isinstance(t, URIRef)), key=str)
-        return lex.name(types[0]) if types else name_of(node)
+                        if isinstance(t, URIRef) and t != OWL.NamedIndividual), key=str)
+        if types:
+            return lex.name(types[0])
+        label = kb.dataset.value(node, RDFS.label)
+        return str(label) if label is not None else local_name(str(node))
 
     room = kb.dataset.value(place, HOMEKB.inRoom)
-    candidate = (f"{class_name(room)}|{class_name(place)}" if isinstance(room, URIRef)
-                 else class_name(place))
-    return judge(kb, class_name(obj), [candidate], model=model)[0]
+    return (f"{class_name(room)}|{class_name(place)}" if isinstance(room, URIRef)
+            else class_name(place))
+
+
+def judge_place(kb: KnowledgeBase, obj: URIRef, place: URIRef, *,
+                model: PlacementModel | None = None) -> Judgement:
+    """Judge a map object where it is: ``place`` is the furniture (or part) it is in
+    or on; its room is the place's ``homekb:inRoom``. For ``homekb verify`` on objects
+    whose class has no storage axiom."""
+    from rdflib import RDF
+
+    types = sorted((t for t in kb.dataset.objects(obj, RDF.type)
+                    if isinstance(t, URIRef) and t != OWL.NamedIndividual), key=str)
+    name = lexicon(kb).name(types[0]) if types else place_candidate(kb, obj)
+    return judge(kb, name, [place_candidate(kb, place)], model=model)[0]
 
 
 __all__ = ["FEATURES", "Judgement", "PRIORS_FILE", "PlacementModel", "Profile", "VERDICTS",
-           "cosine", "judge", "judge_place", "load_model", "parse_candidate", "represent"]
+           "cosine", "judge", "judge_place", "load_model", "parse_candidate", "place_candidate",
+           "represent"]

@@ -832,31 +832,20 @@ class Goals:
     def _judged_places(self, obj: URIRef) -> list[tuple[Any, URIRef]]:
         """No rule covers ``obj``: the home's furniture, best first by the placement
         priors (:func:`homekb.kb.placement_priors.judge` over "room|furniture")."""
-        from homekb.kb.placement_priors import judge
+        from homekb.kb.placement_priors import judge, place_candidate
 
         cls = obj if obj not in self._movable else next(
             (t for t in sorted(self.kb.map.objects(obj, RDF.type), key=str)
              if isinstance(t, URIRef) and t != OWL.NamedIndividual), None)
-        if cls is None:
-            return []
         furniture = sorted({f for f in self.kb.dataset.subjects(HOMEKB.inRoom, None)
                             if isinstance(f, URIRef) and f not in self._movable
                             and f not in self._rooms}, key=str)
-        candidates = {}
-        for place in furniture:
-            room = self.kb.dataset.value(place, HOMEKB.inRoom)
-            kinds = [t for t in sorted(self.kb.map.objects(place, RDF.type), key=str)
-                     if isinstance(t, URIRef) and t != OWL.NamedIndividual]
-            if kinds:
-                where = [t for t in sorted(self.kb.map.objects(room, RDF.type), key=str)
-                         if isinstance(t, URIRef) and t != OWL.NamedIndividual]
-                said = self.lexicon.name(kinds[0])
-                candidates[place] = f"{self.lexicon.name(where[0])}|{said}" if where else said
-        if not candidates:
+        if cls is None or not furniture:
             return []
-        judged = judge(self.kb, self.lexicon.name(cls), list(candidates.values()))
-        by_text = {j.candidate: j for j in judged}
-        return sorted(((by_text[text], place) for place, text in candidates.items()),
+        candidates = {place: place_candidate(self.kb, place) for place in furniture}
+        judged = {j.candidate: j for j in judge(self.kb, self.lexicon.name(cls),
+                                                 list(candidates.values()))}
+        return sorted(((judged[text], place) for place, text in candidates.items()),
                       key=lambda jp: (-jp[0].score, str(jp[1])))
 
     def _located(self, obj: URIRef) -> list[tuple[str, URIRef]]:
