@@ -33,7 +33,14 @@ from rdflib.graph import DATASET_DEFAULT_GRAPH_ID
 from homekb.kb.errors import InputError
 from homekb.kb.homefile import HOMES_DIR, load_home
 from homekb.kb.knowrob_map import LoadReport, load_knowrob_map, parse_error
-from homekb.kb.namespaces import DERIVED_GRAPH, KNOWROB, MAP_GRAPH, ONTOLOGY_GRAPH
+from homekb.kb.namespaces import (
+    DERIVED_GRAPH,
+    KNOWROB,
+    MAP_GRAPH,
+    ONTOLOGY_GRAPH,
+    PREFERENCES_GRAPH,
+)
+from homekb.kb.preferences import restore_preferences
 from homekb.kb.store import KnowledgeBase, told_order
 
 HOME_SUFFIXES = (".yaml", ".yml")
@@ -106,9 +113,15 @@ def load_saved_kb(kb: KnowledgeBase, path: str | Path) -> LoadReport:
     else:
         graphs = [(loaded.graph(name), name) for name in (ONTOLOGY_GRAPH, MAP_GRAPH,
                                                           DERIVED_GRAPH)]
-    with kb.transaction():
-        for graph, name in graphs:
-            report.added += kb.add_triples(told_order(graph), name)
+    preferences = kb.preferences
+    try:
+        with kb.transaction():
+            for graph, name in graphs:
+                report.added += kb.add_triples(told_order(graph), name)
+            restore_preferences(kb, loaded.graph(PREFERENCES_GRAPH), source)
+    except BaseException:
+        kb.preferences = preferences
+        raise
     report.maps = environment_maps(kb)
     kb.sources.append(source)
     kb.warnings.extend(report.warnings)

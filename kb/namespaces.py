@@ -17,6 +17,8 @@ GRAPH = Namespace("http://homekb.org/graph/")
 ONTOLOGY_GRAPH: URIRef = GRAPH.ontology
 MAP_GRAPH: URIRef = GRAPH.map
 DERIVED_GRAPH: URIRef = GRAPH.derived
+#: Where a saved KB keeps a person's placement preferences (:mod:`homekb.kb.preferences`).
+PREFERENCES_GRAPH: URIRef = GRAPH.preferences
 
 PREFIXES: dict[str, Namespace] = {
     "knowrob": KNOWROB,

@@ -32,12 +32,13 @@ receptacle is not among the receptacles, or an object it cannot ground is an
 
 from __future__ import annotations
 
+import json
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
 import yaml
-from rdflib import RDF, URIRef
+from rdflib import RDF, Literal, URIRef
 
 from homekb.kb.errors import InputError
 from homekb.kb.grounding import (
@@ -283,6 +284,29 @@ def load_preferences(kb: KnowledgeBase, path: str | Path) -> Preferences:
     return attach(kb, receptacles, examples, source=str(path))
 
 
+def preferences_triples(prefs: Preferences) -> list[tuple[URIRef, URIRef, Literal]]:
+    """The preferences as written (receptacles and examples), as one JSON literal, for a
+    saved KB (:meth:`homekb.kb.store.KnowledgeBase.save`)."""
+    written = {"receptacles": prefs.receptacles,
+               "examples": [[e.object, e.receptacle] for e in prefs.examples]}
+    return [(HOMEKB.placementPreferences, HOMEKB.preferencesWritten,
+             Literal(json.dumps(written, sort_keys=True)))]
+
+
+def restore_preferences(kb: KnowledgeBase, graph: Any, source: str) -> None:
+    """Attach the preferences a saved KB's preferences graph holds, if any."""
+    written = graph.value(HOMEKB.placementPreferences, HOMEKB.preferencesWritten)
+    if written is None:
+        return
+    try:
+        data = json.loads(str(written))
+    except json.JSONDecodeError as exc:
+        raise InputError(f"its preferences are not JSON: {exc.msg}", source=source) from None
+    if not isinstance(data, dict):
+        raise InputError("its preferences are not a JSON object", source=source)
+    attach(kb, data.get("receptacles"), data.get("examples"), source=source)
+
+
 #: Kinds of placement a person's examples teach; the others (the ontology's storage
 #: axioms and the placement priors choosing among the receptacles) are no preference.
 LEARNED = ("example", "class", "attribute")
@@ -449,4 +473,5 @@ def split_objects(text: str) -> list[str]:
 __all__ = ["LEARNED", "Example", "Placement", "PreferredStorage", "Preferences", "attach",
            "ground_example", "ground_receptacle", "learn", "learned_place", "load_preferences",
            "place", "prefer", "preferred_or_storage_classes", "preferred_or_storage_places",
-           "preferred_storage", "read_examples", "split_objects", "with_preferences"]
+           "preferences_triples", "preferred_storage", "read_examples", "restore_preferences",
+           "split_objects", "with_preferences"]

@@ -41,6 +41,7 @@ from homekb.kb.namespaces import (
     MAP_GRAPH,
     MATRIX_PROPERTIES,
     ONTOLOGY_GRAPH,
+    PREFERENCES_GRAPH,
     PREFIXES,
     local_name,
 )
@@ -353,6 +354,11 @@ class KnowledgeBase:
             saved.bind(prefix, namespace)
         for name in (ONTOLOGY_GRAPH, MAP_GRAPH, DERIVED_GRAPH):
             saved.graph(name).__iadd__(self.graph(name))
+        if self.preferences is not None:
+            from homekb.kb.preferences import preferences_triples
+
+            for triple in preferences_triples(self.preferences):
+                saved.graph(PREFERENCES_GRAPH).add(triple)
         return atomic_write(target, exact_serialize(saved, "trig"))
 
     @classmethod
@@ -369,6 +375,9 @@ class KnowledgeBase:
         kb = cls(ontology=False)
         for name in (ONTOLOGY_GRAPH, MAP_GRAPH, DERIVED_GRAPH):
             kb.add_triples(told_order(loaded.graph(name)), name)
+        from homekb.kb.preferences import restore_preferences
+
+        restore_preferences(kb, loaded.graph(PREFERENCES_GRAPH), str(source))
         kb.sources.append(str(source))
         return kb
 

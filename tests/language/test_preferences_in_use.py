@@ -213,3 +213,16 @@ def test_bad_preferences_files_are_refused(tmp_path: Path, data: dict, words: st
     with pytest.raises(InputError) as caught:
         open_kb(["demo"], preferences=path)
     assert str(caught.value).startswith(f"{path}: ") and words in str(caught.value)
+
+
+def test_a_saved_kb_keeps_its_preferences(tmp_path: Path) -> None:
+    home = tmp_path / "home.yaml"
+    home.write_text(HOME, encoding="utf-8")
+    kb = open_kb([str(home)])
+    saved = kb.save(tmp_path / "saved.trig")
+    for reopened in (open_kb([str(saved)]), open_kb(["demo", str(saved)])):
+        mug = verify(reopened, URIRef("http://homekb.org/homes/prefs#Mug1"))
+        assert "like cup -> drawer" in (mug.preference or "")
+    # without preferences, nothing of them is saved
+    plain = open_kb(["demo"]).save(tmp_path / "plain.trig")
+    assert "preferences" not in plain.read_text(encoding="utf-8")
