@@ -19,9 +19,16 @@ contradicting any**:
    for perishable food), and failing those the placement priors of
    :mod:`homekb.kb.placement_priors`, choose among the receptacles; the rule says so.
 
-Every answer names its rule. A receptacle homekb cannot ground, an example whose
-receptacle is not among the receptacles, or an object it cannot ground is an
+Every answer names its rule. A receptacle homekb cannot ground (or a room), an example
+whose receptacle is not among the receptacles, or an object it cannot ground is an
 :class:`InputError`.
+
+Preferences in use: attached to a KB (``--preferences FILE.yml``, a home file's
+``preferences:`` section, a saved KB's preferences graph), they override the storage
+axioms wherever steps 2-4 teach a rule for a map object (:func:`preferred_storage`; a
+purpose rule only where no storage axiom covers it), so ``verify``, ``tidy`` goals,
+``ask``'s put-away and "where does it go" follow them, and ``belongs`` moves its
+judgements towards the preferred receptacle (:func:`with_preferences`).
 
 >>> from homekb.kb.store import KnowledgeBase
 >>> kb = KnowledgeBase()
@@ -452,17 +459,36 @@ def with_preferences(kb: KnowledgeBase, obj: str, judgements: list[Any]) -> list
         matched = [bool(wanted & {g.cls for g in (ground(kb, t, FURNITURE) or [])[:1]})
                    for t in texts]
     for judgement, preferred in zip(judgements, matched, strict=True):
+        before = judgement.score
         if preferred:
-            judgement.score = round(judgement.score + PREFERENCE_TRUST * (1 - judgement.score), 3)
+            judgement.score = round(before + PREFERENCE_TRUST * (1 - before), 3)
             judgement.verdict = "correct"
         elif judgement.verdict == "correct":
-            judgement.score = round(judgement.score * (1 - PREFERENCE_TRUST), 3)
+            judgement.score = round(before * (1 - PREFERENCE_TRUST), 3)
             judgement.verdict = "misplaced"
         else:
             continue
+        _move_probabilities(judgement.probabilities, judgement.score, preferred)
         judgement.evidence.append({"source": "preference", "detail": learned.rule,
                                    "value": learned.receptacle})
     return sorted(judgements, key=lambda j: -j.score)
+
+
+def _move_probabilities(probabilities: dict[str, float], correct: float,
+                        preferred: bool) -> None:
+    """P(correct) becomes ``correct``: a preferred place takes the mass from misplaced and
+    implausible alike; a place the preference passes over gives it to misplaced."""
+    if "correct" not in probabilities:
+        return
+    moved = correct - probabilities["correct"]
+    probabilities["correct"] = correct
+    if preferred:
+        rest = probabilities.get("misplaced", 0.0) + probabilities.get("implausible", 0.0)
+        for verdict in ("misplaced", "implausible"):
+            if rest > 0 and verdict in probabilities:
+                probabilities[verdict] = round(probabilities[verdict] * (1 - moved / rest), 3)
+    elif "misplaced" in probabilities:
+        probabilities["misplaced"] = round(probabilities["misplaced"] - moved, 3)
 
 
 def split_objects(text: str) -> list[str]:

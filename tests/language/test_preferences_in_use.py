@@ -164,6 +164,9 @@ def test_belongs_ranks_the_preferred_receptacle_first(tmp_path: Path, capsys) ->
     preferred = next(c for c in judged if c["candidate"] == "kitchen|upper_cabinet")
     assert any(e["source"] == "preference" and "like mug" in e["detail"]
                for e in preferred["evidence"])
+    for c in judged:  # the probabilities moved with the scores
+        assert c["probabilities"]["correct"] == c["score"]
+        assert sum(c["probabilities"].values()) == pytest.approx(1.0, abs=0.01)
     # a fork: the drawer, by the examples fork and spoon
     assert main(["belongs", "fork", "--candidates", *candidates, "--preferences", str(path),
                  "--json"]) == 0
