@@ -735,8 +735,8 @@ class Goals:
                     and not g.misses and not g.misfits \
                     and is_a(self.kb, g.cls, HOMEKB.EverydayObject):
                 g.candidates = [g.cls]  # the class stands for the things of it
-            self._select(phrase, g, step, prefer=lambda i: not self._in_place(i),
-                         why="one out of place")
+            self._select(phrase, g, step, why="one out of place",
+                         prefer=lambda i: i in self._movable and not self._in_place(i))
         if self._missing(step, clause.objects):
             return
         fixed = [i for i in _chosen(step) if any(self.kb.map.objects(i, RDF.type))
@@ -802,12 +802,12 @@ class Goals:
         """One sentence for things that belong in the same places for the same reason."""
         first, found = members[0]
         individual = first in self._movable
-        names = [capital(self.words.name(m)) if individual else self._class_said(m)
-                 for m, _ in members]
+        said = [(capital(self.words.name(m)), False) if individual else self._class_said(m)
+                for m, _ in members]
+        names = [name for name, _ in said]
         subject = join_words(names if len(names) <= 6 else
                              [*names[:6], f"{len(names) - 6} more"])
-        several = len(members) > 1 or (not individual and not names[0].startswith("A"))
-        verb = "belong" if several else "belongs"
+        verb = "belong" if len(members) > 1 or said[0][1] else "belongs"
         if not found.why:
             return f"I know no place where {subject} {verb}."
         if not found.places:
@@ -822,12 +822,13 @@ class Goals:
                 f" It is {here} now." if here else "")
         return sentence
 
-    def _class_said(self, cls: URIRef) -> str:
-        """A class as the subject of a sentence: "A vase", "Keys" (a plural name)."""
+    def _class_said(self, cls: URIRef) -> tuple[str, bool]:
+        """A class as the subject of a sentence, and whether it is plural: ("A vase",
+        False), ("Keys", True)."""
         name = self.lexicon.name(cls)
         if singular(self.lexicon, name) != name:
-            return capital(name)
-        return capital(article(name))
+            return capital(name), True
+        return capital(article(name)), False
 
     def _judged_places(self, obj: URIRef) -> list[tuple[Any, URIRef]]:
         """No rule covers ``obj``: the home's furniture, best first by the placement
