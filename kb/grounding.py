@@ -64,7 +64,7 @@ from homekb.kb.wordnet import WordNet, default_wordnet
 # ----------------------------------------------------------------- confidences
 LABEL, ALT_LABEL, LOCAL_NAME = 1.0, 0.95, 0.9
 INFLECTED = 0.95
-#: An individual of the phrase's class, when others are named by the phrase itself
+#: An individual of the kind a phrase names, when another is labelled with the phrase
 #: (below :data:`homekb.kb.request_types.TIE`: "the cupboard" is the one so labelled).
 UNLABELLED = 0.9
 MODIFIER_NOUN, MODIFIER_ADJECTIVE = 0.85, 0.98
@@ -822,10 +822,12 @@ def ground_individual(kb: KnowledgeBase, phrase: str, viewpoint: np.ndarray | No
     ``homekb:inRoom`` for rooms) or :func:`homekb.kb.directional.pairs` with the
     ``viewpoint``; individuals for which it does not hold are left out.
 
-    When the phrase is the label of one individual that only restates its class ("the
-    cupboard" with one cupboard so labelled), the class's other individuals follow at
-    :data:`UNLABELLED` (``others=False`` leaves them out: a stated place "in the
-    cupboard" is the labelled one, "in the cupboards" all of them).
+    When the phrase is an individual's label, the other individuals of its class that
+    are of that kind too follow at :data:`UNLABELLED`: those whose label ends in the
+    phrase (the "wall cupboard" after the one labelled "cupboard") and, when the phrase
+    names the class, those with no label (see :func:`_add_members`). ``others=False``
+    leaves them out: a stated place "in the cupboard" is the labelled one, "in the
+    cupboards" all of them.
     """
     from homekb.kb.computables import relations_of
 
