@@ -321,8 +321,7 @@ FURNITURE_KEYS = ("name", "class", "label", "colour", "room", "pose", "size", "p
 PART_KEYS = ("name", "class", "label", "colour", "size", "at", "joint", "parts",
              "opening_trajectory")
 OBJECT_KEYS = ("name", "class", "label", "colour", "room", "pose", "on", "in", "at", "size",
-               "parts",
-               "opening_trajectory")
+               "parts", "opening_trajectory")
 POSE_KEYS = ("x", "y", "z", "yaw", "facing", "matrix")
 AT_KEYS = ("x", "y", "z", "yaw", "level")
 JOINT_KEYS = ("name", "type", "side", "min", "max", "value", "axis")
