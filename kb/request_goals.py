@@ -845,7 +845,7 @@ class Goals:
             return []
         candidates = {place: place_candidate(self.kb, place) for place in furniture}
         judged = {j.candidate: j for j in judge(self.kb, self.lexicon.name(cls),
-                                                 list(candidates.values()))}
+                                                 list(dict.fromkeys(candidates.values())))}
         return sorted(((judged[text], place) for place, text in candidates.items()),
                       key=lambda jp: (-jp[0].score, str(jp[1])))
 
