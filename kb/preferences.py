@@ -77,7 +77,8 @@ class Preferences:
     receptacles: list[str]
     examples: list[Example]
     receptacle_classes: dict[str, list[Grounding]] = field(default_factory=dict)
-    #: :func:`preferred_storage` per object class, for one state of the map ("stamp").
+    #: :func:`preferred_storage` per object class and the map's places per receptacle,
+    #: for one state of the map ("stamp").
     cache: dict[Any, Any] = field(default_factory=dict, repr=False)
 
 
@@ -365,8 +366,13 @@ def preferred_storage(kb: KnowledgeBase, obj: URIRef) -> PreferredStorage | None
     if cls not in cache:
         learned = _learned_rule(kb, prefs, lexicon(kb).name(cls),
                                 Grounding(cls, 1.0, f"its class {short(cls)}"))
-        cache[cls] = None if learned is None else \
-            PreferredStorage(learned, *_receptacle_places(kb, prefs, learned.receptacle))
+        if learned is None:
+            cache[cls] = None
+        else:
+            key = ("receptacle", learned.receptacle)  # many classes share a receptacle
+            if key not in cache:
+                cache[key] = _receptacle_places(kb, prefs, learned.receptacle)
+            cache[cls] = PreferredStorage(learned, *cache[key])
     return cache[cls]
 
 

@@ -817,9 +817,9 @@ class Goals:
         sentence = (f"{subject} {verb} {found.relation} {join_words(shown, 'or')}{more}, "
                     f"{found.why}.")
         if len(members) == 1 and individual:
-            here = join_words([f"{r} {self.words.name(p)}" for r, p in self._located(first)])
+            here = self.words.place(first)
             sentence += " It is there now." if self._in_place(first) else (
-                f" It is {here} now." if here else "")
+                "" if here.startswith("somewhere") else f" It is {here} now.")
         return sentence
 
     def _class_said(self, cls: URIRef) -> tuple[str, bool]:
@@ -848,12 +848,6 @@ class Goals:
                                                  list(dict.fromkeys(candidates.values())))}
         return sorted(((judged[text], place) for place, text in candidates.items()),
                       key=lambda jp: (-jp[0].score, str(jp[1])))
-
-    def _located(self, obj: URIRef) -> list[tuple[str, URIRef]]:
-        """Where ``obj`` is now: ("in", container) and ("on", support) pairs."""
-        return ([("in", c) for c in sorted(self.kb.derived.objects(obj, IN), key=str)]
-                + [("on", s) for s in sorted(self.kb.derived.objects(obj, ON), key=str)
-                   if not any(self.kb.derived.objects(obj, IN))])
 
     def _is_empty(self, clause: Clause, step: Step) -> None:
         """"Is the dishwasher empty?": whether anything is in or on the place, yes or no;

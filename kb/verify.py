@@ -21,8 +21,11 @@ from rdflib import RDF, URIRef
 from homekb.kb.computables import IN, ON, relations_of, subclasses
 from homekb.kb.fit import fits, object_size
 from homekb.kb.namespaces import HOMEKB, KNOWROB, local_name
-from homekb.kb.preferences import preferred_storage
-from homekb.kb.storage import storage_classes_for, storage_places
+from homekb.kb.preferences import (
+    preferred_or_storage_classes,
+    preferred_or_storage_places,
+    preferred_storage,
+)
 from homekb.kb.store import KnowledgeBase
 
 CORRECT, MISPLACED, NO_RULE = "correct", "misplaced", "no-rule"
@@ -107,15 +110,12 @@ def verify(kb: KnowledgeBase, obj: URIRef) -> Verdict:
     supports = sorted(kb.derived.objects(obj, ON), key=str)
     verdict.located = ([{"relation": "in", "place": str(c)} for c in containers]
                        + [{"relation": "on", "place": str(s)} for s in supports])
+    # a person's preference is more specific than the ontology's storage axioms
     preferred = preferred_storage(kb, obj)
+    places = preferred_or_storage_places(kb, obj)
+    classes = preferred_or_storage_classes(kb, obj)
     if preferred is not None:
-        # a person's preference is more specific than the ontology's storage axioms
-        places = [(p, preferred.reason) for p in preferred.places]
-        classes = [(c, preferred.reason) for c in preferred.classes]
         verdict.preference = preferred.placement.rule
-    else:
-        places = storage_places(kb, obj)
-        classes = storage_classes_for(kb, obj)
     verdict.belongs = [{"place": str(p), "reason": str(r)} for p, r in places]
     if preferred is None and not classes:
         return _judge_by_priors(kb, obj, verdict, containers + supports)
