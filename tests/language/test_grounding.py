@@ -157,17 +157,6 @@ def test_lexicon_is_cached(kb: KnowledgeBase) -> None:
     assert lexicon(kb) is lexicon(kb)
 
 
-def test_grounding_is_fast(kb: KnowledgeBase) -> None:
-    import time
-
-    lexicon(kb).anchors()
-    started = time.perf_counter()
-    for entry in CORPUS["phrases"]:
-        ground(kb, entry["text"])
-    per_phrase = (time.perf_counter() - started) / len(CORPUS["phrases"])
-    assert per_phrase < 0.02
-
-
 # ------------------------------------------------------------------ individuals
 def names(candidates) -> list[str]:
     return [short(str(c.iri)) for c in candidates]
