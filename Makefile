@@ -39,8 +39,10 @@ demo: setup
 	$(BIN)/homekb query --map demo --prolog "rdf_has(knowrob:'Drawer13', knowrob:openingTrajectory, T), findall(P, rdf_has(T, knowrob:pointOnTrajectory, P), Points)"
 	$(BIN)/homekb run "(and (in Cup81 Drawer50) (in CowsMilk-Product101 Refrigerator20))" --map demo
 
+# On every core (pytest-xdist), each test file on one worker so that a file's
+# module-scoped fixtures (a loaded home, a simulated run) are built once.
 test: setup
-	$(BIN)/python -m pytest -q
+	$(BIN)/python -m pytest -q -n auto --dist loadfile
 
 bench: setup
 	$(BIN)/python bench/bench_kb.py
