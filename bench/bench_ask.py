@@ -6,10 +6,12 @@ bench/RESULTS.md.
   below, written once before this benchmark first ran and not tuned against.
 * Time per request after start-up: parsing, grounding the noun phrases, and the whole
   interpretation (choosing individuals, fit tests, the goal or answer), each request
-  with the phrase caches emptied first (so every noun phrase is grounded from scratch;
-  what start-up builds once per home stays: lexicon, WordNet anchors, storage places
-  of each kind of object, the parser); object-search planning for the requests that
-  need one, separately (it is planning, not language).
+  with the phrase and parse caches emptied first (so every noun phrase is grounded and
+  the request parsed from scratch; what start-up builds once per home stays: lexicon,
+  WordNet anchors, storage places of each kind of object, the parser); parsing again
+  with the parses of earlier requests kept by shape, as in a long ``--batch``;
+  object-search planning for the requests that need one, separately (it is planning,
+  not language).
 * Start-up: loading the home and building what every request shares. As in
   ``homekb ask --batch``, what start-up built is then frozen out of the garbage
   collector's sight (``Session(freeze=True)``): a full collection over a loaded home
@@ -37,6 +39,7 @@ from results import machine_line, write_section  # noqa: E402
 
 from homekb.commands.ask import AskError, Session  # noqa: E402
 from homekb.kb.namespaces import local_name, short  # noqa: E402
+from homekb.kb.request_grammar import NotUnderstood, forget_parses, parse  # noqa: E402
 
 CORPUS = ROOT / "tests" / "language" / "ask_corpus.yaml"
 PASSES = 3
@@ -153,7 +156,7 @@ def main() -> int:
             began = time.perf_counter()
             session.home(_map_list(files, name))
             startup[name] = time.perf_counter() - began
-        parse_ground, whole, searches = [], [], []
+        parse_ground, whole, searches, warm_parse = [], [], [], []
         slowest: dict[str, float] = {}
         results = []
         for entry in corpus:
@@ -161,6 +164,7 @@ def main() -> int:
             _, interpreter = session.home(maps)
             for _ in range(PASSES):
                 interpreter.forget_phrases()
+                forget_parses()
                 timing = interpreter.interpret(entry["text"]).timing
                 parse_ground.append(timing["parse_ms"] + timing["ground_ms"])
                 whole.append(timing["total_ms"])
@@ -176,6 +180,15 @@ def main() -> int:
                 searches.append((time.perf_counter() - began) * 1000 - data["timing"][
                     "total_ms"])
             results.append((entry, data))
+        for timed in (False, True):  # each shape's parse kept, as in a long batch
+            for entry in corpus:
+                began = time.perf_counter()
+                try:
+                    parse(entry["text"])
+                except NotUnderstood:
+                    pass
+                if timed:
+                    warm_parse.append((time.perf_counter() - began) * 1000)
         held = []
         for text, name, intent, goal, bad in HELD_OUT:
             try:
@@ -200,7 +213,7 @@ def main() -> int:
                                      else d["goal"] in e["goal_one_of"]) for e, d in with_goal)
     refused = sum(d is None for _, d in errors)
     entries_ok = sum(_entry_ok(e, d) for e, d in results)
-    pg, tot = _quantiles(parse_ground), _quantiles(whole)
+    pg, tot, wp = _quantiles(parse_ground), _quantiles(whole), _quantiles(warm_parse)
     load = ", ".join(f"{v:.1f}" for v in os.getloadavg())
     lines = [machine_line(), "", "Command: `.venv/bin/python bench/bench_ask.py` (load "
              f"average at the end: {load}; the machine is shared).", "",
@@ -218,12 +231,14 @@ def main() -> int:
              f"| held-out paraphrases: intent and goal | {sum(h[2] for h in held)}/"
              f"{len(held)} |", "",
              f"Time per request after start-up ({len(corpus)} requests x {PASSES} passes, "
-             "phrase caches emptied before each):", "",
+             "phrase and parse caches emptied before each):", "",
              "| stage | median | p95 | max |", "|---|---|---|---|",
              f"| parse + ground noun phrases | {pg[0]:.1f} ms | {pg[1]:.1f} ms | "
              f"{pg[2]:.1f} ms |",
              f"| whole interpretation (goal or answer included) | {tot[0]:.1f} ms | "
-             f"{tot[1]:.1f} ms | {tot[2]:.1f} ms |"]
+             f"{tot[1]:.1f} ms | {tot[2]:.1f} ms |",
+             f"| parse alone, a shape parsed before (as in a long batch) | {wp[0]:.2f} ms "
+             f"| {wp[1]:.2f} ms | {wp[2]:.2f} ms |"]
     top = sorted(slowest.items(), key=lambda item: -item[1])[:3]
     after_table = ["", "Slowest whole interpretations (beyond parsing and grounding they "
                    "build the goal: a tidy goal judges every object of the room): "

@@ -390,7 +390,12 @@ class NotUnderstood(ValueError):
 
 def parse(text: str) -> list[list[Clause]]:
     """Every reading of the request (each a list of clauses, one per step), at most
-    :data:`MAX_READINGS`. Raises :class:`NotUnderstood` when there is none."""
+    :data:`MAX_READINGS`. Raises :class:`NotUnderstood` when there is none.
+
+    The readings depend on the words only through their word classes, so they are kept
+    by the sequence of classes (:func:`_shape_readings`): a request of a shape parsed
+    before ("bring me the cup", then "bring me the plate") is not parsed again, which
+    in a long ``--batch`` saves most of the parse."""
     tokens = lex(text)
     if not tokens:
         raise NotUnderstood(f"I could not read a request in {text.strip()!r}"
@@ -399,25 +404,46 @@ def parse(text: str) -> list[list[Clause]]:
         raise NotUnderstood(f"The request has more than {MAX_WORDS} words; please say it in "
                             "shorter parts")
     try:
-        forest = parser().parse(tokens)
+        shapes = _shape_readings(tuple(kind for kind, _ in tokens))
     except LarkError as exc:
         token = getattr(exc, "token", None)
         where = ""
-        if token is not None and str(token) and getattr(token, "type", "") != "$END":
-            where = f" (lost at '{token}')"
+        if token is not None and str(token).isdigit():  # not the end of the input
+            where = f" (lost at '{tokens[int(token)][1]}')"
         raise NotUnderstood(f"I could not read a request in {text.strip()!r}{where}"
                             ) from None
-    readings: list[list[Clause]] = []
+    phrases = [phrase for _, phrase in tokens]
+    return [_body(_child(_fill(tree, phrases), "body")) for tree in shapes]
+
+
+@lru_cache(maxsize=4096)
+def _shape_readings(kinds: tuple[str, ...]) -> list[Tree]:
+    """The distinct readings of a request with these word classes, at most
+    :data:`MAX_READINGS`, each token's value its index (see :func:`_fill`). Raises lark's
+    error when there is none."""
+    forest = parser().parse([(kind, str(index)) for index, kind in enumerate(kinds)])
+    readings: list[Tree] = []
     seen: set[str] = set()
     for tree in _trees(forest):
         key = repr(tree)
-        if key in seen:
-            continue
-        seen.add(key)
-        readings.append(_body(_child(tree, "body")))
-        if len(readings) >= MAX_READINGS:
-            break
+        if key not in seen:
+            seen.add(key)
+            readings.append(tree)
+            if len(readings) >= MAX_READINGS:
+                break
     return readings
+
+
+def forget_parses() -> None:
+    """Forget the shapes parsed so far (the benchmark times each request from scratch)."""
+    _shape_readings.cache_clear()
+
+
+def _fill(tree: Tree, phrases: list[str]) -> Tree:
+    """A reading of :func:`_shape_readings` with each token's words in place of its
+    index."""
+    return Tree(tree.data, [Token(child.type, phrases[int(child)]) if isinstance(child, Token)
+                            else _fill(child, phrases) for child in tree.children], tree.meta)
 
 
 def _trees(forest: Tree) -> list[Tree]:
@@ -650,4 +676,4 @@ def _body(tree: Tree) -> list[Clause]:
 
 
 __all__ = ["Clause", "LEXICON", "MAX_READINGS", "NotUnderstood", "Phrase", "RELATIONS",
-           "RELATION_WORDS", "lex", "parse", "parser", "words"]
+           "RELATION_WORDS", "forget_parses", "lex", "parse", "parser", "words"]
