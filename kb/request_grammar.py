@@ -18,7 +18,8 @@ written and returns every parse; an LALR or recursive-descent parser would need 
 grammar rewritten to be unambiguous, which is exactly the information wanted here.
 Why word classes: with every keyword a literal of the grammar, Earley's predictions
 over hundreds of alternatives cost 5 to 15 ms per request on this project's machine;
-over word classes the same grammar parses in about 1 to 5 ms.
+over word classes the same grammar parses in about 1 to 5 ms, and step by step from
+the rules each step can begin with (:mod:`homekb.kb.request_parser`) in 0.5 to 3 ms.
 
 >>> [c.intent for c in parse("recycle a bottle and then a can")[0]]
 ['dispose', 'dispose']
@@ -29,16 +30,12 @@ from __future__ import annotations
 import re
 import unicodedata
 from dataclasses import dataclass, field
-from functools import lru_cache
-from importlib import resources
-from itertools import chain, islice, product
 
-from lark import Lark, Token, Tree
+from lark import Token, Tree
 from lark.exceptions import LarkError
-from lark.lexer import Lexer
 
-#: Readings of one request looked at, at most (an Earley forest can be large).
-MAX_READINGS = 24
+from homekb.kb.request_parser import MAX_READINGS, combine, cut, fill, forget_parses, readings
+
 #: Words of one request, at most: Earley parsing grows with the cube of the length, and
 #: a longer request is better said in parts.
 MAX_WORDS = 60
@@ -366,24 +363,6 @@ def _clause_opener(out: list[tuple[str, str]], index: int) -> str | None:
     return None
 
 
-class _Lexer(Lexer):
-    """Hands lark the tokens :func:`lex` made."""
-
-    def __init__(self, lexer_conf: object) -> None:
-        pass
-
-    def lex(self, data: list[tuple[str, str]]):  # type: ignore[override]
-        for kind, phrase in data:
-            yield Token(kind, phrase)
-
-
-@lru_cache(maxsize=1)
-def parser() -> Lark:
-    """The Earley parser of ``requests.lark`` (built once)."""
-    grammar = resources.files("homekb.kb").joinpath("requests.lark").read_text("utf-8")
-    return Lark(grammar, parser="earley", lexer=_Lexer, ambiguity="explicit")
-
-
 class NotUnderstood(ValueError):
     """No reading of the request."""
 
@@ -392,10 +371,9 @@ def parse(text: str) -> list[list[Clause]]:
     """Every reading of the request (each a list of clauses, one per step), at most
     :data:`MAX_READINGS`. Raises :class:`NotUnderstood` when there is none.
 
-    The readings depend on the words only through their word classes, so they are kept
-    by the sequence of classes (:func:`_shape_readings`): a request of a shape parsed
-    before ("bring me the cup", then "bring me the plate") is not parsed again, which
-    in a long ``--batch`` saves most of the parse."""
+    Each step is parsed on its own from the rules it can begin with, and the readings of
+    a step are kept by its word classes (:mod:`homekb.kb.request_parser`); a request no
+    cut of which parses is parsed whole, which says where it was lost."""
     tokens = lex(text)
     if not tokens:
         raise NotUnderstood(f"I could not read a request in {text.strip()!r}"
@@ -403,72 +381,26 @@ def parse(text: str) -> list[list[Clause]]:
     if len(words(text)) > MAX_WORDS:
         raise NotUnderstood(f"The request has more than {MAX_WORDS} words; please say it in "
                             "shorter parts")
+    parts = cut(tokens)
     try:
-        shapes = _shape_readings(tuple(kind for kind, _ in tokens))
-    except LarkError as exc:
-        token = getattr(exc, "token", None)
-        where = ""
-        if token is not None and str(token).isdigit():  # not the end of the input
-            where = f" (lost at '{tokens[int(token)][1]}')"
-        raise NotUnderstood(f"I could not read a request in {text.strip()!r}{where}"
-                            ) from None
-    phrases = [phrase for _, phrase in tokens]
-    return [_body(_child(_fill(tree, phrases), "body")) for tree in shapes]
+        shapes = [readings(_kinds(part)) for part in parts]
+    except LarkError:
+        parts = [tokens]
+        try:
+            shapes = [readings(_kinds(tokens), whole=True)]
+        except LarkError as exc:
+            token = getattr(exc, "token", None)
+            where = ""
+            if token is not None and str(token).isdigit():  # not the end of the input
+                where = f" (lost at '{tokens[int(token)][1]}')"
+            raise NotUnderstood(f"I could not read a request in {text.strip()!r}{where}"
+                                ) from None
+    return combine([[_body(fill(tree, [phrase for _, phrase in part])) for tree in trees]
+                    for part, trees in zip(parts, shapes, strict=True)])
 
 
-@lru_cache(maxsize=4096)
-def _shape_readings(kinds: tuple[str, ...]) -> list[Tree]:
-    """The distinct readings of a request with these word classes, at most
-    :data:`MAX_READINGS`, each token's value its index (see :func:`_fill`). Raises lark's
-    error when there is none."""
-    forest = parser().parse([(kind, str(index)) for index, kind in enumerate(kinds)])
-    readings: list[Tree] = []
-    seen: set[str] = set()
-    for tree in _trees(forest):
-        key = repr(tree)
-        if key not in seen:
-            seen.add(key)
-            readings.append(tree)
-            if len(readings) >= MAX_READINGS:
-                break
-    return readings
-
-
-def forget_parses() -> None:
-    """Forget the shapes parsed so far (the benchmark times each request from scratch)."""
-    _shape_readings.cache_clear()
-
-
-def _fill(tree: Tree, phrases: list[str]) -> Tree:
-    """A reading of :func:`_shape_readings` with each token's words in place of its
-    index."""
-    return Tree(tree.data, [Token(child.type, phrases[int(child)]) if isinstance(child, Token)
-                            else _fill(child, phrases) for child in tree.children], tree.meta)
-
-
-def _trees(forest: Tree) -> list[Tree]:
-    if not any(t.data == "_ambig" for t in forest.iter_subtrees()):
-        return [forest]
-    return _readings(forest, {})
-
-
-def _readings(node: Tree | Token, memo: dict[int, list]) -> list:
-    """lark's CollapseAmbiguities, but each node keeps only its first
-    :data:`MAX_READINGS` alternatives (the same first readings, without enumerating all
-    of them), and a subtree the forest shares is expanded once: a long ambiguous request
-    took seconds."""
-    if isinstance(node, Token):
-        return [node]
-    if id(node) in memo:
-        return memo[id(node)]
-    options = [_readings(child, memo) for child in node.children]
-    if node.data == "_ambig":
-        found = list(islice(chain.from_iterable(options), MAX_READINGS))
-    else:
-        found = [Tree(node.data, list(children), node.meta)
-                 for children in islice(product(*options), MAX_READINGS)]
-    memo[id(node)] = found
-    return found
+def _kinds(tokens: list[tuple[str, str]]) -> tuple[str, ...]:
+    return tuple(kind for kind, _ in tokens)
 
 
 # ------------------------------------------------------------------- tree walking
@@ -676,4 +608,4 @@ def _body(tree: Tree) -> list[Clause]:
 
 
 __all__ = ["Clause", "LEXICON", "MAX_READINGS", "NotUnderstood", "Phrase", "RELATIONS",
-           "RELATION_WORDS", "forget_parses", "lex", "parse", "parser", "words"]
+           "RELATION_WORDS", "forget_parses", "lex", "parse", "words"]

@@ -118,7 +118,7 @@ class Interpreter(Goals):
     def warm(self) -> None:
         """Do the work every request shares once, now: WordNet's anchors, the storage
         places of each kind of object in the map, the parser."""
-        from homekb.kb.request_grammar import parser
+        from homekb.kb.request_parser import parser
 
         parser()
         self.lexicon.anchors()

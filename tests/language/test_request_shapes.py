@@ -1,54 +1,116 @@
-"""Parses kept by shape (homekb.kb.request_grammar): the words of a request of a shape
-parsed before are its own, and its readings are those a fresh parse gives."""
+"""Requests parsed step by step and kept by shape (homekb.kb.request_parser): the same
+readings as the request parsed whole, each with its own words."""
 
 from __future__ import annotations
 
+import random
 from pathlib import Path
 
 import pytest
 import yaml
 
-from homekb.kb.request_grammar import NotUnderstood, _shape_readings, forget_parses, parse
+from homekb.kb import request_grammar as grammar
+from homekb.kb.request_grammar import MAX_WORDS, NotUnderstood, forget_parses, lex, parse, words
+from homekb.kb.request_parser import combine, cut, fill, first_sets, parser, readings
 
 CORPUS = yaml.safe_load((Path(__file__).parent / "ask_corpus.yaml").read_text("utf-8"))
+TEXTS = [entry["text"] for entry in CORPUS["requests"]
+         if len(words(entry["text"])) <= MAX_WORDS]
 
 
-def readings(text: str) -> list[list[str]]:
-    return [[repr(clause) for clause in reading] for reading in parse(text)]
+def as_text(found: list[list]) -> list[list[str]]:
+    return [[repr(clause) for clause in reading] for reading in found]
+
+
+def whole(text: str) -> list[list[str]] | str:
+    """The readings of the request parsed whole from ``start``, not cut into steps."""
+    tokens = lex(text)
+    try:
+        trees = readings(tuple(kind for kind, _ in tokens), whole=True)
+    except Exception as exc:  # noqa: BLE001 - lark's error: no reading
+        return f"none: {type(exc).__name__}"
+    phrases = [phrase for _, phrase in tokens]
+    return as_text(combine([[grammar._body(fill(tree, phrases)) for tree in trees]]))
+
+
+def stepwise(text: str) -> list[list[str]] | str:
+    try:
+        return as_text(parse(text))
+    except NotUnderstood:
+        return "none"
+
+
+def test_a_new_step_cuts_the_request_and_a_list_or_an_ellipsis_does_not():
+    def parts(text: str) -> list[str]:
+        return [" ".join(p for _, p in part) for part in cut(lex(text))]
+
+    assert parts("bring me the cup and then recycle the can") == [
+        "bring me the cup", "recycle the can"]
+    assert parts("recycle a bottle and then a can") == ["recycle a bottle and then a can"]
+    assert parts("bring me the cup and the plate") == ["bring me the cup and the plate"]
+    assert parts("put the milk in the fridge and the cheese in the cupboard") == [
+        "put the milk in the fridge and the cheese in the cupboard"]
+    assert parts("recycle the cans and don't throw the bottle away") == [
+        "recycle the cans", "do not throw the bottle away"]
+
+
+def test_no_step_begins_as_an_item_does():
+    """What makes the cut sound: after "and" or "then", an item and a step never begin
+    with the same word class."""
+    first = first_sets(parser().rules)
+    assert first["item"] and first["_step"]
+    assert not first["item"] & first["_step"]
+
+
+@pytest.mark.parametrize("text", TEXTS)
+def test_each_corpus_request_reads_as_when_parsed_whole(text):
+    expected = whole(text)
+    if isinstance(expected, str):
+        assert stepwise(text) == "none"
+    else:
+        assert stepwise(text) == expected
+
+
+def test_joined_corpus_requests_read_as_when_parsed_whole():
+    rng = random.Random(3)
+    readable = [t.rstrip("?.!") for t in TEXTS if not isinstance(whole(t), str)]
+    checked = 0
+    for _ in range(300):
+        joiner = rng.choice([" and then ", " and ", ", then ", ", "])
+        text = joiner.join(rng.choice(readable) for _ in range(rng.choice([2, 3])))
+        if len(words(text)) > MAX_WORDS:
+            continue
+        expected = whole(text)
+        if isinstance(expected, str):
+            assert stepwise(text) == "none", text
+            continue
+        # the same readings; their order may differ where the forest ties them
+        assert sorted(map(str, stepwise(text))) == sorted(map(str, expected)), text
+        checked += 1
+    assert checked >= 200
 
 
 def test_a_request_of_a_shape_seen_before_keeps_its_own_words():
     forget_parses()
     cup = parse("bring me the cup from the counter")
     plate = parse("bring me the plate from the table")
-    info = _shape_readings.cache_info()
+    info = readings.cache_info()
     assert info.misses == 1 and info.hits == 1
     assert [c.objects[0].text for c in cup[0]] == ["the cup"]
     assert [(c.objects[0].text, c.source.text) for c in plate[0]] == [("the plate", "the table")]
 
 
-def test_kept_readings_equal_fresh_ones_over_the_corpus():
-    texts = [entry["text"] for entry in CORPUS["requests"]]
+def test_steps_of_one_shape_are_parsed_once():
     forget_parses()
-    warm = {}
-    for text in texts + texts:  # the second time round, every shape is kept
-        try:
-            warm[text] = readings(text)
-        except NotUnderstood as exc:
-            warm[text] = str(exc)
-    assert _shape_readings.cache_info().hits >= len(texts)
-    for text in texts:
-        forget_parses()
-        try:
-            fresh = readings(text)
-        except NotUnderstood as exc:
-            fresh = str(exc)
-        assert warm[text] == fresh, text
+    found = parse(" and ".join(["bring me the cup on the counter"] * 4))
+    assert readings.cache_info().misses == 1
+    assert [[c.intent for c in reading] for reading in found] == [["bring"] * 4]
 
 
 @pytest.mark.parametrize("text, lost", [
     ("bring me the cup and then and bring the plate", "and"),
     ("put the cup and bring me the plate", "bring"),
+    ("the cup please", "the"),
 ])
 def test_a_request_not_understood_says_where_it_was_lost(text, lost):
     with pytest.raises(NotUnderstood, match=f"lost at '{lost}'"):
