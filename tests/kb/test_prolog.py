@@ -475,24 +475,31 @@ def test_python_computable_answers_rdf_triple(kb: KnowledgeBase) -> None:
         calls.append((kb_ is kb, s, o))
         return [(KNOWROB.Cup67, KNOWROB.Plate2), (KNOWROB.Plate2, KNOWROB.Shelf3)]
 
+    # registrations are process-wide: the directional one (homekb.kb.directional), if
+    # this process made it, is put back for the tests that run after this one
+    previous = mirror.engine.computables.get(str(KNOWROB.toTheLeftOf))
     mirror.register_computable(KNOWROB.toTheLeftOf, left_of)
     try:
-        assert mirror.query("rdf_triple(knowrob:toTheLeftOf, knowrob:'Cup67', X)") == [
-            {"X": K + "Plate2"}]
-        assert calls[-1] == (True, KNOWROB.Cup67, None)
-        walked = mirror.query("rdf_triple(knowrob:spatiallyRelated, knowrob:'Cup67', X)")
-        assert sorted(values(walked, "X")) == iris("Counter1", "Drawer13", "Plate2")
-        assert mirror.query("rdf_has(knowrob:'Cup67', knowrob:toTheLeftOf, X)") == []
+        try:
+            assert mirror.query("rdf_triple(knowrob:toTheLeftOf, knowrob:'Cup67', X)") == [
+                {"X": K + "Plate2"}]
+            assert calls[-1] == (True, KNOWROB.Cup67, None)
+            walked = mirror.query("rdf_triple(knowrob:spatiallyRelated, knowrob:'Cup67', X)")
+            assert sorted(values(walked, "X")) == iris("Counter1", "Drawer13", "Plate2")
+            assert mirror.query("rdf_has(knowrob:'Cup67', knowrob:toTheLeftOf, X)") == []
 
-        def broken(kb_: KnowledgeBase, s, o):
-            raise ValueError("no viewpoint")
+            def broken(kb_: KnowledgeBase, s, o):
+                raise ValueError("no viewpoint")
 
-        mirror.register_computable(KNOWROB.toTheLeftOf, broken)
-        with pytest.raises(QueryError, match="no viewpoint"):
-            mirror.query("rdf_triple(knowrob:toTheLeftOf, A, B)")
+            mirror.register_computable(KNOWROB.toTheLeftOf, broken)
+            with pytest.raises(QueryError, match="no viewpoint"):
+                mirror.query("rdf_triple(knowrob:toTheLeftOf, A, B)")
+        finally:
+            mirror.unregister_computable(KNOWROB.toTheLeftOf)
+        assert mirror.query("rdf_triple(knowrob:toTheLeftOf, A, B)") == []
     finally:
-        mirror.unregister_computable(KNOWROB.toTheLeftOf)
-    assert mirror.query("rdf_triple(knowrob:toTheLeftOf, A, B)") == []
+        if previous is not None:
+            mirror.register_computable(KNOWROB.toTheLeftOf, previous)
 
 
 def test_prolog_computable_module(kb: KnowledgeBase, tmp_path: Path) -> None:
