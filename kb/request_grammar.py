@@ -371,9 +371,10 @@ def parse(text: str) -> list[list[Clause]]:
     """Every reading of the request (each a list of clauses, one per step), at most
     :data:`MAX_READINGS`. Raises :class:`NotUnderstood` when there is none.
 
-    Each step is parsed on its own from the rules it can begin with, and the readings of
-    a step are kept by its word classes (:mod:`homekb.kb.request_parser`); a request no
-    cut of which parses is parsed whole, which says where it was lost."""
+    The request is cut before each step that must begin where it does, and each part is
+    parsed from the rules it can begin with, its readings kept by its word classes
+    (:mod:`homekb.kb.request_parser`); if a part does not parse, the whole request is
+    parsed at once, which also says where it was lost."""
     tokens = lex(text)
     if not tokens:
         raise NotUnderstood(f"I could not read a request in {text.strip()!r}"

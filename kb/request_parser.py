@@ -14,10 +14,14 @@ reading:
   that can begin with that class: "throw the bottle into the bin" is parsed from the
   rules of ``dispose`` and ``put`` alone.
 
-A part that does not parse so, and a request none of whose cuts parse, is parsed whole
-from ``start``, which is also what says where a request not understood was lost.
-Readings are kept by the word classes of the part (:func:`readings`): a part of a
-shape parsed before is not parsed again.
+If any part does not parse so, the whole request is parsed from ``start``, which is also
+what says where a request not understood was lost. Readings are kept by the word
+classes of the part (:func:`readings`): a part of a shape parsed before is not parsed
+again, and neither is a shape that did not parse.
+
+The readings are those of the whole request parsed from ``start`` whenever it has at
+most :data:`MAX_READINGS`; beyond that both keep that many, but not always the same
+ones (the whole forest is cut in lark's order, the parts' readings in their product's).
 """
 
 from __future__ import annotations
@@ -26,6 +30,7 @@ from collections.abc import Iterable
 from functools import lru_cache
 from importlib import resources
 from itertools import chain, islice, product
+from typing import TypeVar
 
 from lark import Lark, Token, Tree
 from lark.exceptions import LarkError
@@ -36,6 +41,7 @@ from lark.lexer import Lexer
 MAX_READINGS = 24
 #: A word class no request has: the rule of a part that has no such alternative.
 _NEVER = "NEVER"
+T = TypeVar("T")
 
 
 class _Lexer(Lexer):
@@ -87,6 +93,9 @@ def _alternatives(rules: list[Rule], name: str) -> list[str]:
     for rule in rules:
         if rule.origin.name != name:
             continue
+        if len(rule.expansion) != 1:
+            raise ValueError(f"requests.lark: each alternative of {name} must be one rule, "
+                             "for the part rules of homekb.kb.request_parser")
         (symbol,) = rule.expansion
         if symbol.name.startswith("_"):
             found += _alternatives(rules, symbol.name)
@@ -127,10 +136,17 @@ def parser() -> Lark:
 def cut(tokens: list[tuple[str, str]]) -> list[list[tuple[str, str]]]:
     """The request cut before each step that must begin where it does ("bring me the
     cup and then recycle the can"; not "recycle a bottle and then a can", whose second
-    half is no step), the "and" or "then" between them dropped."""
+    half is an ellipsis), the "and" or "then" between them dropped. A part may hold
+    more than one step (a verb's ellipses and gaps), or none ("and, bring": an empty
+    part, which does not parse).
+
+    Sound because after "and" or "then" the grammar allows only a step, an item, or
+    polite words (which the lexer drops), and no step begins with a word class an item
+    can begin with (tests/language/test_request_shapes.py holds both)."""
     item_openers = _analysis()[2]
     parts: list[list[tuple[str, str]]] = [[]]
     for index, token in enumerate(tokens):
+        # from index 2: a request that begins with "and" is not cut before its first word
         if index >= 2 and tokens[index - 1][0] in ("AND", "THEN") \
                 and token[0] not in item_openers:
             parts[-1].pop()
@@ -139,20 +155,30 @@ def cut(tokens: list[tuple[str, str]]) -> list[list[tuple[str, str]]]:
     return parts
 
 
-@lru_cache(maxsize=4096)
 def readings(kinds: tuple[str, ...], whole: bool = False) -> list[Tree]:
     """The distinct readings of a part (or, ``whole``, a request) with these word
     classes, at most :data:`MAX_READINGS`: trees whose children are the body's (clauses,
-    gaps, ellipses), each token's value its index (see :func:`fill`). Raises lark's
-    error when there is none."""
+    gaps, ellipses), each token's value its index (see :func:`fill`); the list is the
+    cache's own, not to be changed. Raises lark's error when there is none."""
+    found = _parsed(kinds, whole)
+    if isinstance(found, LarkError):
+        raise found
+    return found
+
+
+@lru_cache(maxsize=4096)
+def _parsed(kinds: tuple[str, ...], whole: bool) -> list[Tree] | LarkError:
     tokens = [(kind, str(index)) for index, kind in enumerate(kinds)]
-    if whole:
-        forest = parser().parse(tokens, start="start")
-    else:
-        start = _analysis()[1].get(kinds[0]) if kinds else None
-        if start is None:
-            raise LarkError(f"no step begins with {kinds[:1]}")
-        forest = parser().parse(tokens, start=start)
+    try:
+        if whole:
+            forest = parser().parse(tokens, start="start")
+        else:
+            start = _analysis()[1].get(kinds[0]) if kinds else None
+            if start is None:
+                return LarkError(f"no step begins with {kinds[:1]}")
+            forest = parser().parse(tokens, start=start)
+    except LarkError as exc:
+        return exc
     found: list[Tree] = []
     seen: set[str] = set()
     for tree in _trees(forest):
@@ -169,7 +195,7 @@ def readings(kinds: tuple[str, ...], whole: bool = False) -> list[Tree]:
 
 def forget_parses() -> None:
     """Forget the shapes parsed so far (the benchmark times each request from scratch)."""
-    readings.cache_clear()
+    _parsed.cache_clear()
 
 
 def fill(tree: Tree, values: list[str]) -> Tree:
@@ -178,9 +204,10 @@ def fill(tree: Tree, values: list[str]) -> Tree:
                             else fill(child, values) for child in tree.children], tree.meta)
 
 
-def combine(options: list[list[list]]) -> list[list]:
-    """The readings of a request from those of its parts, at most :data:`MAX_READINGS`:
-    each one reading per part, joined."""
+def combine(options: list[list[list[T]]]) -> list[list[T]]:
+    """The readings of a request from those of its parts (each a list of clauses), at
+    most :data:`MAX_READINGS`: one reading per part, joined, the last part's varying
+    fastest."""
     return [list(chain.from_iterable(choice))
             for choice in islice(product(*options), MAX_READINGS)]
 

@@ -11,7 +11,16 @@ import yaml
 
 from homekb.kb import request_grammar as grammar
 from homekb.kb.request_grammar import MAX_WORDS, NotUnderstood, forget_parses, lex, parse, words
-from homekb.kb.request_parser import combine, cut, fill, first_sets, parser, readings
+from homekb.kb.request_parser import (
+    MAX_READINGS,
+    _parsed,
+    combine,
+    cut,
+    fill,
+    first_sets,
+    parser,
+    readings,
+)
 
 CORPUS = yaml.safe_load((Path(__file__).parent / "ask_corpus.yaml").read_text("utf-8"))
 TEXTS = [entry["text"] for entry in CORPUS["requests"]
@@ -58,7 +67,9 @@ def test_no_step_begins_as_an_item_does():
     """What makes the cut sound: after "and" or "then", an item and a step never begin
     with the same word class."""
     first = first_sets(parser().rules)
-    assert first["item"] and first["_step"]
+    assert {"DET", "WORD", "QUANT", "PRONOUN", "EVERYTHING"} <= first["item"]
+    assert {"BRING", "PUT", "NEG", "WHERE", "TIDY", "THROW"} <= first["_step"]
+    assert "BRING" not in first["item"] and "DET" not in first["_step"]
     assert not first["item"] & first["_step"]
 
 
@@ -84,7 +95,9 @@ def test_joined_corpus_requests_read_as_when_parsed_whole():
         if isinstance(expected, str):
             assert stepwise(text) == "none", text
             continue
-        # the same readings; their order may differ where the forest ties them
+        if len(expected) >= MAX_READINGS:
+            continue  # capped: each side keeps its first readings, not the same ones
+        # the same readings; in the order of the parts' product, not of lark's forest
         assert sorted(map(str, stepwise(text))) == sorted(map(str, expected)), text
         checked += 1
     assert checked >= 200
@@ -94,7 +107,7 @@ def test_a_request_of_a_shape_seen_before_keeps_its_own_words():
     forget_parses()
     cup = parse("bring me the cup from the counter")
     plate = parse("bring me the plate from the table")
-    info = readings.cache_info()
+    info = _parsed.cache_info()
     assert info.misses == 1 and info.hits == 1
     assert [c.objects[0].text for c in cup[0]] == ["the cup"]
     assert [(c.objects[0].text, c.source.text) for c in plate[0]] == [("the plate", "the table")]
@@ -103,7 +116,7 @@ def test_a_request_of_a_shape_seen_before_keeps_its_own_words():
 def test_steps_of_one_shape_are_parsed_once():
     forget_parses()
     found = parse(" and ".join(["bring me the cup on the counter"] * 4))
-    assert readings.cache_info().misses == 1
+    assert _parsed.cache_info().misses == 1
     assert [[c.intent for c in reading] for reading in found] == [["bring"] * 4]
 
 
@@ -115,3 +128,12 @@ def test_steps_of_one_shape_are_parsed_once():
 def test_a_request_not_understood_says_where_it_was_lost(text, lost):
     with pytest.raises(NotUnderstood, match=f"lost at '{lost}'"):
         parse(text)
+
+
+def test_a_shape_that_does_not_parse_is_kept_too():
+    forget_parses()
+    for text in ("put the cup and bring me the plate", "put the mug and bring me the fork"):
+        with pytest.raises(NotUnderstood, match="lost at 'bring'"):
+            parse(text)
+    info = _parsed.cache_info()
+    assert info.misses == 2 and info.hits == 2  # the first part, then the whole request
