@@ -82,7 +82,7 @@ class Goals:
         verbs = {"dispose": "throw {} away", "bring": "bring {}", "find": "look for {}",
                  "put": "move {}", "put-away": "put {} away", "tidy": "tidy up",
                  "count": "count {}", "weigh": "weigh {}", "query": "look {} up"}
-        said = verbs[clause.intent].format(what)
+        said = ("touch {}" if clause.form == "touch" else verbs[clause.intent]).format(what)
         if clause.intent in ("put", "dispose") and clause.target is not None:
             verb = "put" if clause.intent == "put" else "throw"
             said = f"{verb} {what} {clause.relation_words} {clause.target.said()}"

@@ -131,7 +131,17 @@ LEXICON: dict[str, tuple[str, ...]] = {
     "OUT": ("out",),
     "BACK": ("back",),
     "COUNT": ("count", "counting"),
-    "HOW_MANY": ("how many",),
+    "HOW_MANY": ("how many", "count how many", "tell me how many", "do you know how many"),
+    # "how many cups there are": the statement's order, after "how many" or "check if"
+    "THERE_ARE": ("there are", "there is", "there are still", "there is still"),
+    # "check if the milk is in the fridge": a yes-or-no question in a statement's order
+    "CHECK_IF": ("check if", "check whether", "see if", "see whether", "find out if",
+                 "find out whether", "tell me if", "tell me whether", "let me know if",
+                 "let me know whether", "look if", "look whether"),
+    # "don't touch the milk", "leave the milk alone": nothing to do, acknowledged
+    "TOUCH": ("touch", "touching"),
+    "LEAVE": ("leave",),
+    "ALONE": ("alone", "where it is", "where they are", "as it is", "as they are"),
     "THERE_BE": ("is there", "are there", "are there still", "is there still"),
     "HAVE_Q": ("do we have", "do i have", "do you have", "have we got", "do we still have",
                "have you got"),
@@ -314,6 +324,9 @@ def lex(text: str) -> list[tuple[str, str]]:
             kind = "WORD"
         elif kind in _WHERE_ONLY and opener != "WHERE":
             kind = "WORD"  # "the stored milk": only "where is it stored" asks where it goes
+        elif kind == "EXCEPT" and phrase == "do not touch" and opener is None:
+            out.append(("NEG", "do not"))  # "don't touch the books and tidy up": a step
+            kind, phrase = "TOUCH", "touch"
         out.append((kind, phrase))
         i += n
     tokens: list[tuple[str, str]] = []
@@ -328,7 +341,7 @@ def lex(text: str) -> list[tuple[str, str]]:
         elif kind == "EXCEPT" and phrase == "but" and after in VERBS:
             kind = "AND"
         elif phrase == "empty" and after in (None, ",", "AND", "THEN", "POLITE") \
-                and _clause_opener(out, index) == "BE":
+                and _clause_opener(out, index) in ("BE", "CHECK_IF"):
             kind = "EMPTY"  # "is the dishwasher empty": the adjective ends the question
         if kind == "POLITE":
             continue  # "bring me please the milk": polite words carry no meaning here
@@ -512,7 +525,7 @@ _INTENTS = {"bring": "bring", "pick": "bring", "find": "find", "put": "put",
             "dispose": "dispose", "count": "count", "weigh": "weigh", "contents": "query",
             "exists": "query", "check": "query", "is_empty": "query", "robot_place": "query",
             "belongs_where": "query",
-            "unwanted": "bring"}
+            "unwanted": "bring", "untouched": "put"}
 
 
 def _clause(tree: Tree) -> Clause:
@@ -558,6 +571,8 @@ def _clause(tree: Tree) -> Clause:
         clause.form = "back"
     if kind == "pick":
         clause.form = "pick"
+    if kind == "untouched" and _token(tree, "PUT") is None:
+        clause.form = "touch"  # "don't move the milk" keeps its verb
     if kind == "count" and _token(tree, "HOW_MUCH") is not None:
         clause.form = "amount"
     need = _token(tree, "NEED")

@@ -39,6 +39,7 @@ import math
 import random
 import time
 from collections.abc import Callable, Sequence
+from dataclasses import replace
 from typing import Any
 
 from rdflib import RDF, URIRef
@@ -248,7 +249,15 @@ class Interpreter(Goals):
     def _reading(self, clauses: list[Clause]) -> list[Step]:
         steps: list[Step] = []
         context: list[Grounded] = []
+        spared: list[Phrase] = []
         for clause in clauses:
+            if clause.negated:
+                spared += [p for p in clause.objects if not (p.everything or p.pronoun)]
+            elif spared and (clause.intent == "tidy" or any(
+                    p.everything or p.quant == "all" for p in clause.objects)):
+                # "leave the books alone and tidy up": a step over many things leaves out
+                # what an earlier one said not to touch
+                clause = replace(clause, excepted=[*clause.excepted, *spared])
             step = self._step(clause, context)
             # "it" may be the thing or the place named before: "what is in the fridge and
             # then put the milk in it"

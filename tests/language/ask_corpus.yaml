@@ -493,6 +493,25 @@ requests:
   - text: robot, where is the robot
     intent: query
     answer: ["I'm at (5.00, 2.00)"]
+  # a yes-or-no question in a statement's order: "check if ...", "see whether ..."
+  - text: check if the milk is in the fridge
+    intent: query
+    query: {holds: false}
+    answer: [on the kitchen table]
+  - text: could you see whether there is a cup in the dishwasher
+    intent: query
+    query: {exists: true}
+    answer: [Cup34]
+  - text: tell me if the fridge is empty
+    intent: query
+    target: Refrigerator20
+    query: {empty: false}
+  - text: count how many cups there are
+    intent: count
+    query: {count: 7}
+  - text: tell me how many books there are in the living room
+    intent: count
+    query: {count: 3}
   - text: is the oven empty?
     intent: query
     goal: null
@@ -695,6 +714,32 @@ requests:
     query: {count: 2}
     answer: [2 things on the counter]
   # ------------------------------------------------------------------ negation
+  # "don't touch", "don't move", "leave ... alone": nothing to do, acknowledged
+  - text: don't move the milk
+    intent: none
+    status: negated
+    negated: put
+    goal: null
+    answer: [won't move the milk]
+  - text: please don't touch the cups
+    intent: none
+    negated: put
+    goal: null
+    answer: [won't touch the cups]
+  - text: leave the milk alone
+    intent: none
+    negated: put
+    objects: [{individual: CowsMilk-Product101}]
+    answer: [won't touch the milk]
+  # a later step over many things leaves out what an earlier one spared
+  - text: don't touch the books and tidy up
+    steps: [none, tidy]
+    except: [Book111, Book116, Book117]
+    answer: [won't touch the books, leaving out Book111, Book116 and Book117]
+  - text: leave the milk where it is, then put everything away
+    steps: [none, put-away]
+    except: [CowsMilk-Product101]
+    answer: [leaving out CowsMilk-Product101]
   - text: do not tidy up
     intent: none
     negated: tidy

@@ -225,6 +225,14 @@ def test_start_coordinates_must_be_finite(capsys):
     assert "--from needs finite coordinates" in capsys.readouterr().err
 
 
+def test_a_spared_thing_is_left_out_of_a_later_tidy_as_an_except_would(session):
+    spared = session.answer("leave the books alone and then tidy up")
+    excepted = session.answer("tidy up but don't touch the books")
+    assert [s["intent"] for s in spared["steps"]] == ["none", "tidy"]
+    assert spared["steps"][1]["goal"] == excepted["goal"]
+    assert "Book111" not in excepted["goal"]
+
+
 def test_polite_and_indirect_forms_mean_the_same(session):
     a = session.answer("could you get me some water?")
     b = session.answer("I need a drink of water")
