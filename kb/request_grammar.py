@@ -185,6 +185,8 @@ NOUN_VERBS = frozenset("""hand pass place set clear clean trash bin count store 
 carry pop dump search lift empty""".split())
 #: Determiners that stand for a noun phrase when no noun follows ("throw that away").
 DEMONSTRATIVES = frozenset({"this", "that", "these", "those"})
+#: Adjectives that make a definite noun phrase mean the nearest of its kind.
+NEAREST = frozenset({"nearest", "closest"})
 #: Word classes that start a clause: a "but" before one of them joins two clauses
 #: ("don't recycle the cans but recycle the bottles"), it excepts nothing.
 VERBS = frozenset({"NEG", "NEG_WANT", "BRING", "GIVE", "WANT", "NEED", "FIND", "WHERE",
@@ -450,18 +452,26 @@ def _np(tree: Tree) -> Phrase:
         said = pronoun or det or ""
         return Phrase(text=said, pronoun=said, definite=True)
     number = _token(tree, "NUMBER")
+    nouns = _words(nominal)
+    # "the nearest cup" is any cup, the nearest: what "a cup" means
+    nearest = f"{det} {nouns[0]}" if det and len(nouns) > 1 and nouns[0] in NEAREST else None
+    if nearest:
+        det, nouns = None, nouns[1:]
     parts = [det] if det else []
     if number:
         parts.append(number)
-    parts += _words(nominal)
+    parts += nouns
     pp = _child(tree, "pp")
     odd = False
     if pp is not None:
         said = _token(pp, "REL") or ""
         odd = said in DIRECTIONS
         parts += [w for w in _words(pp) if w not in LEXICON["THAT_BE"]]
-    return Phrase(text=" ".join(parts), definite=det is not None,
-                  number=int(number) if number else None, odd=odd)
+    phrase = Phrase(text=" ".join(parts), definite=det is not None,
+                    number=int(number) if number else None, odd=odd)
+    if nearest:
+        phrase.quant, phrase.article = "any", nearest
+    return phrase
 
 
 def _item(tree: Tree) -> Phrase:

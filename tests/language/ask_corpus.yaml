@@ -77,6 +77,20 @@ requests:
     status: ok
     goal: bring Cup114
     objects: [{individual: Cup114, class: knowrob:Cup}]
+  # "the nearest cup" is what "a cup" is: the nearest, named without asking
+  - text: bring me the closest cup
+    intent: bring
+    status: ok
+    goal: bring Cup114
+    objects: [{individual: Cup114, class: knowrob:Cup}]
+  - text: where is the nearest cup
+    intent: find
+    status: ok
+    goal: find Cup114
+  - text: put the fork in the nearest drawer
+    intent: put
+    goal: (in DinnerFork83 Drawer50)
+    target: Drawer50
   - text: bring me the cup
     intent: bring
     status: ambiguous
