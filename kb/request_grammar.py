@@ -192,7 +192,8 @@ NEAREST = frozenset({"nearest", "closest"})
 VERBS = frozenset({"NEG", "NEG_WANT", "BRING", "GIVE", "WANT", "NEED", "FIND", "WHERE",
                    "WHERE_PUT", "WHERE_STORE", "KNOW_WHERE", "PUT", "PICK", "STORE", "CLEAR",
                    "EMPTY", "MAKE", "TIDY",
-                   "THROW", "DISPOSE", "COUNT", "HOW_MANY", "WEIGH", "HOW_HEAVY", "POLITE"})
+                   "THROW", "DISPOSE", "COUNT", "HOW_MANY", "WEIGH", "HOW_HEAVY", "LEAVE",
+                   "POLITE"})
 _CLAUSE_OPENERS = frozenset({None, "POLITE", "NEG", "THEN", "AND"})
 #: Word classes that are closed words only in a clause opened by "where" ("where is the
 #: milk kept"); elsewhere they are open words ("bring me the stored milk").

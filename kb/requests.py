@@ -249,14 +249,13 @@ class Interpreter(Goals):
     def _reading(self, clauses: list[Clause]) -> list[Step]:
         steps: list[Step] = []
         context: list[Grounded] = []
-        spared: list[Phrase] = []
+        # "leave the books alone and tidy up", "throw everything away but leave the cans
+        # alone": a step over many things leaves out what another said not to touch
+        spared = [p for c in clauses if c.negated for p in c.objects
+                  if not (p.everything or p.pronoun)]
         for clause in clauses:
-            if clause.negated:
-                spared += [p for p in clause.objects if not (p.everything or p.pronoun)]
-            elif spared and (clause.intent == "tidy" or any(
+            if spared and not clause.negated and (clause.intent == "tidy" or any(
                     p.everything or p.quant == "all" for p in clause.objects)):
-                # "leave the books alone and tidy up": a step over many things leaves out
-                # what an earlier one said not to touch
                 clause = replace(clause, excepted=[*clause.excepted, *spared])
             step = self._step(clause, context)
             # "it" may be the thing or the place named before: "what is in the fridge and

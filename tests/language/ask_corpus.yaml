@@ -750,6 +750,16 @@ requests:
     steps: [none, tidy]
     except: [Book111, Book116, Book117]
     answer: [won't touch the books, leaving out Book111, Book116 and Book117]
+  - text: throw everything away but leave the cans alone
+    map: recycling
+    intent: dispose
+    goal: (and (in Bottle1 BottleBin1) (in Bottle2 BottleBin1) (in Pouch1 CanBin1))
+    except: [Can1, Can2]
+  - text: throw everything away and then leave the pouch alone
+    map: recycling
+    steps: [dispose, none]
+    except: [Pouch1]
+    answer: [won't touch the pouch]
   - text: leave the milk where it is, then put everything away
     steps: [none, put-away]
     except: [CowsMilk-Product101]
