@@ -249,10 +249,11 @@ class Interpreter(Goals):
     def _reading(self, clauses: list[Clause]) -> list[Step]:
         steps: list[Step] = []
         context: list[Grounded] = []
-        # "leave the books alone and tidy up", "throw everything away but leave the cans
-        # alone": a step over many things leaves out what another said not to touch
-        spared = [p for c in clauses if c.negated for p in c.objects
-                  if not (p.everything or p.pronoun)]
+        # "leave the books alone and tidy up", "don't throw the bottle away and then
+        # recycle everything": a step over many things leaves out what another said not
+        # to move (not what it said not to bring or count)
+        spared = [p for c in clauses if c.negated and c.intent in ("put", "put-away", "dispose")
+                  for p in c.objects if not (p.everything or p.pronoun)]
         for clause in clauses:
             if spared and not clause.negated and (clause.intent == "tidy" or any(
                     p.everything or p.quant == "all" for p in clause.objects)):

@@ -760,6 +760,16 @@ requests:
     steps: [dispose, none]
     except: [Pouch1]
     answer: [won't touch the pouch]
+  # "the bottle" of two, spared: neither is thrown away (the safe side)
+  - text: don't throw the bottle away and then throw away everything
+    map: recycling
+    steps: [none, dispose]
+    except: [Bottle1, Bottle2]
+    goal: (and (in Can1 CanBin1) (in Can2 CanBin1) (in Pouch1 CanBin1))
+  # not wanting the milk brought says nothing about putting it away
+  - text: I don't want the milk, put everything away
+    steps: [none, put-away]
+    except: []
   - text: leave the milk where it is, then put everything away
     steps: [none, put-away]
     except: [CowsMilk-Product101]
