@@ -23,6 +23,7 @@ Run: ``.venv/bin/python bench/bench_ask.py``.
 from __future__ import annotations
 
 import argparse
+import math
 import os
 import statistics
 import sys
@@ -39,7 +40,8 @@ from results import machine_line, write_section  # noqa: E402
 
 from homekb.commands.ask import AskError, Session  # noqa: E402
 from homekb.kb.namespaces import local_name, short  # noqa: E402
-from homekb.kb.request_grammar import NotUnderstood, forget_parses, parse  # noqa: E402
+from homekb.kb.request_grammar import NotUnderstood, forget_parses, lex, parse  # noqa: E402
+from homekb.kb.request_parser import cut, readings  # noqa: E402
 
 CORPUS = ROOT / "tests" / "language" / "ask_corpus.yaml"
 PASSES = 3
@@ -145,6 +147,31 @@ def _quantiles(values: list[float]) -> tuple[float, float, float]:
     return statistics.median(ordered), p95, ordered[-1]
 
 
+def _stepwise_against_whole(texts: list[str]) -> tuple[list[float], list[float]]:
+    """Milliseconds of the Earley parse per readable request, step by step and whole."""
+    stepwise, whole = [], []
+    for text in texts:
+        kinds = tuple(kind for kind, _ in lex(text))
+        try:
+            readings(kinds, whole=True)
+        except Exception:  # noqa: BLE001 - lark's error: a request the grammar refuses
+            continue
+        best = {True: math.inf, False: math.inf}
+        for _ in range(3):
+            for as_whole in (True, False):
+                forget_parses()
+                began = time.perf_counter()
+                if as_whole:
+                    readings(kinds, whole=True)
+                else:
+                    for part in cut(lex(text)):
+                        readings(tuple(kind for kind, _ in part))
+                best[as_whole] = min(best[as_whole], time.perf_counter() - began)
+        whole.append(best[True] * 1000)
+        stepwise.append(best[False] * 1000)
+    return stepwise, whole
+
+
 def main() -> int:
     with tempfile.TemporaryDirectory() as folder:
         files = _maps(Path(folder))
@@ -189,6 +216,7 @@ def main() -> int:
                     pass
                 if timed:
                     warm_parse.append((time.perf_counter() - began) * 1000)
+        stepwise_ms, whole_ms = _stepwise_against_whole([e["text"] for e in corpus])
         held = []
         for text, name, intent, goal, bad in HELD_OUT:
             try:
@@ -239,6 +267,12 @@ def main() -> int:
              f"{tot[1]:.1f} ms | {tot[2]:.1f} ms |",
              f"| parse alone, a shape parsed before (as in a long batch) | {wp[0]:.2f} ms "
              f"| {wp[1]:.2f} ms | {wp[2]:.2f} ms |"]
+    baseline = ["", "Same run, the baseline: each request parsed whole from the grammar's start "
+              "rule against step by step from the rules each step can begin with (the "
+              "Earley parse alone, parse cache emptied, best of 3 per request): total "
+              f"{sum(whole_ms):.0f} ms against {sum(stepwise_ms):.0f} ms (ratio "
+              f"{sum(stepwise_ms) / sum(whole_ms):.2f}); slowest request {max(whole_ms):.1f} "
+              f"ms against {max(stepwise_ms):.1f} ms."]
     top = sorted(slowest.items(), key=lambda item: -item[1])[:3]
     after_table = ["", "Slowest whole interpretations (beyond parsing and grounding they "
                    "build the goal: a tidy goal judges every object of the room): "
@@ -248,7 +282,7 @@ def main() -> int:
         lines.append(f"| search plan (planning.search, {len(searches)} requests; the first of "
                      "a home builds its search space) | "
                      f"{sm[0]:.0f} ms | {sm[1]:.0f} ms | {sm[2]:.0f} ms |")
-    lines += after_table
+    lines += baseline + after_table
     lines += ["", "Start-up (load the home, lexicon, WordNet anchors, storage places of "
               "each kind of object, parser): " + ", ".join(
                   f"{name} {seconds:.2f} s" for name, seconds in startup.items())
