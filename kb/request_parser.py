@@ -1,5 +1,6 @@
 """The Earley parser of household requests (``requests.lark``), and the readings of a
-sequence of word classes, each step of a request parsed on its own.
+sequence of word classes, each part of a request (a step with its ellipses) parsed on
+its own.
 
 Earley's cost is mostly in predicting: at the start of a request, and after every
 "and", lark predicts every rule a step can begin with, about 2.5 ms on this
@@ -10,7 +11,7 @@ reading:
   "and" or "then" the grammar allows only a new step or an item (of a list, an
   ellipsis, a gap), so a word class no item begins with starts a step.
 * Each part is parsed from a start rule for the word class it begins with
-  (``part_k``, added to the grammar by :func:`parser`), which holds only the clauses
+  (``part_k``, added to the grammar when :func:`parser` builds it), which holds only the clauses
   that can begin with that class: "throw the bottle into the bin" is parsed from the
   rules of ``dispose`` and ``put`` alone.
 
