@@ -197,6 +197,12 @@ class Goals:
         return f"a room of this home, around ({float(pose[0, 3]):.1f}, {float(pose[1, 3]):.1f})"
 
     def _put(self, clause: Clause, step: Step) -> None:
+        if clause.form == "down":
+            self._put_down(clause, step)
+            return
+        if clause.form == "load" and not clause.objects:
+            self._load(clause, step)
+            return
         # "move the plate to the table": of several plates, one not on the table already
         places = step.target.candidates if step.target is not None else []
         if self._select_objects(clause, step, prefer=lambda o: not any(
@@ -239,14 +245,88 @@ class Goals:
         step.answer = (f"I'll put {join_words([self.words.name(o) for o in objects])} {relation} "
                        f"{self.words.name(target)}.")
 
+    def _load(self, clause: Clause, step: Step) -> None:
+        """"Load the dishwasher": the things out of place that are kept in it, and fit,
+        go in (the excepted ones stay)."""
+        if not self._receptacle(clause, step, []):
+            return
+        place = step.target.individuals[0]  # type: ignore[union-attr]
+        relation = self._relation("in", place) or "in"
+        step.relation = relation
+        excluded = self._excluded(step)
+        kept_there = [o for o in sorted(self._movable, key=str)
+                      if o not in excluded and not self._in_place(o)
+                      and any(p == place for p, _ in self._storage(o))]
+        misfits = [o for o in kept_there if relation == "in" and self._fit_problem(o, place)]
+        chosen = [o for o in kept_there if o not in misfits]
+        where = self.words.name(place)
+        step.objects = [Grounded("what is out of place and kept there", None, chosen, 1.0,
+                                 f"out of place, and kept {relation} {local_name(str(place))}"
+                                 " by the storage rules", candidates=chosen)]
+        if misfits:
+            step.notes.append(join_words([local_name(str(o)) for o in misfits])
+                              + f" would not fit {relation} {local_name(str(place))}")
+        if not chosen:
+            step.answer = f"Nothing out of place belongs {relation} {where}."
+            return
+        atoms = [f"({relation} {local_name(str(o))} {local_name(str(place))})" for o in chosen]
+        step.goal = atoms[0] if len(atoms) == 1 else "(and " + " ".join(atoms) + ")"
+        left = sorted(local_name(str(e)) for e in excluded)
+        step.answer = (f"I'll load {where} with "
+                       f"{join_words([local_name(str(o)) for o in chosen])}: what is out of "
+                       f"place and kept there" + (f", leaving out {join_words(left)}"
+                                                  if left else "") + ".")
+
+    def _surfaces(self) -> list[URIRef]:
+        """The tables and counters of the home: where a thing is put down."""
+        kinds = (KNOWROB["Table-PieceOfFurniture"], KNOWROB.CounterTop)
+        return sorted((f for f in self._furniture()
+                       if not relations_of(self.kb).is_container(f)
+                       and any(is_a(self.kb, t, c) for t in self.kb.map.objects(f, RDF.type)
+                               for c in kinds)), key=str)
+
+    def _furniture(self) -> list[URIRef]:
+        return sorted({f for f in self.kb.dataset.subjects(HOMEKB.inRoom, None)
+                       if isinstance(f, URIRef) and f not in self._movable
+                       and f not in self._rooms}, key=str)
+
+    def _put_down(self, clause: Clause, step: Step) -> None:
+        """"Put the cup down": onto the nearest table or counter, unless it is on one."""
+        if self._select_objects(clause, step):
+            return
+        surfaces = self._surfaces()
+        atoms, done = [], []
+        chosen: dict[URIRef, list[str]] = {}
+        for obj in _chosen(step):
+            on = next((s for s in surfaces if self._at(obj, "on", s)), None)
+            if on is not None:
+                done.append(f"{local_name(str(obj))} is already down, on "
+                            f"{self.words.name(on)}")
+                continue
+            if not surfaces:
+                step.status = IMPOSSIBLE
+                step.answer = "This home has no table or counter to put things down on."
+                return
+            surface = self._nearest(surfaces, self._xy(obj))[0]
+            atoms.append(f"(on {local_name(str(obj))} {local_name(str(surface))})")
+            chosen.setdefault(surface, []).append(local_name(str(obj)))
+        step.relation = "on"
+        if not atoms:
+            step.answer = capital("; ".join(done)) + "."
+            return
+        step.goal = atoms[0] if len(atoms) == 1 else "(and " + " ".join(atoms) + ")"
+        put = [f"{join_words(names)} on {self.words.name(s)}" for s, names in chosen.items()]
+        step.answer = (f"I'll put {join_words(put)}, the nearest table or counter"
+                       f"{'' if len(atoms) == 1 else ' to each'}.")
+        step.notes.extend(done)
+
     def _put_in_room(self, step: Step, objects: list[URIRef], room: URIRef) -> None:
         """Into a room: a storage place for the object there, else a table or counter."""
         furniture = sorted((f for f in self.kb.dataset.subjects(HOMEKB.inRoom, room)
                             if isinstance(f, URIRef) and f not in self._movable), key=str)
-        surfaces = [f for f in furniture if not relations_of(self.kb).is_container(f)
-                    and any(is_a(self.kb, t, c) for t in self.kb.map.objects(f, RDF.type)
-                            for c in (KNOWROB["Table-PieceOfFurniture"], KNOWROB.CounterTop))]
-        atoms, chosen = [], []
+        surfaces = [f for f in self._surfaces() if f in furniture]
+        atoms: list[str] = []
+        chosen: dict[str, list[str]] = {}
         for obj in objects:
             name = local_name(str(obj))
             options = [f"(in {name} {local_name(str(p))})" if relations_of(self.kb)
@@ -254,10 +334,10 @@ class Goals:
                        for p in self._specific_storage(obj)
                        if p in furniture and not self._fit_problem(obj, p)]
             if options:
-                chosen.append(f"{name} to where it belongs there")
+                chosen.setdefault("to where {} there", []).append(name)
             else:
                 options = [f"(on {name} {local_name(str(p))})" for p in surfaces]
-                chosen.append(f"{name} onto a table there")
+                chosen.setdefault("onto a table there", []).append(name)
             if not options:
                 step.status = IMPOSSIBLE
                 step.answer = (f"{capital(self.words.name(room))} has no place for "
@@ -266,7 +346,10 @@ class Goals:
             atoms.append(options[0] if len(options) == 1 else "(or " + " ".join(options) + ")")
         step.relation = "in"
         step.goal = atoms[0] if len(atoms) == 1 else "(and " + " ".join(atoms) + ")"
-        step.answer = f"I'll take {join_words(chosen)}, in {self.words.name(room)}."
+        said = [f"{join_words(names)} "
+                + how.format("it belongs" if len(names) == 1 else "they belong")
+                for how, names in chosen.items()]
+        step.answer = f"I'll take {join_words(said)}, in {self.words.name(room)}."
 
     def _relation(self, relation: str | None, target: URIRef) -> str | None:
         container = relations_of(self.kb).is_container(target)
@@ -664,6 +747,18 @@ class Goals:
         else:
             step.answer = (f"The map does not say how heavy {self.words.name(obj)} is; I'll "
                            f"pick it up to weigh it.")
+
+    def _none(self, clause: Clause, step: Step) -> None:
+        """"Thank you", "what can you do?": a word back, nothing to do."""
+        if clause.form == "thanks":
+            step.answer = "You're welcome."
+            return
+        step.answer = ("I can bring or find things, put them somewhere or away, tidy up, "
+                       "load or empty the dishwasher, throw things away or recycle them, "
+                       "count and weigh them, and say what is where: for example 'bring me "
+                       "the milk', 'where is my cup?', 'put the cup in the dishwasher', "
+                       "'tidy up the kitchen', 'throw away all the bottles' or 'count the "
+                       "cans'.")
 
     def _query(self, clause: Clause, step: Step) -> None:
         getattr(self, "_" + (clause.form or "exists"))(clause, step)

@@ -58,12 +58,16 @@ LEXICON: dict[str, tuple[str, ...]] = {
     "POLITE": ("please", "could you", "can you", "would you", "will you", "would you mind",
                "do you mind", "kindly", "robot", "hey", "ok", "okay", "hi", "hello", "just",
                "quickly", "i want you to", "i would like you to", "i need you to", "go and",
-               "go ahead and", "for me", "thanks", "thank you", "if you can",
+               "go ahead and", "for me", "if you can",
                "when you can", "if possible", "right now", "now", "soon", "could you please",
-               "would you please", "can you please", "be so kind and", "thanks a lot",
+               "tell me", "let me know",
+               "would you please", "can you please", "be so kind and",
                "would you be so kind as to", "could you be so kind as to",
                "be so kind as to", "would you kindly", "could you kindly", "anymore",
                "any more", "any longer"),
+    # alone, thanks are answered; with a request, polite words (see lex)
+    "THANKS": ("thanks", "thank you", "thanks a lot", "thank you very much", "many thanks",
+               "cheers", "thank you so much", "great thanks", "ok thanks", "okay thanks"),
     "NEG": ("do not", "never", "no need to", "you must not", "you should not",
             "please do not", "there is no need to", "i do not want you to",
             "i would rather you did not"),
@@ -115,6 +119,15 @@ LEXICON: dict[str, tuple[str, ...]] = {
     "PUT": ("put", "place", "move", "set", "stick", "take", "carry", "putting", "placing",
             "moving", "taking", "pop"),
     "PICK": ("pick", "pick up", "lift", "grasp", "picking", "lift up"),
+    # alone, a question about homekb itself; before a request, polite ("help me tidy up")
+    "HELP": ("what can you do", "what do you do", "what can i ask", "what can i ask you",
+             "what can you help with", "how can you help", "help", "help me", "help please",
+             "what are you able to do"),
+    # "load the dishwasher (with the cups)", "put the cup down": WITH and DOWN are closed
+    # words only in such a clause (see _CLOSED_AFTER)
+    "LOAD": ("load", "fill", "load up", "fill up", "loading", "filling"),
+    "WITH": ("with",),
+    "DOWN": ("down",),
     "STORE": ("store", "stow"),
     "CLEAR": ("clear",),
     "EMPTY": ("empty", "unload", "empty out", "clear out", "emptying", "unloading"),
@@ -154,6 +167,8 @@ LEXICON: dict[str, tuple[str, ...]] = {
     "DO": ("do", "does", "did"),
     "WHAT": ("what", "which things"),
     "WEIGHT_OF": ("what is the weight of", "the weight of", "what does it weigh"),
+    # "what is the pouch's weight": the last word of a "what" question
+    "WEIGHT": ("weight",),
     "CONTAIN": ("contain", "hold", "have in it", "have inside"),
     "EXCEPT": ("except", "except for", "but", "but not", "apart from", "other than",
                "excluding", "besides", "but leave", "and leave", "without", "not",
@@ -182,7 +197,7 @@ LEXICON: dict[str, tuple[str, ...]] = {
 #: Verbs that are also nouns ("hand me the towel", "the hand towel"): verbs only where a
 #: clause starts (after the start, a polite word, a negation, "and" or "then").
 NOUN_VERBS = frozenset("""hand pass place set clear clean trash bin count store stick move take
-carry pop dump search lift empty""".split())
+carry pop dump search lift empty load help""".split())
 #: Determiners that stand for a noun phrase when no noun follows ("throw that away").
 DEMONSTRATIVES = frozenset({"this", "that", "these", "those"})
 #: Adjectives that make a definite noun phrase mean the nearest of its kind.
@@ -191,13 +206,16 @@ NEAREST = frozenset({"nearest", "closest"})
 #: ("don't recycle the cans but recycle the bottles"), it excepts nothing.
 VERBS = frozenset({"NEG", "NEG_WANT", "BRING", "GIVE", "WANT", "NEED", "FIND", "WHERE",
                    "WHERE_PUT", "WHERE_STORE", "KNOW_WHERE", "PUT", "PICK", "STORE", "CLEAR",
-                   "EMPTY", "MAKE", "TIDY",
+                   "EMPTY", "MAKE", "TIDY", "LOAD",
                    "THROW", "DISPOSE", "COUNT", "HOW_MANY", "WEIGH", "HOW_HEAVY", "LEAVE",
                    "POLITE"})
 _CLAUSE_OPENERS = frozenset({None, "POLITE", "NEG", "THEN", "AND"})
-#: Word classes that are closed words only in a clause opened by "where" ("where is the
-#: milk kept"); elsewhere they are open words ("bring me the stored milk").
-_WHERE_ONLY = frozenset({"BELONG", "SHOULD", "KEPT"})
+#: Word classes that are closed words only in a clause opened by one of the given
+#: classes ("where is the milk kept", "load the dishwasher with the cups", "put the cup
+#: down"); elsewhere they are open words ("bring me the stored milk", "the cup with the
+#: handle", "the down pillow").
+_CLOSED_AFTER = {"BELONG": {"WHERE"}, "SHOULD": {"WHERE"}, "KEPT": {"WHERE"},
+                 "WITH": {"LOAD"}, "DOWN": {"PUT"}, "WEIGHT": {"WHAT"}}
 _PHRASES: dict[tuple[str, ...], str] = {}
 for _kind, _phrases in LEXICON.items():
     for _phrase in _phrases:
@@ -325,7 +343,8 @@ def lex(text: str) -> list[tuple[str, str]]:
         previous = next((k for k, _ in reversed(out) if k != ","), None)
         if n == 1 and phrase in NOUN_VERBS and previous not in _CLAUSE_OPENERS:
             kind = "WORD"
-        elif kind in _WHERE_ONLY and opener != "WHERE":
+        elif kind in _CLOSED_AFTER and _last_verb(out, _CLOSED_AFTER[kind]) \
+                not in _CLOSED_AFTER[kind]:
             kind = "WORD"  # "the stored milk": only "where is it stored" asks where it goes
         elif kind == "EXCEPT" and phrase == "do not touch" and opener is None:
             out.append(("NEG", "do not"))  # "don't touch the books and tidy up": a step
@@ -336,16 +355,21 @@ def lex(text: str) -> list[tuple[str, str]]:
     for index, (kind, phrase) in enumerate(out):
         after = out[index + 1][0] if index + 1 < len(out) else None
         before = out[index - 1][0] if index > 0 else None
-        if (kind in VERBS or kind in _WHERE_ONLY) and " " not in phrase \
+        if (kind in VERBS or kind in _CLOSED_AFTER) and " " not in phrase \
                 and before in ("DET", "QUANT"):
             kind = "WORD"  # "the robot", "the recycling"
         elif kind == "DET" and phrase in DEMONSTRATIVES and after not in ("WORD", "NUMBER"):
             kind = "PRONOUN"  # "throw that away"
         elif kind == "EXCEPT" and phrase == "but" and after in VERBS:
             kind = "AND"
+        elif kind == "WEIGHT" and after not in (None, ",", "AND", "THEN", "POLITE"):
+            kind = "WORD"  # "what is the weight limit": only a last "weight" asks it
         elif phrase == "empty" and after in (None, ",", "AND", "THEN", "POLITE") \
                 and _clause_opener(out, index) in ("BE", "CHECK_IF"):
             kind = "EMPTY"  # "is the dishwasher empty": the adjective ends the question
+        if kind in ("HELP", "THANKS") and any(k not in ("POLITE", ",", "AND", "HELP", "THANKS")
+                                              for k, _ in out):
+            kind = "POLITE"  # "help me tidy up", "thanks, and bring me the milk"
         if kind == "POLITE":
             continue  # "bring me please the milk": polite words carry no meaning here
         if kind != ",":
@@ -357,6 +381,8 @@ def lex(text: str) -> list[tuple[str, str]]:
         tokens.append(("AND", ","))
     while tokens and tokens[-1][0] in ("AND", "THEN"):
         tokens.pop()  # "... and thank you": the polite words went, the "and" goes too
+    while tokens and tokens[0][0] in ("AND", "THEN"):
+        tokens.pop(0)  # "thanks, and then bring me the milk"
     for i in range(2, len(tokens) - 1):
         # "where is the robot" asks where the robot is; "the robot vacuum" is a thing
         if [k for k, _ in tokens[i - 2:i]] == ["WHERE", "BE"] and tokens[i] == ("DET", "the") \
@@ -365,6 +391,14 @@ def lex(text: str) -> list[tuple[str, str]]:
             tokens[i:i + 2] = [("YOU", "the robot")]
             break
     return tokens
+
+
+def _last_verb(out: list[tuple[str, str]], also: set[str]) -> str | None:
+    """The class of the last verb (or word of ``also``) before the end of ``out``: "put
+    the cereal and the milk down" puts down, "where are the cups and plates kept" asks
+    where."""
+    return next((kind for kind, _ in reversed(out) if kind in VERBS and kind != "POLITE"
+                 or kind in also), None)
 
 
 def _clause_opener(out: list[tuple[str, str]], index: int) -> str | None:
@@ -536,7 +570,8 @@ _INTENTS = {"bring": "bring", "pick": "bring", "find": "find", "put": "put",
             "dispose": "dispose", "count": "count", "weigh": "weigh", "contents": "query",
             "exists": "query", "check": "query", "is_empty": "query", "robot_place": "query",
             "belongs_where": "query",
-            "unwanted": "bring", "untouched": "put"}
+            "unwanted": "bring", "untouched": "put", "put_down": "put", "load": "put",
+            "help": "none"}
 
 
 def _clause(tree: Tree) -> Clause:
@@ -576,6 +611,14 @@ def _clause(tree: Tree) -> Clause:
         clause.target = _np(_child(tree, "np"))
     elif kind in ("robot_place", "belongs_where"):
         clause.form = kind
+    elif kind == "load":
+        clause.form = "load"
+        clause.relation, clause.relation_words = "in", "in"
+        clause.target = _np(_child(tree, "np"))
+    elif kind == "put_down":
+        clause.form = "down"
+    elif kind == "help":
+        clause.form = "thanks" if _token(tree, "THANKS") is not None else "help"
     elif kind == "exists":
         clause.form = "exists"
     if kind == "put_away" and _token(tree, "BACK") is not None:
