@@ -203,6 +203,9 @@ class Goals:
         if clause.form == "load" and not clause.objects:
             self._load(clause, step)
             return
+        if clause.form == "setting":
+            self._set_table(clause, step)
+            return
         # "move the plate to the table": of several plates, one not on the table already
         places = step.target.candidates if step.target is not None else []
         if self._select_objects(clause, step, prefer=lambda o: not any(
@@ -276,6 +279,81 @@ class Goals:
                        f"{join_words([local_name(str(o)) for o in chosen])}: what is out of "
                        f"place and kept there" + (f", leaving out {join_words(left)}"
                                                   if left else "") + ".")
+
+    def _set_table(self, clause: Clause, step: Step) -> None:
+        """"Set the table for two": of each kind a place setting has (the ontology's
+        ``homekb:settingPart``), as many as there are people on the table, the nearest
+        first, counting what is on it already. Of several tables, the one nearest to
+        what goes on it."""
+        target = step.target
+        assert target is not None
+        tables = [c for c in target.candidates if any(
+            is_a(self.kb, t, KNOWROB["Table-PieceOfFurniture"])
+            for t in self.kb.map.objects(c, RDF.type))]
+        if target.candidates and not tables:
+            step.status = IMPOSSIBLE
+            step.answer = (f"I can set a table, and {self.words.name(target.candidates[0])} "
+                           "is not one.")
+            return
+        if not tables:
+            self._receptacle(clause, step, [])
+            return
+        people = clause.objects[0].number or 1
+        parts = sorted(self.kb.ontology.objects(HOMEKB.PlaceSetting, HOMEKB.settingPart), key=str)
+        kinds = {part: sorted(self.lexicon.descendants([part]), key=str) for part in parts}
+        members = {part: [o for o in sorted(self._movable, key=str)
+                          if any(t in kinds[part] for t in self.kb.map.objects(o, RDF.type))]
+                   for part in parts}
+
+        def cost(table: URIRef) -> float:
+            xy = self._xy(table)
+            return sum(self._distance(o, xy) for part in parts
+                       for o in self._nearest(members[part], xy)[:people])
+
+        table = min(tables, key=lambda t: (cost(t), str(t)))
+        target.individuals = [table]
+        step.relation = "on"
+        chosen: list[URIRef] = []
+        short_of: list[str] = []
+        already: list[str] = []
+        grounded: list[Grounded] = []
+        for part in parts:
+            there = [o for o in members[part] if self._at(o, "on", table)]
+            already += [local_name(str(o)) for o in there[:people]]
+            wanted = max(0, people - len(there))
+            found = [o for o in self._nearest(members[part], self._xy(table)) if o not in there]
+            chosen += found[:wanted]
+            if found[:wanted]:
+                grounded.append(Grounded(self.lexicon.name(part), part, found[:wanted], 1.0,
+                                         f"part of a place setting ({short(str(part))})",
+                                         candidates=found[:wanted]))
+            if len(found) < wanted:
+                noun = self.lexicon.name(part)
+                short_of.append(f"no {noun}" if not there and not found else
+                                f"only {len(there) + len(found)} {plural(noun)}")
+        step.objects = grounded or step.objects
+        where = self.words.name(table)
+        if len(tables) > 1 and clause.target is not None and clause.target.definite:
+            step.notes.append(f"I took {local_name(str(table))}, the table nearest to what "
+                              f"goes on it")
+        if already:
+            step.notes.append(f"{join_words(already)} {'is' if len(already) == 1 else 'are'}"
+                              " on it already")
+        if short_of:
+            step.notes.append(f"there {'is' if short_of[0].startswith('no') else 'are'} "
+                              f"{join_words(short_of)} here")
+        if not chosen:
+            if len(short_of) == len(parts):
+                step.status = IMPOSSIBLE
+                step.answer = f"There is nothing here to set {where} with."
+            else:
+                step.answer = f"{capital(where)} is already set."
+            return
+        atoms = [f"(on {local_name(str(o))} {local_name(str(table))})" for o in chosen]
+        step.goal = atoms[0] if len(atoms) == 1 else "(and " + " ".join(atoms) + ")"
+        step.answer = (f"I'll set {where} for "
+                       f"{'one person' if people == 1 else f'{people} people'}: "
+                       f"{join_words([local_name(str(o)) for o in chosen])}.")
 
     def _surfaces(self) -> list[URIRef]:
         """The tables and counters of the home: where a thing is put down."""
@@ -384,10 +462,14 @@ class Goals:
         if not target.candidates:
             step.status = UNKNOWN
             said = clause.target.said()
-            verb = "throw it" if clause.intent == "dispose" else "put it"
+            if clause.form == "load":
+                verb = "load"
+            else:
+                verb = ("throw it " if clause.intent == "dispose" else "put it ") \
+                    + (clause.relation_words or "")
             if target.cls is not None and target.confidence >= KNOWN:
                 step.answer = (f"There is no {head_noun(without_quantity(said))} here "
-                               f"({short(str(target.cls))}) to {verb} {clause.relation_words}.")
+                               f"({short(str(target.cls))}) to {verb}.")
             else:
                 step.answer = (f"I don't know what '{said}' is"
                                + (f": {target.reason}" if target.reason else "") + ".")

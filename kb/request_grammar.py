@@ -116,8 +116,11 @@ LEXICON: dict[str, tuple[str, ...]] = {
              "supposed to be kept", "meant to go", "supposed to be"),
     "KNOW_WHERE": ("do you know where", "tell me where", "can you tell me where",
                    "could you tell me where"),
-    "PUT": ("put", "place", "move", "set", "stick", "take", "carry", "putting", "placing",
+    "PUT": ("put", "place", "move", "stick", "take", "carry", "putting", "placing",
             "moving", "taking", "pop"),
+    # "set the cup on the table" puts; "set the table (for two)" lays it (FOR only there)
+    "SET": ("set", "lay", "setting", "laying"),
+    "FOR": ("for",),
     "PICK": ("pick", "pick up", "lift", "grasp", "picking", "lift up"),
     # alone, a question about homekb itself; before a request, polite ("help me tidy up")
     "HELP": ("what can you do", "what do you do", "what can i ask", "what can i ask you",
@@ -206,7 +209,7 @@ NEAREST = frozenset({"nearest", "closest"})
 #: ("don't recycle the cans but recycle the bottles"), it excepts nothing.
 VERBS = frozenset({"NEG", "NEG_WANT", "BRING", "GIVE", "WANT", "NEED", "FIND", "WHERE",
                    "WHERE_PUT", "WHERE_STORE", "KNOW_WHERE", "PUT", "PICK", "STORE", "CLEAR",
-                   "EMPTY", "MAKE", "TIDY", "LOAD",
+                   "EMPTY", "MAKE", "TIDY", "LOAD", "SET",
                    "THROW", "DISPOSE", "COUNT", "HOW_MANY", "WEIGH", "HOW_HEAVY", "LEAVE",
                    "POLITE"})
 _CLAUSE_OPENERS = frozenset({None, "POLITE", "NEG", "THEN", "AND"})
@@ -215,7 +218,8 @@ _CLAUSE_OPENERS = frozenset({None, "POLITE", "NEG", "THEN", "AND"})
 #: down"); elsewhere they are open words ("bring me the stored milk", "the cup with the
 #: handle", "the down pillow").
 _CLOSED_AFTER = {"BELONG": {"WHERE"}, "SHOULD": {"WHERE"}, "KEPT": {"WHERE"},
-                 "WITH": {"LOAD"}, "DOWN": {"PUT"}, "WEIGHT": {"WHAT"}}
+                 "WITH": {"LOAD"}, "DOWN": {"PUT", "SET"}, "WEIGHT": {"WHAT"},
+                 "FOR": {"SET"}}
 _PHRASES: dict[tuple[str, ...], str] = {}
 for _kind, _phrases in LEXICON.items():
     for _phrase in _phrases:
@@ -571,7 +575,7 @@ _INTENTS = {"bring": "bring", "pick": "bring", "find": "find", "put": "put",
             "exists": "query", "check": "query", "is_empty": "query", "robot_place": "query",
             "belongs_where": "query",
             "unwanted": "bring", "untouched": "put", "put_down": "put", "load": "put",
-            "help": "none"}
+            "help": "none", "setting": "put"}
 
 
 def _clause(tree: Tree) -> Clause:
@@ -617,6 +621,13 @@ def _clause(tree: Tree) -> Clause:
         clause.target = _np(_child(tree, "np"))
     elif kind == "put_down":
         clause.form = "down"
+    elif kind == "setting":
+        clause.form = "setting"
+        clause.relation, clause.relation_words = "on", "on"
+        clause.target = _np(_child(tree, "np"))
+        people = _token(tree, "NUMBER")
+        clause.objects = [Phrase(text="place setting", quant="number",
+                                 number=int(people) if people else 1)]
     elif kind == "help":
         clause.form = "thanks" if _token(tree, "THANKS") is not None else "help"
     elif kind == "exists":

@@ -257,6 +257,77 @@ requests:
     intent: bring
     steps: [bring, put]
     goal: (then (bring CowsMilk-Product101) (in CowsMilk-Product101 Refrigerator20))
+  # "load the dishwasher": what is out of place and kept there (storage rules) goes in
+  - text: load the dishwasher
+    intent: put
+    target: Dishwasher30
+    goal: (and (in Cup114 Dishwasher30) (in Cup81 Dishwasher30) (in DinnerPlate102 Dishwasher30))
+    objects: [{individual: Cup114}, {individual: Cup81}, {individual: DinnerPlate102}]
+    answer: [I'll load the dishwasher (Dishwasher30) with]
+  - text: please fill the dishwasher except the plates
+    intent: put
+    goal: (and (in Cup114 Dishwasher30) (in Cup81 Dishwasher30))
+    except: [DinnerPlate102, DinnerPlate44]
+  - text: load the fridge
+    intent: put
+    goal: (in CowsMilk-Product101 Refrigerator20)
+  - text: load the sofa
+    intent: put
+    goal: null
+    answer: [Nothing out of place belongs on the sofa (Sofa110)]
+  - text: load the bathtub
+    error: true
+    answer: [There is no bathtub here (knowrob:Bathtub) to load]
+  - text: load the dishwasher with the plates
+    intent: put
+    goal: (and (in DinnerPlate102 Dishwasher30) (in DinnerPlate44 Dishwasher30))
+  - text: load the plate into the dishwasher
+    intent: put
+    goal: (in DinnerPlate102 Dishwasher30)
+  # "put the cup down": onto the nearest table or counter, unless it is on one already
+  - text: put the cereal down
+    intent: put
+    goal: (on BreakfastCereal45 CounterTop80)
+    answer: [the nearest table or counter]
+  - text: put down the milk
+    intent: put
+    goal: null
+    answer: [CowsMilk-Product101 is already down, on the kitchen table (KitchenTable100)]
+  - text: pick up the cereal and then put it down
+    intent: bring
+    steps: [bring, put]
+    goal: (then (holding BreakfastCereal45) (on BreakfastCereal45 CounterTop80))
+  - text: put the cereal and the milk down
+    intent: put
+    goal: (on BreakfastCereal45 CounterTop80)
+    answer: [CowsMilk-Product101 is already down]
+  # "set the table": the ontology's parts of a place setting (homekb:settingPart), one
+  # per person, the nearest first, counting what is on the table already (DinnerPlate102)
+  - text: set the table
+    intent: put
+    target: KitchenTable100
+    goal: (and (on Cup46 KitchenTable100) (on DinnerFork83 KitchenTable100))
+    objects: [{individual: Cup46, class: knowrob:DrinkingVessel}, {individual: DinnerFork83, class: knowrob:Fork-SilverwarePiece}]
+    answer: [DinnerPlate102 is on it already, there is no knife here]
+  - text: could you lay the table for two?
+    intent: put
+    goal: >-
+      (and (on DinnerPlate44 KitchenTable100) (on Cup46 KitchenTable100) (on Cup81
+      KitchenTable100) (on DinnerFork83 KitchenTable100) (on DinnerFork54 KitchenTable100))
+  - text: set the table for 3 people
+    intent: put
+    answer: [there are only 2 plates, only 2 forks and no knife here]
+  - text: set the coffee table
+    intent: put
+    goal: (and (on DinnerPlate102 CoffeeTable112) (on DinnerFork83 CoffeeTable112))
+    answer: [Cup114 is on it already]
+  - text: set the cup on the table
+    intent: put
+    goal: (on Cup46 KitchenTable100)
+  - text: set the sofa
+    intent: put
+    status: impossible
+    answer: [I can set a table, and the sofa (Sofa110) is not one]
   # ------------------------------------------------------------------ put away
   - text: put the milk away
     intent: put-away
@@ -475,6 +546,14 @@ requests:
   - text: how much does the cereal weigh
     intent: weigh
     goal: (holding BreakfastCereal45)
+  - text: what's the pouch's weight?
+    map: recycling
+    intent: weigh
+    goal: (holding Pouch1)
+  - text: tell me the weight of the pouch
+    map: recycling
+    intent: weigh
+    goal: (holding Pouch1)
   # ------------------------------------------------------------------ queries
   - text: what is in the fridge?
     intent: query
@@ -727,6 +806,20 @@ requests:
     intent: count
     query: {count: 2}
     answer: [2 things on the counter]
+  - text: thank you very much
+    intent: none
+    goal: null
+    answer: [You're welcome]
+  - text: what can you do?
+    intent: none
+    goal: null
+    answer: [I can bring or find things]
+  - text: thanks, and then bring me the milk
+    intent: bring
+    goal: bring CowsMilk-Product101
+  - text: help me tidy up the living room
+    intent: tidy
+    goal: (and (in Book111 Shelf115) (or (in Cup114 Drawer50) (in Cup114 Drawer57) (in Cup114 Drawer61) (in Cup114 Cupboard40) (in Cup114 Cupboard90) (in Cup114 Dishwasher30) (in Cup114 Drawer13)))
   # ------------------------------------------------------------------ negation
   # "don't touch", "don't move", "leave ... alone": nothing to do, acknowledged
   - text: don't move the milk
