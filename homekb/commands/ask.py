@@ -55,7 +55,8 @@ def register(commands: Any) -> None:
     parser = commands.add_parser(
         "ask", help="a request in plain English: answer, goal, search or run",
         formatter_class=argparse.RawDescriptionHelpFormatter, epilog=EXAMPLES,
-        description="Parse a request (bring, find, put X in/on Y, put away, tidy up, throw "
+        description="Parse a request (bring, find, put X in/on Y, put X down, put away, "
+                    "load the dishwasher, set the table, tidy up, throw "
                     "away / recycle, count, weigh, what is in / is there ...; negation, "
                     "'except', 'and then' sequences, polite forms), ground its noun phrases "
                     "in the home, and answer: a sentence, the planner goal, a search plan "
