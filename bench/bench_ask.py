@@ -88,6 +88,48 @@ HELD_OUT = [
     ("make me a sandwich", "demo", None, None, True),
 ]
 
+#: A second held-out set, written on 2026-12-19 before any of it was run (the first set
+#: had been met in full, so it no longer measured much); reported on its own.
+HELD_OUT_2 = [
+    ("would you bring the butter to me", "demo", "bring", "bring Butter26", False),
+    ("can I have a glass of milk", "demo", "bring", "bring CowsMilk-Product101", False),
+    ("fetch the remote", "demo", "bring", "bring RemoteControl113", False),
+    ("I'm thirsty", "demo", "bring", "bring knowrob:Water", False),
+    ("bring me the cheese and the yogurt", "demo", "bring",
+     "(then (bring Cheese25) (bring Yogurt27))", False),
+    ("do you know where the yogurt is", "demo", "find", "find Yogurt27", False),
+    ("where did I leave my keys", "demo", "find", "find homekb:Keys", False),
+    ("look for the cereal", "demo", "find", "find BreakfastCereal45", False),
+    ("where can I find the butter", "demo", "find", "find Butter26", False),
+    ("move the milk to the fridge", "demo", "put", "(in CowsMilk-Product101 Refrigerator20)",
+     False),
+    ("leave the remote on the couch", "demo", "put", "(on RemoteControl113 Sofa110)", False),
+    ("put the milk back where it belongs", "demo", "put-away",
+     "(in CowsMilk-Product101 Refrigerator20)", False),
+    ("please put the fork where it goes", "demo", "put-away",
+     "(or (in DinnerFork83 Drawer50) (in DinnerFork83 Drawer57) (in DinnerFork83 Drawer61) "
+     "(in DinnerFork83 Drawer13))", False),
+    ("tidy up please", "demo", "tidy", "tidy", False),
+    ("first put the milk in the fridge, then bring me the cheese", "demo", "put",
+     "(then (in CowsMilk-Product101 Refrigerator20) (bring Cheese25))", False),
+    ("get rid of the cans", "recycling", "dispose", "(and (in Can1 CanBin1) (in Can2 CanBin1))",
+     False),
+    ("throw out the pouch", "recycling", "dispose", "(in Pouch1 CanBin1)", False),
+    ("recycle the cans but not the bottles", "recycling", "dispose",
+     "(and (in Can1 CanBin1) (in Can2 CanBin1))", False),
+    ("how many bottles are there", "recycling", "count", None, False),
+    ("count the cups in the kitchen", "demo", "count", None, False),
+    ("could you weigh the pouch for me", "recycling", "weigh", "(holding Pouch1)", False),
+    ("how heavy is the pouch", "recycling", "weigh", "(holding Pouch1)", False),
+    ("is there any milk in the fridge", "demo", "query", None, False),
+    ("what's on the kitchen table", "demo", "query", None, False),
+    ("do not bring me the milk", "demo", "none", None, False),
+    ("thank you so much", "demo", "none", None, False),
+    ("bring me a unicorn", "demo", None, None, True),
+    ("fly to the moon", "demo", None, None, True),
+    ("asdf qwer", "demo", None, None, True),
+]
+
 
 def _maps(tmp: Path) -> dict[str, str]:
     data = yaml.safe_load(CORPUS.read_text("utf-8"))
@@ -101,6 +143,30 @@ def _maps(tmp: Path) -> dict[str, str]:
         if all((data_dir / p).is_file() for p in paths):
             files[name] = [str(data_dir / p) for p in paths]
     return files
+
+
+def _held_out(session: Session, files: dict, items: list) -> list[tuple]:
+    """Each paraphrase's (text, intent right, intent and goal right, what came out)."""
+    held = []
+    for text, name, intent, goal, bad in items:
+        try:
+            data = session.answer(text, _map_list(files, name))
+        except AskError:
+            data = None
+        came_out = "refused" if data is None else f"{data['intent']} {data['goal']}"
+        if bad:
+            held.append((text, data is None, data is None, came_out))
+            continue
+        got_intent = data is not None and data["intent"] == intent
+        # an expected goal of None is checked too: the request must give no goal
+        got_goal = data is not None and data["goal"] == goal
+        held.append((text, got_intent, got_intent and got_goal, came_out))
+    return held
+
+
+def _held_lines(held: list[tuple]) -> list[str]:
+    return [f"- {'ok' if h[2] else 'WRONG'}: \"{h[0]}\" -> "
+            f"{h[3] if len(h[3]) <= 90 else h[3][:87] + '...'}" for h in held]
 
 
 def _map_list(files: dict, name: str) -> list[str] | None:
@@ -217,21 +283,8 @@ def main() -> int:
                 if timed:
                     warm_parse.append((time.perf_counter() - began) * 1000)
         stepwise_ms, whole_ms = _stepwise_against_whole([e["text"] for e in corpus])
-        held = []
-        for text, name, intent, goal, bad in HELD_OUT:
-            try:
-                data = session.answer(text, _map_list(files, name))
-            except AskError:
-                data = None
-            if bad:
-                held.append((text, data is None, data is None, "refused" if data is None
-                             else f"{data['intent']} {data['goal']}"))
-                continue
-            got_intent = data is not None and data["intent"] == intent
-            # an expected goal of None is checked too: the request must give no goal
-            got_goal = data is not None and data["goal"] == goal
-            held.append((text, got_intent, got_intent and got_goal,
-                         "refused" if data is None else f"{data['intent']} {data['goal']}"))
+        held = _held_out(session, files, HELD_OUT)
+        held_2 = _held_out(session, files, HELD_OUT_2)
 
     with_intent = [(e, d) for e, d in results if "intent" in e and not e.get("error")]
     with_goal = [(e, d) for e, d in results if "goal" in e or "goal_one_of" in e]
@@ -257,7 +310,11 @@ def main() -> int:
              f"| every expectation of the entry met | {entries_ok}/{len(corpus)} |",
              f"| held-out paraphrases: intent | {sum(h[1] for h in held)}/{len(held)} |",
              f"| held-out paraphrases: intent and goal | {sum(h[2] for h in held)}/"
-             f"{len(held)} |", "",
+             f"{len(held)} |",
+             f"| second held-out set (written 2026-12-19, scored before any change for "
+             f"it): intent | {sum(h[1] for h in held_2)}/{len(held_2)} |",
+             f"| second held-out set: intent and goal | {sum(h[2] for h in held_2)}/"
+             f"{len(held_2)} |", "",
              f"Time per request after start-up ({len(corpus)} requests x {PASSES} passes, "
              "phrase and parse caches emptied before each):", "",
              "| stage | median | p95 | max |", "|---|---|---|---|",
@@ -288,8 +345,8 @@ def main() -> int:
                   f"{name} {seconds:.2f} s" for name, seconds in startup.items())
               + " (the first home also builds the parser and reads WordNet).", "",
               "Held-out paraphrases (what came out):", ""]
-    lines += [f"- {'ok' if h[2] else 'WRONG'}: \"{h[0]}\" -> "
-              f"{h[3] if len(h[3]) <= 90 else h[3][:87] + '...'}" for h in held]
+    lines += _held_lines(held)
+    lines += ["", "Second held-out set (what came out):", ""] + _held_lines(held_2)
     body = "\n".join(lines)
     write_section("Requests (homekb ask)", body)
     print(body)

@@ -72,7 +72,12 @@ LEXICON: dict[str, tuple[str, ...]] = {
             "please do not", "there is no need to", "i do not want you to",
             "i would rather you did not"),
     "THEN": ("then", "and then", "and after that", "after that", "and afterwards",
-             "afterwards", "and next", "next", "and also", "also", "followed by"),
+             "afterwards", "and next", "next", "and also", "also", "followed by",
+             "finally", "and finally", "lastly", "and lastly", "and last", "after which"),
+    # "first put the milk away, then ...": where a clause starts, an order already said
+    # by the steps' order (see lex); elsewhere an open word ("the first drawer")
+    "FIRST": ("first", "first of all", "to begin with", "to start with", "to start",
+              "before anything else", "start by", "begin by"),
     "AND": ("and", "as well as", "plus"),
     # "the cheese or the butter": one of them
     "OR": ("or", "or else"),
@@ -347,6 +352,11 @@ def lex(text: str) -> list[tuple[str, str]]:
         previous = next((k for k, _ in reversed(out) if k != ","), None)
         if n == 1 and phrase in NOUN_VERBS and previous not in _CLAUSE_OPENERS:
             kind = "WORD"
+        elif kind == "FIRST":
+            if previous in _CLAUSE_OPENERS:
+                kind = "POLITE"
+            else:
+                kind, n, phrase = "WORD", 1, found[i]
         elif kind in _CLOSED_AFTER and _last_verb(out, _CLOSED_AFTER[kind]) \
                 not in _CLOSED_AFTER[kind]:
             kind = "WORD"  # "the stored milk": only "where is it stored" asks where it goes

@@ -820,6 +820,28 @@ requests:
   - text: help me tidy up the living room
     intent: tidy
     goal: (and (in Book111 Shelf115) (or (in Cup114 Drawer50) (in Cup114 Drawer57) (in Cup114 Drawer61) (in Cup114 Cupboard40) (in Cup114 Cupboard90) (in Cup114 Dishwasher30) (in Cup114 Drawer13)))
+  # an order said in words: "first" where a step starts, "finally" before the last
+  - text: first put the milk in the fridge, then bring me the cheese
+    steps: [put, bring]
+    goal: (then (in CowsMilk-Product101 Refrigerator20) (bring Cheese25))
+  - text: first of all bring me the milk and finally put the cup in the dishwasher
+    steps: [bring, put]
+    goal: (then (bring CowsMilk-Product101) (in Cup114 Dishwasher30))
+  - text: start by putting the milk away, then tidy up
+    steps: [put-away, tidy]
+    goal: (then (in CowsMilk-Product101 Refrigerator20) tidy)
+  # elsewhere "first" is a word of the noun phrase, not an order
+  - text: bring me the first cup
+    intent: bring
+    goal: bring Cup114
+  # "leave X on Y" puts it there; "leave X alone" or "where it is" touches nothing
+  - text: leave the remote on the couch
+    intent: put
+    goal: (on RemoteControl113 Sofa110)
+  - text: leave the milk where it is
+    intent: none
+    goal: null
+    answer: [I won't touch the milk]
   # ------------------------------------------------------------------ negation
   # "don't touch", "don't move", "leave ... alone": nothing to do, acknowledged
   - text: don't move the milk
