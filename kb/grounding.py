@@ -57,6 +57,7 @@ from rdflib.term import Node
 
 from homekb.kb.colours import COLOURS, colour_of, nearest_colour
 from homekb.kb.errors import InputError, UnknownTermError
+from homekb.kb.extremes import POSITION_WORDS, SIZE_WORDS, apply_extremes
 from homekb.kb.namespaces import HOMEKB, KNOWROB, local_name, short
 from homekb.kb.store import KnowledgeBase
 from homekb.kb.wordnet import WordNet, default_wordnet
@@ -90,13 +91,7 @@ silver golden beige turquoise big small large little tiny huge tall short long w
 empty full clean dirty open closed opened new old wet dry broken used hot cold warm fresh
 top bottom upper lower middle left right front back leftmost rightmost topmost highest
 lowest nearest closest farthest furthest far near first second third last other
-favourite favorite""".split())
-POSITION_WORDS = {
-    "top": ("z", 1), "upper": ("z", 1), "topmost": ("z", 1), "highest": ("z", 1),
-    "bottom": ("z", -1), "lower": ("z", -1), "lowest": ("z", -1),
-    "left": ("y", 1), "leftmost": ("y", 1), "right": ("y", -1), "rightmost": ("y", -1),
-    "front": ("x", 1), "back": ("x", -1),
-}
+favourite favorite""".split()) | SIZE_WORDS.keys() | POSITION_WORDS.keys()
 #: Words before "of" that measure or hold what follows ("a cup of tea" is tea).
 MEASURES = frozenset("""cup mug glass bottle can tin box bag pack packet jar bowl plate piece
 slice carton pair set bunch loaf bar tube roll sheet stack pile handful bit kind sort type
@@ -886,26 +881,8 @@ def ground_individual(kb: KnowledgeBase, phrase: str, viewpoint: np.ndarray | No
                                  why + f"; {relation} {short(str(lm.iri))}", cls)
                     break
         candidates = kept
-    # positions: the extreme one along an axis
-    for word in attributes:
-        if word not in POSITION_WORDS or len(candidates) < 2:
-            continue
-        axis, sign = POSITION_WORDS[word]
-        coords = {}
-        inverse = np.linalg.inv(viewpoint) if viewpoint is not None else np.eye(4)
-        for iri in candidates:
-            pose = kb.pose(iri)
-            if pose is not None:
-                coords[iri] = (inverse @ pose[:, 3])["xyz".index(axis)] * sign
-        if not coords:
-            continue
-        chosen = max(coords, key=lambda i: (coords[i], str(i)))
-        for iri, (conf, why, cls) in list(candidates.items()):
-            if iri == chosen:
-                candidates[iri] = (conf, why + f"; the {word}most" if word in ("left", "right")
-                                   else why + f"; the {word} one", cls)
-            else:
-                candidates[iri] = (conf * 0.5, why + f"; not the {word} one", cls)
+    # positions and sizes: the extreme one ("the top drawer", "the big plate")
+    apply_extremes(kb, candidates, attributes, viewpoint)
     ranked = sorted(candidates.items(), key=lambda kv: (-kv[1][0], str(kv[0])))
     return [IndividualCandidate(iri, round(conf, 3), why, cls)
             for iri, (conf, why, cls) in ranked[:limit]]

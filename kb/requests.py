@@ -46,6 +46,7 @@ from rdflib import RDF, URIRef
 
 from homekb.kb.colours import COLOURS, colour_of, nearest_colour
 from homekb.kb.computables import IN, ON, relations_of
+from homekb.kb.extremes import SIZE_WORDS
 from homekb.kb.grounding import (
     OBJECTS,
     UNLABELLED,
@@ -527,15 +528,20 @@ class Interpreter(Goals):
         if prefer is not None and prefer(candidates[0]):
             extra = f", the nearest {why}" if self.start is not None else f", {why}"
         noun = head_noun(phrase.text)
-        if unseen:
-            # "the blue cup" among cups of no known colour: they are cups, not blue cups
-            noun = " ".join(w for w in noun.split() if w not in COLOURS) or noun
+        same_size = "all the same size" in grounded.reason
+        if unseen or same_size:
+            # "the blue cup" among cups of no known colour, "the big cup" among cups all
+            # of a size: they are cups, not blue or big cups
+            noun = " ".join(w for w in noun.split()
+                            if w not in COLOURS and w not in SIZE_WORDS) or noun
         nouns = "things it could be" if phrase.pronoun else plural(noun)
         step.notes.append(f"there are {len(candidates)} {nouns}: "
                           f"{join_words(names)}; I took {local_name(str(candidates[0]))}"
                           f"{extra}")
         if unseen:
             step.notes.append("the map records no colour for them")
+        if same_size:
+            step.notes.append("they are all the same size")
 
     def _colour_missed(self, attributes: Sequence[str], found: list[IndividualCandidate]
                        ) -> str:

@@ -220,6 +220,40 @@ def test_colours_in_a_home_file_pick_the_mug(session, tmp_path):
         session.answer("bring me the green mug", [str(known)])
     assert session.answer("count the green mugs", [str(known)])["query"] == {"count": 0}
 
+#: Three mugs on one table: a small one, a tall one and a wide one.
+SIZE_HOME = HALLWAY_HOME.replace("""objects:
+  - {name: Mug1, class: DrinkingMug, on: TableA, at: {x: -0.2, y: 0.2},
+     size: [0.09, 0.09, 0.10]}
+""", """objects:
+  - {name: Mug1, class: DrinkingMug, on: TableA, at: {x: -0.2, y: 0.2},
+     size: [0.07, 0.07, 0.08]}
+  - {name: Mug2, class: DrinkingMug, on: TableA, at: {x: 0.2, y: 0.2},
+     size: [0.08, 0.08, 0.16]}
+  - {name: Mug3, class: DrinkingMug, on: TableA, at: {x: 0.0, y: -0.2},
+     size: [0.13, 0.13, 0.10]}
+""")
+
+
+def test_size_words_pick_the_mug_by_its_box(session, tmp_path):
+    assert "size: [0.08, 0.08, 0.16]" in SIZE_HOME
+    home = tmp_path / "sizes.yaml"
+    home.write_text(SIZE_HOME, encoding="utf-8")
+    # volumes 0.39, 1.02 and 1.69 litres; heights 8, 16 and 10 cm
+    assert session.answer("bring me the small mug", [str(home)])["goal"] == "bring Mug1"
+    assert session.answer("bring me the biggest mug", [str(home)])["goal"] == "bring Mug3"
+    assert session.answer("bring me the tall mug", [str(home)])["goal"] == "bring Mug2"
+    data = session.answer("bring me the widest mug", [str(home)])
+    assert data["goal"] == "bring Mug3" and "the widest" in data["objects"][0]["reason"]
+
+
+def test_a_size_word_among_things_of_one_size_picks_none_and_says_so(session):
+    # the demo's two dinner plates have the same box: "biggest" cannot tell them apart
+    data = session.answer("bring me the biggest plate", ["demo"])
+    assert data["goal"] in ("bring DinnerPlate102", "bring DinnerPlate44")
+    assert "there are 2 plates:" in data["answer"]
+    assert "they are all the same size" in data["answer"]
+
+
 def test_start_coordinates_must_be_finite(capsys):
     assert main(["ask", "where are you", "--from", "nan", "1"]) == 2
     assert "--from needs finite coordinates" in capsys.readouterr().err
