@@ -75,6 +75,8 @@ class Goals:
     words: Wording
     _movable: set[URIRef]
     _rooms: set[URIRef]
+    #: What an earlier step of the request being read picks up (its goal holds it).
+    _picked_up: set[URIRef]
 
     def _negated(self, clause: Clause, step: Step) -> Step:
         step.negated, step.intent, step.status = clause.intent, "none", NEGATED
@@ -83,7 +85,9 @@ class Goals:
                  "put": "move {}", "put-away": "put {} away", "tidy": "tidy up",
                  "count": "count {}", "weigh": "weigh {}", "query": "look {} up"}
         said = ("touch {}" if clause.form == "touch" else verbs[clause.intent]).format(what)
-        if clause.intent in ("put", "dispose") and clause.target is not None:
+        if clause.form in ("setting", "load") and clause.target is not None:
+            said = f"{'set' if clause.form == 'setting' else 'load'} {clause.target.said()}"
+        elif clause.intent in ("put", "dispose") and clause.target is not None:
             verb = "put" if clause.intent == "put" else "throw"
             said = f"{verb} {what} {clause.relation_words} {clause.target.said()}"
         step.answer = f"All right, I won't {said}."
@@ -98,7 +102,7 @@ class Goals:
             return
         names = list(dict.fromkeys(n for g in step.objects for n in self._goal_names(g)))
         if clause.form == "pick":
-            objects = _chosen(step)
+            objects = chosen_objects(step)
             if not objects:
                 self._missing(step, clause.objects)
                 return
@@ -111,7 +115,7 @@ class Goals:
         if len(names) > 1:
             step.goal = "(then " + " ".join(f"(bring {n})" for n in names) + ")"
         parts, missing = [], []
-        for i in _chosen(step):
+        for i in chosen_objects(step):
             parts.append(f"{self.words.name(i)}, {self.words.place(i)}")
         for g in step.objects:
             if not g.individuals and g.area is not None:
@@ -212,7 +216,7 @@ class Goals:
                 self._at(o, relation, p) for p in places for relation in ("in", "on")),
                 why="not there already"):
             return
-        objects = _chosen(step)
+        objects = chosen_objects(step)
         if self._unplaceable(clause, step, "put", "in or on"):
             return
         if not self._receptacle(clause, step, objects):
@@ -244,7 +248,7 @@ class Goals:
                 step.notes.append(f"{local_name(str(obj))} is usually kept in a "
                                   + " or ".join(sorted({self.lexicon.name(c)
                                                         for c, _ in kinds})))
-        step.goal = atoms[0] if len(atoms) == 1 else "(and " + " ".join(atoms) + ")"
+        step.goal = conjunction(atoms)
         step.answer = (f"I'll put {join_words([self.words.name(o) for o in objects])} {relation} "
                        f"{self.words.name(target)}.")
 
@@ -257,9 +261,9 @@ class Goals:
         relation = self._relation("in", place) or "in"
         step.relation = relation
         excluded = self._excluded(step)
-        kept_there = [o for o in sorted(self._movable, key=str)
-                      if o not in excluded and not self._in_place(o)
-                      and any(p == place for p, _ in self._storage(o))]
+        out_of_place = [o for o in sorted(self._movable, key=str)
+                        if not self._in_place(o) and any(p == place for p, _ in self._storage(o))]
+        kept_there = [o for o in out_of_place if o not in excluded]
         misfits = [o for o in kept_there if relation == "in" and self._fit_problem(o, place)]
         chosen = [o for o in kept_there if o not in misfits]
         where = self.words.name(place)
@@ -273,8 +277,8 @@ class Goals:
             step.answer = f"Nothing out of place belongs {relation} {where}."
             return
         atoms = [f"({relation} {local_name(str(o))} {local_name(str(place))})" for o in chosen]
-        step.goal = atoms[0] if len(atoms) == 1 else "(and " + " ".join(atoms) + ")"
-        left = sorted(local_name(str(e)) for e in excluded)
+        step.goal = conjunction(atoms)
+        left = [local_name(str(o)) for o in out_of_place if o in excluded]
         step.answer = (f"I'll load {where} with "
                        f"{join_words([local_name(str(o)) for o in chosen])}: what is out of "
                        f"place and kept there" + (f", leaving out {join_words(left)}"
@@ -286,7 +290,9 @@ class Goals:
         first, counting what is on it already. Of several tables, the one nearest to
         what goes on it."""
         target = step.target
-        assert target is not None
+        if target is None:
+            self._receptacle(clause, step, [])
+            return
         tables = [c for c in target.candidates if any(
             is_a(self.kb, t, KNOWROB["Table-PieceOfFurniture"])
             for t in self.kb.map.objects(c, RDF.type))]
@@ -301,8 +307,8 @@ class Goals:
         people = clause.objects[0].number or 1
         parts = sorted(self.kb.ontology.objects(HOMEKB.PlaceSetting, HOMEKB.settingPart), key=str)
         kinds = {part: sorted(self.lexicon.descendants([part]), key=str) for part in parts}
-        members = {part: [o for o in sorted(self._movable, key=str)
-                          if any(t in kinds[part] for t in self.kb.map.objects(o, RDF.type))]
+        spared = self._excluded(step)
+        members = {part: [o for o in self._of_kinds(kinds[part]) if o not in spared]
                    for part in parts}
 
         def cost(table: URIRef) -> float:
@@ -329,8 +335,11 @@ class Goals:
                                          candidates=found[:wanted]))
             if len(found) < wanted:
                 noun = self.lexicon.name(part)
-                short_of.append(f"no {noun}" if not there and not found else
-                                f"only {len(there) + len(found)} {plural(noun)}")
+                have = len(there) + len(found)
+                short_of.append(f"no {noun}" if not have else
+                                f"only {have} {noun if have == 1 else plural(noun)}")
+                if spared & set(self._of_kinds(kinds[part])):
+                    short_of[-1] += " I may move"
         step.objects = grounded or step.objects
         where = self.words.name(table)
         if len(tables) > 1 and clause.target is not None and clause.target.definite:
@@ -343,17 +352,23 @@ class Goals:
             step.notes.append(f"there {'is' if short_of[0].startswith('no') else 'are'} "
                               f"{join_words(short_of)} here")
         if not chosen:
-            if len(short_of) == len(parts):
+            if short_of:
                 step.status = IMPOSSIBLE
-                step.answer = f"There is nothing here to set {where} with."
+                step.answer = (f"There is nothing {'more ' if already else ''}here to set "
+                               f"{where} with.")
             else:
                 step.answer = f"{capital(where)} is already set."
             return
         atoms = [f"(on {local_name(str(o))} {local_name(str(table))})" for o in chosen]
-        step.goal = atoms[0] if len(atoms) == 1 else "(and " + " ".join(atoms) + ")"
+        step.goal = conjunction(atoms)
         step.answer = (f"I'll set {where} for "
                        f"{'one person' if people == 1 else f'{people} people'}: "
                        f"{join_words([local_name(str(o)) for o in chosen])}.")
+
+    def _of_kinds(self, kinds: list[URIRef]) -> list[URIRef]:
+        """The movable things of any of ``kinds`` (by their asserted types), by name."""
+        return [o for o in sorted(self._movable, key=str)
+                if any(t in kinds for t in self.kb.map.objects(o, RDF.type))]
 
     def _surfaces(self) -> list[URIRef]:
         """The tables and counters of the home: where a thing is put down."""
@@ -364,22 +379,44 @@ class Goals:
                                for c in kinds)), key=str)
 
     def _furniture(self) -> list[URIRef]:
-        return sorted({f for f in self.kb.dataset.subjects(HOMEKB.inRoom, None)
-                       if isinstance(f, URIRef) and f not in self._movable
-                       and f not in self._rooms}, key=str)
+        """The home's furniture: what stands in a room (``homekb:inRoom``) and what is of a
+        furniture class (a KnowRob semantic map records no rooms)."""
+        def find() -> list[URIRef]:
+            placed = {f for f in self.kb.dataset.subjects(HOMEKB.inRoom, None)
+                      if isinstance(f, URIRef)}
+            typed = {f for f, cls in self.kb.map.subject_objects(RDF.type)
+                     if isinstance(f, URIRef) and is_a(self.kb, cls, HOMEKB.Furnishing)}
+            return sorted((placed | typed) - self._movable - self._rooms, key=str)
+        return self._cached(("furniture",), find)
+
+    def _holder(self, obj: URIRef) -> URIRef | None:
+        """What ``obj`` is in or on (the first by name), or None: nothing holds it up."""
+        places = [p for prop in (IN, ON) for p in self.kb.derived.objects(obj, prop)
+                  if isinstance(p, URIRef)]
+        return min(places, key=str) if places else None
 
     def _put_down(self, clause: Clause, step: Step) -> None:
-        """"Put the cup down": onto the nearest table or counter, unless it is on one."""
-        if self._select_objects(clause, step):
+        """"Put the cup down": onto the nearest table or counter, unless something holds it
+        already (it is in or on a piece of furniture, and no earlier step of the request
+        picks it up)."""
+        held = self._picked_up
+
+        def down(obj: URIRef) -> bool:
+            return obj not in held and self._holder(obj) is not None
+
+        if self._select_objects(clause, step, prefer=lambda o: not down(o),
+                                why="not down already"):
             return
         surfaces = self._surfaces()
-        atoms, done = [], []
+        atoms: list[str] = []
+        done: list[str] = []
         chosen: dict[URIRef, list[str]] = {}
-        for obj in _chosen(step):
-            on = next((s for s in surfaces if self._at(obj, "on", s)), None)
-            if on is not None:
-                done.append(f"{local_name(str(obj))} is already down, on "
-                            f"{self.words.name(on)}")
+        for obj in chosen_objects(step):
+            holder = None if obj in held else self._holder(obj)
+            if holder is not None:
+                relation = "in" if self._at(obj, "in", holder) else "on"
+                done.append(f"{local_name(str(obj))} is already down, {relation} "
+                            f"{self.words.name(holder)}")
                 continue
             if not surfaces:
                 step.status = IMPOSSIBLE
@@ -389,10 +426,14 @@ class Goals:
             atoms.append(f"(on {local_name(str(obj))} {local_name(str(surface))})")
             chosen.setdefault(surface, []).append(local_name(str(obj)))
         step.relation = "on"
+        if not atoms and len(done) > 3:
+            step.answer = (f"All {len(done)} of them are down already, in or on furniture: "
+                           "I put down what I hold.")
+            return
         if not atoms:
             step.answer = capital("; ".join(done)) + "."
             return
-        step.goal = atoms[0] if len(atoms) == 1 else "(and " + " ".join(atoms) + ")"
+        step.goal = conjunction(atoms)
         put = [f"{join_words(names)} on {self.words.name(s)}" for s, names in chosen.items()]
         step.answer = (f"I'll put {join_words(put)}, the nearest table or counter"
                        f"{'' if len(atoms) == 1 else ' to each'}.")
@@ -423,7 +464,7 @@ class Goals:
                 return
             atoms.append(options[0] if len(options) == 1 else "(or " + " ".join(options) + ")")
         step.relation = "in"
-        step.goal = atoms[0] if len(atoms) == 1 else "(and " + " ".join(atoms) + ")"
+        step.goal = conjunction(atoms)
         said = [f"{join_words(names)} "
                 + how.format("it belongs" if len(names) == 1 else "they belong")
                 for how, names in chosen.items()]
@@ -462,8 +503,8 @@ class Goals:
         if not target.candidates:
             step.status = UNKNOWN
             said = clause.target.said()
-            if clause.form == "load":
-                verb = "load"
+            if clause.form in ("load", "setting"):
+                verb = "load" if clause.form == "load" else "set"
             else:
                 verb = ("throw it " if clause.intent == "dispose" else "put it ") \
                     + (clause.relation_words or "")
@@ -588,7 +629,7 @@ class Goals:
             step.goal = "tidy"
             step.answer = "I'll put everything that is out of place where it belongs."
             return
-        self._away_goal(step, [i for i in _chosen(step)
+        self._away_goal(step, [i for i in chosen_objects(step)
                                if i not in excluded], everything, excluded)
 
     def _empty(self, clause: Clause, step: Step, excluded: set[URIRef]) -> None:
@@ -696,7 +737,7 @@ class Goals:
     def _dispose(self, clause: Clause, step: Step) -> None:
         if self._select_objects(clause, step):
             return
-        objects = _chosen(step)
+        objects = chosen_objects(step)
         if clause.target is not None:
             if self._unplaceable(clause, step, "throw", "into"):
                 return
@@ -761,7 +802,7 @@ class Goals:
             name = local_name(str(obj))
             parts = [f"(in {name} {local_name(str(b))})" for b in options]
             atoms.append(parts[0] if len(parts) == 1 else "(or " + " ".join(parts) + ")")
-        step.goal = atoms[0] if len(atoms) == 1 else "(and " + " ".join(atoms) + ")"
+        step.goal = conjunction(atoms)
         chosen = sorted({local_name(str(b)) for o in objects for b in bins_for[o]})
         by_bin: dict[str, list[str]] = {}
         for obj in objects:
@@ -812,7 +853,7 @@ class Goals:
     def _weigh(self, clause: Clause, step: Step) -> None:
         if self._select_objects(clause, step):
             return
-        chosen = _chosen(step)
+        chosen = chosen_objects(step)
         obj = chosen[0]
         if len(chosen) > 1:
             step.notes.append(f"I weigh one thing at a time: {local_name(str(obj))} first, "
@@ -836,7 +877,8 @@ class Goals:
             step.answer = "You're welcome."
             return
         step.answer = ("I can bring or find things, put them somewhere or away, tidy up, "
-                       "load or empty the dishwasher, throw things away or recycle them, "
+                       "put them down, set the table, load or empty the dishwasher, throw "
+                       "things away or recycle them, "
                        "count and weigh them, and say what is where: for example 'bring me "
                        "the milk', 'where is my cup?', 'put the cup in the dishwasher', "
                        "'tidy up the kitchen', 'throw away all the bottles' or 'count the "
@@ -916,7 +958,7 @@ class Goals:
                          prefer=lambda i: i in self._movable and not self._in_place(i))
         if self._missing(step, clause.objects):
             return
-        fixed = [i for i in _chosen(step) if any(self.kb.map.objects(i, RDF.type))
+        fixed = [i for i in chosen_objects(step) if any(self.kb.map.objects(i, RDF.type))
                  and i not in self._movable]
         if fixed:
             # "where does the fridge go": furniture and rooms stay where the map has them
@@ -926,7 +968,7 @@ class Goals:
                 f"and I don't move it." for i in fixed)
             return
         groups: dict[tuple, list[tuple[URIRef, Belonging]]] = {}
-        for obj in _chosen(step):
+        for obj in chosen_objects(step):
             found = self._belonging(obj)
             groups.setdefault((tuple(sorted(map(str, found.places))), found.why), []).append(
                 (obj, found))
@@ -1131,7 +1173,7 @@ class Goals:
         if self._no_place(step, target):
             return
         relation = clause.relation if clause.relation in ("in", "on") else "in"
-        objects = _chosen(step)
+        objects = chosen_objects(step)
         holding = [o for o in objects if any(self._at(o, relation, p)
                                              for p in target.candidates)]
         target.individuals = sorted({p for o in holding for p in target.candidates
@@ -1150,6 +1192,11 @@ class Goals:
                                           for o in objects[:3]]) + "."
 
 
-def _chosen(step: Step) -> list[URIRef]:
+def conjunction(atoms: list[str]) -> str:
+    """The planner goal that all of ``atoms`` hold: the one atom, or their ``(and ...)``."""
+    return atoms[0] if len(atoms) == 1 else "(and " + " ".join(atoms) + ")"
+
+
+def chosen_objects(step: Step) -> list[URIRef]:
     """The individuals the step's phrases chose, each once ("the milk and the milk")."""
     return list(dict.fromkeys(i for g in step.objects for i in g.individuals))

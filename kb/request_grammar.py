@@ -50,7 +50,11 @@ _CONTRACTIONS = {
     "how's": "how is", "that's": "that is",
 }
 _NUMBERS = {"two": "2", "three": "3", "four": "4", "five": "5", "six": "6", "seven": "7",
-            "eight": "8", "nine": "9", "ten": "10"}
+            "eight": "8", "nine": "9", "ten": "10", "eleven": "11", "twelve": "12"}
+#: What "set the table for ..." may say besides a number: one person, or a meal (one
+#: place setting; the map does not say how many live in the home).
+_SETTING_FOR = {"one": 1, "myself": 1, "breakfast": 1, "lunch": 1, "dinner": 1,
+                "supper": 1, "tea": 1}
 
 #: The closed word classes of the grammar: class -> the words and fixed phrases of it.
 #: Every other word is a WORD, an open noun-phrase word that grounding interprets.
@@ -120,7 +124,7 @@ LEXICON: dict[str, tuple[str, ...]] = {
     "KEPT": ("kept", "stored", "usually kept", "normally kept", "supposed to go",
              "supposed to be kept", "meant to go", "supposed to be"),
     "KNOW_WHERE": ("do you know where", "tell me where", "can you tell me where",
-                   "could you tell me where"),
+                   "could you tell me where", "let me know where"),
     "PUT": ("put", "place", "move", "stick", "take", "carry", "putting", "placing",
             "moving", "taking", "pop"),
     # "set the cup on the table" puts; "set the table (for two)" lays it (FOR only there)
@@ -205,7 +209,7 @@ LEXICON: dict[str, tuple[str, ...]] = {
 #: Verbs that are also nouns ("hand me the towel", "the hand towel"): verbs only where a
 #: clause starts (after the start, a polite word, a negation, "and" or "then").
 NOUN_VERBS = frozenset("""hand pass place set clear clean trash bin count store stick move take
-carry pop dump search lift empty load help""".split())
+carry pop dump search lift empty load help setting laying lay""".split())
 #: Determiners that stand for a noun phrase when no noun follows ("throw that away").
 DEMONSTRATIVES = frozenset({"this", "that", "these", "those"})
 #: Adjectives that make a definite noun phrase mean the nearest of its kind.
@@ -345,6 +349,10 @@ def lex(text: str) -> list[tuple[str, str]]:
                 break
         else:
             kind, n = ("NUMBER" if found[i].isdigit() else "WORD"), 1
+        if kind == "THANKS" and i + n < len(found) and found[i + n] == "for":
+            # "thank you for the milk": what the thanks are for is part of them
+            while i + n < len(found) and found[i + n] not in (",", "and", "then", "now"):
+                n += 1
         opener = _clause_opener(out, len(out))
         if kind == "POLITE" and found[i] == "go" and opener == "WHERE":
             kind, n = "BELONG", 1  # "where does the milk go and then ...": not "go and"
@@ -376,6 +384,8 @@ def lex(text: str) -> list[tuple[str, str]]:
             kind = "PRONOUN"  # "throw that away"
         elif kind == "EXCEPT" and phrase == "but" and after in VERBS:
             kind = "AND"
+        elif kind == "DOWN" and before == "WORD" and after == "WORD":
+            kind = "WORD"  # "the goose down pillow"
         elif kind == "WEIGHT" and after not in (None, ",", "AND", "THEN", "POLITE"):
             kind = "WORD"  # "what is the weight limit": only a last "weight" asks it
         elif phrase == "empty" and after in (None, ",", "AND", "THEN", "POLITE") \
@@ -635,9 +645,9 @@ def _clause(tree: Tree) -> Clause:
         clause.form = "setting"
         clause.relation, clause.relation_words = "on", "on"
         clause.target = _np(_child(tree, "np"))
-        people = _token(tree, "NUMBER")
-        clause.objects = [Phrase(text="place setting", quant="number",
-                                 number=int(people) if people else 1)]
+        people, said = _people(tree)
+        clause.objects = [Phrase(text="place setting" + (f" for {said}" if said else ""),
+                                 quant="number", number=people)]
     elif kind == "help":
         clause.form = "thanks" if _token(tree, "THANKS") is not None else "help"
     elif kind == "exists":
@@ -654,6 +664,18 @@ def _clause(tree: Tree) -> Clause:
     if need is not None:
         clause.objects = [Phrase(text=NEEDS[need.split()[-1]], quant="any")]
     return clause
+
+
+def _people(tree: Tree) -> tuple[int | None, str]:
+    """How many "set the table for ..." sets it for (one unless it says a number; None
+    when what it says is no number) and the words said after "for"."""
+    said = [str(t) for t in tree.children if isinstance(t, Token) and t.type in ("NUMBER",
+                                                                                 "WORD")]
+    if not said:
+        return 1, ""
+    if said[0].isdigit():
+        return int(said[0]), " ".join(said)
+    return _SETTING_FOR.get(said[0]), " ".join(said)
 
 
 def _body(tree: Tree) -> list[Clause]:

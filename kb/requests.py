@@ -60,7 +60,7 @@ from homekb.kb.grounding import (
 )
 from homekb.kb.namespaces import HOMEKB, KNOWROB, local_name, short
 from homekb.kb.preferences import preferred_or_storage_classes, preferred_or_storage_places
-from homekb.kb.request_goals import Goals
+from homekb.kb.request_goals import Goals, chosen_objects
 from homekb.kb.request_grammar import RELATION_WORDS, Clause, NotUnderstood, Phrase, parse
 from homekb.kb.request_types import (
     AMBIGUOUS,
@@ -115,6 +115,7 @@ class Interpreter(Goals):
         self._cache: dict[tuple, Any] = {}
         self.lexicon = lexicon(kb)
         self._ground_seconds = 0.0
+        self._picked_up: set[URIRef] = set()
         self._fresh()
 
     def warm(self) -> None:
@@ -255,11 +256,16 @@ class Interpreter(Goals):
         # to move (not what it said not to bring or count)
         spared = [p for c in clauses if c.negated and c.intent in ("put", "put-away", "dispose")
                   for p in c.objects if not (p.everything or p.pronoun)]
+        self._picked_up.clear()
         for clause in clauses:
-            if spared and not clause.negated and (clause.intent == "tidy" or any(
-                    p.everything or p.quant == "all" for p in clause.objects)):
+            if spared and not clause.negated and (
+                    clause.intent == "tidy" or clause.form in ("load", "setting")
+                    or any(p.everything or p.quant == "all" for p in clause.objects)):
                 clause = replace(clause, excepted=[*clause.excepted, *spared])
             step = self._step(clause, context)
+            if step.goal and step.goal.startswith("(holding "):
+                # "pick up the cereal and then put it down": held, it is not down
+                self._picked_up.update(chosen_objects(step))
             # "it" may be the thing or the place named before: "what is in the fridge and
             # then put the milk in it"
             named = [*step.objects, *([step.target] if step.target is not None else [])]
@@ -607,7 +613,14 @@ class Interpreter(Goals):
         zero = next((p for p in clause.objects if p.number == 0), None)
         if zero is not None:
             step.status = NOT_UNDERSTOOD
-            step.answer = f"You asked for {zero.said()}: there is nothing to do."
+            step.answer = ("A table set for no one needs nothing on it." if clause.form ==
+                           "setting" else f"You asked for {zero.said()}: there is nothing to do.")
+            return step
+        if clause.form == "setting" and clause.objects[0].number is None:
+            step.status = NOT_UNDERSTOOD
+            said = clause.objects[0].text.removeprefix("place setting for ")
+            step.answer = (f"I don't know how many people '{said}' is; say how many, as in "
+                           "'set the table for two'.")
             return step
         heads = [head_noun(p.text) for p in clause.objects if not p.everything]
         for phrase in clause.excepted:

@@ -284,11 +284,24 @@ requests:
   - text: load the plate into the dishwasher
     intent: put
     goal: (in DinnerPlate102 Dishwasher30)
-  # "put the cup down": onto the nearest table or counter, unless it is on one already
+  # "put the cup down": onto the nearest table or counter, unless something holds it
+  # already (in or on furniture: the cereal in its cupboard is down, not to be moved)
   - text: put the cereal down
     intent: put
-    goal: (on BreakfastCereal45 CounterTop80)
-    answer: [the nearest table or counter]
+    goal: null
+    answer: [BreakfastCereal45 is already down, in the cupboard (Cupboard40)]
+  - text: put down everything
+    intent: put
+    goal: null
+    answer: [are down already, in or on furniture]
+  - text: put everything down except the cups
+    intent: put
+    goal: null
+    except: [Cup114, Cup34, Cup46, Cup67, Cup81, Cup94, Cup95]
+  # "put it down" after picking it up in the same request: held, so it goes down
+  - text: put the cup down on the table
+    intent: put
+    goal: (on Cup46 KitchenTable100)
   - text: put down the milk
     intent: put
     goal: null
@@ -297,10 +310,13 @@ requests:
     intent: bring
     steps: [bring, put]
     goal: (then (holding BreakfastCereal45) (on BreakfastCereal45 CounterTop80))
+  - text: weigh the cereal and then put it down
+    steps: [weigh, put]
+    goal: (then (holding BreakfastCereal45) (on BreakfastCereal45 CounterTop80))
   - text: put the cereal and the milk down
     intent: put
-    goal: (on BreakfastCereal45 CounterTop80)
-    answer: [CowsMilk-Product101 is already down]
+    goal: null
+    answer: [BreakfastCereal45 is already down, in the cupboard, CowsMilk-Product101 is already down]
   # "set the table": the ontology's parts of a place setting (homekb:settingPart), one
   # per person, the nearest first, counting what is on the table already (DinnerPlate102)
   - text: set the table
@@ -328,6 +344,57 @@ requests:
     intent: put
     status: impossible
     answer: [I can set a table, and the sofa (Sofa110) is not one]
+  # what another step spares, "load" and "set the table" leave too (as tidy does)
+  - text: don't touch the cups and load the dishwasher
+    steps: [none, put]
+    goal: (in DinnerPlate102 Dishwasher30)
+    answer: [leaving out Cup114 and Cup81]
+  - text: leave the plate alone and set the table for two
+    steps: [none, put]
+    goal: >-
+      (and (on Cup46 KitchenTable100) (on Cup81 KitchenTable100) (on DinnerFork83
+      KitchenTable100) (on DinnerFork54 KitchenTable100))
+  - text: don't touch the cups and set the table
+    steps: [none, put]
+    goal: (on DinnerFork83 KitchenTable100)
+    answer: [there is no drinking vessel I may move and no knife here]
+  # the excepted named are those it would have loaded
+  - text: load the dishwasher except the cups
+    intent: put
+    goal: (in DinnerPlate102 Dishwasher30)
+    answer: [leaving out Cup114 and Cup81.]
+  - text: set a table for twelve
+    intent: put
+    answer: [for 12 people]
+  - text: set the table for dinner
+    intent: put
+    goal: (and (on Cup46 KitchenTable100) (on DinnerFork83 KitchenTable100))
+  - text: set the table for everyone
+    error: true
+    answer: [I don't know how many people 'everyone' is]
+  - text: set the table for 0
+    error: true
+    answer: [A table set for no one needs nothing on it]
+  - text: don't set the table
+    intent: none
+    negated: put
+    answer: [All right, I won't set the table.]
+  # "setting" after a noun is a noun, as is "down" between two
+  - text: where is the place setting
+    error: true
+    answer: [I don't see any place settings here]
+  - text: put the goose down pillow on the sofa
+    error: true
+    answer: [I don't see any goose down pillows here]
+  - text: thank you for the milk
+    intent: none
+    answer: [You're welcome]
+  - text: thanks for your help, now bring me the cheese
+    intent: bring
+    goal: bring Cheese25
+  - text: let me know where the milk is
+    intent: find
+    goal: find CowsMilk-Product101
   # ------------------------------------------------------------------ put away
   - text: put the milk away
     intent: put-away
@@ -1318,6 +1385,20 @@ requests:
     intent: put-away
     goal: null
     answer: [sausage1 is already where it belongs]
+  # a KnowRob map records no rooms: its counters are found by their class
+  - text: pick up the milk and put it down
+    map: ccrl2
+    steps: [bring, put]
+    goal: (then (holding milk1) (on milk1 CounterTop205))
+  - text: put the milk down
+    map: ccrl2
+    intent: put
+    goal: null
+    answer: [milk1 is already down, in Refrigerator67]
+  - text: set the table for two
+    map: ccrl2
+    error: true
+    answer: [There is no table here (homekb:Table) to set.]
   # ------------------------------------------------------------------ nothing understood
   - text: ""
     error: true
