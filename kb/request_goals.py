@@ -84,8 +84,11 @@ class Goals:
         verbs = {"dispose": "throw {} away", "bring": "bring {}", "find": "look for {}",
                  "put": "move {}", "put-away": "put {} away", "tidy": "tidy up",
                  "count": "count {}", "weigh": "weigh {}", "query": "look {} up"}
-        said = ("touch {}" if clause.form == "touch" else verbs[clause.intent]).format(what)
-        if clause.form in ("setting", "load") and clause.target is not None:
+        said = ("touch {}" if clause.form == "touch" else verbs.get(clause.intent, "do {}")
+                ).format(what)
+        if clause.form in ("open", "close") and clause.target is not None:
+            said = f"{clause.form} {clause.target.said()}"
+        elif clause.form in ("setting", "load") and clause.target is not None:
             said = f"{'set' if clause.form == 'setting' else 'load'} {clause.target.said()}"
         elif clause.intent in ("put", "dispose") and clause.target is not None:
             verb = "put" if clause.intent == "put" else "throw"
@@ -875,6 +878,23 @@ class Goals:
         """"Thank you", "what can you do?": a word back, nothing to do."""
         if clause.form == "thanks":
             step.answer = "You're welcome."
+            return
+        if clause.form in ("open", "close"):
+            # the planner opens and closes what a fetch or a put away needs (and closes
+            # it again); a door left open on request would be a goal of its own
+            target = step.target
+            meant = (target.individuals or target.candidates) if target else []
+            step.status = IMPOSSIBLE
+            if not meant:
+                said = clause.target.said() if clause.target else "that"
+                step.answer = (f"I don't {clause.form} things on request, and I see no "
+                               f"{strip_det(said)} here.")
+                return
+            target.individuals = meant[:1]  # type: ignore[union-attr]
+            step.answer = (f"I don't {clause.form} things on request: I open "
+                           f"{self.words.name(meant[0])} myself when I take something out "
+                           f"of it or put something in, and close it after (say 'put the "
+                           f"milk in the fridge').")
             return
         step.answer = ("I can bring or find things, put them somewhere or away, tidy up, "
                        "put them down, set the table, load or empty the dishwasher, throw "

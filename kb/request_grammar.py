@@ -140,6 +140,8 @@ LEXICON: dict[str, tuple[str, ...]] = {
     "LOAD": ("load", "fill", "load up", "fill up", "loading", "filling"),
     "WITH": ("with",),
     "DOWN": ("down",),
+    # "open the fridge", "close the drawer" (a verb only where a clause starts)
+    "OPEN": ("open", "close", "shut", "open up", "close up"),
     "STORE": ("store", "stow"),
     "CLEAR": ("clear",),
     "EMPTY": ("empty", "unload", "empty out", "clear out", "emptying", "unloading"),
@@ -209,7 +211,7 @@ LEXICON: dict[str, tuple[str, ...]] = {
 #: Verbs that are also nouns ("hand me the towel", "the hand towel"): verbs only where a
 #: clause starts (after the start, a polite word, a negation, "and" or "then").
 NOUN_VERBS = frozenset("""hand pass place set clear clean trash bin count store stick move take
-carry pop dump search lift empty load help setting laying lay""".split())
+carry pop dump search lift empty load help setting laying lay open close shut""".split())
 #: Determiners that stand for a noun phrase when no noun follows ("throw that away").
 DEMONSTRATIVES = frozenset({"this", "that", "these", "those"})
 #: Adjectives that make a definite noun phrase mean the nearest of its kind.
@@ -218,7 +220,7 @@ NEAREST = frozenset({"nearest", "closest"})
 #: ("don't recycle the cans but recycle the bottles"), it excepts nothing.
 VERBS = frozenset({"NEG", "NEG_WANT", "BRING", "GIVE", "WANT", "NEED", "FIND", "WHERE",
                    "WHERE_PUT", "WHERE_STORE", "KNOW_WHERE", "PUT", "PICK", "STORE", "CLEAR",
-                   "EMPTY", "MAKE", "TIDY", "LOAD", "SET",
+                   "EMPTY", "MAKE", "TIDY", "LOAD", "SET", "OPEN",
                    "THROW", "DISPOSE", "COUNT", "HOW_MANY", "WEIGH", "HOW_HEAVY", "LEAVE",
                    "POLITE"})
 _CLAUSE_OPENERS = frozenset({None, "POLITE", "NEG", "THEN", "AND"})
@@ -595,7 +597,7 @@ _INTENTS = {"bring": "bring", "pick": "bring", "find": "find", "put": "put",
             "exists": "query", "check": "query", "is_empty": "query", "robot_place": "query",
             "belongs_where": "query",
             "unwanted": "bring", "untouched": "put", "put_down": "put", "load": "put",
-            "help": "none", "setting": "put"}
+            "help": "none", "setting": "put", "open_close": "none"}
 
 
 def _clause(tree: Tree) -> Clause:
@@ -648,6 +650,9 @@ def _clause(tree: Tree) -> Clause:
         people, said = _people(tree)
         clause.objects = [Phrase(text="place setting" + (f" for {said}" if said else ""),
                                  quant="number", number=people)]
+    elif kind == "open_close":
+        clause.form = "open" if str(_token(tree, "OPEN")).startswith("open") else "close"
+        clause.target = _np(_child(tree, "np"))
     elif kind == "help":
         clause.form = "thanks" if _token(tree, "THANKS") is not None else "help"
     elif kind == "exists":

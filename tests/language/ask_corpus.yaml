@@ -909,6 +909,34 @@ requests:
     intent: none
     goal: null
     answer: [I won't touch the milk]
+  # opening or closing on request is not taken (the plan opens and closes on the way):
+  # said so, with what it would be, and nothing planned
+  - text: open the fridge
+    intent: none
+    goal: null
+    status: impossible
+    target: Refrigerator20
+    answer: ["I don't open things on request: I open the fridge (Refrigerator20) myself"]
+  - text: please close the top drawer
+    intent: none
+    status: impossible
+    answer: [I don't close things on request]
+  - text: open the bathtub
+    intent: none
+    status: impossible
+    answer: [I see no bathtub here]
+  - text: don't open the fridge
+    intent: none
+    negated: none
+    answer: [All right, I won't open the fridge.]
+  # "open" and "close" elsewhere are words of a phrase or a relation
+  - text: bring me the open bottle
+    intent: bring
+    goal: bring homekb:Bottle
+    search: true
+  - text: put the cup close to the sink
+    intent: put
+    goal: null
   # ------------------------------------------------------------------ negation
   # "don't touch", "don't move", "leave ... alone": nothing to do, acknowledged
   - text: don't move the milk
