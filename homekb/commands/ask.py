@@ -58,7 +58,8 @@ def register(commands: Any) -> None:
         description="Parse a request (bring, find, put X in/on Y, put X down, put away, "
                     "load the dishwasher, set the table, tidy up, throw "
                     "away / recycle, count, weigh, what is in / is there ...; negation, "
-                    "'except', 'and then' sequences, polite forms), ground its noun phrases "
+                    "'except', 'first ... then' sequences, polite forms; 'the red cup', "
+                    "'the big plate', 'the top drawer'), ground its noun phrases "
                     "in the home, and answer: a sentence, the planner goal, a search plan "
                     "for what the map does not show. --run carries the goal out on the "
                     "simulated robot as homekb run does.")
