@@ -511,7 +511,10 @@ class Goals:
             else:
                 verb = ("throw it " if clause.intent == "dispose" else "put it ") \
                     + (clause.relation_words or "")
-            if target.cls is not None and target.confidence >= KNOWN:
+            if target.misses:
+                # "in the drawer left of the sink": drawers, but no sink (or none left of it)
+                step.answer = f"{target.misses}."
+            elif target.cls is not None and target.confidence >= KNOWN:
                 step.answer = (f"There is no {head_noun(without_quantity(said))} here "
                                f"({short(str(target.cls))}) to {verb}.")
             else:

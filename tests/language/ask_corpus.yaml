@@ -395,6 +395,10 @@ requests:
   - text: let me know where the milk is
     intent: find
     goal: find CowsMilk-Product101
+  # a place whose landmark the home lacks: said so, not "there is no drawer"
+  - text: put the fork in the drawer left of the sink
+    error: true
+    answer: [I see 4 drawers, but there is no sink here.]
   # ------------------------------------------------------------------ put away
   - text: put the milk away
     intent: put-away
