@@ -93,9 +93,12 @@ top bottom upper lower middle left right front back leftmost rightmost topmost h
 lowest nearest closest farthest furthest far near first second third last other
 favourite favorite""".split()) | SIZE_WORDS.keys() | POSITION_WORDS.keys()
 #: Words before "of" that measure or hold what follows ("a cup of tea" is tea).
-MEASURES = frozenset("""cup mug glass bottle can tin box bag pack packet jar bowl plate piece
+MEASURES = frozenset("""cup mug glass bottle can tin box bag pack packet jar bowl plate piece pouch
 slice carton pair set bunch loaf bar tube roll sheet stack pile handful bit kind sort type
 deck drink sip serving portion""".split())
+#: Words before "of" that say how many of what follows ("one of the cups").
+QUANTITIES = frozenset("""one ones few several both each none most rest couple lot lots
+number many much half""".split())
 #: WordNet synsets too general to name a class by ("every household thing is an artifact").
 GENERIC_SYNSETS = frozenset("""entity physical_entity abstraction object whole artifact
 instrumentality matter thing unit part device container covering structure equipment
@@ -413,11 +416,18 @@ def _strip_determiners(words: list[str]) -> list[str]:
 
 
 def split_relation(words: Sequence[str]) -> tuple[list[str], str | None, list[str]]:
-    """``words`` split at the first spatial preposition: (target, relation, landmark)."""
+    """``words`` split at the first spatial preposition: (target, relation, landmark).
+    "Of" after a word that does not measure ("the top shelf of the fridge", not "a cup of
+    tea") is the relation ``part``: the target is a part of the landmark, or in it."""
     for i in range(1, len(words)):
         for pattern, relation in RELATION_WORDS:
             if tuple(words[i:i + len(pattern)]) == pattern and len(words) > i + len(pattern):
                 return list(words[:i]), relation, list(words[i + len(pattern):])
+        before = words[i - 1]
+        if words[i] == "of" and i + 1 < len(words) and before not in MEASURES \
+                and before not in DETERMINERS and before not in QUANTITIES \
+                and not before.isdigit():
+            return list(words[:i]), "part", list(words[i + 1:])
     return list(words), None, []
 
 
@@ -757,6 +767,10 @@ def _holds(kb: KnowledgeBase, relation: str, subject: URIRef, landmark: URIRef,
     from homekb.kb.computables import IN, ON
     from homekb.kb.verify import wholes
 
+    if relation == "part":
+        # "the shelf of the fridge": a part of it, or else in or on it
+        return landmark in wholes(kb, subject) or _holds(kb, "on", subject, landmark,
+                                                          viewpoint)
     if relation in ("in", "on"):
         if (subject, HOMEKB.inRoom, landmark) in kb.dataset:
             return True

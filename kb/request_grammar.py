@@ -261,7 +261,7 @@ RELATIONS = {
 RELATION_WORDS = {"in": "in", "on": "on", "to": "to", "near": "near", "below": "under",
                   "above": "above", "behind": "behind", "side": "next to",
                   "front": "in front of", "left": "left of", "right": "right of",
-                  "from": "from"}
+                  "from": "from", "part": "part of"}
 
 
 @dataclass

@@ -46,8 +46,9 @@ from rdflib import RDF, URIRef
 
 from homekb.kb.colours import COLOURS, colour_of, nearest_colour
 from homekb.kb.computables import IN, ON, relations_of
-from homekb.kb.extremes import SIZE_WORDS
+from homekb.kb.extremes import POSITION_WORDS, SIZE_WORDS
 from homekb.kb.grounding import (
+    ATTRIBUTES,
     OBJECTS,
     UNLABELLED,
     IndividualCandidate,
@@ -61,7 +62,7 @@ from homekb.kb.grounding import (
 from homekb.kb.namespaces import HOMEKB, KNOWROB, local_name, short
 from homekb.kb.preferences import preferred_or_storage_classes, preferred_or_storage_places
 from homekb.kb.request_goals import Goals, chosen_objects
-from homekb.kb.request_grammar import RELATION_WORDS, Clause, NotUnderstood, Phrase, parse
+from homekb.kb.request_grammar import NEAREST, RELATION_WORDS, Clause, NotUnderstood, Phrase, parse
 from homekb.kb.request_types import (
     AMBIGUOUS,
     BAD_INPUT,
@@ -324,8 +325,11 @@ class Interpreter(Goals):
             if str(phrase.number) in said:
                 said.remove(str(phrase.number))
             text = " ".join(said)
-        if head and any(w in ("one", "ones") for w in text.split()):
-            text = " ".join(head if w in ("one", "ones") else w for w in text.split())
+        said = text.split()
+        if head and any(w in ("one", "ones") for w in said):
+            # "the red one" is the red cup; "one of the cups" says how many, not what
+            text = " ".join(head if w in ("one", "ones") and said[i + 1:i + 2] != ["of"]
+                            else w for i, w in enumerate(said))
         if phrase.location is not None:
             relation, where = phrase.location
             said = {"to": "in", "from": "on"}.get(relation) or RELATION_WORDS.get(relation,
@@ -535,11 +539,11 @@ class Interpreter(Goals):
             extra = f", the nearest {why}" if self.start is not None else f", {why}"
         noun = head_noun(phrase.text)
         same_size = "all the same size" in grounded.reason
-        if unseen or same_size:
-            # "the blue cup" among cups of no known colour, "the big cup" among cups all
-            # of a size: they are cups, not blue or big cups
-            noun = " ".join(w for w in noun.split()
-                            if w not in COLOURS and w not in SIZE_WORDS) or noun
+        # the candidates named are all of the kind: "the dirty cup" among 7 cups, of no
+        # known colour or of one size, names 7 cups, not 7 dirty cups
+        noun = " ".join(w for w in noun.split() if w not in ATTRIBUTES) or noun
+        unjudged = [w for w in phrase.text.split() if w in ATTRIBUTES and w not in COLOURS
+                    and w not in SIZE_WORDS and w not in POSITION_WORDS and w not in NEAREST]
         nouns = "things it could be" if phrase.pronoun else plural(noun)
         step.notes.append(f"there are {len(candidates)} {nouns}: "
                           f"{join_words(names)}; I took {local_name(str(candidates[0]))}"
@@ -548,6 +552,8 @@ class Interpreter(Goals):
             step.notes.append("the map records no colour for them")
         if same_size:
             step.notes.append("they are all the same size")
+        if unjudged:
+            step.notes.append(f"the map does not say which is {join_words(unjudged)}")
 
     def _colour_missed(self, attributes: Sequence[str], found: list[IndividualCandidate]
                        ) -> str:

@@ -399,6 +399,22 @@ requests:
   - text: put the fork in the drawer left of the sink
     error: true
     answer: [I see 4 drawers, but there is no sink here.]
+  # "of" after a word that does not measure: a part of the landmark, or in or on it
+  - text: put the milk in the top shelf of the fridge
+    error: true
+    answer: [I see the bookshelf (Shelf115), but it is not part of the fridge.]
+  - text: where is the handle of the fridge
+    intent: find
+    objects: [{individual: Handle23}]
+  - text: bring me a glass of water
+    intent: bring
+    goal: bring knowrob:Water
+    search: true
+  # an attribute the map cannot judge: the cups named are cups, and the answer says so
+  - text: put the dirty cup in the dishwasher
+    intent: put
+    goal: (in Cup114 Dishwasher30)
+    answer: [there are 7 cups, the map does not say which is dirty]
   # ------------------------------------------------------------------ put away
   - text: put the milk away
     intent: put-away
