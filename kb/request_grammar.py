@@ -230,7 +230,7 @@ _CLAUSE_OPENERS = frozenset({None, "POLITE", "NEG", "THEN", "AND"})
 #: handle", "the down pillow").
 _CLOSED_AFTER = {"BELONG": {"WHERE"}, "SHOULD": {"WHERE"}, "KEPT": {"WHERE"},
                  "WITH": {"LOAD"}, "DOWN": {"PUT", "SET"}, "WEIGHT": {"WHAT"},
-                 "FOR": {"SET"}}
+                 "FOR": {"SET", "PUT"}}
 _PHRASES: dict[tuple[str, ...], str] = {}
 for _kind, _phrases in LEXICON.items():
     for _phrase in _phrases:

@@ -340,6 +340,13 @@ requests:
   - text: set the cup on the table
     intent: put
     goal: (on Cup46 KitchenTable100)
+  # what a put is for changes nothing in where it goes
+  - text: set the cup on the table for dinner
+    intent: put
+    goal: (on Cup46 KitchenTable100)
+  - text: put the milk in the fridge for later
+    intent: put
+    goal: (in CowsMilk-Product101 Refrigerator20)
   - text: set the sofa
     intent: put
     status: impossible
