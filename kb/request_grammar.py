@@ -27,6 +27,7 @@ the rules each step can begin with (:mod:`homekb.kb.request_parser`) in 0.5 to 3
 
 from __future__ import annotations
 
+import itertools
 import re
 import unicodedata
 from dataclasses import dataclass, field
@@ -229,7 +230,7 @@ _CLAUSE_OPENERS = frozenset({None, "POLITE", "NEG", "THEN", "AND"})
 #: down"); elsewhere they are open words ("bring me the stored milk", "the cup with the
 #: handle", "the down pillow").
 _CLOSED_AFTER = {"BELONG": {"WHERE"}, "SHOULD": {"WHERE"}, "KEPT": {"WHERE"},
-                 "WITH": {"LOAD"}, "DOWN": {"PUT", "SET"}, "WEIGHT": {"WHAT"},
+                 "WITH": {"LOAD"}, "DOWN": {"PUT", "SET"}, "WEIGHT": {"WHAT", None},
                  "FOR": {"SET", "PUT"}}
 _PHRASES: dict[tuple[str, ...], str] = {}
 for _kind, _phrases in LEXICON.items():
@@ -396,6 +397,10 @@ def lex(text: str) -> list[tuple[str, str]]:
         if kind in ("HELP", "THANKS") and any(k not in ("POLITE", ",", "AND", "HELP", "THANKS")
                                               for k, _ in out):
             kind = "POLITE"  # "help me tidy up", "thanks, and bring me the milk"
+        if kind == "POLITE" and phrase in ("tell me", "let me know") \
+                and _asks_weight(out[index + 1:]):
+            tokens += [("WHAT", "what"), ("BE", "is")]  # "tell me the pouch's weight"
+            continue
         if kind == "POLITE":
             continue  # "bring me please the milk": polite words carry no meaning here
         if kind != ",":
@@ -425,6 +430,13 @@ def _last_verb(out: list[tuple[str, str]], also: set[str]) -> str | None:
     where."""
     return next((kind for kind, _ in reversed(out) if kind in VERBS and kind != "POLITE"
                  or kind in also), None)
+
+
+def _asks_weight(rest: list[tuple[str, str]]) -> bool:
+    """Whether the clause that ``rest`` begins names no verb and ends in "weight"."""
+    clause = list(itertools.takewhile(lambda t: t[0] not in ("AND", "THEN", ","), rest))
+    kinds = [k for k, _ in clause if k != "POLITE"]
+    return bool(kinds) and kinds[-1] == "WEIGHT" and not VERBS.intersection(kinds)
 
 
 def _clause_opener(out: list[tuple[str, str]], index: int) -> str | None:

@@ -644,6 +644,11 @@ requests:
     map: recycling
     intent: weigh
     goal: (holding Pouch1)
+  # "tell me" is polite: "the pouch's weight" is the question
+  - text: tell me the pouch's weight
+    map: recycling
+    intent: weigh
+    goal: (holding Pouch1)
   - text: tell me the weight of the pouch
     map: recycling
     intent: weigh
