@@ -230,7 +230,7 @@ _CLAUSE_OPENERS = frozenset({None, "POLITE", "NEG", "THEN", "AND"})
 #: down"); elsewhere they are open words ("bring me the stored milk", "the cup with the
 #: handle", "the down pillow").
 _CLOSED_AFTER = {"BELONG": {"WHERE"}, "SHOULD": {"WHERE"}, "KEPT": {"WHERE"},
-                 "WITH": {"LOAD"}, "DOWN": {"PUT", "SET"}, "WEIGHT": {"WHAT", None},
+                 "WITH": {"LOAD", "SET"}, "DOWN": {"PUT", "SET"}, "WEIGHT": {"WHAT", None},
                  "FOR": {"SET", "PUT"}}
 _PHRASES: dict[tuple[str, ...], str] = {}
 for _kind, _phrases in LEXICON.items():
@@ -655,6 +655,10 @@ def _clause(tree: Tree) -> Clause:
         clause.target = _np(_child(tree, "np"))
     elif kind == "put_down":
         clause.form = "down"
+    elif kind == "setting" and clause.objects:
+        # "set the table with the plates": those, on it
+        clause.relation, clause.relation_words = "on", "on"
+        clause.target = _np(_child(tree, "np"))
     elif kind == "setting":
         clause.form = "setting"
         clause.relation, clause.relation_words = "on", "on"

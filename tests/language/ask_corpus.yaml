@@ -347,6 +347,10 @@ requests:
   - text: put the milk in the fridge for later
     intent: put
     goal: (in CowsMilk-Product101 Refrigerator20)
+  # "set the table with X": those on it, not a place setting
+  - text: set the table with a plate and a fork
+    intent: put
+    goal: (and (on DinnerPlate44 KitchenTable100) (on DinnerFork83 KitchenTable100))
   - text: set the sofa
     intent: put
     status: impossible
