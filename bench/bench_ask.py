@@ -131,6 +131,51 @@ HELD_OUT_2 = [
 ]
 
 
+#: A third held-out set, written on 2026-12-22 before any of it was run (the second had
+#: been met but for one); reported on its own, as first scored.
+HELD_OUT_3 = [
+    ("pass me the yogurt", "demo", "bring", "bring Yogurt27", False),
+    ("I'd like some cheese, please", "demo", "bring", "bring Cheese25", False),
+    ("could you go get the butter", "demo", "bring", "bring Butter26", False),
+    ("bring the book over here", "demo", "bring", "bring Book111", False),
+    ("fetch the cereal for me", "demo", "bring", "bring BreakfastCereal45", False),
+    ("where is the remote control?", "demo", "find", "find RemoteControl113", False),
+    ("can you tell me where the butter is", "demo", "find", "find Butter26", False),
+    ("have you seen my keys", "demo", "find", "find homekb:Keys", False),
+    ("search for the cheese", "demo", "find", "find Cheese25", False),
+    ("put the book on the bookshelf", "demo", "put", "(on Book111 Shelf115)", False),
+    ("move the remote onto the coffee table", "demo", "put",
+     "(on RemoteControl113 CoffeeTable112)", False),
+    ("place the milk inside the fridge", "demo", "put",
+     "(in CowsMilk-Product101 Refrigerator20)", False),
+    ("put the milk back in the fridge", "demo", "put",
+     "(in CowsMilk-Product101 Refrigerator20)", False),
+    ("would you put the milk away", "demo", "put-away",
+     "(in CowsMilk-Product101 Refrigerator20)", False),
+    ("clean up", "demo", "tidy", "tidy", False),
+    ("put the milk in the fridge, then fetch the yogurt", "demo", "put",
+     "(then (in CowsMilk-Product101 Refrigerator20) (bring Yogurt27))", False),
+    ("how many cups are in the kitchen", "demo", "count", None, False),
+    ("what's on the counter", "demo", "query", None, False),
+    ("is the cheese in the fridge", "demo", "query", None, False),
+    ("please don't bring me the cheese", "demo", "none", None, False),
+    ("leave the book alone", "demo", "none", None, False),
+    ("bring me a giraffe", "demo", None, None, True),
+    ("sing me a song", "demo", None, None, True),
+    ("throw both cans away", "recycling", "dispose",
+     "(and (in Can1 CanBin1) (in Can2 CanBin1))", False),
+    ("dispose of the bottles", "recycling", "dispose",
+     "(and (in Bottle1 BottleBin1) (in Bottle2 BottleBin1))", False),
+    ("recycle the pouch and then the bottles", "recycling", "dispose",
+     "(then (in Pouch1 CanBin1) (and (in Bottle1 BottleBin1) (in Bottle2 BottleBin1)))",
+     False),
+    ("how many cans are left", "recycling", "count", None, False),
+    ("how much does the pouch weigh?", "recycling", "weigh", "(holding Pouch1)", False),
+    ("can you weigh the pouch", "recycling", "weigh", "(holding Pouch1)", False),
+    ("don't throw away the bottles", "recycling", "none", None, False),
+]
+
+
 def _maps(tmp: Path) -> dict[str, str]:
     data = yaml.safe_load(CORPUS.read_text("utf-8"))
     files = {"demo": "demo"}
@@ -285,6 +330,7 @@ def main() -> int:
         stepwise_ms, whole_ms = _stepwise_against_whole([e["text"] for e in corpus])
         held = _held_out(session, files, HELD_OUT)
         held_2 = _held_out(session, files, HELD_OUT_2)
+        held_3 = _held_out(session, files, HELD_OUT_3)
 
     with_intent = [(e, d) for e, d in results if "intent" in e and not e.get("error")]
     with_goal = [(e, d) for e, d in results if "goal" in e or "goal_one_of" in e]
@@ -314,7 +360,11 @@ def main() -> int:
              f"| second held-out set (written 2026-12-19, scored before any change for "
              f"it): intent | {sum(h[1] for h in held_2)}/{len(held_2)} |",
              f"| second held-out set: intent and goal | {sum(h[2] for h in held_2)}/"
-             f"{len(held_2)} |", "",
+             f"{len(held_2)} |",
+             f"| third held-out set (written 2026-12-22; first scored 0/0, see below): "
+             f"intent | {sum(h[1] for h in held_3)}/{len(held_3)} |",
+             f"| third held-out set: intent and goal | {sum(h[2] for h in held_3)}/"
+             f"{len(held_3)} |", "",
              f"Time per request after start-up ({len(corpus)} requests x {PASSES} passes, "
              "phrase and parse caches emptied before each):", "",
              "| stage | median | p95 | max |", "|---|---|---|---|",
@@ -347,6 +397,7 @@ def main() -> int:
               "Held-out paraphrases (what came out):", ""]
     lines += _held_lines(held)
     lines += ["", "Second held-out set (what came out):", ""] + _held_lines(held_2)
+    lines += ["", "Third held-out set (what came out):", ""] + _held_lines(held_3)
     body = "\n".join(lines)
     write_section("Requests (homekb ask)", body)
     print(body)
