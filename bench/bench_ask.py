@@ -176,6 +176,38 @@ HELD_OUT_3 = [
 ]
 
 
+#: A fourth held-out set, written on 2026-12-22 after the third (met in full, its forms
+#: close to the corpus's) and before any of it was run: shapes the corpus lacks.
+HELD_OUT_4 = [
+    ("any idea where my keys are?", "demo", "find", "find homekb:Keys", False),
+    ("I can't find the remote", "demo", "find", "find RemoteControl113", False),
+    ("take the book to the bookshelf", "demo", "put", "(on Book111 Shelf115)", False),
+    ("could you put the cup that is on the counter into the dishwasher", "demo", "put",
+     "(in Cup81 Dishwasher30)", False),
+    ("chuck the cans", "recycling", "dispose", "(and (in Can1 CanBin1) (in Can2 CanBin1))",
+     False),
+    ("bin the pouch", "recycling", "dispose", "(in Pouch1 CanBin1)", False),
+    ("what's left in the fridge", "demo", "query", None, False),
+    ("I need the butter", "demo", "bring", "bring Butter26", False),
+    ("go find the cereal", "demo", "find", "find BreakfastCereal45", False),
+    ("would you mind putting the milk in the fridge", "demo", "put",
+     "(in CowsMilk-Product101 Refrigerator20)", False),
+    ("is there anything on the coffee table", "demo", "query", None, False),
+    ("do we still have milk", "demo", "query", None, False),
+    ("how many forks are there", "demo", "count", None, False),
+    ("don't put the milk in the fridge", "demo", "none", None, False),
+    ("grab the yogurt and the cheese", "demo", "bring",
+     "(then (bring Yogurt27) (bring Cheese25))", False),
+    ("bring me the milk, please, and then put the book on the bookshelf", "demo", "bring",
+     "(then (bring CowsMilk-Product101) (on Book111 Shelf115))", False),
+    ("where'd the butter go", "demo", "find", "find Butter26", False),
+    ("toss the bottles", "recycling", "dispose",
+     "(and (in Bottle1 BottleBin1) (in Bottle2 BottleBin1))", False),
+    ("what does the pouch weigh", "recycling", "weigh", "(holding Pouch1)", False),
+    ("walk on the ceiling", "demo", None, None, True),
+]
+
+
 def _maps(tmp: Path) -> dict[str, str]:
     data = yaml.safe_load(CORPUS.read_text("utf-8"))
     files = {"demo": "demo"}
@@ -331,6 +363,7 @@ def main() -> int:
         held = _held_out(session, files, HELD_OUT)
         held_2 = _held_out(session, files, HELD_OUT_2)
         held_3 = _held_out(session, files, HELD_OUT_3)
+        held_4 = _held_out(session, files, HELD_OUT_4)
 
     with_intent = [(e, d) for e, d in results if "intent" in e and not e.get("error")]
     with_goal = [(e, d) for e, d in results if "goal" in e or "goal_one_of" in e]
@@ -364,7 +397,11 @@ def main() -> int:
              f"| third held-out set (written 2026-12-22; 30/30 when first run): "
              f"intent | {sum(h[1] for h in held_3)}/{len(held_3)} |",
              f"| third held-out set: intent and goal | {sum(h[2] for h in held_3)}/"
-             f"{len(held_3)} |", "",
+             f"{len(held_3)} |",
+             f"| fourth held-out set (written 2026-12-22, shapes the corpus lacks; FIRST): "
+             f"intent | {sum(h[1] for h in held_4)}/{len(held_4)} |",
+             f"| fourth held-out set: intent and goal | {sum(h[2] for h in held_4)}/"
+             f"{len(held_4)} |", "",
              f"Time per request after start-up ({len(corpus)} requests x {PASSES} passes, "
              "phrase and parse caches emptied before each):", "",
              "| stage | median | p95 | max |", "|---|---|---|---|",
@@ -398,6 +435,7 @@ def main() -> int:
     lines += _held_lines(held)
     lines += ["", "Second held-out set (what came out):", ""] + _held_lines(held_2)
     lines += ["", "Third held-out set (what came out):", ""] + _held_lines(held_3)
+    lines += ["", "Fourth held-out set (what came out):", ""] + _held_lines(held_4)
     body = "\n".join(lines)
     write_section("Requests (homekb ask)", body)
     print(body)
