@@ -398,7 +398,8 @@ def main() -> int:
              f"intent | {sum(h[1] for h in held_3)}/{len(held_3)} |",
              f"| third held-out set: intent and goal | {sum(h[2] for h in held_3)}/"
              f"{len(held_3)} |",
-             f"| fourth held-out set (written 2026-12-22, shapes the corpus lacks; FIRST): "
+             f"| fourth held-out set (written 2026-12-22, shapes the corpus lacks; first "
+             f"run 17/20 intent, 16/20 with goal): "
              f"intent | {sum(h[1] for h in held_4)}/{len(held_4)} |",
              f"| fourth held-out set: intent and goal | {sum(h[2] for h in held_4)}/"
              f"{len(held_4)} |", "",

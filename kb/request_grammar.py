@@ -46,7 +46,7 @@ _CONTRACTIONS = {
     "won't": "will not", "wont": "will not", "can't": "can not", "cannot": "can not",
     "shouldn't": "should not", "mustn't": "must not", "where's": "where is",
     "what's": "what is", "there's": "there is", "it's": "it is", "i'd": "i would",
-    "i'm": "i am", "let's": "let us", "we'd": "we would", "i've": "i have",
+    "i'm": "i am", "where'd": "where did", "let's": "let us", "we'd": "we would", "i've": "i have",
     "we've": "we have", "you've": "you have", "isn't": "is not", "aren't": "are not",
     "how's": "how is", "that's": "that is",
 }
@@ -125,7 +125,8 @@ LEXICON: dict[str, tuple[str, ...]] = {
     "KEPT": ("kept", "stored", "usually kept", "normally kept", "supposed to go",
              "supposed to be kept", "meant to go", "supposed to be"),
     "KNOW_WHERE": ("do you know where", "tell me where", "can you tell me where",
-                   "could you tell me where", "let me know where"),
+                   "could you tell me where", "let me know where", "any idea where",
+                   "do you have any idea where", "have you any idea where"),
     "PUT": ("put", "place", "move", "stick", "take", "carry", "putting", "placing",
             "moving", "taking", "pop"),
     # "set the cup on the table" puts; "set the table (for two)" lays it (FOR only there)
@@ -647,6 +648,8 @@ def _clause(tree: Tree) -> Clause:
     elif kind in ("contents", "check", "is_empty"):
         clause.form = kind
         clause.target = _np(_child(tree, "np"))
+    elif kind == "belongs_where" and _token(tree, "DO") == "did":
+        clause.intent = "find"  # "where did the butter go": where it went, not belongs
     elif kind in ("robot_place", "belongs_where"):
         clause.form = kind
     elif kind == "load":

@@ -172,6 +172,14 @@ requests:
     intent: find
     goal: find Cheese25
     answer: [in the fridge]
+  - text: any idea where my keys are?
+    intent: find
+    goal: find homekb:Keys
+    search: true
+  # "did" asks where it went, "does" where it belongs
+  - text: where'd the butter go
+    intent: find
+    goal: find Butter26
   - text: have you seen my book?
     intent: find
     status: ambiguous
@@ -732,6 +740,9 @@ requests:
   - text: what is in the cupboards
     intent: query
     answer: ["In the cupboard (Cupboard40): BreakfastCereal45, Cup46 and DinnerPlate44; in the wall cupboard (Cupboard90): Cup94 and Cup95."]
+  - text: what's left in the fridge
+    intent: query
+    answer: ["In the fridge (Refrigerator20): Butter26, Cheese25 and Yogurt27."]
   - text: what's in the drawers?
     intent: query
     answer: ["in the cutlery drawer (Drawer50): DinnerFork54", "nothing in Drawer57"]
