@@ -36,6 +36,7 @@ the fingers. Objects are never moved except by physics and this constraint.
 from __future__ import annotations
 
 import contextlib
+import itertools
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -423,6 +424,60 @@ class Robot:
             if q is None:
                 return None
         return q
+
+    def clear_line(self, start: np.ndarray, end: np.ndarray, bodies: Sequence[int],
+                   step: float = 0.02, margin: float = 0.02) -> list[list[float]] | None:
+        """Joints along a straight hand motion from ``start`` to ``end`` (orientation of
+        ``end``), on one branch of the arm, with no link of the arm within ``margin`` of
+        ``bodies`` at any of them nor on the motors' sweep from the current joints to the
+        first: the first such path of the IK seeds, or None (an arm reaching in under a
+        counter: the IK's first solution raises the elbow into the counter's edge)."""
+        c = self.client
+        now = self.joint_positions()
+        distance = float(np.linalg.norm(end[:3, 3] - start[:3, 3]))
+        n = max(1, int(math.ceil(distance / step)))
+
+        def touches(q: Sequence[float]) -> bool:
+            for j, v in zip(ARM_JOINTS, q, strict=True):
+                p.resetJointState(self.arm, j, v, physicsClientId=c)
+            return any(p.getClosestPoints(self.arm, body, margin, physicsClientId=c)
+                       for body in bodies)
+
+        try:
+            for seed in (now, READY, TUCKED, *EXTRA_SEEDS):
+                first = start.copy()
+                first[:3, :3] = end[:3, :3]
+                q = self.ik(first, seed=seed, max_jump=math.inf)  # from this seed only
+                if q is None or touches(q):
+                    continue
+                path = [q]
+                for k in range(1, n + 1):
+                    target = end.copy()
+                    target[:3, 3] = start[:3, 3] + (end[:3, 3] - start[:3, 3]) * k / n
+                    q = self.ik(target, seed=path[-1], max_jump=LINE_JUMP)
+                    if q is None or touches(q):
+                        break
+                    path.append(q)
+                else:
+                    for j, v in zip(ARM_JOINTS, now, strict=True):
+                        p.resetJointState(self.arm, j, v, physicsClientId=c)
+                    if not self.sweep_touches(path[0], bodies, margin=margin / 2):
+                        return path
+        finally:
+            for j, v in zip(ARM_JOINTS, now, strict=True):
+                p.resetJointState(self.arm, j, v, physicsClientId=c)
+        return None
+
+    def follow_joints(self, path: Sequence[Sequence[float]], substeps: int = 4) -> None:
+        """Drive the arm's motors through ``path`` (joints, as :meth:`clear_line` gives),
+        each step between two of them in ``substeps`` targets (a reaching arm dipped
+        4 cm between targets a whole step apart)."""
+        self.drive_joints(path[0])
+        for a, b in itertools.pairwise(path):
+            for k in range(1, substeps + 1):
+                q = [u + (v - u) * k / substeps for u, v in zip(a, b, strict=True)]
+                self.drive_joints(q, max_steps=40, tolerance=0.004)
+        self.drive_joints(path[-1], max_steps=240)
 
     def sweep_touches(self, q: Sequence[float], bodies: Sequence[int],
                       samples: int = 24, margin: float = 0.03) -> bool:
