@@ -138,12 +138,29 @@ INSIDE_RAY_START = 2 * PANEL
 CAMERA_MAST, CAMERA_ABOVE = 0.55, 0.45
 #: The mast camera: vertical field of view (degrees), near and far planes (metres).
 CAMERA_FOV, CAMERA_NEAR, CAMERA_FAR = 70.0, 0.05, 8.0
+#: A stance to see a point from: this far (metres) from it, in this many directions;
+#: the shortest drive of the first this many the base can reach.
+VIEW_DISTANCES = (0.8, 1.0, 1.2, 1.4, 1.7)
+VIEW_DIRECTIONS, VIEW_CANDIDATES = 24, 4
 #: Looking down from the hand, no other furniture may be this near (metres) the hand.
 HAND_CLEARANCE = 0.15
 #: A pick's hand first stops this far (metres) short of the point above the object.
 APPROACH_SHORT = 0.2
 #: Stances a pick tries when the arm is stopped on its way to the object.
 PICK_STANCES = 3
+#: Distances (metres) from a pick's base pose to the object, beyond ``ARM_FORWARD``.
+PICK_REACHES = (REACH, REACH + 0.1, REACH - 0.1, REACH + 0.2)
+#: A pick in a container with furniture this near (metres) over the point above the
+#: object (a cupboard under a counter) goes in level under it: the hand this far over the
+#: object's top, from a point drawn back towards the robot in steps of this, at most this
+#: far, until nothing is over it, and then this much farther (the hand's width).
+UNDER_HEIGHT, UNDER_ABOVE = 0.6, 0.05
+ENTRY_STEP, ENTRY_LIMIT, ENTRY_MARGIN = 0.05, 0.7, 0.08
+#: ... with every link of the arm this far (metres) from furniture on the way in (the
+#: arm fits under a counter with little to spare), from farther out than other picks (a
+#: bent arm's elbow rises into the counter's edge).
+UNDER_MARGIN = 0.008
+UNDER_REACHES = (REACH + 0.25, REACH + 0.2, REACH + 0.3, REACH + 0.15)
 #: Clearance of the fingers from neighbours that a grasp yaw needs (metres).
 FINGER_CLEARANCE = 0.005
 
@@ -921,34 +938,55 @@ class Primitives:
             grasp[:3, :3], grasp[:3, 3] = rotation, (pose[0, 3], pose[1, 3], grasp_z)
             pre = grasp.copy()
             pre[2, 3] = top + 0.12
+            # in a cupboard under a counter the arm, swinging down from its folded pose
+            # onto the object, ran into the counter's edge: it goes in level from the
+            # front instead, the hand just over the object (the wrist, 0.12 m over it,
+            # touched the counter)
+            under = self._in_container(obj) and self._furniture_above(pre[:3, 3],
+                                                                      UNDER_HEIGHT)
+            if under:
+                pre[2, 3] = top + UNDER_ABOVE
+            entry = None
             for stance in range(PICK_STANCES):  # an arm blocked on the way: another stance
-                ok, message = self._reach_from_base(pre, grasp, obj, skip=stance)
+                ok, message = self._reach_from_base(pre, grasp, obj, skip=stance,
+                                                    under=under)
+                if not ok and under and stance == 0:  # no way in level: from above
+                    under, pre[2, 3] = False, top + 0.12
+                    ok, message = self._reach_from_base(pre, grasp, obj)
                 if not ok:
                     return False, f"cannot reach {name}: {message}", {}
                 robot.set_fingers(min(2 * FINGER_TRAVEL, self._width_along(info, yaw) + 0.03),
                                   steps=30)
-                ok, message = self._approach_over(pre)
+                entry = self._entry_under(pre) if under else None
+                if entry is not None:
+                    ok, message = self._go_in_under(entry, pre)
+                else:
+                    ok, message = self._approach_over(pre)
                 if ok:
                     ok, message = robot.move_hand_linear(grasp)
                 if ok:
                     break
+                self._come_out(entry)
                 robot.tuck()
             if not ok:
                 return False, f"approach to {name} failed: {message}", {}
             if not robot.close_on(info.body):
                 robot.release()
                 robot.move_hand_linear(pre)
+                self._come_out(entry)
                 robot.tuck()
                 return False, f"the fingers did not close on {name}", {}
             robot.attach(info.body)
             z0 = world.object_pose(obj)[2, 3]
             lift = grasp.copy()
-            lift[2, 3] = pre[2, 3] + 0.05
+            lift[2, 3] = pre[2, 3] + (0.0 if entry is not None else 0.05)
             robot.move_hand_linear(lift)
             risen = world.object_pose(obj)[2, 3] - z0
             if risen < 0.05:
                 robot.release()
+                self._come_out(entry)
                 return False, f"{name} did not come up with the hand ({risen:.3f} m)", {}
+            self._come_out(entry)  # out from under the counter before the arm folds
             return True, f"picked {name} (finger yaw {math.degrees(yaw):.0f} deg)", {
                 "yaw": yaw}
         return self._run("pick", (obj,), body)
@@ -965,16 +1003,89 @@ class Primitives:
             short = pre.copy()
             short[:3, 3] -= APPROACH_SHORT * toward / np.linalg.norm(toward)
             # only when the straight stretch is clear (not through a drawer's front)
-            lifts = (-0.03, 0.0, 0.08)
-            rays = p.rayTestBatch([(short[:3, 3] + (0, 0, dz)).tolist() for dz in lifts],
-                                  [(pre[:3, 3] + (0, 0, dz)).tolist() for dz in lifts],
-                                  collisionFilterMask=FURNITURE_GROUP,
-                                  physicsClientId=self.world.client)
-            if all(hit[0] < 0 for hit in rays):
+            if self._stretch_clear(short[:3, 3], pre[:3, 3]):
                 ok, _ = robot.move_hand(short)
                 if ok:
                     return robot.move_hand_linear(pre)
         return robot.move_hand(pre)
+
+    def _stretch_clear(self, start: np.ndarray, end: np.ndarray) -> bool:
+        """Whether no furniture stands on the hand's straight way from ``start`` to
+        ``end`` (rays at the fingertips', the grasp point's and the wrist's height)."""
+        lifts = (-0.03, 0.0, 0.08)
+        rays = p.rayTestBatch([(start + (0, 0, dz)).tolist() for dz in lifts],
+                              [(end + (0, 0, dz)).tolist() for dz in lifts],
+                              collisionFilterMask=FURNITURE_GROUP,
+                              physicsClientId=self.world.client)
+        return all(hit[0] < 0 for hit in rays)
+
+    def _in_container(self, obj: URIRef) -> bool:
+        """Whether the KB has ``obj`` in a container."""
+        from homekb.kb.computables import IN
+
+        self.kb.refresh()
+        return next(iter(self.kb.derived.objects(obj, IN)), None) is not None
+
+    def _entry_under(self, pre: np.ndarray) -> np.ndarray | None:
+        """Where the hand goes in level to ``pre`` from when furniture is over it: ``pre``
+        drawn back towards the robot until nothing is over it (out in front of the
+        counter) and ``ENTRY_MARGIN`` farther, the straight way in clear of furniture;
+        None when nothing is over ``pre`` or there is no such point."""
+        robot = self.robot
+        point = pre[:3, 3]
+        if not self._furniture_above(point, UNDER_HEIGHT):
+            return None
+        back = np.array([robot.x - point[0], robot.y - point[1], 0.0])
+        if np.linalg.norm(back) < 1e-6:
+            return None
+        back /= np.linalg.norm(back)
+        for distance in np.arange(ENTRY_STEP, ENTRY_LIMIT + 1e-9, ENTRY_STEP):
+            if self._furniture_above(point + distance * back, UNDER_HEIGHT):
+                continue
+            spot = point + (distance + ENTRY_MARGIN) * back
+            if not self._stretch_clear(spot, point):
+                return None
+            entry = pre.copy()
+            entry[:3, 3] = spot
+            return entry
+        return None
+
+    def _way_in(self, pre: np.ndarray, x: float, y: float, yaw: float, lift: float) -> bool:
+        """Whether from the base pose (x, y, yaw, lift) the hand gets level in to ``pre``
+        (:meth:`_entry_under`) with the arm clear of furniture (:meth:`Robot.clear_line`);
+        checked with the base put there for a moment."""
+        robot = self.robot
+        here = (robot.x, robot.y, robot.yaw, robot.lift)
+        robot.set_base(x, y, yaw, lift)
+        try:
+            entry = self._entry_under(pre)
+            return entry is not None and robot.clear_line(
+                entry, pre, self.world.furniture, margin=UNDER_MARGIN) is not None
+        finally:
+            robot.set_base(*here)
+
+    def _go_in_under(self, entry: np.ndarray, pre: np.ndarray) -> tuple[bool, str]:
+        """The hand to ``entry`` and from there level in to ``pre``, the arm clear of the
+        furniture all the way (:meth:`Robot.clear_line`)."""
+        robot = self.robot
+        path = robot.clear_line(entry, pre, self.world.furniture, margin=UNDER_MARGIN)
+        if path is None:
+            return False, "no way in under the furniture keeps the arm clear of it"
+        robot.follow_joints(path)
+        error = float(np.linalg.norm(robot.hand_pose()[:3, 3] - pre[:3, 3]))
+        if error > 0.03:
+            return False, f"hand stopped {error:.3f} m from its target"
+        return True, ""
+
+    def _come_out(self, entry: np.ndarray | None) -> None:
+        """After going in under furniture (``entry`` not None), draw the hand and what it
+        holds back level, at the hand's height, to above ``entry``: folding the arm from
+        under a counter drags it along the counter's underside."""
+        if entry is None:
+            return
+        out = self.robot.hand_pose()
+        out[:3, 3] = (entry[0, 3], entry[1, 3], out[2, 3])
+        self.robot.move_hand_linear(out)
 
     def _width_along(self, info, yaw: float) -> float:  # noqa: ANN001
         pose = self.world.object_pose(info.iri)
@@ -1043,9 +1154,12 @@ class Primitives:
         return sorted({body for body, _ in found})
 
     def _reach_from_base(self, pre: np.ndarray, grasp: np.ndarray,
-                         about: URIRef | None = None, skip: int = 0) -> tuple[bool, str]:
+                         about: URIRef | None = None, skip: int = 0, under: bool = False
+                         ) -> tuple[bool, str]:
         """Drive to a base pose from which both hand poses are within reach (the first
-        one found, or with ``skip`` the one after ``skip`` others)."""
+        one found, or with ``skip`` the one after ``skip`` others); ``under``: one from
+        which the hand also gets level in to ``pre`` under the furniture over it
+        (:meth:`_way_in`)."""
         robot = self.robot
         grid = self.grid()
         target = grasp[:3, 3]
@@ -1053,7 +1167,7 @@ class Primitives:
         fronts = self._preferred_directions(about, target)
         candidates = []
         for direction in fronts:
-            for distance in (REACH, REACH + 0.1, REACH - 0.1, REACH + 0.2):
+            for distance in UNDER_REACHES if under else PICK_REACHES:
                 d = distance + ARM_FORWARD
                 x, y = target[0] + d * direction[0], target[1] + d * direction[1]
                 if grid.clearance_at(x, y) < FOOTPRINT_RADIUS + grid.resolution:
@@ -1063,6 +1177,8 @@ class Primitives:
                 if robot.ik(pre, arm_base=arm_base, seed=None) is None:
                     continue
                 if robot.ik(grasp, arm_base=arm_base) is None:
+                    continue
+                if under and not self._way_in(pre, x, y, yaw, lift):
                     continue
                 candidates.append((x, y, yaw))
                 if len(candidates) > skip:
@@ -1282,7 +1398,8 @@ class Primitives:
             where = f"looking at ({target[0]:.2f}, {target[1]:.2f}, {target[2]:.2f})"
             if info is None or pixels < min_pixels:
                 return False, f"{name} not seen ({pixels} pixels) {where}", {
-                    "visible": False, "pixels": pixels}
+                    "visible": False, "pixels": pixels,
+                    "blocked": not self.in_view(eye, target)}
             assert depth is not None
             position = _estimate(info, mask, depth, view, proj, eye)
             return True, (f"{name} seen ({pixels} pixels) {where}, at about "
@@ -1391,6 +1508,51 @@ class Primitives:
             return False, (f"the hand cannot be held {height:.2f} m high above "
                            f"({target[0]:.2f}, {target[1]:.2f})"), {"seen": {}}
         return self._run("look_down", tuple(f"{v:.2f}" for v in look_at), body)
+
+    def view_stance(self, point: Sequence[float]) -> tuple[float, float, float] | None:
+        """A base pose (x, y, yaw) from which the mast camera sees ``point`` with no
+        furniture in the line of sight (as the furniture stands now: an opened door
+        beside the robot hides the inside of its cupboard from where the opening left
+        the base), or None. Tried on rings round the point, nearest the robot first;
+        of the first few the base can drive to, the one with the shortest drive."""
+        robot = self.robot
+        target = np.asarray(point, dtype=float)
+        grid = self.grid()
+        floor = room_floor(self.world)
+        inner = None if floor is None else floor.buffer(-INSIDE_WALLS)
+        if inner is not None and inner.is_empty:
+            inner = None
+        lift = float(np.clip(max(robot.lift, target[2] + CAMERA_ABOVE - CAMERA_MAST),
+                             *LIFT_RANGE))
+        candidates = []
+        for distance in VIEW_DISTANCES:
+            for k in range(VIEW_DIRECTIONS):
+                angle = 2 * math.pi * k / VIEW_DIRECTIONS
+                x = float(target[0] + distance * math.cos(angle))
+                y = float(target[1] + distance * math.sin(angle))
+                candidates.append((math.hypot(x - robot.x, y - robot.y), x, y))
+        candidates.sort()
+        found: list[tuple[float, float, float, float]] = []
+        for _, x, y in candidates:
+            if grid.clearance_at(x, y) < TURN_CLEARANCE:
+                continue
+            if inner is not None and not inner.contains(shapely.Point(x, y)):
+                continue
+            yaw = math.atan2(target[1] - y, target[0] - x)
+            if not self.in_view((x, y, lift + CAMERA_MAST), target):
+                continue
+            if math.hypot(x - robot.x, y - robot.y) < 0.05:
+                return x, y, yaw
+            path = plan_path(grid, (robot.x, robot.y), (x, y))
+            if path is None:
+                continue
+            found.append((path_length(path), x, y, yaw))
+            if len(found) >= VIEW_CANDIDATES:
+                break
+        if not found:
+            return None
+        _, x, y, yaw = min(found)
+        return x, y, yaw
 
     def in_view(self, eye: Sequence[float], point: Sequence[float], margin: float = 0.05
                 ) -> bool:
