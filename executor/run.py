@@ -642,6 +642,19 @@ class Executor:
         believed = kb.pose(obj)
         seen = prims.locate(obj)
         step.observed["looked"] = [seen.message]
+        if not seen.success and believed is not None and seen.data.get("blocked"):
+            # furniture stands between the camera and where the KB has it (the door the
+            # robot just opened, from where the opening left the base): look again from
+            # where nothing does
+            stance = prims.view_stance(believed[:3, 3])
+            if stance is not None:
+                moved = prims.navigate(stance)
+                step.observed["looked"].append(
+                    f"to see it: {moved.message}" if moved.success else
+                    f"no clear view: {moved.message}")
+                if moved.success:
+                    seen = prims.locate(obj)
+                    step.observed["looked"].append(seen.message)
         if not seen.success and believed is not None:
             seen = self._look_down_into(obj, believed, seen, step)
         if not seen.success:  # look round: the furniture near the base, nearest first
