@@ -25,7 +25,9 @@ primitive always returns.
   whose finger yaw leaves the fingers free of neighbours (tried in pi/4 steps,
   MISSION.md section 5), the hand brought above the object from the robot's side
   (another stance when the arm is stopped on the way), close, attach on contact,
-  lift.
+  lift. In a container under furniture (a cupboard under a counter) the hand goes in
+  level from the front just over the object, every link of the arm clear of the
+  furniture on the way in, and comes out the same way with it.
 * ``place_in`` / ``place_on``: a free spot on the container's floor (open to
   the hand from above) or on the surface, put down, release, settle.
 * ``detect``: a camera on the robot's mast looks at where the object should be;

@@ -10,7 +10,8 @@
    (:mod:`homekb.executor.primitives`): ``navigate`` drives to the base place
    (unless the base stands within ``NEAR_PLACE`` of it already),
    ``open``/``close`` pull or push the handle, ``pick-up``/``pick-from`` first look
-   for the object where the KB has it (``locate``: segmentation mask and depth),
+   for the object where the KB has it (``locate``: segmentation mask and depth;
+   when furniture hides that spot, again from a base pose where nothing does),
    ``place-in``/``place-on`` put it down; bookkeeping actions (``confirm-stored``)
    move nothing;
 3. **monitor** after each step: read the simulation back into the KB
