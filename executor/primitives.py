@@ -1180,6 +1180,8 @@ class Primitives:
                     continue
                 if robot.ik(grasp, arm_base=arm_base) is None:
                     continue
+                if not self._within_drive(grid, x, y):
+                    continue
                 if under and not self._way_in(pre, x, y, yaw, lift):
                     continue
                 candidates.append((x, y, yaw))
