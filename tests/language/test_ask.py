@@ -220,6 +220,7 @@ def test_colours_in_a_home_file_pick_the_mug(session, tmp_path):
         session.answer("bring me the green mug", [str(known)])
     assert session.answer("count the green mugs", [str(known)])["query"] == {"count": 0}
 
+
 #: Three mugs on one table: a small one, a tall one and a wide one.
 SIZE_HOME = HALLWAY_HOME.replace("""objects:
   - {name: Mug1, class: DrinkingMug, on: TableA, at: {x: -0.2, y: 0.2},
