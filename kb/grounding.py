@@ -418,11 +418,15 @@ def _strip_determiners(words: list[str]) -> list[str]:
 def split_relation(words: Sequence[str]) -> tuple[list[str], str | None, list[str]]:
     """``words`` split at the first spatial preposition: (target, relation, landmark).
     "Of" after a word that does not measure ("the top shelf of the fridge", not "a cup of
-    tea") is the relation ``part``: the target is a part of the landmark, or in it."""
+    tea") is the relation ``part``: the target is a part of the landmark, or in it;
+    "with" is ``having``, the converse ("the cup with the handle", "the bowl with the
+    apples": the landmark is a part of the target, or in or on it)."""
     for i in range(1, len(words)):
         for pattern, relation in RELATION_WORDS:
             if tuple(words[i:i + len(pattern)]) == pattern and len(words) > i + len(pattern):
                 return list(words[:i]), relation, list(words[i + len(pattern):])
+        if words[i] == "with" and i + 1 < len(words):
+            return list(words[:i]), "having", list(words[i + 1:])
         before = words[i - 1]
         if words[i] == "of" and i + 1 < len(words) and before not in MEASURES \
                 and before not in DETERMINERS and before not in QUANTITIES \
@@ -767,6 +771,11 @@ def _holds(kb: KnowledgeBase, relation: str, subject: URIRef, landmark: URIRef,
     from homekb.kb.computables import IN, ON
     from homekb.kb.verify import wholes
 
+    if relation == "having":
+        # "the drawer with the forks": the one they are in, not the one under it
+        held = "in" if next(kb.dataset.objects(landmark, IN), None) is not None else "on"
+        return subject in wholes(kb, landmark) or _holds(kb, held, landmark, subject,
+                                                          viewpoint)
     if relation == "part":
         # "the shelf of the fridge": a part of it, or else in or on it
         return landmark in wholes(kb, subject) or _holds(kb, "on", subject, landmark,

@@ -263,7 +263,7 @@ RELATIONS = {
 RELATION_WORDS = {"in": "in", "on": "on", "to": "to", "near": "near", "below": "under",
                   "above": "above", "behind": "behind", "side": "next to",
                   "front": "in front of", "left": "left of", "right": "right of",
-                  "from": "from", "part": "part of"}
+                  "from": "from", "part": "part of", "having": "with"}
 
 
 @dataclass
@@ -371,7 +371,9 @@ def lex(text: str) -> list[tuple[str, str]]:
                 kind, n, phrase = "WORD", 1, found[i]
         elif kind in _CLOSED_AFTER and _last_verb(out, _CLOSED_AFTER[kind]) \
                 not in _CLOSED_AFTER[kind]:
-            kind = "WORD"  # "the stored milk": only "where is it stored" asks where it goes
+            # "the stored milk": only "where is it stored" asks where it goes; "the cup
+            # with the handle" joins two nouns as "of" does
+            kind = "OF" if kind == "WITH" else "WORD"
         elif kind == "EXCEPT" and phrase == "do not touch" and opener is None:
             out.append(("NEG", "do not"))  # "don't touch the books and tidy up": a step
             kind, phrase = "TOUCH", "touch"

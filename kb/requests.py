@@ -410,6 +410,9 @@ class Interpreter(Goals):
             said = self.words.name(others[0])
         if not self._individuals(where) and not self._individuals(head_noun(where)):
             return f"I see {said}, but there is no {head_noun(where)} here"
+        if relation == "having":
+            return (f"I see {said}, but {'it does not have' if len(others) == 1 else 'none has'}"
+                    f" {strip_det(where) and 'the ' + strip_det(where)}")
         how = "in or on" if source else RELATION_WORDS.get(relation, relation)
         return (f"I see {said}, but {'it' if len(others) == 1 else 'none'} is "
                 f"{'not ' if len(others) == 1 else ''}{how} "

@@ -425,6 +425,17 @@ requests:
   - text: where is the handle of the fridge
     intent: find
     objects: [{individual: Handle23}]
+  # "with" is the converse: what it names is a part of it, or in or on it (in, if it is
+  # in anything: the forks are in the upper drawer, on the one under it)
+  - text: where is the drawer with the forks
+    intent: find
+    objects: [{individual: Drawer50}]
+  - text: find the table with the milk
+    intent: find
+    objects: [{individual: KitchenTable100}]
+  - text: bring me the cup with a handle
+    error: true
+    answer: [I see 7 cups, but none has the handle.]
   - text: bring me a glass of water
     intent: bring
     goal: bring knowrob:Water
