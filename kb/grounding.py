@@ -86,12 +86,20 @@ ROOMS = (KNOWROB.RoomInAConstruction,)
 
 DETERMINERS = frozenset("""a an the my your our his her their its this that these those some
 any all every each another me us them one please""".split())
-ATTRIBUTES = frozenset("""red green blue yellow black white grey gray brown pink purple violet
+ATTRIBUTES = frozenset(set("""red green blue yellow black white grey gray brown pink purple violet
 silver golden beige turquoise big small large little tiny huge tall short long wide narrow
 empty full clean dirty open closed opened new old wet dry broken used hot cold warm fresh
 top bottom upper lower middle left right front back leftmost rightmost topmost highest
 lowest nearest closest farthest furthest far near first second third last other
-favourite favorite""".split()) | SIZE_WORDS.keys() | POSITION_WORDS.keys()
+favourite favorite""".split()) | SIZE_WORDS.keys() | POSITION_WORDS.keys())
+
+
+def without_attributes(noun: str) -> str:
+    """A noun without its attribute words, the kind its candidates are all of ("the dirty
+    cup" among 7 cups names 7 cups, "the first drawer" 4 drawers)."""
+    return " ".join(w for w in noun.split() if w not in ATTRIBUTES) or noun
+
+
 #: Words before "of" that measure or hold what follows ("a cup of tea" is tea).
 MEASURES = frozenset("""cup mug glass bottle can tin box bag pack packet jar bowl plate piece pouch
 slice carton pair set bunch loaf bar tube roll sheet stack pile handful bit kind sort type
@@ -425,6 +433,8 @@ def split_relation(words: Sequence[str]) -> tuple[list[str], str | None, list[st
         for pattern, relation in RELATION_WORDS:
             if tuple(words[i:i + len(pattern)]) == pattern and len(words) > i + len(pattern):
                 return list(words[:i]), relation, list(words[i + len(pattern):])
+        if words[i] == "for":
+            return list(words[:i]), None, []  # "the food for the cat": what it is for
         if words[i] == "with" and i + 1 < len(words):
             return list(words[:i]), "having", list(words[i + 1:])
         before = words[i - 1]
@@ -896,6 +906,11 @@ def ground_individual(kb: KnowledgeBase, phrase: str, viewpoint: np.ndarray | No
         if landmarks:
             top = landmarks[0].confidence
             landmarks = [lm for lm in landmarks if lm.confidence >= 0.5 * top]
+        elif relation == "part":
+            # "a book of poems", "the remote of the tv": of what the home has no such
+            # thing, "of" says what it is about or for, no place
+            relation = None
+    if relation is not None:
         kept: dict[URIRef, tuple[float, str, URIRef | None]] = {}
         for iri, (conf, why, cls) in candidates.items():
             for lm in landmarks:
@@ -920,4 +935,5 @@ def is_a(kb: KnowledgeBase, cls: Node, ancestor: Node) -> bool:
 
 __all__ = ["ALT_LABEL", "Analysis", "FURNITURE", "Grounding", "IndividualCandidate", "LABEL",
            "Lexicon", "OBJECTS", "ROOMS", "UNLABELLED", "analyse", "ground", "ground_individual",
-           "ground_or_fail", "is_a", "lexicon", "split_relation", "words_of"]
+           "ground_or_fail", "is_a", "lexicon", "split_relation", "without_attributes",
+           "words_of"]

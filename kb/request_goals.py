@@ -20,7 +20,7 @@ from rdflib import OWL, RDF, URIRef
 
 from homekb.kb.computables import IN, ON, relations_of
 from homekb.kb.fit import fits, object_size
-from homekb.kb.grounding import Lexicon, is_a, lexicon, split_relation
+from homekb.kb.grounding import Lexicon, is_a, lexicon, split_relation, without_attributes
 from homekb.kb.namespaces import HOMEKB, KNOWROB, local_name, short
 from homekb.kb.request_grammar import RELATION_WORDS, Clause
 from homekb.kb.request_types import (
@@ -277,7 +277,9 @@ class Goals:
             step.notes.append(join_words([local_name(str(o)) for o in misfits])
                               + f" would not fit {relation} {local_name(str(place))}")
         if not chosen:
-            step.answer = f"Nothing out of place belongs {relation} {where}."
+            step.answer = (f"Nothing out of place that belongs {relation} {where} fits "
+                           f"{relation} it." if misfits else
+                           f"Nothing out of place belongs {relation} {where}.")
             return
         atoms = [f"({relation} {local_name(str(o))} {local_name(str(place))})" for o in chosen]
         step.goal = conjunction(atoms)
@@ -542,8 +544,10 @@ class Goals:
                 step.status = AMBIGUOUS if step.status == OK else step.status
                 why = (f"where {local_name(str(objects[0]))} belongs" if objects
                        and chosen in homes else
-                       "the nearest one it fits into" if fitting else "the nearest one")
-                step.notes.append(f"there are {len(ranked)} {plural(head_noun(clause.target.text))}"
+                       f"the nearest one {'it fits' if len(objects) == 1 else 'they fit'} into"
+                       if fitting else "the nearest one")
+                kind = without_attributes(head_noun(clause.target.text))
+                step.notes.append(f"there are {len(ranked)} {plural(kind)}"
                                   f" ({join_words([local_name(str(c)) for c in ranked])}); I took "
                                   f"{local_name(str(chosen))}, {why}")
             target.individuals = [chosen]

@@ -218,6 +218,7 @@ carry pop dump search lift empty load help setting laying lay open close shut"""
 DEMONSTRATIVES = frozenset({"this", "that", "these", "those"})
 #: Adjectives that make a definite noun phrase mean the nearest of its kind.
 NEAREST = frozenset({"nearest", "closest"})
+FARTHEST = frozenset({"farthest", "furthest"})
 #: Word classes that start a clause: a "but" before one of them joins two clauses
 #: ("don't recycle the cans but recycle the bottles"), it excepts nothing.
 VERBS = frozenset({"NEG", "NEG_WANT", "BRING", "GIVE", "WANT", "NEED", "FIND", "WHERE",
@@ -232,7 +233,7 @@ _CLAUSE_OPENERS = frozenset({None, "POLITE", "NEG", "THEN", "AND"})
 #: handle", "the down pillow").
 _CLOSED_AFTER = {"BELONG": {"WHERE"}, "SHOULD": {"WHERE"}, "KEPT": {"WHERE"},
                  "WITH": {"LOAD", "SET"}, "DOWN": {"PUT", "SET"}, "WEIGHT": {"WHAT", None},
-                 "FOR": {"SET", "PUT"}}
+                 "FOR": {"SET", "PUT", "LEAVE", "BRING", "GIVE"}}
 _PHRASES: dict[tuple[str, ...], str] = {}
 for _kind, _phrases in LEXICON.items():
     for _phrase in _phrases:
@@ -650,7 +651,8 @@ def _clause(tree: Tree) -> Clause:
     elif kind in ("contents", "check", "is_empty"):
         clause.form = kind
         clause.target = _np(_child(tree, "np"))
-    elif kind == "belongs_where" and _token(tree, "DO") == "did":
+    elif kind == "belongs_where" and _token(tree, "DO") == "did" \
+            and _token(tree, "BELONG") == "go":
         clause.intent = "find"  # "where did the butter go": where it went, not belongs
     elif kind in ("robot_place", "belongs_where"):
         clause.form = kind

@@ -57,12 +57,21 @@ from homekb.kb.grounding import (
     is_a,
     lexicon,
     split_relation,
+    without_attributes,
     words_of,
 )
 from homekb.kb.namespaces import HOMEKB, KNOWROB, local_name, short
 from homekb.kb.preferences import preferred_or_storage_classes, preferred_or_storage_places
 from homekb.kb.request_goals import Goals, chosen_objects
-from homekb.kb.request_grammar import NEAREST, RELATION_WORDS, Clause, NotUnderstood, Phrase, parse
+from homekb.kb.request_grammar import (
+    FARTHEST,
+    NEAREST,
+    RELATION_WORDS,
+    Clause,
+    NotUnderstood,
+    Phrase,
+    parse,
+)
 from homekb.kb.request_types import (
     AMBIGUOUS,
     BAD_INPUT,
@@ -264,9 +273,18 @@ class Interpreter(Goals):
                     or any(p.everything or p.quant == "all" for p in clause.objects)):
                 clause = replace(clause, excepted=[*clause.excepted, *spared])
             step = self._step(clause, context)
+            if clause.form in ("open", "close") and step.status == IMPOSSIBLE \
+                    and step.target is not None and step.target.individuals \
+                    and any(c.form not in ("open", "close") for c in clauses):
+                # "open the fridge and bring me the milk": the bring opens it; the words
+                # answered, the request stands
+                step.status = OK
             if step.goal and step.goal.startswith("(holding "):
-                # "pick up the cereal and then put it down": held, it is not down
-                self._picked_up.update(chosen_objects(step))
+                # "pick up the cereal and then put it down": held, it is not down (only
+                # the one held: of "pick up the cups", the others stay where they are)
+                held = step.goal.removeprefix("(holding ").removesuffix(")")
+                self._picked_up.update(o for o in chosen_objects(step)
+                                       if local_name(str(o)) == held)
             # "it" may be the thing or the place named before: "what is in the fridge and
             # then put the milk in it"
             named = [*step.objects, *([step.target] if step.target is not None else [])]
@@ -414,6 +432,8 @@ class Interpreter(Goals):
             return (f"I see {said}, but {'it does not have' if len(others) == 1 else 'none has'}"
                     f" {strip_det(where) and 'the ' + strip_det(where)}")
         how = "in or on" if source else RELATION_WORDS.get(relation, relation)
+        if relation == "part" and all(o in self._movable for o in others):
+            how = "in or on"  # "the milk of the fridge": a thing is no part of furniture
         return (f"I see {said}, but {'it' if len(others) == 1 else 'none'} is "
                 f"{'not ' if len(others) == 1 else ''}{how} "
                 f"{strip_det(where) and 'the ' + strip_det(where)}")
@@ -520,6 +540,16 @@ class Interpreter(Goals):
             step.notes.append(f"picked {local_name(str(grounded.individuals[0]))} at random "
                               f"of {len(candidates)}")
             return
+        farthest = [w for w in phrase.text.split() if w in FARTHEST]
+        known = [c for c in candidates if self._distance(c) < math.inf]
+        known = self._nearest([c for c in known if prefer is None or prefer(c)] or known)
+        if farthest and len(known) > 1:
+            # "the farthest cup": of those whose place is known (and preferred), the last
+            # by distance
+            grounded.individuals = known[-1:]
+            step.notes.append(f"I took {local_name(str(known[-1]))}, the {farthest[0]} of "
+                              f"{len(candidates)} from me")
+            return
         unseen = "colour is not known" in grounded.reason
         if len(candidates) == 1 or phrase.quant == "any" or not phrase.definite:
             grounded.individuals = candidates[:1]
@@ -544,9 +574,10 @@ class Interpreter(Goals):
         same_size = "all the same size" in grounded.reason
         # the candidates named are all of the kind: "the dirty cup" among 7 cups, of no
         # known colour or of one size, names 7 cups, not 7 dirty cups
-        noun = " ".join(w for w in noun.split() if w not in ATTRIBUTES) or noun
+        noun = without_attributes(noun)
         unjudged = [w for w in phrase.text.split() if w in ATTRIBUTES and w not in COLOURS
-                    and w not in SIZE_WORDS and w not in POSITION_WORDS and w not in NEAREST]
+                    and w not in SIZE_WORDS and w not in POSITION_WORDS and w not in NEAREST
+                    and w not in FARTHEST and w != "other"]
         nouns = "things it could be" if phrase.pronoun else plural(noun)
         step.notes.append(f"there are {len(candidates)} {nouns}: "
                           f"{join_words(names)}; I took {local_name(str(candidates[0]))}"
@@ -556,7 +587,7 @@ class Interpreter(Goals):
         if same_size:
             step.notes.append("they are all the same size")
         if unjudged:
-            step.notes.append(f"the map does not say which is {join_words(unjudged)}")
+            step.notes.append(f"I did not judge which is {join_words(unjudged)}")
 
     def _colour_missed(self, attributes: Sequence[str], found: list[IndividualCandidate]
                        ) -> str:

@@ -355,6 +355,46 @@ requests:
   - text: put the milk in the fridge for later
     intent: put
     goal: (in CowsMilk-Product101 Refrigerator20)
+  - text: put the forks on the table for the kids
+    intent: put
+    goal: (and (on DinnerFork83 KitchenTable100) (on DinnerFork54 KitchenTable100))
+  - text: bring me the milk for breakfast
+    intent: bring
+    goal: bring CowsMilk-Product101
+  - text: set the table for the kids
+    error: true
+    answer: [I don't know how many people 'kids' is]
+  # of "X of Y" with no Y in the home, "of" says what X is about
+  - text: bring me a book of poems
+    intent: bring
+    goal: bring Book111
+  - text: bring me the milk of the fridge
+    error: true
+    answer: [I see the milk (CowsMilk-Product101), but it is not in or on the fridge.]
+  # only what was picked up goes down
+  - text: pick up the cups and put them down
+    steps: [bring, put]
+    goal: (then (holding Cup114) (on Cup114 CoffeeTable112))
+  # the open is answered; the bring stands
+  - text: open the fridge and bring me the milk
+    steps: [none, bring]
+    goal: bring CowsMilk-Product101
+  - text: where did the cups belong
+    intent: query
+    goal: null
+  - text: bring me the farthest cup
+    intent: bring
+    goal: bring Cup67
+    answer: [I took Cup67, the farthest of 7 from me]
+  - text: put the farthest cup in the dishwasher
+    intent: put
+    goal: (in Cup67 Dishwasher30)
+  - text: tell me how heavy the pouch is
+    map: recycling
+    intent: weigh
+    goal: (holding Pouch1)
+  - text: tell me where you are
+    intent: query
   # "set the table with X": those on it, not a place setting
   - text: set the table with a plate and a fork
     intent: put
@@ -440,11 +480,11 @@ requests:
     intent: bring
     goal: bring knowrob:Water
     search: true
-  # an attribute the map cannot judge: the cups named are cups, and the answer says so
+  # an attribute homekb does not judge: the cups named are cups, and the answer says so
   - text: put the dirty cup in the dishwasher
     intent: put
     goal: (in Cup114 Dishwasher30)
-    answer: [there are 7 cups, the map does not say which is dirty]
+    answer: [there are 7 cups, I did not judge which is dirty]
   # ------------------------------------------------------------------ put away
   - text: put the milk away
     intent: put-away
