@@ -41,6 +41,8 @@ SIZE_WORDS: dict[str, tuple[str, int, str]] = {
 SAME_SIZE = 1.05
 #: What a candidate that is not the one meant keeps of its confidence.
 NOT_MEANT = 0.5
+#: The reason's words when a size word tells none apart (the answer looks for them).
+ALL_SAME_SIZE = "they are all the same size"
 
 Candidates = dict[URIRef, tuple[float, str, URIRef | None]]
 
@@ -95,25 +97,27 @@ def apply_extremes(kb: KnowledgeBase, candidates: Candidates, attributes: list[s
                    viewpoint: np.ndarray | None) -> None:
     """Lower, in place, the confidence of the candidates a position or size word of
     ``attributes`` does not pick out, and give each candidate's reason the word's
-    verdict. Candidates with no pose or box are not weighed by that word."""
+    verdict. A word weighs only when at least two candidates have the pose or box it
+    measures; candidates without one then count as not picked out."""
     for word in attributes:
         if len(candidates) < 2 or word not in POSITION_WORDS and word not in SIZE_WORDS:
             continue
         measured = {iri: value for iri in candidates
-                    if (value := _measure(kb, iri, word, viewpoint)) is not None}
-        if not measured:
+                    if (value := _measure(kb, iri, word, viewpoint)) is not None
+                    and (word in POSITION_WORDS or value != 0)}
+        if len(measured) < 2:
             continue
         if word in POSITION_WORDS:
             meant = f"the {word}most" if word in ("left", "right") else f"the {word} one"
             _pick(candidates, measured, meant, f"not the {word} one")
             continue
         sizes = [abs(v) for v in measured.values()]
-        if min(sizes) <= 0 or max(sizes) / min(sizes) <= SAME_SIZE:
+        if max(sizes) / min(sizes) <= SAME_SIZE:
             for iri, (conf, why, cls) in list(candidates.items()):
-                candidates[iri] = (conf, f"{why}; they are all the same size ({word}?)", cls)
+                candidates[iri] = (conf, f"{why}; {ALL_SAME_SIZE} ({word}?)", cls)
             continue
         most = SIZE_WORDS[word][2]
         _pick(candidates, measured, f"the {most}", f"not the {most}")
 
 
-__all__ = ["POSITION_WORDS", "SIZE_WORDS", "apply_extremes"]
+__all__ = ["ALL_SAME_SIZE", "POSITION_WORDS", "SIZE_WORDS", "apply_extremes"]

@@ -46,7 +46,7 @@ from rdflib import RDF, URIRef
 
 from homekb.kb.colours import COLOURS, colour_of, nearest_colour
 from homekb.kb.computables import IN, ON, relations_of
-from homekb.kb.extremes import POSITION_WORDS, SIZE_WORDS
+from homekb.kb.extremes import ALL_SAME_SIZE, POSITION_WORDS, SIZE_WORDS
 from homekb.kb.grounding import (
     ATTRIBUTES,
     OBJECTS,
@@ -571,7 +571,7 @@ class Interpreter(Goals):
         if prefer is not None and prefer(candidates[0]):
             extra = f", the nearest {why}" if self.start is not None else f", {why}"
         noun = head_noun(phrase.text)
-        same_size = "all the same size" in grounded.reason
+        same_size = ALL_SAME_SIZE in grounded.reason
         # the candidates named are all of the kind: "the dirty cup" among 7 cups, of no
         # known colour or of one size, names 7 cups, not 7 dirty cups
         noun = without_attributes(noun)
@@ -585,7 +585,7 @@ class Interpreter(Goals):
         if unseen:
             step.notes.append("the map records no colour for them")
         if same_size:
-            step.notes.append("they are all the same size")
+            step.notes.append(ALL_SAME_SIZE)
         if unjudged:
             step.notes.append(f"I did not judge which is {join_words(unjudged)}")
 
