@@ -776,6 +776,27 @@ def _types(kb: KnowledgeBase, iri: URIRef) -> list[URIRef]:
     return sorted((t for t in kb.map.objects(iri, RDF.type) if isinstance(t, URIRef)), key=str)
 
 
+def _owned_by_modifiers(kb: KnowledgeBase, candidates: dict[URIRef, tuple[float, str,
+                        URIRef | None]], modifiers: list[str], viewpoint: np.ndarray | None,
+                        wordnet: WordNet | None | bool, limit: int) -> None:
+    """"The fridge door", "the kitchen drawers": when the words before the head noun name
+    individuals of the map, keep (in place) the candidates that are a part of one of them
+    or in or on it; when none is, keep all (a "water bottle" holds no water here)."""
+    owners = ground_individual(kb, " ".join(modifiers), viewpoint, wordnet=wordnet,
+                               limit=limit)
+    owners = [o for o in owners if o.confidence >= 0.5 * owners[0].confidence] if owners \
+        else []
+    owned = {}
+    for iri, (conf, why, cls) in candidates.items():
+        whole = next((o for o in owners if o.iri != iri
+                      and _holds(kb, "part", iri, o.iri, viewpoint)), None)
+        if whole is not None:
+            owned[iri] = (conf, why + f"; part {short(str(whole.iri))}", cls)
+    if owned:
+        candidates.clear()
+        candidates.update(owned)
+
+
 def _holds(kb: KnowledgeBase, relation: str, subject: URIRef, landmark: URIRef,
            viewpoint: np.ndarray | None) -> bool:
     from homekb.kb.computables import IN, ON
@@ -884,6 +905,8 @@ def ground_individual(kb: KnowledgeBase, phrase: str, viewpoint: np.ndarray | No
     if not candidates:
         return []
     relations_of(kb).refresh()
+    if relation is None and not labelled and analysis.modifiers and len(candidates) > 1:
+        _owned_by_modifiers(kb, candidates, analysis.modifiers, viewpoint, wordnet, limit)
     # colours
     for word in attributes:
         if word not in COLOURS:

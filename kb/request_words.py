@@ -60,6 +60,11 @@ class Wording:
                 return f"{word} {self.name(places[0])}"  # type: ignore[arg-type]
         if room is not None:
             return f"in {self.name(room)}"  # type: ignore[arg-type]
+        from homekb.kb.verify import wholes
+
+        whole = wholes(self.kb, obj)
+        if whole:  # a door, a handle: where its furniture is
+            return f"part of {self.name(whole[0])}"
         return "somewhere the map does not say"
 
 

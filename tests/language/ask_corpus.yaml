@@ -476,6 +476,11 @@ requests:
   - text: bring me the cup with a handle
     error: true
     answer: [I see 7 cups, but none has the handle.]
+  # the words before the head noun may name its whole: "the fridge door" is the fridge's
+  - text: where is the fridge door
+    intent: find
+    objects: [{individual: Door21}]
+    answer: [Door21 is part of the fridge (Refrigerator20).]
   - text: bring me a glass of water
     intent: bring
     goal: bring knowrob:Water
