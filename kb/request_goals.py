@@ -347,7 +347,14 @@ class Goals:
                     short_of[-1] += " I may move"
         step.objects = grounded or step.objects
         where = self.words.name(table)
-        if len(tables) > 1 and clause.target is not None and clause.target.definite:
+        several = clause.target is not None and (
+            self._plural(clause.target) or (clause.target.number or 1) > 1
+            or clause.target.quant == "all")
+        if len(tables) > 1 and several:
+            # "set both tables": one setting is one table's; another is a step of its own
+            step.notes.append(f"I set one table at a time: I took {local_name(str(table))}, "
+                              f"the one nearest to what goes on it")
+        elif len(tables) > 1 and clause.target is not None and clause.target.definite:
             step.notes.append(f"I took {local_name(str(table))}, the table nearest to what "
                               f"goes on it")
         if already:

@@ -361,6 +361,10 @@ requests:
   - text: bring me the milk for breakfast
     intent: bring
     goal: bring CowsMilk-Product101
+  - text: set both tables
+    intent: put
+    goal: (and (on Cup46 KitchenTable100) (on DinnerFork83 KitchenTable100))
+    answer: [I set one table at a time]
   - text: set the table for the kids
     error: true
     answer: [I don't know how many people 'kids' is]
