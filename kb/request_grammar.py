@@ -355,8 +355,11 @@ def lex(text: str) -> list[tuple[str, str]]:
         else:
             kind, n = ("NUMBER" if found[i].isdigit() else "WORD"), 1
         if kind == "THANKS" and i + n < len(found) and found[i + n] == "for":
-            # "thank you for the milk": what the thanks are for is part of them
-            while i + n < len(found) and found[i + n] not in (",", "and", "then", "now"):
+            # "thank you for the milk": what the thanks are for is part of them, up to
+            # a request ("thanks for the milk bring me the cheese"; "thanks for putting
+            # it away" thanks for what was done)
+            while i + n < len(found) and found[i + n] not in (",", "and", "then", "now") \
+                    and not _begins_request(found[i + n]):
                 n += 1
         opener = _clause_opener(out, len(out))
         if kind == "POLITE" and found[i] == "go" and opener == "WHERE":
@@ -434,6 +437,13 @@ def _last_verb(out: list[tuple[str, str]], also: set[str]) -> str | None:
     where."""
     return next((kind for kind, _ in reversed(out) if kind in VERBS and kind != "POLITE"
                  or kind in also), None)
+
+
+def _begins_request(word: str) -> bool:
+    """Whether ``word`` is a verb that begins a request ("bring", not "bringing")."""
+    gerund = word.endswith("ing") and len(word) > len("bring")
+    return _PHRASES.get((word,)) in VERBS and not gerund \
+        and _PHRASES.get((word,)) not in ("HELP", "POLITE")
 
 
 def _asks_weight(rest: list[tuple[str, str]]) -> bool:

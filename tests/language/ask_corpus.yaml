@@ -452,6 +452,13 @@ requests:
   - text: thank you for the milk
     intent: none
     answer: [You're welcome]
+  # what the thanks are for ends where a request begins
+  - text: thanks for the help bring me the milk
+    intent: bring
+    goal: bring CowsMilk-Product101
+  - text: thanks for putting the milk away
+    intent: none
+    goal: null
   - text: thanks for your help, now bring me the cheese
     intent: bring
     goal: bring Cheese25
