@@ -899,6 +899,14 @@ class Goals:
             target = step.target
             meant = (target.individuals or target.candidates) if target else []
             step.status = IMPOSSIBLE
+            thing = self._ground(clause.target, "object", []) if not meant and clause.target \
+                else None
+            if thing is not None and thing.candidates:
+                # "open the box of cereal": a thing, not furniture
+                step.answer = (f"I can't {clause.form} {self.words.name(thing.candidates[0])}:"
+                               f" I {clause.form} furniture only, when a fetch or a put "
+                               f"needs it.")
+                return
             if not meant:
                 said = clause.target.said() if clause.target else "that"
                 step.answer = (f"I don't {clause.form} things on request, and I see no "

@@ -1035,6 +1035,14 @@ requests:
     intent: none
     status: impossible
     answer: [I don't close things on request]
+  - text: open the box of cereal
+    intent: none
+    status: impossible
+    answer: ["I can't open BreakfastCereal45: I open furniture only"]
+  - text: close the fridge door
+    intent: none
+    status: impossible
+    answer: [I open Door21 myself]
   - text: open the bathtub
     intent: none
     status: impossible
