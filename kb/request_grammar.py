@@ -707,13 +707,23 @@ def _clause(tree: Tree) -> Clause:
 def _people(tree: Tree) -> tuple[int | None, str]:
     """How many "set the table for ..." sets it for (one unless it says a number; None
     when what it says is no number) and the words said after "for"."""
-    said = [str(t) for t in tree.children if isinstance(t, Token) and t.type in ("NUMBER",
-                                                                                 "WORD")]
-    if not said:
+    groups: list[list[str]] = []  # the words of each "for ..." ("for dinner for two")
+    for token in tree.children:
+        if isinstance(token, Token) and token.type == "FOR":
+            groups.append([])
+        elif isinstance(token, Token) and token.type in ("NUMBER", "WORD") and groups:
+            groups[-1].append(str(token))
+    said = " ".join(w for group in groups for w in group)
+    firsts = [group[0] for group in groups if group]
+    if not firsts:
         return 1, ""
-    if said[0].isdigit():
-        return int(said[0]), " ".join(said)
-    return _SETTING_FOR.get(said[0]), " ".join(said)
+    number = next((int(w) for w in firsts if w.isdigit()), None)
+    if number is not None:
+        return number, said
+    unknown = next((g for g in groups if g and g[0] not in _SETTING_FOR), None)
+    if unknown is not None:
+        return None, " ".join(unknown)  # the words it cannot count: "kids"
+    return _SETTING_FOR[firsts[0]], said
 
 
 def _body(tree: Tree) -> list[Clause]:

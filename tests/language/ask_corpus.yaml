@@ -365,6 +365,11 @@ requests:
     intent: put
     goal: (and (on Cup46 KitchenTable100) (on DinnerFork83 KitchenTable100))
     answer: [I set one table at a time]
+  - text: set the table for dinner for two
+    intent: put
+    goal: >-
+      (and (on DinnerPlate44 KitchenTable100) (on Cup46 KitchenTable100) (on Cup81
+      KitchenTable100) (on DinnerFork83 KitchenTable100) (on DinnerFork54 KitchenTable100))
   - text: set the table for the kids
     error: true
     answer: [I don't know how many people 'kids' is]
