@@ -2,8 +2,10 @@
 bench/RESULTS.md.
 
 * Interpretation accuracy on tests/language/ask_corpus.yaml (intent, goal exact, bad
-  input refused, every expectation of the entry), and on a held-out set of paraphrases
-  below, written once before this benchmark first ran and not tuned against.
+  input refused, every expectation of the entry), and on four held-out sets of
+  paraphrases below, each written before any of it was run; each set's first score is
+  in its label (what failed then may have been fixed since, so later scores of a set
+  measure less).
 * Time per request after start-up: parsing, grounding the noun phrases, and the whole
   interpretation (choosing individuals, fit tests, the goal or answer), each request
   with the phrase and parse caches emptied first (so every noun phrase is grounded and
