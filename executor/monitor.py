@@ -43,7 +43,8 @@ from typing import Any
 from rdflib import RDF, Literal, URIRef
 from rdflib.namespace import XSD
 
-from homekb.executor.robot import FINGER_TRAVEL
+from homekb.executor.primitives import rim_graspable
+from homekb.executor.robot import GRASP_OPENING
 from homekb.executor.state import HOLDING, ROBOT
 from homekb.executor.world import World
 from homekb.kb.computables import IN, ON
@@ -232,14 +233,15 @@ def unmet(kb: KnowledgeBase, formula: Formula | None) -> list[str]:
 # ------------------------------------------------------------------ before a step
 def grasp_problem(world: World, obj: URIRef) -> str | None:
     """Why the hand cannot grasp ``obj`` whatever it tries (None when it may): too wide
-    between the fingers at every yaw, or heavier than the arm's payload."""
+    between the fingers at every yaw and too thick for a grasp by its rim (a plate's),
+    or heavier than the arm's payload."""
     info = world.objects.get(obj)
     name = local_name(str(obj))
     if info is None:
         return f"the simulation has no {name}"
-    opening = 2 * FINGER_TRAVEL - 0.01
+    opening = GRASP_OPENING
     narrowest = min(info.size[0], info.size[1])  # across a box at any yaw, or a cylinder
-    if narrowest > opening:
+    if narrowest > opening and not rim_graspable(info.size):
         return (f"{name} is {narrowest:.2f} m across at its narrowest; the hand opens "
                 f"{opening:.2f} m")
     if info.mass > PAYLOAD:

@@ -64,6 +64,7 @@ from homekb.executor.robot import (
     ARM_FORWARD,
     FINGER_TRAVEL,
     FOOTPRINT_RADIUS,
+    GRASP_OPENING,
     LIFT_RANGE,
     TUCKED,
     Robot,
@@ -165,6 +166,33 @@ UNDER_MARGIN = 0.008
 UNDER_REACHES = (REACH + 0.25, REACH + 0.2, REACH + 0.3, REACH + 0.15)
 #: Clearance of the fingers from neighbours that a grasp yaw needs (metres).
 FINGER_CLEARANCE = 0.005
+#: A flat object wider than the hand opens (a plate) is taken by its rim: pulled over the
+#: edge of what it lies on until this much of it (metres) overhangs, then grasped across
+#: its thickness with the hand pitched this far (radians) down from level, the grasp point
+#: this far in from the rim (the lower finger, behind it, just under the rim).
+RIM_OVERHANG, RIM_PITCH, RIM_INSET = 0.09, math.radians(60), 0.035
+#: Pulling it, the fingertips go down this far (metres) beyond its far rim, the grasp point
+#: this high over the surface.
+PULL_GAP, PULL_HEIGHT = 0.03, 0.018
+#: Put down by its rim, its bottom is let go of this high (metres) over the floor (the
+#: lower finger is under it).
+RIM_DROP = 0.03
+#: ... from a stance at most this far a drive away (metres): the hand must come in from
+#: a narrow range of directions, and the short way there may be blocked.
+RIM_DRIVE_LIMIT = 8.0
+#: ... the hand going down to it from this far (metres) over where it lets go.
+RIM_ABOVE = 0.08
+#: ... into a container level from this far (metres) out in front of it; letting go, it
+#: draws back this far.
+RIM_OUT, RIM_BACK = 0.3, 0.12
+
+
+def rim_graspable(size: Sequence[float]) -> bool:
+    """Whether an object of ``size`` (depth, width, height) is too wide for the hand at any
+    yaw but thin enough for a grasp by its rim (the fingers across its thickness, at
+    ``RIM_PITCH``)."""
+    too_wide = min(size[0], size[1]) > GRASP_OPENING
+    return too_wide and size[2] / math.cos(RIM_PITCH) + 0.02 <= GRASP_OPENING
 
 
 @dataclass
@@ -542,15 +570,16 @@ class Primitives:
                     return lateral, backup, reach
         return None
 
-    def _within_drive(self, grid: Grid, x: float, y: float) -> bool:
-        """Whether the base can drive to ``(x, y)`` within ``APPROACH_LIMIT`` (an opened
+    def _within_drive(self, grid: Grid, x: float, y: float,
+                      limit: float = APPROACH_LIMIT) -> bool:
+        """Whether the base can drive to ``(x, y)`` within ``limit`` metres (an opened
         door and a table beside it may leave the floor in front of the door reachable
         only the long way round, and the step then failed on every attempt)."""
         robot = self.robot
         if math.hypot(x - robot.x, y - robot.y) < 0.05:
             return True
         path = plan_path(grid, (robot.x, robot.y), (x, y))
-        return path is not None and path_length(path) <= APPROACH_LIMIT
+        return path is not None and path_length(path) <= limit
 
     def _approach_joints(self, pre: np.ndarray, grasp: np.ndarray,
                          arm_base: np.ndarray | None = None
@@ -926,6 +955,8 @@ class Primitives:
                 raise _Failure(f"{name} is not in the simulation")
             if robot.grasp is not None:
                 return False, "the hand already holds something", {}
+            if rim_graspable(info.size):
+                return self._rim_pick(obj)
             pose = world.object_pose(obj)
             size = np.array(info.size)
             top = self._top_z(info.body)
@@ -992,6 +1023,123 @@ class Primitives:
             return True, f"picked {name} (finger yaw {math.degrees(yaw):.0f} deg)", {
                 "yaw": yaw}
         return self._run("pick", (obj,), body)
+
+    # ------------------------------------------------------- pick by the rim
+    def _rim_pick(self, obj: URIRef) -> tuple[bool, str, dict]:
+        """Pick a flat ``obj`` too wide for the hand by its rim: pull it over the nearest
+        edge of what it lies on (:meth:`_pull_over_edge`), grasp the part that overhangs
+        across its thickness, the hand pitched down from outside the edge, and lift it."""
+        name = local_name(str(obj))
+        support = self._support_of(obj)
+        if support is None:
+            return False, f"nothing known holds {name}", {}
+        message = f"no edge of {local_name(str(support))} to take {name} from"
+        for outward, gap in self._edges_by_distance(obj, support)[:2]:
+            ok, message = self._pull_over_edge(obj, outward, gap)
+            if ok:
+                ok, message = self._grasp_rim(obj, outward)
+            if ok:
+                return True, f"picked {name} by its rim ({message})", {"rim": True}
+            self.robot.tuck()
+        return False, f"cannot pick {name} by its rim: {message}", {}
+
+    def _edges_by_distance(self, obj: URIRef, support: URIRef
+                           ) -> list[tuple[np.ndarray, float]]:
+        """The sides of ``support``'s box as (outward horizontal normal, gap from ``obj``'s
+        rim to that edge), the nearest first."""
+        pose, size = self.current_box(support)
+        centre = self.world.object_pose(obj)[:3, 3]
+        local = pose[:3, :3].T @ (centre - pose[:3, 3])
+        info = self.world.objects[obj]
+        edges = []
+        for axis in (0, 1):
+            for sign in (1.0, -1.0):
+                normal = pose[:3, :3][:, axis] * sign
+                normal = np.array([normal[0], normal[1], 0.0]) / np.linalg.norm(normal[:2])
+                half = self._width_along(info, math.atan2(normal[1], normal[0])) / 2
+                gap = size[axis] / 2 - sign * local[axis] - half
+                edges.append((normal, float(gap)))
+        edges.sort(key=lambda e: e[1])
+        return edges
+
+    def _pull_over_edge(self, obj: URIRef, outward: np.ndarray, gap: float
+                        ) -> tuple[bool, str]:
+        """Pull ``obj`` along ``outward`` until ``RIM_OVERHANG`` of it overhangs the edge
+        ``gap`` metres beyond its rim: the open fingers, palm down, go down on the surface
+        just beyond its far rim and draw it towards the edge."""
+        robot, world = self.robot, self.world
+        travel = gap + RIM_OVERHANG
+        if travel < 0.01:
+            return True, "it overhangs already"
+        info = world.objects[obj]
+        centre = world.object_pose(obj)[:3, 3]
+        half = self._width_along(info, math.atan2(outward[1], outward[0])) / 2
+        surface = centre[2] - info.size[2] / 2
+        start = np.eye(4)
+        start[:3, :3] = gripper_rotation((0, 0, -1), np.cross((0, 0, 1), outward))
+        start[:3, 3] = centre - outward * (half + PULL_GAP)
+        start[2, 3] = surface + PULL_HEIGHT
+        pre = start.copy()
+        pre[2, 3] += 0.12
+        end = start.copy()
+        end[:3, 3] += outward * travel
+        ok, message = self._reach_from_base(pre, start, obj, toward=outward)
+        if not ok:
+            return False, f"no stance to pull it from: {message}"
+        robot.set_fingers(2 * FINGER_TRAVEL, steps=30)
+        ok, message = self._approach_over(pre)
+        if ok:
+            ok, message = robot.move_hand_linear(start)
+        if ok:
+            ok, message = robot.move_hand_linear(end, step=0.01)
+        after = end.copy()
+        after[2, 3] = pre[2, 3]
+        robot.move_hand_linear(after)
+        if not ok:
+            return False, f"the pull stopped: {message}"
+        moved = float((world.object_pose(obj)[:3, 3] - centre) @ outward)
+        if moved < travel - 0.03:
+            return False, f"it came {moved:.2f} m of {travel:.2f} m"
+        return True, f"pulled {moved:.2f} m"
+
+    def _grasp_rim(self, obj: URIRef, outward: np.ndarray) -> tuple[bool, str]:
+        """Grasp the rim of ``obj`` that overhangs along ``outward`` (the hand pitched down
+        from outside, :func:`rim_rotation`), attach on both fingers' contact, lift it and
+        back the base off (the arm folding with it swept it into the edge)."""
+        robot, world = self.robot, self.world
+        info = world.objects[obj]
+        pose = world.object_pose(obj)
+        half = self._width_along(info, math.atan2(outward[1], outward[0])) / 2
+        grasp = np.eye(4)
+        grasp[:3, :3] = rim_rotation(outward)
+        grasp[:3, 3] = pose[:3, 3] + outward * (half - RIM_INSET)
+        pre = grasp.copy()
+        pre[:3, 3] -= grasp[:3, 2] * 0.10  # back along the approach
+        ok, message = self._reach_from_base(pre, grasp, obj, toward=outward)
+        if not ok:
+            return False, f"no stance to grasp the rim from: {message}"
+        robot.set_fingers(min(2 * FINGER_TRAVEL, info.size[2] / math.cos(RIM_PITCH) + 0.04),
+                          steps=30)
+        ok, message = robot.move_hand(pre)
+        if ok:
+            ok, message = robot.move_hand_linear(grasp)
+        if not ok:
+            return False, f"approach to the rim failed: {message}"
+        if not robot.close_on(info.body):
+            robot.release()
+            robot.move_hand_linear(pre)
+            return False, "the fingers did not close on the rim"
+        robot.attach(info.body, rim=True)
+        z0 = pose[2, 3]
+        lift = grasp.copy()
+        lift[2, 3] += 0.08
+        robot.move_hand_linear(lift)
+        risen = world.object_pose(obj)[2, 3] - z0
+        if risen < 0.04:
+            robot.release()
+            return False, f"it did not come up with the hand ({risen:.3f} m)"
+        robot.shift(outward * 0.3)
+        return True, f"pitched {math.degrees(RIM_PITCH):.0f} deg"
 
     def _approach_over(self, pre: np.ndarray) -> tuple[bool, str]:
         """Bring the hand to ``pre`` (above an object) through a point short of it, on the
@@ -1156,17 +1304,23 @@ class Primitives:
         return sorted({body for body, _ in found})
 
     def _reach_from_base(self, pre: np.ndarray, grasp: np.ndarray,
-                         about: URIRef | None = None, skip: int = 0, under: bool = False
-                         ) -> tuple[bool, str]:
+                         about: URIRef | None = None, skip: int = 0, under: bool = False,
+                         toward: np.ndarray | None = None,
+                         directions: list[np.ndarray] | None = None,
+                         limit: float = APPROACH_LIMIT) -> tuple[bool, str]:
         """Drive to a base pose from which both hand poses are within reach (the first
         one found, or with ``skip`` the one after ``skip`` others); ``under``: one from
         which the hand also gets level in to ``pre`` under the furniture over it
-        (:meth:`_way_in`)."""
+        (:meth:`_way_in`); ``toward``: the direction from the target to try first;
+        ``directions``: the only ones to try; ``limit``: the longest drive there."""
         robot = self.robot
         grid = self.grid()
         target = grasp[:3, 3]
         lift = float(np.clip(target[2] - 0.05, *LIFT_RANGE))
-        fronts = self._preferred_directions(about, target)
+        fronts = (self._preferred_directions(about, target) if directions is None
+                  else list(directions))
+        if toward is not None:
+            fronts.insert(0, toward)
         candidates = []
         for direction in fronts:
             for distance in UNDER_REACHES if under else PICK_REACHES:
@@ -1180,7 +1334,7 @@ class Primitives:
                     continue
                 if robot.ik(grasp, arm_base=arm_base) is None:
                     continue
-                if not self._within_drive(grid, x, y):
+                if not self._within_drive(grid, x, y, limit):
                     continue
                 if under and not self._way_in(pre, x, y, yaw, lift):
                     continue
@@ -1197,7 +1351,7 @@ class Primitives:
             robot.tuck()
         else:
             robot.carry()
-        ok, message, _ = self._drive_to(x, y, yaw, lift)
+        ok, message, _ = self._drive_to(x, y, yaw, lift, limit)
         return ok, message
 
     def _preferred_directions(self, about: URIRef | None, target: np.ndarray
@@ -1276,27 +1430,35 @@ class Primitives:
         hand = robot.hand_pose()
         held = np.linalg.inv(hand) @ world.object_pose(obj)
         obj_half_h = info.size[2] / 2
+        rim = robot.grasp.rim
         tried = 0
         for spot, floor in spots:
             tried += 1
             if tried > 12:
                 break
-            goal_obj = world.object_pose(obj)
-            goal_obj[:3, 3] = (spot[0], spot[1], floor + obj_half_h + 0.01)
-            down = goal_obj @ np.linalg.inv(held)
-            above = down.copy()
-            above[2, 3] += 0.12
-            ok, message = self._reach_from_base(above, down, target)
-            if not ok:
-                continue
-            ok, message = robot.move_hand(above)
-            if not ok:
-                continue
-            ok, message = robot.move_hand_linear(down)
-            robot.release(steps=60)
-            world.settle(max_steps=240)
-            robot.move_hand_linear(above)
-            robot.tuck()
+            if rim:
+                ok, message = self._put_down_by_rim(
+                    held, spot, floor + obj_half_h + RIM_DROP,
+                    self._front_normal(target) if inside else None)
+                if not ok:
+                    continue
+            else:
+                goal_obj = world.object_pose(obj)
+                goal_obj[:3, 3] = (spot[0], spot[1], floor + obj_half_h + 0.01)
+                down = goal_obj @ np.linalg.inv(held)
+                above = down.copy()
+                above[2, 3] += 0.12
+                ok, message = self._reach_from_base(above, down, target)
+                if not ok:
+                    continue
+                ok, message = robot.move_hand(above)
+                if not ok:
+                    continue
+                ok, message = robot.move_hand_linear(down)
+                robot.release(steps=60)
+                world.settle(max_steps=240)
+                robot.move_hand_linear(above)
+                robot.tuck()
             final = world.object_pose(obj)
             local = (np.linalg.inv(pose) @ np.append(final[:3, 3], 1.0))[:3]
             if inside:
@@ -1310,11 +1472,94 @@ class Primitives:
                 "position": final[:3, 3].tolist()}
         return False, f"no reachable free spot {'in' if inside else 'on'} {where}", {}
 
+    def _put_down_by_rim(self, held: np.ndarray, spot: np.ndarray, z: float,
+                         front: np.ndarray | None) -> tuple[bool, str]:
+        """Put an object held by its rim down level at ``spot``, its centre at height
+        ``z`` (:meth:`_reach_rim_put_down`): the hand over the spot, into a container
+        with its ``front`` (outward normal) first over a point ``RIM_OUT`` out in front
+        of the spot, high (an arm swinging straight down into a dishwasher from the
+        carrying pose struck the edge of the counter over it), down there and level in;
+        then down, let go, back out from under the rim and up; False when the hand did
+        not get over the spot."""
+        robot, world = self.robot, self.world
+        ok, message, down, away = self._reach_rim_put_down(held, spot, z)
+        if not ok:
+            return False, message
+        above = down.copy()
+        above[2, 3] += RIM_ABOVE
+        if front is None:
+            ok, message = robot.move_hand(above)
+        else:
+            out_low = above.copy()
+            out_low[:3, 3] += front * RIM_OUT
+            out_high = out_low.copy()
+            out_high[2, 3] = max(out_low[2, 3], robot.lift + WORK_HEIGHT)
+            ok, message = robot.move_hand(out_high)
+            if ok:
+                ok, message = robot.move_hand_linear(out_low)
+            if ok:
+                ok, message = robot.move_hand_linear(above)
+        if not ok:
+            robot.tuck()
+            return False, message
+        robot.move_hand_linear(down)
+        robot.release(steps=60)
+        world.settle(max_steps=240)
+        back = down.copy()  # the lower finger out from under the rim first
+        back[:3, 3] += away * RIM_BACK + (0.0, 0.0, 0.02)
+        robot.move_hand_linear(back)
+        robot.tuck()
+        return True, ""
+
+    def _reach_rim_put_down(self, held: np.ndarray, spot: np.ndarray, z: float
+                            ) -> tuple[bool, str, np.ndarray, np.ndarray]:
+        """For an object held by its rim (``held``: its pose in the hand's frame), drive to
+        a stance from which the hand puts it down level, its centre at ``spot`` and height
+        ``z``: the hand on the robot's side of it first, then turned round the spot by
+        up to 90 degrees either way (an open dishwasher door lies between the robot and
+        the dishwasher: the hand comes in from beside the door, the base driving round
+        the table there if need be). Also the hand's pose there and the horizontal
+        direction from the spot to the hand."""
+        robot = self.robot
+        to_robot = math.atan2(robot.y - spot[1], robot.x - spot[0])
+        centre = np.array([spot[0], spot[1], z])
+        message = "no stance puts it down"
+        down, away = np.eye(4), np.zeros(3)
+        for turn in (0, 30, -30, 60, -60, 90, -90):
+            angle = to_robot + math.radians(turn)
+            away = np.array([math.cos(angle), math.sin(angle), 0.0])
+            down = np.eye(4)
+            down[:3, :3] = rim_rotation(away)
+            down[:3, 3] = centre - down[:3, :3] @ held[:3, 3]
+            above = down.copy()
+            above[2, 3] += RIM_ABOVE
+            ok, message = self._reach_from_base(above, down, directions=[away],
+                                                limit=RIM_DRIVE_LIMIT)
+            if ok:
+                return True, message, down, away
+        return False, message, down, away
+
+    def _front_normal(self, container: URIRef) -> np.ndarray | None:
+        """The horizontal outward normal of ``container``'s front (its box's -x), or None
+        when its box has none."""
+        box = relations_of(self.kb).box(container)
+        if box is None:
+            return None
+        n = box.rotation @ np.array([-1.0, 0.0, 0.0])
+        if abs(n[2]) > 0.9:
+            return None
+        return np.array([n[0], n[1], 0.0]) / np.linalg.norm(n[:2])
+
     def _spots(self, info, pose: np.ndarray, size: np.ndarray,  # noqa: ANN001
                inside: bool) -> list[tuple[np.ndarray, float]]:
         """Free put-down points (x, y) with the height of what they stand on, best first."""
         world = self.world
         radius = float(np.hypot(info.size[0], info.size[1])) / 2 + 0.03
+        if rim_graspable(info.size):
+            # put down by its rim, its sides line up with the hand's approach from the
+            # robot's side: not a circle round its corners (a plate fits a dishwasher
+            # beside a cup)
+            radius = max(info.size[0], info.size[1]) / 2 + 0.02
         half = size / 2
         xs = np.arange(-half[0] + radius, half[0] - radius + 1e-9, 0.04)
         ys = np.arange(-half[1] + radius, half[1] - radius + 1e-9, 0.04)
@@ -1652,6 +1897,17 @@ class Primitives:
             return pose[:3, 3].copy()
         info = self.world.objects.get(obj)
         return None if info is None else self.world.object_pose(obj)[:3, 3]
+
+
+def rim_rotation(outward: np.ndarray) -> np.ndarray:
+    """The hand's orientation for a grasp by the rim of a flat object lying level, from
+    outside its rim along ``outward`` (horizontal): the approach pitched ``RIM_PITCH``
+    down from level towards the object, the fingers closing across its thickness."""
+    c, s = math.cos(RIM_PITCH), math.sin(RIM_PITCH)
+    up = np.array([0.0, 0.0, 1.0])
+    approach = -outward * c - up * s
+    finger_axis = -outward * s + up * c
+    return gripper_rotation(approach, finger_axis)
 
 
 def _estimate(info, mask: np.ndarray, depth: np.ndarray, view: Sequence[float],  # noqa: ANN001

@@ -65,6 +65,8 @@ DRIVE_SPEED = 0.6
 TURN_SPEED = 1.5
 #: Travel of each Panda finger (metres): the hand opens to twice this.
 FINGER_TRAVEL = 0.055
+#: The widest an object may be between the fingers (metres): the opening, less a margin.
+GRASP_OPENING = 2 * FINGER_TRAVEL - 0.01
 ARM_JOINTS = tuple(range(7))
 FINGERS = (9, 10)
 HAND_LINK = 8
@@ -87,11 +89,13 @@ EXTRA_SEEDS = ((0.12, -0.27, -2.73, -2.53, 2.64, 0.55, 2.09),
 
 @dataclass
 class Grasp:
-    """What the hand holds: a body and link, through a fixed constraint."""
+    """What the hand holds: a body and link, through a fixed constraint; ``rim``: a flat
+    object held by its rim, the fingers across its thickness."""
 
     body: int
     link: int
     constraint: int
+    rim: bool = False
 
 
 class Robot:
@@ -551,8 +555,10 @@ class Robot:
                 return all(self.finger_contacts(body, link))
         return False
 
-    def attach(self, body: int, link: int = -1, max_force: float = 800.0) -> Grasp:
-        """Fix ``body``/``link`` to the hand where it is now (the grasp model)."""
+    def attach(self, body: int, link: int = -1, max_force: float = 800.0,
+               rim: bool = False) -> Grasp:
+        """Fix ``body``/``link`` to the hand where it is now (the grasp model); ``rim``:
+        held by its rim (see :class:`Grasp`)."""
         c = self.client
         hand = p.getLinkState(self.arm, TCP_LINK, computeForwardKinematics=True,
                               physicsClientId=c)
@@ -571,7 +577,7 @@ class Robot:
         for finger in (HAND_LINK, *FINGERS):
             p.setCollisionFilterPair(self.arm, body, finger, link, 0, physicsClientId=c)
         self.set_fingers(self.finger_opening(), force=20.0)  # hold the fingers where they are
-        self.grasp = Grasp(body, link, constraint)
+        self.grasp = Grasp(body, link, constraint, rim)
         return self.grasp
 
     def release(self, steps: int = 60) -> None:

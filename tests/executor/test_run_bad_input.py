@@ -59,7 +59,15 @@ def test_an_object_too_heavy_to_lift_stops_at_its_pick():
 
 
 def test_an_object_too_large_to_grasp_stops_at_its_pick():
-    report = run("(on DinnerPlate102 CounterTop80)", at=(1.5, 1.5))
+    def thick(kb):  # the plate 12 cm thick: too wide across and too thick by its rim
+        plate = KNOWROB.DinnerPlate102
+        kb.forget(plate, KNOWROB.heightOfObject)
+        kb.tell(plate, KNOWROB.heightOfObject, Literal(0.12, datatype=XSD.double))
+        pose = kb.pose(plate)
+        pose[2, 3] = 0.75 + 0.06
+        kb.set_pose(plate, pose)
+
+    report = run("(on DinnerPlate102 CounterTop80)", at=(1.5, 1.5), prepare=thick)
     assert report.status == "failed"
     assert report.failed_step["label"] == "pick-up DinnerPlate102 KitchenTable100"
     assert "DinnerPlate102 is 0.25 m across at its narrowest" in report.reason
