@@ -1,0 +1,88 @@
+"""A plate picked by its rim, executed: DinnerPlate102 from the kitchen table onto the
+counter top.
+
+The plate is 0.25 m across, wider than the hand opens (0.10 m), but 2 cm thick. The
+pick pulls it over the table's nearest edge and grasps the part that overhangs across
+its thickness, the hand pitched down from outside the edge
+(:meth:`Primitives._rim_pick`); the place puts it down level by its rim
+(:meth:`Primitives._put_down_by_rim`). One world and one run of
+``(on DinnerPlate102 CounterTop80)``; checked on the simulated poses after it.
+
+Not tested here: the plate into Dishwasher30. With the dishwasher's door open (it lies
+0.74 m out in front of it, 6 cm over the floor) no base pose brings the hand over the
+dishwasher's floor with the arm clear of the dishwasher and its neighbours, for the plate
+as for a cup.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pybullet as p
+import pytest
+
+from homekb.executor.run import Executor, load_world, place_robot
+from homekb.executor.state import read_back
+from homekb.kb.computables import relations_of
+from homekb.kb.maps import open_kb
+from homekb.kb.namespaces import KNOWROB
+
+PLATE, TABLE, COUNTER = KNOWROB.DinnerPlate102, KNOWROB.KitchenTable100, KNOWROB.CounterTop80
+#: The plate's bottom may be this far (metres) from the counter's top.
+RESTING = 0.01
+
+
+@pytest.fixture(scope="module")
+def plate_run():
+    kb = open_kb(["demo"])
+    world, _ = load_world(kb)
+    robot = place_robot(world)
+    read_back(world)
+    report = Executor(world, robot).run("(on DinnerPlate102 CounterTop80)")
+    yield kb, world, robot, report
+    robot.close()
+    world.close()
+
+
+def test_the_plate_is_too_wide_for_the_hand_but_thin():
+    kb = open_kb(["demo"])
+    world, _ = load_world(kb)
+    try:
+        size = world.objects[PLATE].size
+        assert min(size[0], size[1]) > 0.10 and size[2] <= 0.03
+    finally:
+        world.close()
+
+
+def test_the_run_picks_the_plate_by_its_rim_and_its_goal_is_verified(plate_run):
+    _, _, robot, report = plate_run
+    assert report.status == "success", report.reason
+    assert report.verified
+    picks = [s for s in report.steps if s.action == "pick-up"]
+    assert [s.outcome for s in picks] == ["succeeded"]
+    assert "by its rim" in picks[0].message
+    assert robot.grasp is None
+
+
+def test_the_plate_rests_flat_on_the_counter_top(plate_run):
+    kb, world, _, _ = plate_run
+    counter = relations_of(kb).box(COUNTER)
+    body = world.objects[PLATE].body
+    low, high = (np.array(v) for v in p.getAABB(body, physicsClientId=world.client))
+    top = counter.center[2] + counter.half[2]
+    assert abs(low[2] - top) <= RESTING, (low[2], top)
+    pose = world.object_pose(PLATE)
+    assert pose[2, 2] > 0.99  # lying flat, not tilted on its rim
+    for x, y in [pose[:2, 3], (low[0], low[1]), (low[0], high[1]), (high[0], low[1]),
+                 (high[0], high[1])]:
+        local = counter.rotation.T @ (np.array([x, y, top]) - counter.center)
+        assert np.all(np.abs(local[:2]) <= counter.half[:2]), (x, y)
+    speed = np.linalg.norm(p.getBaseVelocity(body, physicsClientId=world.client)[0])
+    assert speed < 0.01
+
+
+def test_the_plate_left_the_table(plate_run):
+    kb, world, _, _ = plate_run
+    table = relations_of(kb).box(TABLE)
+    centre = world.object_pose(PLATE)[:3, 3]
+    local = table.rotation.T @ (centre - table.center)
+    assert np.any(np.abs(local[:2]) > table.half[:2])
