@@ -27,7 +27,10 @@ primitive always returns.
   (another stance when the arm is stopped on the way), close, attach on contact,
   lift. In a container under furniture (a cupboard under a counter) the hand goes in
   level from the front just over the object, every link of the arm clear of the
-  furniture on the way in, and comes out the same way with it.
+  furniture on the way in, and comes out the same way with it. A flat object wider than
+  the hand opens but thin (a plate) is pulled over the nearest edge of what it lies on
+  and taken by the rim that overhangs, the fingers across its thickness, the hand
+  pitched down from outside the edge; it is put down level by its rim.
 * ``place_in`` / ``place_on``: a free spot on the container's floor (open to
   the hand from above) or on the surface, put down, release, settle.
 * ``detect``: a camera on the robot's mast looks at where the object should be;
