@@ -783,7 +783,7 @@ def _owned_by_modifiers(kb: KnowledgeBase, candidates: dict[URIRef, tuple[float,
     individuals of the map, keep (in place) the candidates that are a part of one of them
     or in or on it; when none is, keep all (a "water bottle" holds no water here)."""
     owners = ground_individual(kb, " ".join(modifiers), viewpoint, wordnet=wordnet,
-                               limit=limit)
+                               limit=limit, by_modifiers=False)
     owners = [o for o in owners if o.confidence >= 0.5 * owners[0].confidence] if owners \
         else []
     owned = {}
@@ -859,7 +859,8 @@ def _add_members(kb: KnowledgeBase, lex: Lexicon,
 
 def ground_individual(kb: KnowledgeBase, phrase: str, viewpoint: np.ndarray | None = None,
                       *, wordnet: WordNet | None | bool = True, limit: int = 8,
-                      others: bool = True) -> list[IndividualCandidate]:
+                      others: bool = True, by_modifiers: bool = True
+                      ) -> list[IndividualCandidate]:
     """The map individuals ``phrase`` may mean, best first.
 
     Individuals match by their ``rdfs:label`` or name (confidence 1.0) or by their
@@ -876,7 +877,9 @@ def ground_individual(kb: KnowledgeBase, phrase: str, viewpoint: np.ndarray | No
     phrase (the "wall cupboard" after the one labelled "cupboard") and, when the phrase
     names the class, those with no label (see :func:`_add_members`). ``others=False``
     leaves them out: a stated place "in the cupboard" is the labelled one, "in the
-    cupboards" all of them.
+    cupboards" all of them. Words before the head noun that name individuals pick
+    their parts ("the fridge door"), unless ``by_modifiers`` is False (as when those
+    words are grounded for it: once is enough).
     """
     from homekb.kb.computables import relations_of
 
@@ -905,7 +908,8 @@ def ground_individual(kb: KnowledgeBase, phrase: str, viewpoint: np.ndarray | No
     if not candidates:
         return []
     relations_of(kb).refresh()
-    if relation is None and not labelled and analysis.modifiers and len(candidates) > 1:
+    if by_modifiers and relation is None and not labelled and analysis.modifiers \
+            and len(candidates) > 1:
         _owned_by_modifiers(kb, candidates, analysis.modifiers, viewpoint, wordnet, limit)
     # colours
     for word in attributes:
