@@ -541,9 +541,9 @@ class Interpreter(Goals):
                               f"of {len(candidates)}")
             return
         farthest = [w for w in phrase.text.split() if w in FARTHEST]
-        known = [c for c in candidates if self._distance(c) < math.inf]
+        known = [c for c in candidates if self._distance(c) < math.inf] if farthest else []
         known = self._nearest([c for c in known if prefer is None or prefer(c)] or known)
-        if farthest and len(known) > 1:
+        if len(known) > 1:
             # "the farthest cup": of those whose place is known (and preferred), the last
             # by distance
             grounded.individuals = known[-1:]
