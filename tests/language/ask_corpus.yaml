@@ -358,6 +358,12 @@ requests:
   - text: put the forks on the table for the kids
     intent: put
     goal: (and (on DinnerFork83 KitchenTable100) (on DinnerFork54 KitchenTable100))
+  - text: leave the cup on the table for dinner
+    intent: put
+    goal: (on Cup46 KitchenTable100)
+  - text: put the milk away for later
+    intent: put-away
+    goal: (in CowsMilk-Product101 Refrigerator20)
   - text: bring me the milk for breakfast
     intent: bring
     goal: bring CowsMilk-Product101
@@ -377,6 +383,9 @@ requests:
   - text: bring me a book of poems
     intent: bring
     goal: bring Book111
+  - text: bring me the remote of the tv
+    intent: bring
+    goal: bring RemoteControl113
   - text: bring me the milk of the fridge
     error: true
     answer: [I see the milk (CowsMilk-Product101), but it is not in or on the fridge.]
