@@ -17,8 +17,8 @@ as for a cup.
 from __future__ import annotations
 
 import numpy as np
-import pybullet as p
 import pytest
+from resting import assert_rests_on_top
 
 from homekb.executor.run import Executor, load_world, place_robot
 from homekb.executor.state import read_back
@@ -27,8 +27,6 @@ from homekb.kb.maps import open_kb
 from homekb.kb.namespaces import KNOWROB
 
 PLATE, TABLE, COUNTER = KNOWROB.DinnerPlate102, KNOWROB.KitchenTable100, KNOWROB.CounterTop80
-#: The plate's bottom may be this far (metres) from the counter's top.
-RESTING = 0.01
 
 
 @pytest.fixture(scope="module")
@@ -65,19 +63,7 @@ def test_the_run_picks_the_plate_by_its_rim_and_its_goal_is_verified(plate_run):
 
 def test_the_plate_rests_flat_on_the_counter_top(plate_run):
     kb, world, _, _ = plate_run
-    counter = relations_of(kb).box(COUNTER)
-    body = world.objects[PLATE].body
-    low, high = (np.array(v) for v in p.getAABB(body, physicsClientId=world.client))
-    top = counter.center[2] + counter.half[2]
-    assert abs(low[2] - top) <= RESTING, (low[2], top)
-    pose = world.object_pose(PLATE)
-    assert pose[2, 2] > 0.99  # lying flat, not tilted on its rim
-    for x, y in [pose[:2, 3], (low[0], low[1]), (low[0], high[1]), (high[0], low[1]),
-                 (high[0], high[1])]:
-        local = counter.rotation.T @ (np.array([x, y, top]) - counter.center)
-        assert np.all(np.abs(local[:2]) <= counter.half[:2]), (x, y)
-    speed = np.linalg.norm(p.getBaseVelocity(body, physicsClientId=world.client)[0])
-    assert speed < 0.01
+    assert_rests_on_top(kb, world, PLATE, COUNTER)
 
 
 def test_the_plate_left_the_table(plate_run):

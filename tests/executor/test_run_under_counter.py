@@ -12,8 +12,8 @@ counter from the front (:meth:`Primitives._go_in_under`). One world and one run 
 from __future__ import annotations
 
 import numpy as np
-import pybullet as p
 import pytest
+from resting import assert_rests_on_top
 
 from homekb.executor.run import Executor, load_world, place_robot
 from homekb.executor.state import read_back
@@ -23,9 +23,8 @@ from homekb.kb.namespaces import KNOWROB, local_name
 
 CEREAL, CUPBOARD, COUNTER = (KNOWROB.BreakfastCereal45, KNOWROB.Cupboard40,
                              KNOWROB.CounterTop80)
-#: The cereal's bottom may be this far (metres) from the counter's top; the others in the
-#: cupboard may move this far.
-RESTING, MOVED_LIMIT = 0.01, 0.02
+#: The others in the cupboard may move this far (metres).
+MOVED_LIMIT = 0.02
 
 
 @pytest.fixture(scope="module")
@@ -63,20 +62,7 @@ def test_the_run_picks_the_cereal_and_its_goal_is_verified(cereal_run):
 
 def test_the_cereal_rests_upright_on_the_counter_top(cereal_run):
     kb, world, _, _, _ = cereal_run
-    counter = relations_of(kb).box(COUNTER)
-    body = world.objects[CEREAL].body
-    low, high = (np.array(v) for v in p.getAABB(body, physicsClientId=world.client))
-    top = counter.center[2] + counter.half[2]
-    assert abs(low[2] - top) <= RESTING, (low[2], top)
-    pose = world.object_pose(CEREAL)
-    assert pose[2, 2] > 0.99  # standing up, not lying or leaning
-    # its centre and its whole footprint on the counter top
-    for x, y in [pose[:2, 3], (low[0], low[1]), (low[0], high[1]), (high[0], low[1]),
-                 (high[0], high[1])]:
-        local = counter.rotation.T @ (np.array([x, y, top]) - counter.center)
-        assert np.all(np.abs(local[:2]) <= counter.half[:2]), (x, y)
-    speed = np.linalg.norm(p.getBaseVelocity(body, physicsClientId=world.client)[0])
-    assert speed < 0.01
+    assert_rests_on_top(kb, world, CEREAL, COUNTER)
 
 
 def test_the_others_in_the_cupboard_stay_where_they_were(cereal_run):

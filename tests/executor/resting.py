@@ -1,0 +1,34 @@
+"""Checks shared by the execution tests: an object at rest on a piece of furniture's top
+in the simulation (its bottom on the top, its whole footprint inside, upright, still)."""
+
+from __future__ import annotations
+
+import numpy as np
+import pybullet as p
+from rdflib import URIRef
+
+from homekb.executor.world import World
+from homekb.kb.computables import relations_of
+from homekb.kb.store import KnowledgeBase
+
+#: How far (metres) a resting object's bottom may be from the top it rests on.
+RESTING = 0.01
+
+
+def assert_rests_on_top(kb: KnowledgeBase, world: World, obj: URIRef, furniture: URIRef
+                        ) -> None:
+    """``obj``'s bottom within ``RESTING`` of ``furniture``'s top, its centre and its
+    footprint's corners over the top, its z axis up and its speed near zero."""
+    box = relations_of(kb).box(furniture)
+    body = world.objects[obj].body
+    low, high = (np.array(v) for v in p.getAABB(body, physicsClientId=world.client))
+    top = box.center[2] + box.half[2]
+    assert abs(low[2] - top) <= RESTING, (low[2], top)
+    pose = world.object_pose(obj)
+    assert pose[2, 2] > 0.99  # level or upright, not tilted
+    for x, y in [pose[:2, 3], (low[0], low[1]), (low[0], high[1]), (high[0], low[1]),
+                 (high[0], high[1])]:
+        local = box.rotation.T @ (np.array([x, y, top]) - box.center)
+        assert np.all(np.abs(local[:2]) <= box.half[:2]), (x, y)
+    speed = np.linalg.norm(p.getBaseVelocity(body, physicsClientId=world.client)[0])
+    assert speed < 0.01
