@@ -86,12 +86,12 @@ ROOMS = (KNOWROB.RoomInAConstruction,)
 
 DETERMINERS = frozenset("""a an the my your our his her their its this that these those some
 any all every each another me us them one please""".split())
-ATTRIBUTES = frozenset(set("""red green blue yellow black white grey gray brown pink purple violet
+ATTRIBUTES = frozenset([*"""red green blue yellow black white grey gray brown pink purple violet
 silver golden beige turquoise big small large little tiny huge tall short long wide narrow
 empty full clean dirty open closed opened new old wet dry broken used hot cold warm fresh
 top bottom upper lower middle left right front back leftmost rightmost topmost highest
 lowest nearest closest farthest furthest far near first second third last other
-favourite favorite""".split()) | SIZE_WORDS.keys() | POSITION_WORDS.keys())
+favourite favorite""".split(), *SIZE_WORDS, *POSITION_WORDS])
 
 
 def without_attributes(noun: str) -> str:

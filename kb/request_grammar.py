@@ -218,6 +218,7 @@ carry pop dump search lift empty load help setting laying lay open close shut"""
 DEMONSTRATIVES = frozenset({"this", "that", "these", "those"})
 #: Adjectives that make a definite noun phrase mean the nearest of its kind.
 NEAREST = frozenset({"nearest", "closest"})
+#: ... and the farthest.
 FARTHEST = frozenset({"farthest", "furthest"})
 #: Word classes that start a clause: a "but" before one of them joins two clauses
 #: ("don't recycle the cans but recycle the bottles"), it excepts nothing.
@@ -441,9 +442,9 @@ def _last_verb(out: list[tuple[str, str]], also: set[str]) -> str | None:
 
 def _begins_request(word: str) -> bool:
     """Whether ``word`` is a verb that begins a request ("bring", not "bringing")."""
+    kind = _PHRASES.get((word,))
     gerund = word.endswith("ing") and len(word) > len("bring")
-    return _PHRASES.get((word,)) in VERBS and not gerund \
-        and _PHRASES.get((word,)) not in ("HELP", "POLITE")
+    return kind in VERBS and kind not in ("HELP", "POLITE") and not gerund
 
 
 def _asks_weight(rest: list[tuple[str, str]]) -> bool:

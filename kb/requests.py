@@ -428,15 +428,15 @@ class Interpreter(Goals):
             said = self.words.name(others[0])
         if not self._individuals(where) and not self._individuals(head_noun(where)):
             return f"I see {said}, but there is no {head_noun(where)} here"
+        landmark_said = strip_det(where) and "the " + strip_det(where)
         if relation == "having":
             return (f"I see {said}, but {'it does not have' if len(others) == 1 else 'none has'}"
-                    f" {strip_det(where) and 'the ' + strip_det(where)}")
+                    f" {landmark_said}")
         how = "in or on" if source else RELATION_WORDS.get(relation, relation)
         if relation == "part" and all(o in self._movable for o in others):
             how = "in or on"  # "the milk of the fridge": a thing is no part of furniture
         return (f"I see {said}, but {'it' if len(others) == 1 else 'none'} is "
-                f"{'not ' if len(others) == 1 else ''}{how} "
-                f"{strip_det(where) and 'the ' + strip_det(where)}")
+                f"{'not ' if len(others) == 1 else ''}{how} {landmark_said}")
 
     def _search_areas(self, phrase: Phrase) -> tuple[str | None, list[URIRef]]:
         """The relation and the rooms or pieces of furniture a phrase places its object
