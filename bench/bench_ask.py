@@ -209,6 +209,48 @@ HELD_OUT_4 = [
     ("walk on the ceiling", "demo", None, None, True),
 ]
 
+#: Fifth held-out set, written 2026-12-22 before it was first run: everyday shapes
+#: (a source after the object, "from", "over here", "after ... ,", a relative clause,
+#: "with the other Xs", "back", "hand me", a declarative "X goes in Y").
+HELD_OUT_5 = [
+    ("can you grab me the yogurt from the fridge", "demo", "bring", "bring Yogurt27", False),
+    ("please stick the milk back in the fridge", "demo", "put",
+     "(in CowsMilk-Product101 Refrigerator20)", False),
+    ("the fork on the counter goes in the cutlery drawer", "demo", "put",
+     "(in DinnerFork83 Drawer50)", False),
+    ("where can I find the cheese", "demo", "find", "find Cheese25", False),
+    ("is the butter in the fridge", "demo", "query", None, False),
+    ("get rid of the cans", "recycling", "dispose", "(and (in Can1 CanBin1) (in Can2 CanBin1))",
+     False),
+    ("how many cups do we have", "demo", "count", None, False),
+    ("move the cup from the coffee table to the kitchen table", "demo", "put",
+     "(on Cup114 KitchenTable100)", False),
+    ("bring me the book that's on the sofa", "demo", "bring", "bring Book111", False),
+    ("I'd like some cheese", "demo", "bring", "bring Cheese25", False),
+    ("fetch the plate from the kitchen table", "demo", "bring", "bring DinnerPlate102", False),
+    ("please don't touch the milk", "demo", "none", None, False),
+    ("put the cup on the coffee table in the dishwasher", "demo", "put",
+     "(in Cup114 Dishwasher30)", False),
+    ("weigh the pouch for me", "recycling", "weigh", "(holding Pouch1)", False),
+    ("what's on the kitchen table", "demo", "query", None, False),
+    ("what is in the cutlery drawer", "demo", "query", None, False),
+    ("first bring me the cheese, then the butter", "demo", "bring",
+     "(then (bring Cheese25) (bring Butter26))", False),
+    ("put the cereal on the kitchen table", "demo", "put",
+     "(on BreakfastCereal45 KitchenTable100)", False),
+    ("where are the plates kept", "demo", "query", None, False),
+    ("put the mug in the cupboard", "recycling", "put", "(in Mug1 Cupboard1)", False),
+    ("could you hand me the remote", "demo", "bring", "bring RemoteControl113", False),
+    ("is there milk in the fridge", "demo", "query", None, False),
+    ("put the fork from the counter in the drawer with the forks", "demo", "put",
+     "(in DinnerFork83 Drawer50)", False),
+    ("after you bring me the milk, put the cup on the counter in the dishwasher", "demo",
+     "bring", "(then (bring CowsMilk-Product101) (in Cup81 Dishwasher30))", False),
+    ("bring the cheese over here", "demo", "bring", "bring Cheese25", False),
+    ("fly to the moon", "demo", None, None, True),
+    ("bring me a unicorn", "demo", None, None, True),
+]
+
 
 def _maps(tmp: Path) -> dict[str, str]:
     data = yaml.safe_load(CORPUS.read_text("utf-8"))
