@@ -84,6 +84,17 @@ LEXICON: dict[str, tuple[str, ...]] = {
     "FIRST": ("first", "first of all", "to begin with", "to start with", "to start",
               "before anything else", "start by", "begin by"),
     "AND": ("and", "as well as", "plus"),
+    # "after you bring me the milk, put the cup away", "put the cup away before you
+    # ...": the steps in the order they are to be done (see _in_order); only before a
+    # verb, elsewhere an open word
+    "AFTER": ("after", "after you", "once", "once you", "once you have", "after you have",
+              "as soon as", "as soon as you", "as soon as you have"),
+    "BEFORE": ("before", "before you"),
+    # "the fork goes in the drawer", "the milk should go in the fridge": a put said as
+    # a statement (see _declared_puts); single "go", "goes" are BELONG words
+    "GOES": ("should go", "must go", "needs to go", "need to go", "has to go", "have to go",
+             "ought to go", "should be put", "should be kept", "should be stored",
+             "belongs back", "should go back", "needs to go back"),
     # "the cheese or the butter": one of them
     "OR": ("or", "or else"),
     "NEG_WANT": ("i do not want", "i do not need", "we do not want", "we do not need",
@@ -227,7 +238,14 @@ VERBS = frozenset({"NEG", "NEG_WANT", "BRING", "GIVE", "WANT", "NEED", "FIND", "
                    "EMPTY", "MAKE", "TIDY", "LOAD", "SET", "OPEN",
                    "THROW", "DISPOSE", "COUNT", "HOW_MANY", "WEIGH", "HOW_HEAVY", "LEAVE",
                    "POLITE"})
-_CLAUSE_OPENERS = frozenset({None, "POLITE", "NEG", "THEN", "AND"})
+_CLAUSE_OPENERS = frozenset({None, "POLITE", "NEG", "THEN", "AND", "AFTER", "BEFORE"})
+#: Word classes that separate clauses (a comma too).
+_SEPARATORS = frozenset({"AND", "THEN", ",", "AFTER", "BEFORE"})
+#: Word classes a noun phrase begins with: a clause that begins so and says "goes" is a
+#: put said as a statement.
+_NOUN_OPENERS = frozenset({"DET", "QUANT", "WORD", "NUMBER", "EVERYTHING", "PRONOUN"})
+#: The BELONG words that, after a noun phrase, say where it goes ("the fork goes in").
+GO_WORDS = frozenset({"go", "goes", "belong", "belongs", "go back"})
 #: Word classes that are closed words only in a clause opened by one of the given
 #: classes ("where is the milk kept", "load the dishwasher with the cups", "put the cup
 #: down"); elsewhere they are open words ("bring me the stored milk", "the cup with the
@@ -369,6 +387,13 @@ def lex(text: str) -> list[tuple[str, str]]:
         previous = next((k for k, _ in reversed(out) if k != ","), None)
         if n == 1 and phrase in NOUN_VERBS and previous not in _CLAUSE_OPENERS:
             kind = "WORD"
+        elif kind in ("AFTER", "BEFORE") and not _starts_clause(found[i + n:i + n + 1]):
+            kind, n, phrase = "WORD", 1, found[i]  # "after dinner", "once more"
+        elif (kind == "GOES" or kind == "BELONG" and phrase in GO_WORDS) \
+                and opener in _NOUN_OPENERS:
+            kind = "GOES"
+        elif kind == "GOES":
+            kind, n, phrase = "WORD", 1, found[i]
         elif kind == "FIRST":
             if previous in _CLAUSE_OPENERS:
                 kind = "POLITE"
@@ -418,6 +443,7 @@ def lex(text: str) -> list[tuple[str, str]]:
                                                          "AND", ","):
             continue
         tokens.append(("AND", ","))
+    tokens = _in_order(_declared_puts(tokens))
     while tokens and tokens[-1][0] in ("AND", "THEN"):
         tokens.pop()  # "... and thank you": the polite words went, the "and" goes too
     while tokens and tokens[0][0] in ("AND", "THEN"):
@@ -430,6 +456,82 @@ def lex(text: str) -> list[tuple[str, str]]:
             tokens[i:i + 2] = [("YOU", "the robot")]
             break
     return tokens
+
+
+def _starts_clause(following: list[str]) -> bool:
+    """Whether the word after "after" or "before" begins a clause (a verb, its gerund
+    too: "after bringing me the milk")."""
+    kind = _PHRASES.get((following[0],)) if following else None
+    return kind in VERBS and kind != "POLITE"
+
+
+def _declared_puts(tokens: list[tuple[str, str]]) -> list[tuple[str, str]]:
+    """Each put said as a statement made a request: "the fork goes in the drawer" reads
+    as "put the fork in the drawer". The statement's noun phrases begin after the last
+    separator that follows a verb ("bring me the milk and the fork goes in the drawer"),
+    or at the start; a place said in them is theirs; a "goes" with no place after it is
+    an open word again."""
+    out = list(tokens)
+    for g in [i for i, (kind, _) in enumerate(out) if kind == "GOES"][::-1]:
+        after = out[g + 1][0] if g + 1 < len(out) else None
+        start = g
+        while start > 0 and out[start - 1][0] not in VERBS and out[start - 1][0] != "THEN":
+            start -= 1
+        if start > 0 and out[start - 1][0] in VERBS:
+            joins = [i for i in range(start, g) if out[i][0] == "AND"]
+            start = joins[-1] + 1 if joins else g
+        if after != "REL" or start == g or out[start][0] not in _NOUN_OPENERS:
+            out[g] = ("WORD", out[g][1])
+            continue
+        # a place inside the statement's noun phrases belongs to them ("the cup on the
+        # counter goes in the fridge"), not to the put: said as "that is on"
+        phrases = [t for i, t in enumerate(out[start:g], start)
+                   for t in ([("THAT_BE", "that is"), t] if t[0] == "REL"
+                             and out[i - 1][0] != "THAT_BE" else [t])]
+        out[start:g + 1] = [("PUT", "put"), *phrases]
+    return out
+
+
+def _in_order(tokens: list[tuple[str, str]]) -> list[tuple[str, str]]:
+    """The steps of a request with one "after" or "before" in the order they are to be
+    done, joined by "then": "after you bring me the milk, put the cup away" and "put the
+    cup away after you bring me the milk" both read as "bring me the milk then put the
+    cup away"; "before" keeps the order of the words unless it leads. A leading clause
+    ends at the first comma before a verb, else at the next verb. A request with two is
+    left as it is (and not understood)."""
+    marks = [i for i, (kind, _) in enumerate(tokens) if kind in ("AFTER", "BEFORE")]
+    if len(marks) != 1:
+        return tokens
+    (mark,) = marks
+    kind = tokens[mark][0]
+    then = [("THEN", "then")]
+    if mark > 0:
+        said_first = _strip_joins(tokens[:mark])
+        said_last = _strip_joins(tokens[mark + 1:])
+        return said_last + then + said_first if kind == "AFTER" else \
+            said_first + then + said_last
+    rest = tokens[1:]
+    verbs = [i for i in range(1, len(rest)) if rest[i][0] in VERBS]
+    commas = [i for i in range(1, len(rest) - 1)
+              if rest[i] == ("AND", ",") and rest[i + 1][0] in VERBS]
+    if commas:
+        lead, other = rest[:commas[0]], rest[commas[0] + 1:]
+    elif verbs:
+        lead, other = rest[:verbs[0]], rest[verbs[0]:]
+    else:
+        return tokens
+    lead, other = _strip_joins(lead), _strip_joins(other)
+    return lead + then + other if kind == "AFTER" else other + then + lead
+
+
+def _strip_joins(tokens: list[tuple[str, str]]) -> list[tuple[str, str]]:
+    """``tokens`` without the "and" or "then" at either end."""
+    start, end = 0, len(tokens)
+    while start < end and tokens[start][0] in ("AND", "THEN"):
+        start += 1
+    while end > start and tokens[end - 1][0] in ("AND", "THEN"):
+        end -= 1
+    return tokens[start:end]
 
 
 def _last_verb(out: list[tuple[str, str]], also: set[str]) -> str | None:
@@ -458,7 +560,7 @@ def _clause_opener(out: list[tuple[str, str]], index: int) -> str | None:
     """The word class that opens the clause token ``index`` is in (polite words and a
     leading "robot," skipped): clauses are separated by "and", "then" and commas."""
     start = index
-    while start > 0 and out[start - 1][0] not in ("AND", "THEN", ","):
+    while start > 0 and out[start - 1][0] not in _SEPARATORS:
         start -= 1
     for kind, _ in out[start:index]:
         if kind != "POLITE":

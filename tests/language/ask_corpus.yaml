@@ -1025,6 +1025,41 @@ requests:
   - text: start by putting the milk away, then tidy up
     steps: [put-away, tidy]
     goal: (then (in CowsMilk-Product101 Refrigerator20) tidy)
+  # "after" and "before" between two steps: they come out in the order of doing them
+  - text: after you bring me the milk, put the cup on the counter in the dishwasher
+    steps: [bring, put]
+    goal: (then (bring CowsMilk-Product101) (in Cup81 Dishwasher30))
+  - text: put the cup on the counter in the dishwasher after you bring me the milk
+    steps: [bring, put]
+    goal: (then (bring CowsMilk-Product101) (in Cup81 Dishwasher30))
+  - text: before you put the milk in the fridge, bring me the cheese
+    steps: [bring, put]
+    goal: (then (bring Cheese25) (in CowsMilk-Product101 Refrigerator20))
+  - text: bring me the cheese before you put the milk in the fridge
+    steps: [bring, put]
+    goal: (then (bring Cheese25) (in CowsMilk-Product101 Refrigerator20))
+  - text: once you have put the milk away, bring me the cheese
+    steps: [put-away, bring]
+    goal: (then (in CowsMilk-Product101 Refrigerator20) (bring Cheese25))
+  # before a noun, "after" is an open word as it was
+  - text: bring me the milk after dinner
+    intent: bring
+    error: true
+  # a put said as a statement: "X goes in Y"
+  - text: the fork on the counter goes in the cutlery drawer
+    intent: put
+    goal: (in DinnerFork83 Drawer50)
+  - text: the milk should go back in the fridge
+    intent: put
+    goal: (in CowsMilk-Product101 Refrigerator20)
+  - text: the cup on the counter and the milk belong in the fridge
+    intent: put
+    goal: (and (in Cup81 Refrigerator20) (in CowsMilk-Product101 Refrigerator20))
+  - text: bring me the cheese and the milk goes in the fridge
+    steps: [bring, put]
+    goal: (then (bring Cheese25) (in CowsMilk-Product101 Refrigerator20))
+  - text: the milk goes
+    error: true
   # elsewhere "first" is a word of the noun phrase, not an order
   - text: bring me the first cup
     intent: bring
