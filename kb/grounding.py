@@ -778,10 +778,11 @@ def _types(kb: KnowledgeBase, iri: URIRef) -> list[URIRef]:
 
 def _owned_by_modifiers(kb: KnowledgeBase, candidates: dict[URIRef, tuple[float, str,
                         URIRef | None]], modifiers: list[str], viewpoint: np.ndarray | None,
-                        wordnet: WordNet | None | bool, limit: int) -> None:
+                        wordnet: WordNet | None | bool, limit: int) -> bool:
     """"The fridge door", "the kitchen drawers": when the words before the head noun name
     individuals of the map, keep (in place) the candidates that are a part of one of them
-    or in or on it; when none is, keep all (a "water bottle" holds no water here)."""
+    or in or on it, and say True; when none is, keep all (a "water bottle" holds no water
+    here)."""
     owners = ground_individual(kb, " ".join(modifiers), viewpoint, wordnet=wordnet,
                                limit=limit, by_modifiers=False)
     owners = [o for o in owners if o.confidence >= 0.5 * owners[0].confidence] if owners \
@@ -795,6 +796,28 @@ def _owned_by_modifiers(kb: KnowledgeBase, candidates: dict[URIRef, tuple[float,
     if owned:
         candidates.clear()
         candidates.update(owned)
+    return bool(owned)
+
+
+def _drop_other_kinds(lex: Lexicon,
+                      candidates: dict[URIRef, tuple[float, str, URIRef | None]],
+                      analysis: Analysis) -> None:
+    """Leave out (in place) the candidates that are of another known kind than the
+    phrase says: "cat food", which the ontology does not name, is a food, but the milk
+    is a kind of food that is not cat food. For words before the head noun that say
+    what kind, not whose (:func:`_owned_by_modifiers`), a candidate stays only if its
+    class is one the phrase grounds to, or one whose names hold those words ("breakfast
+    food": the breakfast cereal)."""
+    modifiers = analysis.modifiers
+    grounded = {g.cls for g in analysis.groundings}
+    wanted = set(lex.lemma_key(modifiers).split())
+    for iri, (_conf, _why, cls) in list(candidates.items()):
+        if cls is None or cls in grounded:
+            continue
+        said = {word for key in lex.class_keys.get(cls, []) for word in
+                lex.lemma_key(key.split()).split()}
+        if not wanted <= said:
+            del candidates[iri]
 
 
 def _holds(kb: KnowledgeBase, relation: str, subject: URIRef, landmark: URIRef,
@@ -908,9 +931,13 @@ def ground_individual(kb: KnowledgeBase, phrase: str, viewpoint: np.ndarray | No
     if not candidates:
         return []
     relations_of(kb).refresh()
-    if by_modifiers and relation is None and not labelled and analysis.modifiers \
-            and len(candidates) > 1:
-        _owned_by_modifiers(kb, candidates, analysis.modifiers, viewpoint, wordnet, limit)
+    owned = by_modifiers and relation is None and not labelled and analysis.modifiers \
+        and len(candidates) > 1 and _owned_by_modifiers(kb, candidates, analysis.modifiers,
+                                                        viewpoint, wordnet, limit)
+    if not labelled and analysis.modifiers and not owned:
+        _drop_other_kinds(lex, candidates, analysis)
+        if not candidates:
+            return []
     # colours
     for word in attributes:
         if word not in COLOURS:

@@ -443,7 +443,7 @@ def lex(text: str) -> list[tuple[str, str]]:
                                                          "AND", ","):
             continue
         tokens.append(("AND", ","))
-    tokens = _in_order(_declared_puts(tokens))
+    tokens = _in_order(_declared_puts(_for_compounds(tokens)))
     while tokens and tokens[-1][0] in ("AND", "THEN"):
         tokens.pop()  # "... and thank you": the polite words went, the "and" goes too
     while tokens and tokens[0][0] in ("AND", "THEN"):
@@ -463,6 +463,36 @@ def _starts_clause(following: list[str]) -> bool:
     too: "after bringing me the milk")."""
     kind = _PHRASES.get((following[0],)) if following else None
     return kind in VERBS and kind != "POLITE"
+
+
+def _for_compounds(tokens: list[tuple[str, str]]) -> list[tuple[str, str]]:
+    """"X for (the) Y" inside a noun phrase said as the compound "Y X": "where is the food
+    for the cat" asks for the cat food. After a verb that takes a purpose ("bring me the
+    milk for the kids") only where a place follows ("put the food for the cat in the
+    cupboard"): a purpose comes last."""
+    out = list(tokens)
+    f = len(out) - 1
+    while f > 0:
+        kind, word = out[f]
+        if word != "for" or kind not in ("WORD", "FOR") or out[f - 1][0] != "WORD":
+            f -= 1
+            continue
+        start = f
+        while start > 0 and out[start - 1][0] == "WORD":
+            start -= 1
+        end = f + 1
+        if end < len(out) and out[end][0] in ("DET", "QUANT"):
+            end += 1
+        words_from = end
+        while end < len(out) and out[end][0] == "WORD":
+            end += 1
+        followed = out[end][0] if end < len(out) else None
+        if end == words_from or kind == "FOR" and followed != "REL":
+            f -= 1
+            continue
+        out[start:end] = out[words_from:end] + out[start:f]
+        f = start - 1
+    return out
 
 
 def _declared_puts(tokens: list[tuple[str, str]]) -> list[tuple[str, str]]:

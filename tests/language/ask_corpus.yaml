@@ -1342,6 +1342,28 @@ requests:
     goal: find knowrob:BookCopy within Kitchen1
     answer: ["I see 3 books, but none is in the kitchen; I'll search the kitchen (Kitchen1) for one"]
     search: true
+  # a kind the ontology lacks ("cat food" is a food): the home's other kinds of food
+  # are not it, so it is searched for; "breakfast food" names the breakfast cereal
+  - text: where is the cat food
+    intent: find
+    goal: find knowrob:Food
+    answer: ["I don't see a cat food in the map"]
+    search: true
+  - text: bring me the breakfast food
+    intent: bring
+    goal: bring BreakfastCereal45
+  # "X for the Y" inside a noun phrase is the compound "Y X"
+  - text: where is the food for the cat
+    intent: find
+    goal: find knowrob:Food
+    answer: ["I don't see a cat food in the map"]
+    search: true
+  - text: put the food for the cat in the cupboard
+    error: true
+    answer: ["I don't see any cat foods here"]
+  - text: bring me the milk for the kids
+    intent: bring
+    goal: bring CowsMilk-Product101
   - text: where is my tennis ball in the living room?
     intent: find
     goal: find knowrob:Ball within LivingRoom1
