@@ -22,7 +22,7 @@ from homekb.kb.computables import IN, ON, relations_of
 from homekb.kb.fit import fits, object_size
 from homekb.kb.grounding import Lexicon, is_a, lexicon, split_relation, without_attributes
 from homekb.kb.namespaces import HOMEKB, KNOWROB, local_name, short
-from homekb.kb.request_grammar import RELATION_WORDS, Clause
+from homekb.kb.request_grammar import OPEN_STATES, RELATION_WORDS, Clause
 from homekb.kb.request_types import (
     AMBIGUOUS,
     IMPOSSIBLE,
@@ -1149,6 +1149,52 @@ class Goals:
         rest = (f"; {join_words([self.words.name(p) for p in empty])} "
                 f"{'is' if len(empty) == 1 else 'are'} empty") if empty else ""
         step.answer = f"No: {said}{rest}."
+
+    def _is_open(self, clause: Clause, step: Step) -> None:
+        """"Is the fridge open?": by the positions of its doors' or drawers' joints, yes or
+        no; "are the drawers closed?" answers for each of them. A place with nothing to
+        open (a shelf, a table) is said to be so."""
+        from homekb.kb.articulation import container_is_open, openings
+
+        step.objects = []
+        target = step.target
+        assert target is not None and clause.target is not None
+        if self._no_place(step, target):
+            return
+        every = self._plural(clause.target) or not clause.target.definite
+        places = sorted(target.candidates, key=str) if every \
+            else self._nearest(target.candidates)[:1]
+        target.individuals = places
+        if len(places) == 1 and clause.target.definite:
+            self._looked_at_nearest(step, places[0], target.candidates)
+        asked_open = OPEN_STATES[clause.state or "open"]
+        fixed = [p for p in places if not openings(self.kb, p)]
+        opened = [p for p in places if p not in fixed and container_is_open(self.kb, p)]
+        shut = [p for p in places if p not in fixed and p not in opened]
+        step.query = {"open": [str(p) for p in opened], "closed": [str(p) for p in shut],
+                      "nothing_to_open": [str(p) for p in fixed]}
+
+        def said(group: list[URIRef], state: str | None) -> str:
+            verb = ("is" if len(group) == 1 else "are") if state else \
+                ("has" if len(group) == 1 else "have")
+            return (f"{join_words([self.words.name(p) for p in group])} {verb} "
+                    f"{state or 'nothing to open or close'}")
+
+        if fixed and not opened and not shut:
+            step.status = IMPOSSIBLE
+            step.answer = capital(said(fixed, None)) + "."
+            return
+        yes = (opened if asked_open else shut)
+        no = (shut if asked_open else opened)
+        parts = [said(opened, "open")] if opened else []
+        parts += [said(shut, "closed")] if shut else []
+        parts += [said(fixed, None)] if fixed else []
+        if every and not self._plural(clause.target):
+            verdict = "Yes" if yes else "No"  # "is a drawer open?": whether any is
+        else:
+            verdict = "Yes" if not no else "No"
+        step.query["answer"] = verdict == "Yes"
+        step.answer = f"{verdict}: " + "; ".join(parts) + "."
 
     def _where_word(self, place: URIRef, objects: list[URIRef]) -> str:
         """"In" when something is inside the place, else "on"."""

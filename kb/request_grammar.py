@@ -69,7 +69,11 @@ LEXICON: dict[str, tuple[str, ...]] = {
                "would you please", "can you please", "be so kind and",
                "would you be so kind as to", "could you be so kind as to",
                "be so kind as to", "would you kindly", "could you kindly", "anymore",
-               "any more", "any longer"),
+               "any more", "any longer", "when you get a chance", "when you have a chance",
+               "if you get a chance", "when you have a moment", "if you have a moment",
+               "when you have time", "if you have time", "at some point",
+               # "is the milk still on the table": whether it is there now
+               "still"),
     # alone, thanks are answered; with a request, polite words (see lex)
     "THANKS": ("thanks", "thank you", "thanks a lot", "thank you very much", "many thanks",
                "cheers", "thank you so much", "great thanks", "ok thanks", "okay thanks"),
@@ -137,7 +141,8 @@ LEXICON: dict[str, tuple[str, ...]] = {
              "supposed to be kept", "meant to go", "supposed to be"),
     "KNOW_WHERE": ("do you know where", "tell me where", "can you tell me where",
                    "could you tell me where", "let me know where", "any idea where",
-                   "do you have any idea where", "have you any idea where"),
+                   "do you have any idea where", "have you any idea where", "show me where",
+                   "can you show me where", "could you show me where"),
     "PUT": ("put", "place", "move", "stick", "take", "carry", "putting", "placing",
             "moving", "taking", "pop"),
     # "set the cup on the table" puts; "set the table (for two)" lays it (FOR only there)
@@ -225,6 +230,8 @@ LEXICON: dict[str, tuple[str, ...]] = {
 #: clause starts (after the start, a polite word, a negation, "and" or "then").
 NOUN_VERBS = frozenset("""hand pass place set clear clean trash bin count store stick move take
 carry pop dump search lift empty load help setting laying lay open close shut""".split())
+#: The last word of "is the fridge open?" and of "... closed?": whether it is open.
+OPEN_STATES = {"open": True, "opened": True, "closed": False, "shut": False}
 #: Determiners that stand for a noun phrase when no noun follows ("throw that away").
 DEMONSTRATIVES = frozenset({"this", "that", "these", "those"})
 #: Adjectives that make a definite noun phrase mean the nearest of its kind.
@@ -317,7 +324,7 @@ class Phrase:
 class Clause:
     """One request: its intent, the objects, what is excepted, where to (relation and
     target), the area (a room to tidy), a location the objects must be at, and whether
-    it is negated. ``form`` says which query (contents, exists, check, is_empty,
+    it is negated. ``form`` says which query (contents, exists, check, is_empty, is_open,
     robot_place, belongs_where)."""
 
     intent: str
@@ -333,6 +340,8 @@ class Clause:
     ellipsis: bool = False
     #: The objects were joined by "or": one of them is meant.
     either: bool = False
+    #: The state asked about ("open", "closed": ``form`` is_open).
+    state: str | None = None
 
 
 def words(text: str) -> list[str]:
@@ -427,6 +436,9 @@ def lex(text: str) -> list[tuple[str, str]]:
         elif phrase == "empty" and after in (None, ",", "AND", "THEN", "POLITE") \
                 and _clause_opener(out, index) in ("BE", "CHECK_IF"):
             kind = "EMPTY"  # "is the dishwasher empty": the adjective ends the question
+        elif phrase in OPEN_STATES and after in (None, ",", "AND", "THEN", "POLITE") \
+                and _clause_opener(out, index) in ("BE", "CHECK_IF"):
+            kind = "OPEN_STATE"  # "is the fridge open", "are the drawers closed"
         if kind in ("HELP", "THANKS") and any(k not in ("POLITE", ",", "AND", "HELP", "THANKS")
                                               for k, _ in out):
             kind = "POLITE"  # "help me tidy up", "thanks, and bring me the milk"
@@ -753,7 +765,8 @@ def _except(tree: Tree | None) -> list[Phrase]:
 _INTENTS = {"bring": "bring", "pick": "bring", "find": "find", "put": "put",
             "put_away": "put-away", "clear": "put-away", "empty": "put-away", "tidy": "tidy",
             "dispose": "dispose", "count": "count", "weigh": "weigh", "contents": "query",
-            "exists": "query", "check": "query", "is_empty": "query", "robot_place": "query",
+            "exists": "query", "check": "query", "is_empty": "query", "is_open": "query",
+            "robot_place": "query",
             "belongs_where": "query",
             "unwanted": "bring", "untouched": "put", "put_down": "put", "load": "put",
             "help": "none", "setting": "put", "open_close": "none"}
@@ -791,9 +804,12 @@ def _clause(tree: Tree) -> Clause:
         clause.objects = [Phrase(text="everything", everything=True, quant="all",
                                  location=("on", _np(_child(tree, "np"))))]
         clause.form = "empty" if kind == "empty" else None
-    elif kind in ("contents", "check", "is_empty"):
+    elif kind in ("contents", "check", "is_empty", "is_open"):
         clause.form = kind
         clause.target = _np(_child(tree, "np"))
+        state = _token(tree, "OPEN_STATE")
+        if state is not None:
+            clause.state = state
     elif kind == "belongs_where" and _token(tree, "DO") == "did" \
             and _token(tree, "BELONG") == "go":
         clause.intent = "find"  # "where did the butter go": where it went, not belongs

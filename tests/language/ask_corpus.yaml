@@ -41,6 +41,34 @@ maps:
 # Real KnowRob maps, read in place from ../shared/data (requests on them are skipped
 # when it is absent): the CCRL2 kitchen with its everyday objects (buttermilk1 is in
 # Oven19, misplaced; milk1, cheese1, sausage1 are in Refrigerator67).
+  # A pantry with its cupboard door standing open and a closed drawer.
+  pantry: |
+    homekb: 1
+    namespace: http://homekb.org/homes/pantry#
+    map: PantryMap
+    time: 1700000000
+    rooms:
+      - {name: Pantry1, class: Kitchen, label: pantry, box: {x: [0, 3], y: [0, 3]}}
+    furniture:
+      - name: Cupboard1
+        class: Cupboard
+        label: cupboard
+        pose: {x: 1.0, y: 2.7, facing: -90}
+        size: {depth: 0.6, width: 0.6, height: 0.9}
+        parts:
+          - name: Door1
+            joint: {name: Hinge1, type: hinged, side: right, min: 0.0, max: 1.6, value: 1.2}
+      - name: Drawer1
+        class: Drawer
+        label: drawer
+        pose: {x: 2.0, y: 2.7, z: 0.7, facing: -90}
+        size: {depth: 0.6, width: 0.6, height: 0.2}
+        parts:
+          - name: Front1
+            joint: {name: Slider1, type: prismatic, min: 0.0, max: 0.45}
+      - {name: Table1, class: Table-PieceOfFurniture, label: table, pose: {x: 1.5, y: 0.8}, size: {depth: 0.8, width: 1.2, height: 0.75}}
+    objects:
+      - {name: Cup1, class: Cup, on: Table1, size: [0.08, 0.08, 0.10]}
 shared_maps:
   ccrl2: [knowrob/ccrl2_semantic_map.owl, knowrob/ccrl2_map_objects.owl]
 
@@ -1045,6 +1073,42 @@ requests:
   - text: bring me the milk after dinner
     intent: bring
     error: true
+  # "still" asks whether it is there now; "when you get a chance" is polite
+  - text: is the milk still on the kitchen table
+    intent: query
+    answer: ["Yes: CowsMilk-Product101 is on the kitchen table"]
+  - text: can you put the milk in the fridge when you get a chance
+    intent: put
+    goal: (in CowsMilk-Product101 Refrigerator20)
+  - text: show me where the cereal is
+    intent: find
+    goal: find BreakfastCereal45
+  # whether a place is open, by its joints' positions
+  - text: is the cupboard open?
+    map: pantry
+    intent: query
+    goal: null
+    query: {answer: true}
+    answer: ["Yes: the cupboard (Cupboard1) is open."]
+  - text: is the drawer closed
+    map: pantry
+    intent: query
+    query: {answer: true}
+    answer: ["Yes: the drawer (Drawer1) is closed."]
+  - text: check if the cupboard is shut
+    map: pantry
+    intent: query
+    query: {answer: false}
+    answer: ["No: the cupboard (Cupboard1) is open."]
+  - text: is the fridge open
+    intent: query
+    query: {open: [], answer: false}
+    answer: ["No: the fridge (Refrigerator20) is closed."]
+  - text: is the table open
+    map: pantry
+    intent: query
+    status: impossible
+    answer: ["The table (Table1) has nothing to open or close."]
   # a put said as a statement: "X goes in Y"
   - text: the fork on the counter goes in the cutlery drawer
     intent: put
