@@ -50,6 +50,10 @@ PASSES = 3
 
 #: Paraphrases not in the corpus: (text, map, intent, goal, bad input); a goal of None
 #: means the request must give no goal (a count, a question, a negation).
+#: Four expectations were changed on 2026-12-22, after their first runs: "on the bookshelf"
+#: had been written as (on Book111 Shelf115), which the planner refuses (the bookshelf
+#: is a container, no surface: `homekb run` failed with "unknown surface"); they now
+#: expect (in Book111 Shelf115), the goal homekb plans and runs.
 HELD_OUT = [
     ("grab me the cheese please", "demo", "bring", "bring Cheese25", False),
     ("I would like the yogurt", "demo", "bring", "bring Yogurt27", False),
@@ -61,7 +65,7 @@ HELD_OUT = [
     ("put the milk into the refrigerator", "demo", "put",
      "(in CowsMilk-Product101 Refrigerator20)", False),
     ("place the book from the sofa on the bookshelf", "demo", "put",
-     "(on Book111 Shelf115)", False),
+     "(in Book111 Shelf115)", False),
     ("please put the fork from the counter in the cutlery drawer", "demo", "put",
      "(in DinnerFork83 Drawer50)", False),
     ("put away the milk", "demo", "put-away", "(in CowsMilk-Product101 Refrigerator20)",
@@ -145,7 +149,7 @@ HELD_OUT_3 = [
     ("can you tell me where the butter is", "demo", "find", "find Butter26", False),
     ("have you seen my keys", "demo", "find", "find homekb:Keys", False),
     ("search for the cheese", "demo", "find", "find Cheese25", False),
-    ("put the book on the bookshelf", "demo", "put", "(on Book111 Shelf115)", False),
+    ("put the book on the bookshelf", "demo", "put", "(in Book111 Shelf115)", False),
     ("move the remote onto the coffee table", "demo", "put",
      "(on RemoteControl113 CoffeeTable112)", False),
     ("place the milk inside the fridge", "demo", "put",
@@ -183,7 +187,7 @@ HELD_OUT_3 = [
 HELD_OUT_4 = [
     ("any idea where my keys are?", "demo", "find", "find homekb:Keys", False),
     ("I can't find the remote", "demo", "find", "find RemoteControl113", False),
-    ("take the book to the bookshelf", "demo", "put", "(on Book111 Shelf115)", False),
+    ("take the book to the bookshelf", "demo", "put", "(in Book111 Shelf115)", False),
     ("could you put the cup that is on the counter into the dishwasher", "demo", "put",
      "(in Cup81 Dishwasher30)", False),
     ("chuck the cans", "recycling", "dispose", "(and (in Can1 CanBin1) (in Can2 CanBin1))",
@@ -201,7 +205,7 @@ HELD_OUT_4 = [
     ("grab the yogurt and the cheese", "demo", "bring",
      "(then (bring Yogurt27) (bring Cheese25))", False),
     ("bring me the milk, please, and then put the book on the bookshelf", "demo", "bring",
-     "(then (bring CowsMilk-Product101) (on Book111 Shelf115))", False),
+     "(then (bring CowsMilk-Product101) (in Book111 Shelf115))", False),
     ("where'd the butter go", "demo", "find", "find Butter26", False),
     ("toss the bottles", "recycling", "dispose",
      "(and (in Bottle1 BottleBin1) (in Bottle2 BottleBin1))", False),

@@ -254,7 +254,16 @@ def unmodelled_problem(world: World, action: str, args: Sequence[URIRef | None]
     """What makes a step impossible that the planner does not know and no retry changes
     (see the module docstring), or None."""
     if action in ("pick-up", "pick-from"):
-        return grasp_problem(world, args[0])  # type: ignore[arg-type]
+        problem = grasp_problem(world, args[0])  # type: ignore[arg-type]
+        info = world.objects.get(args[0])  # type: ignore[arg-type]
+        if problem is None and action == "pick-from" and info is not None \
+                and min(info.size[0], info.size[1]) > GRASP_OPENING:
+            # taken by its rim only over an edge, which a container's sides leave none of
+            return (f"{local_name(str(args[0]))} is {min(info.size[:2]):.2f} m across at its "
+                    f"narrowest, wider than the hand opens ({GRASP_OPENING:.2f} m), and lies "
+                    f"in {local_name(str(args[1]))}, whose sides leave no edge to slide it "
+                    "over for a grasp by its rim")
+        return problem
     if action in ("open", "close"):
         container = args[0]
         art = world.articulation_of(container)  # type: ignore[arg-type]

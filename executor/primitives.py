@@ -177,6 +177,8 @@ RIM_OVERHANG, RIM_PITCH, RIM_INSET = 0.09, math.radians(60), 0.035
 #: Pulling it, the fingertips go down this far (metres) beyond its far rim, the grasp point
 #: this high over the surface.
 PULL_GAP, PULL_HEIGHT = 0.03, 0.018
+#: ... in strokes of at most this long (metres), at most this many.
+PULL_STROKE, PULL_STROKES = 0.25, 4
 #: Put down by its rim, its bottom is let go of this high (metres) over the floor (the
 #: lower finger is under it).
 RIM_DROP = 0.03
@@ -1036,14 +1038,28 @@ class Primitives:
         support = self._support_of(obj)
         if support is None:
             return False, f"nothing known holds {name}", {}
+        if self._in_container(obj):
+            # a drawer's or a cupboard's sides stop the pull short of its floor's edge
+            width = min(self.world.objects[obj].size[:2])
+            return False, (f"cannot pick {name}: it is {width:.2f} m wide, wider than the "
+                           f"hand opens ({GRASP_OPENING:.2f} m), and lies in "
+                           f"{local_name(str(support))}, whose sides leave no edge to slide "
+                           "it over"), {}
         message = f"no edge of {local_name(str(support))} to take {name} from"
-        for outward, gap in self._edges_by_distance(obj, support)[:2]:
-            ok, message = self._pull_over_edge(obj, outward, gap)
+        reached = False
+        edges = self._edges_by_distance(obj, support)
+        for outward, gap in edges:
+            ok, message, stance = self._pull_over_edge(obj, outward, gap)
+            reached |= stance
             if ok:
                 ok, message = self._grasp_rim(obj, outward)
             if ok:
                 return True, f"picked {name} by its rim ({message})", {"rim": True}
             self.robot.tuck()
+        if not reached:
+            return False, (f"cannot pick {name} by its rim: it lies {edges[0][1]:.2f} m or "
+                           f"more in from every edge of {local_name(str(support))}, and from "
+                           "no side does the arm reach past its far rim to pull it out"), {}
         return False, f"cannot pick {name} by its rim: {message}", {}
 
     def _edges_by_distance(self, obj: URIRef, support: URIRef
@@ -1066,14 +1082,37 @@ class Primitives:
         return edges
 
     def _pull_over_edge(self, obj: URIRef, outward: np.ndarray, gap: float
-                        ) -> tuple[bool, str]:
+                        ) -> tuple[bool, str, bool]:
         """Pull ``obj`` along ``outward`` until ``RIM_OVERHANG`` of it overhangs the edge
         ``gap`` metres beyond its rim: the open fingers, palm down, go down on the surface
-        just beyond its far rim and draw it towards the edge."""
-        robot, world = self.robot, self.world
+        just beyond its far rim and draw it towards the edge, in strokes of at most
+        ``PULL_STROKE`` from a stance that reaches the whole stroke. Also whether a
+        stance reached the first stroke."""
+        world = self.world
         travel = gap + RIM_OVERHANG
         if travel < 0.01:
-            return True, "it overhangs already"
+            return True, "it overhangs already", True
+        origin = world.object_pose(obj)[:3, 3]
+        for stroke in range(PULL_STROKES):
+            done = float((world.object_pose(obj)[:3, 3] - origin) @ outward)
+            left = travel - done
+            if left < 0.03:
+                return True, f"pulled {done:.2f} m in {stroke} stroke{'s' * (stroke > 1)}", True
+            ok, message, stance = self._pull_stroke(obj, outward, min(left, PULL_STROKE))
+            if not ok:
+                said = f"the pull stopped: {message}" if stroke == 0 else (
+                    f"the pull stopped after {done:.2f} m of {travel:.2f} m: {message}")
+                return False, said, stance or stroke > 0
+        moved = float((world.object_pose(obj)[:3, 3] - origin) @ outward)
+        if moved < travel - 0.03:
+            return False, f"it came {moved:.2f} m of {travel:.2f} m", True
+        return True, f"pulled {moved:.2f} m in {PULL_STROKES} strokes", True
+
+    def _pull_stroke(self, obj: URIRef, outward: np.ndarray, length: float
+                     ) -> tuple[bool, str, bool]:
+        """One stroke of :meth:`_pull_over_edge`: ``length`` metres along ``outward``; also
+        whether a stance reached it."""
+        robot, world = self.robot, self.world
         info = world.objects[obj]
         centre = world.object_pose(obj)[:3, 3]
         half = self._width_along(info, math.atan2(outward[1], outward[0])) / 2
@@ -1085,10 +1124,10 @@ class Primitives:
         pre = start.copy()
         pre[2, 3] += 0.12
         end = start.copy()
-        end[:3, 3] += outward * travel
-        ok, message = self._reach_from_base(pre, start, obj, toward=outward)
+        end[:3, 3] += outward * length
+        ok, message = self._reach_from_base(pre, start, obj, toward=outward, through=[end])
         if not ok:
-            return False, f"no stance to pull it from: {message}"
+            return False, f"no stance to pull it from: {message}", False
         robot.set_fingers(2 * FINGER_TRAVEL, steps=30)
         ok, message = self._approach_over(pre)
         if ok:
@@ -1099,11 +1138,12 @@ class Primitives:
         after[2, 3] = pre[2, 3]
         robot.move_hand_linear(after)
         if not ok:
-            return False, f"the pull stopped: {message}"
+            return False, message, True
         moved = float((world.object_pose(obj)[:3, 3] - centre) @ outward)
-        if moved < travel - 0.03:
-            return False, f"it came {moved:.2f} m of {travel:.2f} m"
-        return True, f"pulled {moved:.2f} m"
+        if moved < length - 0.03:
+            return False, f"it came {moved:.2f} m of {length:.2f} m", True
+        robot.tuck()
+        return True, f"pulled {moved:.2f} m", True
 
     def _grasp_rim(self, obj: URIRef, outward: np.ndarray) -> tuple[bool, str]:
         """Grasp the rim of ``obj`` that overhangs along ``outward`` (the hand pitched down
@@ -1310,12 +1350,14 @@ class Primitives:
                          about: URIRef | None = None, skip: int = 0, under: bool = False,
                          toward: np.ndarray | None = None,
                          directions: list[np.ndarray] | None = None,
-                         limit: float = APPROACH_LIMIT) -> tuple[bool, str]:
+                         limit: float = APPROACH_LIMIT,
+                         through: Sequence[np.ndarray] = ()) -> tuple[bool, str]:
         """Drive to a base pose from which both hand poses are within reach (the first
         one found, or with ``skip`` the one after ``skip`` others); ``under``: one from
         which the hand also gets level in to ``pre`` under the furniture over it
         (:meth:`_way_in`); ``toward``: the direction from the target to try first;
-        ``directions``: the only ones to try; ``limit``: the longest drive there."""
+        ``directions``: the only ones to try; ``limit``: the longest drive there;
+        ``through``: more hand poses that must be within reach from there (a pull's end)."""
         robot = self.robot
         grid = self.grid()
         target = grasp[:3, 3]
@@ -1336,6 +1378,8 @@ class Primitives:
                 if robot.ik(pre, arm_base=arm_base, seed=None) is None:
                     continue
                 if robot.ik(grasp, arm_base=arm_base) is None:
+                    continue
+                if any(robot.ik(pose, arm_base=arm_base) is None for pose in through):
                     continue
                 if not self._within_drive(grid, x, y, limit):
                     continue

@@ -483,11 +483,17 @@ class Goals:
         step.answer = f"I'll take {join_words(said)}, in {self.words.name(room)}."
 
     def _relation(self, relation: str | None, target: URIRef) -> str | None:
+        """The relation of the goal for a place said with ``relation``: "to" a container
+        is in it, to anything else on it; "on" a container with nothing to open (a
+        bookshelf, a rack) is on its shelves, which the map has as in it (the planner
+        takes a container as a surface only when something stands on its top)."""
+        from homekb.kb.articulation import openings
+
         container = relations_of(self.kb).is_container(target)
         if relation in ("in", "to"):
             return "in" if container else "on"
         if relation == "on":
-            return "on"
+            return "in" if container and not openings(self.kb, target) else "on"
         return None
 
     def _unplaceable(self, clause: Clause, step: Step, verb: str, how: str) -> bool:

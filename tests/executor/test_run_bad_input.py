@@ -74,6 +74,25 @@ def test_an_object_too_large_to_grasp_stops_at_its_pick():
     assert "the hand opens 0.10 m" in report.reason
 
 
+def test_a_flat_object_too_wide_for_the_hand_in_a_drawer_stops_at_its_pick_untried():
+    # the saucer (15 cm) is taken only by its rim, over an edge: a drawer's sides leave none
+    report = run("(on Saucer65 CounterTop80)")
+    assert report.status == "failed"
+    assert report.failed_step["label"] == "pick-from Saucer65 Drawer61"
+    assert "Saucer65 is 0.15 m across at its narrowest" in report.reason
+    assert "lies in Drawer61" in report.reason
+    assert len([s for s in report.steps if s.action == "pick-from"]) == 1
+    assert report.replans == 0
+
+
+def test_a_book_beyond_the_arms_reach_from_every_edge_of_the_sofa_is_not_pulled():
+    report = run("(in Book111 Shelf115)", at=(7.5, 2.0), max_attempts=1)
+    assert report.status == "gave-up"
+    assert report.failed_step["label"] == "pick-up Book111 Sofa110"
+    assert "in from every edge of Sofa110" in report.reason
+    assert "from no side does the arm reach past its far rim" in report.reason
+
+
 def test_unknown_names_and_malformed_goals_are_input_errors():
     with pytest.raises(UnknownTermError, match="Cup999"):
         run("(in Cup999 Drawer50)")

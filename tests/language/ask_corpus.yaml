@@ -253,6 +253,10 @@ requests:
   - text: put the remote on the sofa
     intent: put
     goal: (on RemoteControl113 Sofa110)
+  # "on" a container with nothing to open is on its shelves: in it, as the planner has it
+  - text: put the book on the sofa on the bookshelf
+    intent: put
+    goal: (in Book111 Shelf115)
   - text: put the milk in the dishwasher
     intent: put
     goal: (in CowsMilk-Product101 Dishwasher30)

@@ -42,6 +42,26 @@ def _names(entries: list[dict]) -> list[str]:
     return [local_name(e["individual"]) for e in entries if e["individual"]]
 
 
+def test_every_place_the_corpus_expects_on_the_demo_home_is_one_the_planner_takes():
+    """A goal of ``ask`` must be plannable: (in X Y) with Y a container, (on X Y) with Y
+    a surface ("on the bookshelf" was once (on Book111 Shelf115), which the planner
+    refuses: the bookshelf is a container)."""
+    import re
+
+    from homekb.kb.maps import open_kb
+    from homekb.planning.problem import build_problem
+
+    atoms: set[str] = set()
+    for entry in REQUESTS:
+        if entry.get("map", "demo") != "demo" or entry.get("error"):
+            continue
+        for goal in [entry["goal"]] if entry.get("goal") else entry.get("goal_one_of", []):
+            atoms |= set(re.findall(r"\((?:in|on) [^()\s]+ [^()\s]+\)", " ".join(goal.split())))
+    assert len(atoms) > 40
+    hp = build_problem(open_kb(["demo"]), "(and " + " ".join(sorted(atoms)) + ")")
+    assert hp.goal_formula is not None
+
+
 def check(entry: dict, session: Session, home_files: dict[str, str]) -> None:
     """Assert the interpretation of one corpus request."""
     name = entry.get("map", "demo")
