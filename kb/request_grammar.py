@@ -455,7 +455,7 @@ def lex(text: str) -> list[tuple[str, str]]:
                                                          "AND", ","):
             continue
         tokens.append(("AND", ","))
-    tokens = _in_order(_declared_puts(_for_compounds(tokens)))
+    tokens = _in_order(_said_before(_declared_puts(_for_compounds(tokens))))
     while tokens and tokens[-1][0] in ("AND", "THEN"):
         tokens.pop()  # "... and thank you": the polite words went, the "and" goes too
     while tokens and tokens[0][0] in ("AND", "THEN"):
@@ -510,16 +510,19 @@ def _for_compounds(tokens: list[tuple[str, str]]) -> list[tuple[str, str]]:
 def _declared_puts(tokens: list[tuple[str, str]]) -> list[tuple[str, str]]:
     """Each put said as a statement made a request: "the fork goes in the drawer" reads
     as "put the fork in the drawer". The statement's noun phrases begin after the last
-    separator that follows a verb ("bring me the milk and the fork goes in the drawer"),
-    or at the start; a place said in them is theirs; a "goes" with no place after it is
-    an open word again."""
+    separator that follows a verb ("bring me the milk and the fork goes in the drawer")
+    or a statement ("the cup is dirty, it goes in the dishwasher"), or at the start; a
+    place said in them is theirs; a "goes" with no place after it is an open word again."""
     out = list(tokens)
     for g in [i for i, (kind, _) in enumerate(out) if kind == "GOES"][::-1]:
         after = out[g + 1][0] if g + 1 < len(out) else None
         start = g
-        while start > 0 and out[start - 1][0] not in VERBS and out[start - 1][0] != "THEN":
+        while start > 0 and out[start - 1][0] not in VERBS and out[start - 1][0] != "THEN" \
+                and out[start - 1][0] != "BE":
             start -= 1
-        if start > 0 and out[start - 1][0] in VERBS:
+        if start > 0 and out[start - 1][0] in VERBS or start > 0 and out[start - 1][0] == "BE":
+            # after a verb or a statement ("the cup is dirty, it goes in ..."): from the
+            # last separator on
             joins = [i for i in range(start, g) if out[i][0] == "AND"]
             start = joins[-1] + 1 if joins else g
         if after != "REL" or start == g or out[start][0] not in _NOUN_OPENERS:
@@ -532,6 +535,48 @@ def _declared_puts(tokens: list[tuple[str, str]]) -> list[tuple[str, str]]:
                              and out[i - 1][0] != "THAT_BE" else [t])]
         out[start:g + 1] = [("PUT", "put"), *phrases]
     return out
+
+
+#: What "I ... X" says before a request about the X: "I left my book on the sofa, ...".
+_TOLD = frozenset({"left", "dropped", "forgot", "placed", "found", "spilled", "spilt"})
+_NOUN_PHRASE = frozenset({"DET", "QUANT", "NUMBER", "WORD", "REL", "OF", "THAT_BE"})
+
+
+def _said_before(tokens: list[tuple[str, str]]) -> list[tuple[str, str]]:
+    """A statement before a request names what its "it" is: "the cup on the coffee table
+    is dirty, put it in the dishwasher", "there is a cup on the table, ...", "I left my
+    book on the sofa, can you put it on the bookshelf" read as "put the cup (that is) on
+    the coffee table in the dishwasher". Where it was said to be stays a part of the
+    noun phrase; what it was said to be ("dirty") is dropped. A statement with no "it"
+    after it is left as it is (and not understood)."""
+    verb = next((i for i, (kind, _) in enumerate(tokens) if kind in VERBS), None)
+    if not verb:
+        return tokens
+    said, rest = _strip_joins(tokens[:verb]), tokens[verb:]
+    while said and said[-1] == ("WORD", "so"):
+        said = _strip_joins(said[:-1])
+    pronoun = next((i for i, (kind, _) in enumerate(rest) if kind == "PRONOUN"), None)
+    if pronoun is None or not said:
+        return tokens
+    if said[0][0] == "THERE_ARE":
+        phrase = said[1:]
+    elif said[0] == ("WORD", "i") and len(said) > 2 and said[1][1] in _TOLD:
+        phrase = said[2:]
+    else:
+        be = next((i for i, (kind, _) in enumerate(said) if kind == "BE"), None)
+        if not be or be + 1 >= len(said):
+            return tokens
+        told = said[be + 1:]
+        phrase = said[:be] + (told if told[0][0] == "REL" else [])
+        if told[0][0] != "REL" and any(kind != "WORD" for kind, _ in told):
+            return tokens  # "the milk is ... ": only a place or words of what it is
+    if not phrase or phrase[0][0] not in _NOUN_OPENERS - {"PRONOUN", "EVERYTHING"} \
+            or any(kind not in _NOUN_PHRASE for kind, _ in phrase):
+        return tokens
+    named = [t for i, t in enumerate(phrase) for t in (
+        [("THAT_BE", "that is"), t] if t[0] == "REL" and i and phrase[i - 1][0] != "THAT_BE"
+        else [t])]
+    return rest[:pronoun] + named + rest[pronoun + 1:]
 
 
 def _in_order(tokens: list[tuple[str, str]]) -> list[tuple[str, str]]:

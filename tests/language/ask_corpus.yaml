@@ -1087,6 +1087,21 @@ requests:
   - text: show me where the cereal is
     intent: find
     goal: find BreakfastCereal45
+  # a statement before a request names what its "it" is
+  - text: the cup on the coffee table is dirty, put it in the dishwasher
+    intent: put
+    goal: (in Cup114 Dishwasher30)
+  - text: I left my book on the sofa, can you put it on the bookshelf
+    intent: put
+    goal: (in Book111 Shelf115)
+  - text: there is a cup on the counter, put it in the dishwasher
+    intent: put
+    goal: (in Cup81 Dishwasher30)
+  - text: the milk is on the kitchen table. please put it in the fridge
+    intent: put
+    goal: (in CowsMilk-Product101 Refrigerator20)
+  - text: the milk is on the table, bring me the cheese
+    error: true
   # whether a place is open, by its joints' positions
   - text: is the cupboard open?
     map: pantry
