@@ -133,7 +133,9 @@ LEXICON: dict[str, tuple[str, ...]] = {
     "WHERE_STORE": ("where should i put", "where do i put", "where shall i put",
                     "where should i keep", "where should i store", "where do i store",
                     "where should we put", "where should we keep", "where do we put",
-                    "where do we keep", "where do you keep", "where do i keep"),
+                    "where do we keep", "where do you keep", "where do i keep",
+                    "what should i do with", "what do i do with", "what shall i do with",
+                    "what should we do with", "what do we do with"),
     "BELONG": ("go", "belong", "goes", "belongs", "be kept", "be stored", "be put away",
                "go back", "be put"),
     "SHOULD": ("should", "shall", "must", "ought to"),
@@ -368,7 +370,7 @@ def lex(text: str) -> list[tuple[str, str]]:
     :data:`LEXICON` at each point, else a WORD (or a NUMBER). A verb that is also a noun
     is a verb only where a clause starts; a comma is an AND unless it stands next to a
     polite phrase, a "then" or an "except", or at either end."""
-    found = words(text)
+    found = _which_place(words(text))
     out: list[tuple[str, str]] = []
     i = 0
     while i < len(found):
@@ -422,6 +424,8 @@ def lex(text: str) -> list[tuple[str, str]]:
     for index, (kind, phrase) in enumerate(out):
         after = out[index + 1][0] if index + 1 < len(out) else None
         before = out[index - 1][0] if index > 0 else None
+        if (kind, phrase) == ("WORD", "left") and before == "EVERYTHING":
+            continue  # "is there anything left on the table": anything there now
         if (kind in VERBS or kind in _CLOSED_AFTER) and " " not in phrase \
                 and before in ("DET", "QUANT"):
             kind = "WORD"  # "the robot", "the recycling"
@@ -468,6 +472,28 @@ def lex(text: str) -> list[tuple[str, str]]:
             tokens[i:i + 2] = [("YOU", "the robot")]
             break
     return tokens
+
+
+#: The words after "which X" that ask where something goes or is kept.
+_WHICH_ASKS = frozenset({"do", "does", "did", "should", "shall", "must", "is", "are"})
+
+
+def _which_place(found: list[str]) -> list[str]:
+    """"Which bin does the can go in?" asks where the can goes: read as "where does the
+    can go" (so "which drawer are the forks kept in", "which shelf should the book go
+    on"); "which bottle is on the table" as "is there a bottle on the table", which names
+    them; any other "which" is left as it is."""
+    if len(found) < 4 or found[0] != "which":
+        return found
+    asks = next((i for i in range(2, len(found) - 1) if found[i] in _WHICH_ASKS), None)
+    if asks is None:
+        return found
+    if found[asks] in ("is", "are") and any(
+            _PHRASES.get(tuple(found[asks + 1:asks + 1 + n])) == "REL" for n in (1, 2, 3)):
+        return [found[asks], "there", *found[1:asks], *found[asks + 1:]]
+    if len(found) < 5 or found[-1] not in ("in", "on", "into", "onto"):
+        return found
+    return ["where", *found[asks:-1]]
 
 
 def _starts_clause(following: list[str]) -> bool:

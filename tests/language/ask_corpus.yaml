@@ -1102,6 +1102,27 @@ requests:
     goal: (in CowsMilk-Product101 Refrigerator20)
   - text: the milk is on the table, bring me the cheese
     error: true
+  # "which X does Y go in" asks where Y belongs; "which X is on Y" names them
+  - text: which bin does the can on the left table go in
+    map: recycling
+    intent: query
+    goal: null
+    answer: ["Can1 belongs in CanBin1"]
+  - text: which drawer are the forks kept in
+    intent: query
+    answer: [belong in the cutlery drawer (Drawer50)]
+  - text: which bottle is on the left table
+    map: recycling
+    intent: query
+    answer: ["Yes: Bottle1 on the left table (TableA)"]
+  - text: what should I do with the pouch
+    map: recycling
+    intent: query
+    answer: ["Pouch1 belongs in CanBin1"]
+  - text: is there anything left on the right table
+    map: recycling
+    intent: query
+    answer: ["Yes: Mug1 on the right table (TableB)"]
   # whether a place is open, by its joints' positions
   - text: is the cupboard open?
     map: pantry
