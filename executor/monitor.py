@@ -43,7 +43,7 @@ from typing import Any
 from rdflib import RDF, Literal, URIRef
 from rdflib.namespace import XSD
 
-from homekb.executor.primitives import rim_graspable
+from homekb.executor.primitives import boxed_in_problem, rim_graspable
 from homekb.executor.robot import GRASP_OPENING
 from homekb.executor.state import HOLDING, ROBOT
 from homekb.executor.world import World
@@ -258,11 +258,8 @@ def unmodelled_problem(world: World, action: str, args: Sequence[URIRef | None]
         info = world.objects.get(args[0])  # type: ignore[arg-type]
         if problem is None and action == "pick-from" and info is not None \
                 and min(info.size[0], info.size[1]) > GRASP_OPENING:
-            # taken by its rim only over an edge, which a container's sides leave none of
-            return (f"{local_name(str(args[0]))} is {min(info.size[:2]):.2f} m across at its "
-                    f"narrowest, wider than the hand opens ({GRASP_OPENING:.2f} m), and lies "
-                    f"in {local_name(str(args[1]))}, whose sides leave no edge to slide it "
-                    "over for a grasp by its rim")
+            return boxed_in_problem(local_name(str(args[0])), info.size,
+                                    local_name(str(args[1])))
         return problem
     if action in ("open", "close"):
         container = args[0]

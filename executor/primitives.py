@@ -200,6 +200,15 @@ def rim_graspable(size: Sequence[float]) -> bool:
     return too_wide and size[2] / math.cos(RIM_PITCH) + 0.02 <= GRASP_OPENING
 
 
+def boxed_in_problem(name: str, size: Sequence[float], container: str) -> str:
+    """Why an object too wide for the hand cannot be taken from a container: a grasp by
+    its rim needs it pulled over an edge, and a drawer's or a cupboard's sides stop the
+    pull short of its floor's edge."""
+    return (f"{name} is {min(size[0], size[1]):.2f} m across at its narrowest, wider "
+            f"than the hand opens ({GRASP_OPENING:.2f} m), and lies in {container}, whose "
+            "sides leave no edge to slide it over for a grasp by its rim")
+
+
 @dataclass
 class ActionResult:
     """What a primitive did: success, a message, simulated and wall seconds, details."""
@@ -1039,12 +1048,8 @@ class Primitives:
         if support is None:
             return False, f"nothing known holds {name}", {}
         if self._in_container(obj):
-            # a drawer's or a cupboard's sides stop the pull short of its floor's edge
-            width = min(self.world.objects[obj].size[:2])
-            return False, (f"cannot pick {name}: it is {width:.2f} m wide, wider than the "
-                           f"hand opens ({GRASP_OPENING:.2f} m), and lies in "
-                           f"{local_name(str(support))}, whose sides leave no edge to slide "
-                           "it over"), {}
+            return False, "cannot pick it by its rim: " + boxed_in_problem(
+                name, self.world.objects[obj].size, local_name(str(support))), {}
         message = f"no edge of {local_name(str(support))} to take {name} from"
         reached = False
         edges = self._edges_by_distance(obj, support)

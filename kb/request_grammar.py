@@ -554,13 +554,17 @@ def _declared_puts(tokens: list[tuple[str, str]]) -> list[tuple[str, str]]:
         if after != "REL" or start == g or out[start][0] not in _NOUN_OPENERS:
             out[g] = ("WORD", out[g][1])
             continue
-        # a place inside the statement's noun phrases belongs to them ("the cup on the
-        # counter goes in the fridge"), not to the put: said as "that is on"
-        phrases = [t for i, t in enumerate(out[start:g], start)
-                   for t in ([("THAT_BE", "that is"), t] if t[0] == "REL"
-                             and out[i - 1][0] != "THAT_BE" else [t])]
-        out[start:g + 1] = [("PUT", "put"), *phrases]
+        out[start:g + 1] = [("PUT", "put"), *_own_places(out[start:g])]
     return out
+
+
+def _own_places(phrase: list[tuple[str, str]]) -> list[tuple[str, str]]:
+    """Noun phrases with each place said in them made theirs, "that is on", so that it
+    cannot be read as the verb's: "the cup on the counter goes in the fridge" puts the
+    cup that is on the counter in the fridge."""
+    return [t for i, t in enumerate(phrase) for t in (
+        [("THAT_BE", "that is"), t] if t[0] == "REL" and i and phrase[i - 1][0] != "THAT_BE"
+        else [t])]
 
 
 #: What "I ... X" says before a request about the X: "I left my book on the sofa, ...".
@@ -599,10 +603,7 @@ def _said_before(tokens: list[tuple[str, str]]) -> list[tuple[str, str]]:
     if not phrase or phrase[0][0] not in _NOUN_OPENERS - {"PRONOUN", "EVERYTHING"} \
             or any(kind not in _NOUN_PHRASE for kind, _ in phrase):
         return tokens
-    named = [t for i, t in enumerate(phrase) for t in (
-        [("THAT_BE", "that is"), t] if t[0] == "REL" and i and phrase[i - 1][0] != "THAT_BE"
-        else [t])]
-    return rest[:pronoun] + named + rest[pronoun + 1:]
+    return rest[:pronoun] + _own_places(phrase) + rest[pronoun + 1:]
 
 
 def _in_order(tokens: list[tuple[str, str]]) -> list[tuple[str, str]]:
