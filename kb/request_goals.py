@@ -1116,27 +1116,36 @@ class Goals:
         return sorted(((judged[text], place) for place, text in candidates.items()),
                       key=lambda jp: (-jp[0].score, str(jp[1])))
 
-    def _is_empty(self, clause: Clause, step: Step) -> None:
-        """"Is the dishwasher empty?": whether anything is in or on the place, yes or no;
-        "are the drawers empty?" answers for each of them."""
+    def _places_asked(self, clause: Clause, step: Step) -> tuple[list[URIRef], bool] | None:
+        """The places a yes-or-no question about a place looks at, and whether it asks
+        about every one: "are the drawers empty" and "is a drawer empty" look at all of
+        them (the second asks whether any is), "is the drawer empty" at the nearest (and
+        the answer says so). None when the step ended: the place is none."""
         step.objects = []
         target = step.target
         assert target is not None and clause.target is not None
         if self._no_place(step, target):
-            return
-        # "are the drawers empty" and "is a drawer empty" look at all of them (the
-        # second asks whether any is); "is the drawer empty" at the nearest
+            return None
         every = self._plural(clause.target) or not clause.target.definite
         places = sorted(target.candidates, key=str) if every \
             else self._nearest(target.candidates)[:1]
         target.individuals = places
+        if len(places) == 1 and clause.target.definite:
+            self._looked_at_nearest(step, places[0], target.candidates)
+        return places, every
+
+    def _is_empty(self, clause: Clause, step: Step) -> None:
+        """"Is the dishwasher empty?": whether anything is in or on the place, yes or no;
+        "are the drawers empty?" answers for each of them."""
+        asked = self._places_asked(clause, step)
+        if asked is None:
+            return
+        places, _every = asked
         holding = {p: sorted({o for o in self._movable if self._at(o, "in", p) or (
             self._at(o, "on", p) and not any(self.kb.derived.objects(o, IN)))}, key=str)
             for p in places}  # what lies in another drawer is not "on" the one below
         step.query = {"empty": not any(holding.values()), "places": [
             {"place": str(p), "objects": [str(o) for o in holding[p]]} for p in places]}
-        if len(places) == 1 and clause.target.definite:
-            self._looked_at_nearest(step, places[0], target.candidates)
         full = [p for p in places if holding[p]]
         empty = [p for p in places if not holding[p]]
         if not full:
@@ -1162,17 +1171,10 @@ class Goals:
         open (a shelf, a table) is said to be so."""
         from homekb.kb.articulation import container_is_open, openings
 
-        step.objects = []
-        target = step.target
-        assert target is not None and clause.target is not None
-        if self._no_place(step, target):
+        asked = self._places_asked(clause, step)
+        if asked is None:
             return
-        every = self._plural(clause.target) or not clause.target.definite
-        places = sorted(target.candidates, key=str) if every \
-            else self._nearest(target.candidates)[:1]
-        target.individuals = places
-        if len(places) == 1 and clause.target.definite:
-            self._looked_at_nearest(step, places[0], target.candidates)
+        places, every = asked
         asked_open = OPEN_STATES[clause.state or "open"]
         fixed = [p for p in places if not openings(self.kb, p)]
         opened = [p for p in places if p not in fixed and container_is_open(self.kb, p)]
