@@ -255,6 +255,44 @@ HELD_OUT_5 = [
     ("bring me a unicorn", "demo", None, None, True),
 ]
 
+#: Sixth held-out set, written 2026-12-22 after this stop's changes and before it was
+#: first run: the new shapes in other words, and shapes not worked on.
+HELD_OUT_6 = [
+    ("when you're done with that, bring me the butter", "demo", "bring", "bring Butter26",
+     False),
+    ("could you put the milk back in the fridge", "demo", "put",
+     "(in CowsMilk-Product101 Refrigerator20)", False),
+    ("is the remote on the sofa", "demo", "query", None, False),
+    ("the plate on the kitchen table needs to go in the cupboard", "demo", "put",
+     "(in DinnerPlate102 Cupboard40)", False),
+    ("once you've put the milk away, bring me the cheese", "demo", "put-away",
+     "(then (in CowsMilk-Product101 Refrigerator20) (bring Cheese25))", False),
+    ("put the milk in the fridge before you bring me the yogurt", "demo", "put",
+     "(then (in CowsMilk-Product101 Refrigerator20) (bring Yogurt27))", False),
+    ("which cupboard are the plates kept in", "demo", "query", None, False),
+    ("is the cutlery drawer closed", "demo", "query", None, False),
+    ("where's the food for the dog", "demo", "find", "find knowrob:Food", False),
+    ("there's a fork on the counter, put it in the drawer with the other forks", "demo",
+     "put", "(in DinnerFork83 Drawer50)", False),
+    ("what's in the wall cupboard", "demo", "query", None, False),
+    ("the book on the sofa belongs on the bookshelf", "demo", "put", "(in Book111 Shelf115)",
+     False),
+    ("bring the remote to me please", "demo", "bring", "bring RemoteControl113", False),
+    ("I dropped the fork on the counter, can you put it in the cutlery drawer", "demo", "put",
+     "(in DinnerFork83 Drawer50)", False),
+    ("could you check whether the fridge is closed", "demo", "query", None, False),
+    ("move the yogurt from the fridge to the kitchen table", "demo", "put",
+     "(on Yogurt27 KitchenTable100)", False),
+    ("is there any cheese left in the fridge", "demo", "query", None, False),
+    ("throw the cans and the bottles away", "recycling", "dispose",
+     "(and (in Can1 CanBin1) (in Can2 CanBin1) (in Bottle1 BottleBin1) (in Bottle2 BottleBin1))",
+     False),
+    ("what should we do with the bottles", "recycling", "query", None, False),
+    ("stack the plates", "demo", None, None, True),
+    ("how many cans do we still have", "recycling", "count", None, False),
+    ("put the mug where it belongs", "recycling", "put-away", "(in Mug1 Cupboard1)", False),
+]
+
 
 def _maps(tmp: Path) -> dict[str, str]:
     data = yaml.safe_load(CORPUS.read_text("utf-8"))
