@@ -451,6 +451,7 @@ def main() -> int:
         held_3 = _held_out(session, files, HELD_OUT_3)
         held_4 = _held_out(session, files, HELD_OUT_4)
         held_5 = _held_out(session, files, HELD_OUT_5)
+        held_6 = _held_out(session, files, HELD_OUT_6)
 
     with_intent = [(e, d) for e, d in results if "intent" in e and not e.get("error")]
     with_goal = [(e, d) for e, d in results if "goal" in e or "goal_one_of" in e]
@@ -493,7 +494,11 @@ def main() -> int:
              f"| fifth held-out set (written 2026-12-22, everyday shapes; first run 25/27 "
              f"intent and goal): intent | {sum(h[1] for h in held_5)}/{len(held_5)} |",
              f"| fifth held-out set: intent and goal | {sum(h[2] for h in held_5)}/"
-             f"{len(held_5)} |", "",
+             f"{len(held_5)} |",
+             f"| sixth held-out set (written 2026-12-22 after this stop's changes; first run "
+             f"21/22 intent and goal): intent | {sum(h[1] for h in held_6)}/{len(held_6)} |",
+             f"| sixth held-out set: intent and goal | {sum(h[2] for h in held_6)}/"
+             f"{len(held_6)} |", "",
              f"Time per request after start-up ({len(corpus)} requests x {PASSES} passes, "
              "phrase and parse caches emptied before each):", "",
              "| stage | median | p95 | max |", "|---|---|---|---|",
@@ -529,6 +534,7 @@ def main() -> int:
     lines += ["", "Third held-out set (what came out):", ""] + _held_lines(held_3)
     lines += ["", "Fourth held-out set (what came out):", ""] + _held_lines(held_4)
     lines += ["", "Fifth held-out set (what came out):", ""] + _held_lines(held_5)
+    lines += ["", "Sixth held-out set (what came out):", ""] + _held_lines(held_6)
     body = "\n".join(lines)
     write_section("Requests (homekb ask)", body)
     print(body)

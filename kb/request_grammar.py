@@ -72,6 +72,11 @@ LEXICON: dict[str, tuple[str, ...]] = {
                "any more", "any longer", "when you get a chance", "when you have a chance",
                "if you get a chance", "when you have a moment", "if you have a moment",
                "when you have time", "if you have time", "at some point",
+               # "when you're done with that, bring me the butter": after what it is doing
+               "when you are done", "when you are done with that", "when you are done with this",
+               "when you are finished", "when you are finished with that", "once you are done",
+               "once you are done with that", "once you are finished", "when you have finished",
+               "once you have finished", "when you are free", "when you are ready",
                # "is the milk still on the table": whether it is there now
                "still"),
     # alone, thanks are answered; with a request, polite words (see lex)

@@ -1081,6 +1081,9 @@ requests:
   - text: is the milk still on the kitchen table
     intent: query
     answer: ["Yes: CowsMilk-Product101 is on the kitchen table"]
+  - text: once you are done with that, bring me the cheese
+    intent: bring
+    goal: bring Cheese25
   - text: can you put the milk in the fridge when you get a chance
     intent: put
     goal: (in CowsMilk-Product101 Refrigerator20)
