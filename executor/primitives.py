@@ -169,6 +169,10 @@ UNDER_MARGIN = 0.008
 UNDER_REACHES = (REACH + 0.25, REACH + 0.2, REACH + 0.3, REACH + 0.15)
 #: Clearance of the fingers from neighbours that a grasp yaw needs (metres).
 FINGER_CLEARANCE = 0.005
+#: The fingertips reach this far (metres) below the grasp point (panda_grasptarget: 1.1 cm
+#: by the fingers' boxes); the probes of a grasp yaw stand this tall from there. A thin
+#: object is grasped this high over its bottom, the fingertips 6 mm over its support.
+FINGERTIP_BELOW, FINGER_PROBE, THIN_GRASP = 0.011, 0.06, 0.017
 #: A flat object wider than the hand opens (a plate) is taken by its rim: pulled over the
 #: edge of what it lies on until this much of it (metres) overhangs, then grasped across
 #: its thickness with the hand pitched this far (radians) down from level, the grasp point
@@ -190,6 +194,13 @@ RIM_ABOVE = 0.08
 #: ... into a container level from this far (metres) out in front of it; letting go, it
 #: draws back this far.
 RIM_OUT, RIM_BACK = 0.3, 0.12
+
+
+def grasp_height(top: float, height: float) -> float:
+    """The height of the grasp point of a pick from above: 3 cm under the object's top,
+    or ``THIN_GRASP`` over its bottom when it is thinner (a fork, a remote), the
+    fingertips clear of what it lies on."""
+    return max(top - 0.03, top - height + THIN_GRASP)
 
 
 def rim_graspable(size: Sequence[float]) -> bool:
@@ -979,8 +990,7 @@ class Primitives:
                 return False, f"no finger yaw leaves the fingers free around {name}", {}
             finger_axis = np.array([math.cos(yaw), math.sin(yaw), 0.0])
             rotation = gripper_rotation((0, 0, -1), finger_axis)
-            bottom = top - size[2]
-            grasp_z = max(top - 0.03, bottom + 0.015)
+            grasp_z = grasp_height(top, size[2])
             grasp = np.eye(4)
             grasp[:3, :3], grasp[:3, 3] = rotation, (pose[0, 3], pose[1, 3], grasp_z)
             pre = grasp.copy()
@@ -1299,17 +1309,20 @@ class Primitives:
     def grasp_yaw(self, obj: URIRef) -> float | None:
         """The first finger yaw (object yaw + k * pi/4) whose fingers fit and touch nothing.
 
-        The fingers are two boxes beside the object along the finger axis at the
-        grasp height; a yaw is free when neither comes within ``FINGER_CLEARANCE``
-        of any other body (furniture walls, neighbouring objects).
+        The fingers are two boxes beside the object along the finger axis, from their
+        tips (``FINGERTIP_BELOW`` under the grasp point of :meth:`pick`) up
+        ``FINGER_PROBE`` metres; a yaw is free when neither comes within
+        ``FINGER_CLEARANCE`` of any other body (furniture walls, neighbouring objects, the
+        surface under a fork).
         """
         world = self.world
         info = world.objects[obj]
         pose = world.object_pose(obj)
         base_yaw = math.atan2(pose[1, 0], pose[0, 0])
         top = self._top_z(info.body)
-        z = max(top - 0.03 - 0.015, top - info.size[2] + 0.01)
-        probe_col = p.createCollisionShape(p.GEOM_BOX, halfExtents=(0.012, 0.01, 0.03),
+        z = grasp_height(top, info.size[2]) - FINGERTIP_BELOW + FINGER_PROBE / 2
+        probe_col = p.createCollisionShape(p.GEOM_BOX,
+                                           halfExtents=(0.012, 0.01, FINGER_PROBE / 2),
                                            physicsClientId=world.client)
         probes = [p.createMultiBody(0, probe_col, physicsClientId=world.client)
                   for _ in range(2)]
