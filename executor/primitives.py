@@ -1063,7 +1063,10 @@ class Primitives:
         message = f"no edge of {local_name(str(support))} to take {name} from"
         reached = False
         edges = self._edges_by_distance(obj, support)
-        for outward, gap in edges:
+        for index in range(len(edges)):
+            # the gaps as they are now: a pull that stopped may have moved it
+            outward, gap = min(self._edges_by_distance(obj, support),
+                               key=lambda e, o=edges[index][0]: float(np.linalg.norm(e[0] - o)))
             ok, message, stance = self._pull_over_edge(obj, outward, gap)
             reached |= stance
             if ok:
@@ -1112,7 +1115,9 @@ class Primitives:
             done = float((world.object_pose(obj)[:3, 3] - origin) @ outward)
             left = travel - done
             if left < 0.03:
-                return True, f"pulled {done:.2f} m in {stroke} stroke{'s' * (stroke > 1)}", True
+                said = f"pulled {done:.2f} m in {stroke} stroke{'s' * (stroke > 1)}" \
+                    if stroke else "it overhangs enough already"
+                return True, said, True
             ok, message, stance = self._pull_stroke(obj, outward, min(left, PULL_STROKE))
             if not ok:
                 said = f"the pull stopped: {message}" if stroke == 0 else (

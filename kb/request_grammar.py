@@ -77,6 +77,9 @@ LEXICON: dict[str, tuple[str, ...]] = {
                "when you are finished", "when you are finished with that", "once you are done",
                "once you are done with that", "once you are finished", "when you have finished",
                "once you have finished", "when you are free", "when you are ready",
+               "once you get a chance", "once you have a chance", "once you have a moment",
+               "once you have time", "after you are done", "after you are finished",
+               "after you have finished",
                # "is the milk still on the table": whether it is there now
                "still"),
     # alone, thanks are answered; with a request, polite words (see lex)
@@ -490,6 +493,8 @@ def _which_place(found: list[str]) -> list[str]:
     them; any other "which" is left as it is."""
     if len(found) < 4 or found[0] != "which":
         return found
+    if found[1] == "of":  # "which of the cups is on the counter"
+        found = [found[0], *found[2:]]
     asks = next((i for i in range(2, len(found) - 1) if found[i] in _WHICH_ASKS), None)
     if asks is None:
         return found
@@ -548,15 +553,17 @@ def _declared_puts(tokens: list[tuple[str, str]]) -> list[tuple[str, str]]:
     for g in [i for i, (kind, _) in enumerate(out) if kind == "GOES"][::-1]:
         after = out[g + 1][0] if g + 1 < len(out) else None
         start = g
-        while start > 0 and out[start - 1][0] not in VERBS and out[start - 1][0] != "THEN" \
-                and out[start - 1][0] != "BE":
+        while start > 0 and out[start - 1][0] not in VERBS and out[start - 1][0] not in (
+                "THEN", "BE", "GOES"):
             start -= 1
-        if start > 0 and out[start - 1][0] in VERBS or start > 0 and out[start - 1][0] == "BE":
-            # after a verb or a statement ("the cup is dirty, it goes in ..."): from the
-            # last separator on
+        if start > 0 and out[start - 1][0] != "THEN":
+            # after a verb, a statement ("the cup is dirty, it goes in ...") or another
+            # "goes" ("the cup goes in the dishwasher, the milk goes in the fridge"): from
+            # the last separator on
             joins = [i for i in range(start, g) if out[i][0] == "AND"]
             start = joins[-1] + 1 if joins else g
-        if after != "REL" or start == g or out[start][0] not in _NOUN_OPENERS:
+        if after != "REL" or start == g or out[start][0] not in _NOUN_OPENERS \
+                or out[start] == ("WORD", "which"):  # "which cup goes in ...": a question
             out[g] = ("WORD", out[g][1])
             continue
         out[start:g + 1] = [("PUT", "put"), *_own_places(out[start:g])]
@@ -591,8 +598,8 @@ def _said_before(tokens: list[tuple[str, str]]) -> list[tuple[str, str]]:
     while said and said[-1] == ("WORD", "so"):
         said = _strip_joins(said[:-1])
     pronoun = next((i for i, (kind, _) in enumerate(rest) if kind == "PRONOUN"), None)
-    if pronoun is None or not said:
-        return tokens
+    if pronoun is None or not said or any(kind in _NOUN_OPENERS for kind, _ in rest[:pronoun]):
+        return tokens  # "..., put the milk on the table and bring it": it is the milk
     if said[0][0] == "THERE_ARE":
         phrase = said[1:]
     elif said[0] == ("WORD", "i") and len(said) > 2 and said[1][1] in _TOLD:
@@ -613,34 +620,47 @@ def _said_before(tokens: list[tuple[str, str]]) -> list[tuple[str, str]]:
 
 def _in_order(tokens: list[tuple[str, str]]) -> list[tuple[str, str]]:
     """The steps of a request with one "after" or "before" in the order they are to be
-    done, joined by "then": "after you bring me the milk, put the cup away" and "put the
-    cup away after you bring me the milk" both read as "bring me the milk then put the
-    cup away"; "before" keeps the order of the words unless it leads. A leading clause
-    ends at the first comma before a verb, else at the next verb. A request with two is
-    left as it is (and not understood)."""
+    done: "after you bring me the milk, put the cup away" and "put the cup away after you
+    bring me the milk" both read as "bring me the milk then put the cup away"; "before"
+    keeps the order of the words unless it leads its clause. Only the clauses next to
+    the mark move ("bring me the milk, then after you put the cup away, tidy up" brings
+    first). A leading "after" clause ends at the next clause (a comma or "and" before a
+    verb, a "then"), else at its next verb; alone ("after you bring me the milk") it is
+    the request. A request with two marks is left as it is (and not understood)."""
     marks = [i for i, (kind, _) in enumerate(tokens) if kind in ("AFTER", "BEFORE")]
     if len(marks) != 1:
         return tokens
     (mark,) = marks
     kind = tokens[mark][0]
     then = [("THEN", "then")]
-    if mark > 0:
-        said_first = _strip_joins(tokens[:mark])
-        said_last = _strip_joins(tokens[mark + 1:])
-        return said_last + then + said_first if kind == "AFTER" else \
-            said_first + then + said_last
-    rest = tokens[1:]
-    verbs = [i for i in range(1, len(rest)) if rest[i][0] in VERBS]
-    commas = [i for i in range(1, len(rest) - 1)
-              if rest[i] == ("AND", ",") and rest[i + 1][0] in VERBS]
-    if commas:
-        lead, other = rest[:commas[0]], rest[commas[0] + 1:]
-    elif verbs:
-        lead, other = rest[:verbs[0]], rest[verbs[0]:]
-    else:
-        return tokens
-    lead, other = _strip_joins(lead), _strip_joins(other)
-    return lead + then + other if kind == "AFTER" else other + then + lead
+    bounds = [i for i in range(len(tokens)) if _clause_bound(tokens, i)]
+    before = max((b for b in bounds if b < mark), default=-1)
+    after = min((b for b in bounds if b > mark), default=len(tokens))
+    head = tokens[:before + 1]
+    if mark > before + 1:  # "Y after you X": Y ends at the mark, X at the next clause
+        main = _strip_joins(tokens[before + 1:mark])
+        other = _strip_joins(tokens[mark + 1:after])
+        ordered = other + then + main if kind == "AFTER" else main + then + other
+        return head + ordered + tokens[after:]
+    lead = _strip_joins(tokens[mark + 1:after])
+    if after < len(tokens):
+        following = min((b for b in bounds if b > after), default=len(tokens))
+        other, rest = tokens[after + 1:following], tokens[following:]
+    else:  # no comma: the leading clause ends at its next verb
+        verb = next((i for i in range(1, len(lead)) if lead[i][0] in VERBS), len(lead))
+        lead, other, rest = lead[:verb], lead[verb:], []
+    if not other:
+        return head + lead + rest
+    ordered = lead + then + other if kind == "AFTER" else other + then + lead
+    return head + ordered + rest
+
+
+def _clause_bound(tokens: list[tuple[str, str]], index: int) -> bool:
+    """Whether token ``index`` joins two clauses: a "then", or a comma or "and" before a
+    verb."""
+    kind = tokens[index][0]
+    follows = tokens[index + 1][0] if index + 1 < len(tokens) else None
+    return kind == "THEN" or kind == "AND" and follows in VERBS
 
 
 def _strip_joins(tokens: list[tuple[str, str]]) -> list[tuple[str, str]]:

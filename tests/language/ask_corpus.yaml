@@ -1073,6 +1073,17 @@ requests:
   - text: once you have put the milk away, bring me the cheese
     steps: [put-away, bring]
     goal: (then (in CowsMilk-Product101 Refrigerator20) (bring Cheese25))
+  # only the clauses next to "after" move; alone, the "after" clause is the request
+  - text: bring me the milk, then after you put the cup on the counter away, tidy up
+    steps: [bring, put-away, tidy]
+  - text: put the cup on the counter away after you bring me the milk, and then tidy up
+    steps: [bring, put-away, tidy]
+  - text: after you bring me the milk
+    intent: bring
+    goal: bring CowsMilk-Product101
+  - text: bring me the milk once you get a chance
+    intent: bring
+    goal: bring CowsMilk-Product101
   # before a noun, "after" is an open word as it was
   - text: bring me the milk after dinner
     intent: bring
@@ -1105,6 +1116,12 @@ requests:
     goal: (in CowsMilk-Product101 Refrigerator20)
   - text: the milk is on the table, bring me the cheese
     error: true
+  # an "it" after a noun of the request is not the statement's
+  - text: the fridge is full, put the milk on the table and bring it to me
+    error: true
+  - text: which of the cups is on the counter
+    intent: query
+    answer: ["Yes: Cup81 on the counter (CounterTop80)"]
   # "which X does Y go in" asks where Y belongs; "which X is on Y" names them
   - text: which bin does the can on the left table go in
     map: recycling
@@ -1166,6 +1183,12 @@ requests:
     steps: [bring, put]
     goal: (then (bring Cheese25) (in CowsMilk-Product101 Refrigerator20))
   - text: the milk goes
+    error: true
+  # two statements are two puts; "which cup goes in ..." asks, it is no put
+  - text: the cup on the counter goes in the dishwasher, the milk goes in the fridge
+    steps: [put, put]
+    goal: (then (in Cup81 Dishwasher30) (in CowsMilk-Product101 Refrigerator20))
+  - text: which cup goes in the dishwasher
     error: true
   # elsewhere "first" is a word of the noun phrase, not an order
   - text: bring me the first cup
