@@ -25,29 +25,26 @@ from homekb.kb.namespaces import KNOWROB
 
 
 def _run(goal: str):
+    """One world and one run of ``goal``: (kb, world, report, poses before), then closed."""
     kb = open_kb(["demo"])
     world, _ = load_world(kb)
     robot = place_robot(world)
     read_back(world)
     start = {obj: world.object_pose(obj) for obj in world.objects}
     report = Executor(world, robot).run(goal)
-    return kb, world, robot, report, start
+    yield kb, world, report, start
+    robot.close()
+    world.close()
 
 
 @pytest.fixture(scope="module")
 def remote_run():
-    kb, world, robot, report, start = _run("(on RemoteControl113 Sofa110)")
-    yield kb, world, report, start
-    robot.close()
-    world.close()
+    yield from _run("(on RemoteControl113 Sofa110)")
 
 
 @pytest.fixture(scope="module")
 def fork_run():
-    kb, world, robot, report, start = _run("(on DinnerFork83 KitchenTable100)")
-    yield kb, world, report, start
-    robot.close()
-    world.close()
+    yield from _run("(on DinnerFork83 KitchenTable100)")
 
 
 def test_a_thin_object_is_grasped_with_the_fingertips_over_its_support():
