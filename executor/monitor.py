@@ -231,10 +231,11 @@ def unmet(kb: KnowledgeBase, formula: Formula | None) -> list[str]:
 
 
 # ------------------------------------------------------------------ before a step
-def grasp_problem(world: World, obj: URIRef) -> str | None:
+def grasp_problem(world: World, obj: URIRef, container: URIRef | None = None) -> str | None:
     """Why the hand cannot grasp ``obj`` whatever it tries (None when it may): too wide
     between the fingers at every yaw and too thick for a grasp by its rim (a plate's),
-    or heavier than the arm's payload."""
+    heavier than the arm's payload, or too wide and in a ``container`` (no edge to take it
+    by its rim over)."""
     info = world.objects.get(obj)
     name = local_name(str(obj))
     if info is None:
@@ -246,6 +247,8 @@ def grasp_problem(world: World, obj: URIRef) -> str | None:
                 f"{opening:.2f} m")
     if info.mass > PAYLOAD:
         return f"{name} weighs {info.mass:.1f} kg; the arm lifts at most {PAYLOAD:.1f} kg"
+    if narrowest > opening and container is not None:
+        return boxed_in_problem(name, info.size, local_name(str(container)))
     return None
 
 
@@ -254,13 +257,8 @@ def unmodelled_problem(world: World, action: str, args: Sequence[URIRef | None]
     """What makes a step impossible that the planner does not know and no retry changes
     (see the module docstring), or None."""
     if action in ("pick-up", "pick-from"):
-        problem = grasp_problem(world, args[0])  # type: ignore[arg-type]
-        info = world.objects.get(args[0])  # type: ignore[arg-type]
-        if problem is None and action == "pick-from" and info is not None \
-                and min(info.size[0], info.size[1]) > GRASP_OPENING:
-            return boxed_in_problem(local_name(str(args[0])), info.size,
-                                    local_name(str(args[1])))
-        return problem
+        return grasp_problem(world, args[0],  # type: ignore[arg-type]
+                             args[1] if action == "pick-from" else None)
     if action in ("open", "close"):
         container = args[0]
         art = world.articulation_of(container)  # type: ignore[arg-type]
