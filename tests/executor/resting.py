@@ -1,14 +1,22 @@
-"""Checks shared by the execution tests: an object at rest on a piece of furniture's top
-in the simulation (its bottom on the top, its whole footprint inside, upright, still)."""
+"""What the execution tests share: one run of a goal on the demo home (:func:`demo_run`),
+and the check of an object at rest on a piece of furniture's top in the simulation (its
+bottom on the top, its whole footprint inside, upright, still)."""
 
 from __future__ import annotations
+
+from collections.abc import Callable, Iterator
+from typing import Any, NamedTuple
 
 import numpy as np
 import pybullet as p
 from rdflib import URIRef
 
+from homekb.executor.robot import Robot
+from homekb.executor.run import Executor, RunReport, load_world, place_robot
+from homekb.executor.state import read_back
 from homekb.executor.world import World
 from homekb.kb.computables import relations_of
+from homekb.kb.maps import open_kb
 from homekb.kb.store import KnowledgeBase
 
 #: How far (metres) a resting object's bottom may be from the top it rests on.
@@ -32,3 +40,31 @@ def assert_rests_on_top(kb: KnowledgeBase, world: World, obj: URIRef, furniture:
         assert np.all(np.abs(local[:2]) <= box.half[:2]), (x, y)
     speed = np.linalg.norm(p.getBaseVelocity(body, physicsClientId=world.client)[0])
     assert speed < 0.01
+
+
+class DemoRun(NamedTuple):
+    """A finished run: the KB and world after it, the robot, the report, every object's
+    pose before it, and what ``before`` said of the KB and world before it."""
+
+    kb: KnowledgeBase
+    world: World
+    robot: Robot
+    report: RunReport
+    start: dict[URIRef, np.ndarray]
+    before: Any
+
+
+def demo_run(goal: str, before: Callable[[KnowledgeBase, World], Any] | None = None
+             ) -> Iterator[DemoRun]:
+    """A module fixture's body: one world of the demo home, the robot at its default
+    place, one run of ``goal``; the world and robot closed after the tests."""
+    kb = open_kb(["demo"])
+    world, _ = load_world(kb)
+    robot = place_robot(world)
+    read_back(world)
+    noted = before(kb, world) if before is not None else None
+    start = {obj: world.object_pose(obj) for obj in world.objects}
+    report = Executor(world, robot).run(goal)
+    yield DemoRun(kb, world, robot, report, start, noted)
+    robot.close()
+    world.close()

@@ -18,10 +18,9 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from resting import assert_rests_on_top
+from resting import assert_rests_on_top, demo_run
 
-from homekb.executor.run import Executor, load_world, place_robot
-from homekb.executor.state import read_back
+from homekb.executor.run import load_world
 from homekb.kb.computables import relations_of
 from homekb.kb.maps import open_kb
 from homekb.kb.namespaces import KNOWROB
@@ -31,14 +30,7 @@ PLATE, TABLE, COUNTER = KNOWROB.DinnerPlate102, KNOWROB.KitchenTable100, KNOWROB
 
 @pytest.fixture(scope="module")
 def plate_run():
-    kb = open_kb(["demo"])
-    world, _ = load_world(kb)
-    robot = place_robot(world)
-    read_back(world)
-    report = Executor(world, robot).run("(on DinnerPlate102 CounterTop80)")
-    yield kb, world, robot, report
-    robot.close()
-    world.close()
+    yield from demo_run("(on DinnerPlate102 CounterTop80)")
 
 
 def test_the_plate_is_too_wide_for_the_hand_but_thin():
@@ -52,7 +44,7 @@ def test_the_plate_is_too_wide_for_the_hand_but_thin():
 
 
 def test_the_run_picks_the_plate_by_its_rim_and_its_goal_is_verified(plate_run):
-    _, _, robot, report = plate_run
+    robot, report = plate_run.robot, plate_run.report
     assert report.status == "success", report.reason
     assert report.verified
     picks = [s for s in report.steps if s.action == "pick-up"]
@@ -62,12 +54,12 @@ def test_the_run_picks_the_plate_by_its_rim_and_its_goal_is_verified(plate_run):
 
 
 def test_the_plate_rests_flat_on_the_counter_top(plate_run):
-    kb, world, _, _ = plate_run
+    kb, world = plate_run.kb, plate_run.world
     assert_rests_on_top(kb, world, PLATE, COUNTER)
 
 
 def test_the_plate_left_the_table(plate_run):
-    kb, world, _, _ = plate_run
+    kb, world = plate_run.kb, plate_run.world
     table = relations_of(kb).box(TABLE)
     centre = world.object_pose(PLATE)[:3, 3]
     local = table.rotation.T @ (centre - table.center)

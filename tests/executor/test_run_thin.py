@@ -15,36 +15,20 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from resting import assert_rests_on_top
+from resting import assert_rests_on_top, demo_run
 
 from homekb.executor.primitives import FINGERTIP_BELOW, THIN_GRASP, grasp_height
-from homekb.executor.run import Executor, load_world, place_robot
-from homekb.executor.state import read_back
-from homekb.kb.maps import open_kb
 from homekb.kb.namespaces import KNOWROB
-
-
-def _run(goal: str):
-    """One world and one run of ``goal``: (kb, world, report, poses before), then closed."""
-    kb = open_kb(["demo"])
-    world, _ = load_world(kb)
-    robot = place_robot(world)
-    read_back(world)
-    start = {obj: world.object_pose(obj) for obj in world.objects}
-    report = Executor(world, robot).run(goal)
-    yield kb, world, report, start
-    robot.close()
-    world.close()
 
 
 @pytest.fixture(scope="module")
 def remote_run():
-    yield from _run("(on RemoteControl113 Sofa110)")
+    yield from demo_run("(on RemoteControl113 Sofa110)")
 
 
 @pytest.fixture(scope="module")
 def fork_run():
-    yield from _run("(on DinnerFork83 KitchenTable100)")
+    yield from demo_run("(on DinnerFork83 KitchenTable100)")
 
 
 def test_a_thin_object_is_grasped_with_the_fingertips_over_its_support():
@@ -56,14 +40,14 @@ def test_a_thin_object_is_grasped_with_the_fingertips_over_its_support():
 
 
 def test_the_remote_is_picked_and_its_goal_verified(remote_run):
-    _, _, report, _ = remote_run
+    report = remote_run.report
     assert report.status == "success" and report.verified, report.reason
     picks = [s for s in report.steps if s.action == "pick-up"]
     assert len(picks) == 1 and picks[0].outcome == "succeeded"
 
 
 def test_the_remote_lies_at_rest_on_the_sofa(remote_run):
-    kb, world, _, start = remote_run
+    kb, world, start = remote_run.kb, remote_run.world, remote_run.start
     assert_rests_on_top(kb, world, KNOWROB.RemoteControl113, KNOWROB.Sofa110)
     moved = np.linalg.norm(world.object_pose(KNOWROB.RemoteControl113)[:2, 3]
                            - start[KNOWROB.RemoteControl113][:2, 3])
@@ -71,7 +55,7 @@ def test_the_remote_lies_at_rest_on_the_sofa(remote_run):
 
 
 def test_the_fork_is_picked_from_the_counter_and_lies_on_the_table(fork_run):
-    kb, world, report, start = fork_run
+    kb, world, report, start = fork_run.kb, fork_run.world, fork_run.report, fork_run.start
     assert report.status == "success" and report.verified, report.reason
     assert_rests_on_top(kb, world, KNOWROB.DinnerFork83, KNOWROB.KitchenTable100)
     others = [o for o in start if o != KNOWROB.DinnerFork83]

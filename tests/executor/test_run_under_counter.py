@@ -13,13 +13,13 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from resting import assert_rests_on_top
+from rdflib import URIRef
+from resting import assert_rests_on_top, demo_run
 
-from homekb.executor.run import Executor, load_world, place_robot
-from homekb.executor.state import read_back
+from homekb.executor.world import World
 from homekb.kb.computables import IN, relations_of
-from homekb.kb.maps import open_kb
 from homekb.kb.namespaces import KNOWROB, local_name
+from homekb.kb.store import KnowledgeBase
 
 CEREAL, CUPBOARD, COUNTER = (KNOWROB.BreakfastCereal45, KNOWROB.Cupboard40,
                              KNOWROB.CounterTop80)
@@ -27,18 +27,17 @@ CEREAL, CUPBOARD, COUNTER = (KNOWROB.BreakfastCereal45, KNOWROB.Cupboard40,
 MOVED_LIMIT = 0.02
 
 
+def _in_the_cupboard(kb: KnowledgeBase, world: World) -> set[URIRef]:
+    """What the KB has in the cupboard, of the simulated objects."""
+    return {o for o in kb.derived.subjects(IN, CUPBOARD) if o in world.objects}
+
+
 @pytest.fixture(scope="module")
 def cereal_run():
-    kb = open_kb(["demo"])
-    world, _ = load_world(kb)
-    robot = place_robot(world)
-    read_back(world)
-    inside = {o for o in kb.derived.subjects(IN, CUPBOARD) if o in world.objects}
-    before = {o: world.object_pose(o)[:3, 3].copy() for o in inside - {CEREAL}}
-    report = Executor(world, robot).run("(on BreakfastCereal45 CounterTop80)")
-    yield kb, world, report, inside, before
-    robot.close()
-    world.close()
+    for run in demo_run("(on BreakfastCereal45 CounterTop80)", before=_in_the_cupboard):
+        inside = run.before
+        before = {o: run.start[o][:3, 3].copy() for o in inside - {CEREAL}}
+        yield run.kb, run.world, run.report, inside, before
 
 
 def test_the_cereal_starts_in_the_cupboard_under_the_counter(cereal_run):
