@@ -2,7 +2,7 @@
 bench/RESULTS.md.
 
 * Interpretation accuracy on tests/language/ask_corpus.yaml (intent, goal exact, bad
-  input refused, every expectation of the entry), and on four held-out sets of
+  input refused, every expectation of the entry), and on seven held-out sets of
   paraphrases below, each written before any of it was run; each set's first score is
   in its label (what failed then may have been fixed since, so later scores of a set
   measure less).
@@ -44,6 +44,7 @@ from homekb.commands.ask import AskError, Session  # noqa: E402
 from homekb.kb.namespaces import local_name, short  # noqa: E402
 from homekb.kb.request_grammar import NotUnderstood, forget_parses, lex, parse  # noqa: E402
 from homekb.kb.request_parser import cut, readings  # noqa: E402
+from homekb.kb.request_words import capital  # noqa: E402
 
 CORPUS = ROOT / "tests" / "language" / "ask_corpus.yaml"
 PASSES = 3
@@ -294,6 +295,64 @@ HELD_OUT_6 = [
 ]
 
 
+#: Seventh held-out set, written 2026-12-23 before it was first run: everyday requests in
+#: words not used so far, and the three shapes the last stop left unread ("is X open or
+#: closed", "which drawer is open", "help me with ...").
+HELD_OUT_7 = [
+    ("could you pass me the butter", "demo", "bring", "bring Butter26", False),
+    ("take the cup off the coffee table and put it in the dishwasher", "demo", "put",
+     "(in Cup114 Dishwasher30)", False),
+    ("where did I leave the remote", "demo", "find", "find RemoteControl113", False),
+    ("is the dishwasher open or closed", "demo", "query", None, False),
+    ("which drawer is open", "demo", "query", None, False),
+    ("put the yogurt on the kitchen table please", "demo", "put",
+     "(on Yogurt27 KitchenTable100)", False),
+    ("would you mind putting the milk back", "demo", "put-away",
+     "(in CowsMilk-Product101 Refrigerator20)", False),
+    ("I need the fork that's in the drawer", "demo", "bring", "bring DinnerFork54", False),
+    ("count the books", "demo", "count", None, False),
+    ("what's lying on the sofa", "demo", "query", None, False),
+    ("dispose of the bottle on the right table", "recycling", "dispose",
+     "(in Bottle2 BottleBin1)", False),
+    ("recycle everything except the pouch", "recycling", "dispose",
+     "(and (in Bottle1 BottleBin1) (in Bottle2 BottleBin1) (in Can1 CanBin1) (in Can2 CanBin1))",
+     False),
+    ("don't put the cheese in the fridge", "demo", "none", None, False),
+    ("get me the cereal out of the cupboard", "demo", "bring", "bring BreakfastCereal45", False),
+    ("could you move the remote to the coffee table", "demo", "put",
+     "(on RemoteControl113 CoffeeTable112)", False),
+    ("please bring the yogurt and the cheese", "demo", "bring",
+     "(then (bring Yogurt27) (bring Cheese25))", False),
+    ("how heavy is the pouch", "recycling", "weigh", "(holding Pouch1)", False),
+    ("throw out the cans but not the bottles", "recycling", "dispose",
+     "(and (in Can1 CanBin1) (in Can2 CanBin1))", False),
+    ("where do the forks go", "demo", "query", None, False),
+    ("put the milk in the oven", "demo", "put", "(in CowsMilk-Product101 Oven70)", False),
+    ("is anything in the dishwasher", "demo", "query", None, False),
+    ("can you check if there's butter in the fridge", "demo", "query", None, False),
+    ("help me with the dishes", "demo", None, None, True),
+    # written expecting a refusal; homekb knows slippers (homekb:Slippers) and, seeing
+    # none, plans a search for them, as for "where is my tennis ball": left as written
+    ("bring me my slippers", "demo", None, None, True),
+    ("sing me a song", "demo", None, None, True),
+]
+
+#: Each held-out set with its label in the results (its first score in it).
+HELD_OUT_SETS = [
+    ("held-out paraphrases", HELD_OUT),
+    ("second held-out set (written 2026-12-19, scored before any change for it)",
+     HELD_OUT_2),
+    ("third held-out set (written 2026-12-22; 30/30 when first run)", HELD_OUT_3),
+    ("fourth held-out set (written 2026-12-22, shapes the corpus lacks; first run 17/20 "
+     "intent, 16/20 with goal)", HELD_OUT_4),
+    ("fifth held-out set (written 2026-12-22, everyday shapes; first run 25/27 intent and "
+     "goal)", HELD_OUT_5),
+    ("sixth held-out set (written 2026-12-22 after that stop's changes; first run 21/22 "
+     "intent and goal)", HELD_OUT_6),
+    ("seventh held-out set (written 2026-12-23; first run 20/25 intent and goal)",
+     HELD_OUT_7),
+]
+
 def _maps(tmp: Path) -> dict[str, str]:
     data = yaml.safe_load(CORPUS.read_text("utf-8"))
     files = {"demo": "demo"}
@@ -446,12 +505,7 @@ def main() -> int:
                 if timed:
                     warm_parse.append((time.perf_counter() - began) * 1000)
         stepwise_ms, whole_ms = _stepwise_against_whole([e["text"] for e in corpus])
-        held = _held_out(session, files, HELD_OUT)
-        held_2 = _held_out(session, files, HELD_OUT_2)
-        held_3 = _held_out(session, files, HELD_OUT_3)
-        held_4 = _held_out(session, files, HELD_OUT_4)
-        held_5 = _held_out(session, files, HELD_OUT_5)
-        held_6 = _held_out(session, files, HELD_OUT_6)
+        held = [(label, _held_out(session, files, items)) for label, items in HELD_OUT_SETS]
 
     with_intent = [(e, d) for e, d in results if "intent" in e and not e.get("error")]
     with_goal = [(e, d) for e, d in results if "goal" in e or "goal_one_of" in e]
@@ -475,30 +529,10 @@ def main() -> int:
              f"| goal exactly as expected | {goal_ok}/{len(with_goal)} |",
              f"| bad input refused (exit 2) | {refused}/{len(errors)} |",
              f"| every expectation of the entry met | {entries_ok}/{len(corpus)} |",
-             f"| held-out paraphrases: intent | {sum(h[1] for h in held)}/{len(held)} |",
-             f"| held-out paraphrases: intent and goal | {sum(h[2] for h in held)}/"
-             f"{len(held)} |",
-             f"| second held-out set (written 2026-12-19, scored before any change for "
-             f"it): intent | {sum(h[1] for h in held_2)}/{len(held_2)} |",
-             f"| second held-out set: intent and goal | {sum(h[2] for h in held_2)}/"
-             f"{len(held_2)} |",
-             f"| third held-out set (written 2026-12-22; 30/30 when first run): "
-             f"intent | {sum(h[1] for h in held_3)}/{len(held_3)} |",
-             f"| third held-out set: intent and goal | {sum(h[2] for h in held_3)}/"
-             f"{len(held_3)} |",
-             f"| fourth held-out set (written 2026-12-22, shapes the corpus lacks; first "
-             f"run 17/20 intent, 16/20 with goal): "
-             f"intent | {sum(h[1] for h in held_4)}/{len(held_4)} |",
-             f"| fourth held-out set: intent and goal | {sum(h[2] for h in held_4)}/"
-             f"{len(held_4)} |",
-             f"| fifth held-out set (written 2026-12-22, everyday shapes; first run 25/27 "
-             f"intent and goal): intent | {sum(h[1] for h in held_5)}/{len(held_5)} |",
-             f"| fifth held-out set: intent and goal | {sum(h[2] for h in held_5)}/"
-             f"{len(held_5)} |",
-             f"| sixth held-out set (written 2026-12-22 after this stop's changes; first run "
-             f"21/22 intent and goal): intent | {sum(h[1] for h in held_6)}/{len(held_6)} |",
-             f"| sixth held-out set: intent and goal | {sum(h[2] for h in held_6)}/"
-             f"{len(held_6)} |", "",
+             *[row for label, results in held for row in (
+                 f"| {label}: intent | {sum(h[1] for h in results)}/{len(results)} |",
+                 f"| {label.split(' (')[0]}: intent and goal | "
+                 f"{sum(h[2] for h in results)}/{len(results)} |")], "",
              f"Time per request after start-up ({len(corpus)} requests x {PASSES} passes, "
              "phrase and parse caches emptied before each):", "",
              "| stage | median | p95 | max |", "|---|---|---|---|",
@@ -527,14 +561,10 @@ def main() -> int:
     lines += ["", "Start-up (load the home, lexicon, WordNet anchors, storage places of "
               "each kind of object, parser): " + ", ".join(
                   f"{name} {seconds:.2f} s" for name, seconds in startup.items())
-              + " (the first home also builds the parser and reads WordNet).", "",
-              "Held-out paraphrases (what came out):", ""]
-    lines += _held_lines(held)
-    lines += ["", "Second held-out set (what came out):", ""] + _held_lines(held_2)
-    lines += ["", "Third held-out set (what came out):", ""] + _held_lines(held_3)
-    lines += ["", "Fourth held-out set (what came out):", ""] + _held_lines(held_4)
-    lines += ["", "Fifth held-out set (what came out):", ""] + _held_lines(held_5)
-    lines += ["", "Sixth held-out set (what came out):", ""] + _held_lines(held_6)
+              + " (the first home also builds the parser and reads WordNet)."]
+    for label, results in held:
+        lines += ["", f"{capital(label.split(' (')[0])} (what came out):", ""]
+        lines += _held_lines(results)
     body = "\n".join(lines)
     write_section("Requests (homekb ask)", body)
     print(body)

@@ -1148,6 +1148,16 @@ class Goals:
             {"place": str(p), "objects": [str(o) for o in holding[p]]} for p in places]}
         full = [p for p in places if holding[p]]
         empty = [p for p in places if not holding[p]]
+        if clause.which:  # "which drawer is empty?": those, or none
+            step.query["empty"] = bool(empty)
+            noun = singular(self.lexicon, head_noun(clause.target.text))
+            said = [f"{join_words([self.words.name(p) for p in empty])} "
+                    f"{'is' if len(empty) == 1 else 'are'} empty"] if empty \
+                else [f"no {noun} is empty"]
+            said += [f"{self._where_word(p, holding[p])} {self.words.name(p)}: "
+                     f"{join_words([local_name(str(o)) for o in holding[p]])}" for p in full]
+            step.answer = capital("; ".join(said)) + "."
+            return
         if not full:
             step.answer = "Yes, there is nothing in or on " + join_words(
                 [self.words.name(p) for p in places]) + "."
@@ -1192,11 +1202,23 @@ class Goals:
             step.status = IMPOSSIBLE
             step.answer = capital(said(fixed, None)) + "."
             return
-        yes = (opened if asked_open else shut)
-        no = (shut if asked_open else opened)
         parts = [said(opened, "open")] if opened else []
         parts += [said(shut, "closed")] if shut else []
         parts += [said(fixed, None)] if fixed else []
+        if asked_open is None:  # "is it open or closed?": which, no yes or no
+            step.query["answer"] = None
+            step.answer = capital("; ".join(parts)) + "."
+            return
+        yes = (opened if asked_open else shut)
+        no = (shut if asked_open else opened)
+        if clause.which:  # "which drawer is open?": those, or none
+            step.query["answer"] = bool(yes)
+            state = "open" if asked_open else "closed"
+            if not yes:
+                noun = singular(self.lexicon, head_noun(clause.target.text))
+                parts.insert(0, f"no {noun} is {state}")
+            step.answer = capital("; ".join(parts)) + "."
+            return
         if every and not self._plural(clause.target):
             verdict = "Yes" if yes else "No"  # "is a drawer open?": whether any is
         else:

@@ -170,6 +170,10 @@ LEXICON: dict[str, tuple[str, ...]] = {
     "DOWN": ("down",),
     # "open the fridge", "close the drawer" (a verb only where a clause starts)
     "OPEN": ("open", "close", "shut", "open up", "close up"),
+    # "is the dishwasher open or closed?": which of the two (OPEN_STATES)
+    "OPEN_STATE": ("open or closed", "closed or open", "open or shut", "shut or open"),
+    # "which drawer is open?", "which of the drawers are empty?" (where a clause starts)
+    "WHICH": ("which", "which of"),
     "STORE": ("store", "stow"),
     "CLEAR": ("clear",),
     "EMPTY": ("empty", "unload", "empty out", "clear out", "emptying", "unloading"),
@@ -240,8 +244,14 @@ LEXICON: dict[str, tuple[str, ...]] = {
 #: clause starts (after the start, a polite word, a negation, "and" or "then").
 NOUN_VERBS = frozenset("""hand pass place set clear clean trash bin count store stick move take
 carry pop dump search lift empty load help setting laying lay open close shut""".split())
-#: The last word of "is the fridge open?" and of "... closed?": whether it is open.
-OPEN_STATES = {"open": True, "opened": True, "closed": False, "shut": False}
+#: The last word of "is the fridge open?" and of "... closed?": whether it is open
+#: (None: "is it open or closed?" asks which).
+OPEN_STATES: dict[str, bool | None] = {
+    "open": True, "opened": True, "closed": False, "shut": False,
+    **{phrase: None for phrase in LEXICON["OPEN_STATE"]}}
+#: Words of where a thing lies that say no more than the place after them ("what is
+#: lying on the sofa", "the book sitting on the shelf"): left out before a relation.
+POSTURES = frozenset({"lying", "sitting", "standing", "resting", "lie", "sit", "stand"})
 #: Determiners that stand for a noun phrase when no noun follows ("throw that away").
 DEMONSTRATIVES = frozenset({"this", "that", "these", "those"})
 #: Adjectives that make a definite noun phrase mean the nearest of its kind.
@@ -335,7 +345,8 @@ class Clause:
     """One request: its intent, the objects, what is excepted, where to (relation and
     target), the area (a room to tidy), a location the objects must be at, and whether
     it is negated. ``form`` says which query (contents, exists, check, is_empty, is_open,
-    robot_place, belongs_where)."""
+    robot_place, belongs_where) or how it was said ("pick": picked up; "fetch": a bring
+    not said to be for the speaker; "down", "back", ...)."""
 
     intent: str
     objects: list[Phrase] = field(default_factory=list)
@@ -352,6 +363,8 @@ class Clause:
     either: bool = False
     #: The state asked about ("open", "closed": ``form`` is_open).
     state: str | None = None
+    #: "Which drawer is open?": the places in that state are asked for, not a yes or no.
+    which: bool = False
 
 
 def words(text: str) -> list[str]:
@@ -404,7 +417,8 @@ def lex(text: str) -> list[tuple[str, str]]:
             kind, n = "BELONG", 1  # "where does the milk go and then ...": not "go and"
         phrase = " ".join(found[i:i + n])
         previous = next((k for k, _ in reversed(out) if k != ","), None)
-        if n == 1 and phrase in NOUN_VERBS and previous not in _CLAUSE_OPENERS:
+        if (n == 1 and phrase in NOUN_VERBS or kind == "WHICH") \
+                and previous not in _CLAUSE_OPENERS:
             kind = "WORD"
         elif kind in ("AFTER", "BEFORE") and not _starts_clause(found[i + n:i + n + 1]):
             kind, n, phrase = "WORD", 1, found[i]  # "after dinner", "once more"
@@ -434,6 +448,8 @@ def lex(text: str) -> list[tuple[str, str]]:
         before = out[index - 1][0] if index > 0 else None
         if (kind, phrase) == ("WORD", "left") and before == "EVERYTHING":
             continue  # "is there anything left on the table": anything there now
+        if kind == "WORD" and phrase in POSTURES and after == "REL":
+            continue  # "what's lying on the sofa": what is on it
         if (kind in VERBS or kind in _CLOSED_AFTER) and " " not in phrase \
                 and before in ("DET", "QUANT"):
             kind = "WORD"  # "the robot", "the recycling"
@@ -446,10 +462,10 @@ def lex(text: str) -> list[tuple[str, str]]:
         elif kind == "WEIGHT" and after not in (None, ",", "AND", "THEN", "POLITE"):
             kind = "WORD"  # "what is the weight limit": only a last "weight" asks it
         elif phrase == "empty" and after in (None, ",", "AND", "THEN", "POLITE") \
-                and _clause_opener(out, index) in ("BE", "CHECK_IF"):
+                and _clause_opener(out, index) in ("BE", "CHECK_IF", "WHICH"):
             kind = "EMPTY"  # "is the dishwasher empty": the adjective ends the question
         elif phrase in OPEN_STATES and after in (None, ",", "AND", "THEN", "POLITE") \
-                and _clause_opener(out, index) in ("BE", "CHECK_IF"):
+                and _clause_opener(out, index) in ("BE", "CHECK_IF", "WHICH"):
             kind = "OPEN_STATE"  # "is the fridge open", "are the drawers closed"
         if kind in ("HELP", "THANKS") and any(k not in ("POLITE", ",", "AND", "HELP", "THANKS")
                                               for k, _ in out):
@@ -563,7 +579,7 @@ def _declared_puts(tokens: list[tuple[str, str]]) -> list[tuple[str, str]]:
             joins = [i for i in range(start, g) if out[i][0] == "AND"]
             start = joins[-1] + 1 if joins else g
         if after != "REL" or start == g or out[start][0] not in _NOUN_OPENERS \
-                or out[start] == ("WORD", "which"):  # "which cup goes in ...": a question
+                or out[start][1] == "which":  # "which cup goes in ...": a question
             out[g] = ("WORD", out[g][1])
             continue
         out[start:g + 1] = [("PUT", "put"), *_own_places(out[start:g])]
@@ -907,6 +923,7 @@ def _clause(tree: Tree) -> Clause:
         state = _token(tree, "OPEN_STATE")
         if state is not None:
             clause.state = state
+        clause.which = _token(tree, "WHICH") is not None
     elif kind == "belongs_where" and _token(tree, "DO") == "did" \
             and _token(tree, "BELONG") == "go":
         clause.intent = "find"  # "where did the butter go": where it went, not belongs
@@ -940,6 +957,9 @@ def _clause(tree: Tree) -> Clause:
         clause.form = "back"
     if kind == "pick":
         clause.form = "pick"
+    if kind == "bring" and _token(tree, "BRING") is not None and _token(tree, "ME") is None \
+            and _token(tree, "HERE") is None:
+        clause.form = "fetch"  # "grab the milk (and put it away)": not said to be for me
     if kind == "untouched" and _token(tree, "PUT") is None:
         clause.form = "touch"  # "don't move the milk" keeps its verb
     if kind == "count" and _token(tree, "HOW_MUCH") is not None:

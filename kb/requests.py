@@ -267,7 +267,7 @@ class Interpreter(Goals):
         spared = [p for c in clauses if c.negated and c.intent in ("put", "put-away", "dispose")
                   for p in c.objects if not (p.everything or p.pronoun)]
         self._picked_up.clear()
-        for clause in clauses:
+        for clause in _fold_picks(list(clauses)):
             if spared and not clause.negated and (
                     clause.intent == "tidy" or clause.form in ("load", "setting")
                     or any(p.everything or p.quant == "all" for p in clause.objects)):
@@ -796,6 +796,27 @@ class Interpreter(Goals):
                 step.answer = f"I don't see any {noun} here{nearest}."
             return True
         return False
+
+
+def _fold_picks(clauses: list[Clause]) -> list[Clause]:
+    """"Take the cup off the table and put it in the dishwasher" is one put: a pick (or
+    a fetch not said to be for the speaker: "grab the milk and put it away") whose "it"
+    the next clause puts, throws away or puts away is how that clause begins, so it is no
+    step of its own; the put moves what the pick named, from where it said. "Pick it up
+    and put it down" stays two: putting down is about what is held."""
+    folded: list[Clause] = []
+    for index, clause in enumerate(clauses):
+        following = clauses[index + 1] if index + 1 < len(clauses) else None
+        if following is not None and clause.form in ("pick", "fetch") and not clause.negated \
+                and not following.negated and following.form != "down" \
+                and following.intent in ("put", "put-away", "dispose") \
+                and following.objects and all(p.pronoun for p in following.objects):
+            clauses[index + 1] = replace(following, objects=clause.objects,
+                                         excepted=[*clause.excepted, *following.excepted],
+                                         source=following.source or clause.source)
+            continue
+        folded.append(clause)
+    return folded
 
 
 #: Pronouns that stand for all of what was named before ("count the cups and bring them").

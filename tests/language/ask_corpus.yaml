@@ -293,10 +293,12 @@ requests:
     answer: [I don't know what 'the flurble' is]
   - text: put it in the fridge
     error: true
+  # one put: getting it is how the put begins (until 2026-12-23 this was a bring, then
+  # the put; "bring me the milk and put it ..." still brings first)
   - text: get the milk and put it in the fridge
-    intent: bring
-    steps: [bring, put]
-    goal: (then (bring CowsMilk-Product101) (in CowsMilk-Product101 Refrigerator20))
+    intent: put
+    steps: [put]
+    goal: (in CowsMilk-Product101 Refrigerator20)
   # "load the dishwasher": what is out of place and kept there (storage rules) goes in
   - text: load the dishwasher
     intent: put
@@ -1169,6 +1171,74 @@ requests:
     intent: query
     status: impossible
     answer: ["The table (Table1) has nothing to open or close."]
+  # "open or closed" asks which; "which X is open / empty" names those (or says none is)
+  - text: is the cupboard open or closed
+    map: pantry
+    intent: query
+    query: {answer: null, open: ["http://homekb.org/homes/pantry#Cupboard1"], closed: []}
+    answer: ["The cupboard (Cupboard1) is open."]
+  - text: are the drawers open or shut?
+    intent: query
+    query: {answer: null, open: []}
+    answer: ["Drawer57 and Drawer61 are closed."]
+  - text: which drawer is open
+    intent: query
+    goal: null
+    query: {answer: false, open: []}
+    answer: ["No drawer is open; the tall pull-out (Drawer13), the cutlery drawer (Drawer50)"]
+  - text: which of the drawers are closed
+    intent: query
+    query: {answer: true, open: []}
+    answer: ["The tall pull-out (Drawer13), the cutlery drawer (Drawer50), Drawer57 and Drawer61 are closed."]
+  - text: which cupboard is open
+    map: pantry
+    intent: query
+    query: {answer: true}
+    answer: ["The cupboard (Cupboard1) is open."]
+  - text: which cupboard is closed
+    map: pantry
+    intent: query
+    query: {answer: false}
+    answer: ["No cupboard is closed; the cupboard (Cupboard1) is open."]
+  - text: which drawers are empty
+    intent: query
+    query: {empty: true}
+    answer: ["Drawer57 is empty; in the tall pull-out (Drawer13): Cup67; in the cutlery drawer (Drawer50): DinnerFork54"]
+  - text: which table is empty
+    map: pantry
+    intent: query
+    query: {empty: false}
+    answer: ["No table is empty; on the table (Table1): Cup1."]
+  # where a thing lies ("lying", "sitting") says no more than the place after it
+  - text: what's lying on the sofa
+    intent: query
+    answer: ["On the sofa (Sofa110): Book111"]
+  - text: is the book sitting on the sofa
+    intent: query
+    query: {holds: true}
+  - text: bring me the book lying on the sofa
+    intent: bring
+    goal: bring Book111
+  # a pick (or a fetch not for the speaker) whose "it" the next clause puts is that put
+  - text: take the cup off the coffee table and put it in the dishwasher
+    intent: put
+    steps: [put]
+    goal: (in Cup114 Dishwasher30)
+    objects: [{individual: Cup114}]
+  - text: pick up the fork on the counter and put it in the cutlery drawer
+    steps: [put]
+    goal: (in DinnerFork83 Drawer50)
+  - text: grab the milk and put it away
+    intent: put-away
+    steps: [put-away]
+    goal: (in CowsMilk-Product101 Refrigerator20)
+    answer: ["I'll put CowsMilk-Product101 where it belongs."]
+  - text: bring me the milk and then put it away
+    steps: [bring, put-away]
+    goal: (then (bring CowsMilk-Product101) (in CowsMilk-Product101 Refrigerator20))
+  - text: pick up the milk and put the cup on the counter in the dishwasher
+    steps: [bring, put]
+    goal: (then (holding CowsMilk-Product101) (in Cup81 Dishwasher30))
   # a put said as a statement: "X goes in Y"
   - text: the fork on the counter goes in the cutlery drawer
     intent: put
