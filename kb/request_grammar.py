@@ -173,7 +173,8 @@ LEXICON: dict[str, tuple[str, ...]] = {
     # "is the dishwasher open or closed?": which of the two (OPEN_STATES)
     "OPEN_STATE": ("open or closed", "closed or open", "open or shut", "shut or open"),
     # "which drawer is open?", "which of the drawers are empty?" (where a clause starts)
-    "WHICH": ("which", "which of"),
+    "WHICH": ("which", "which of", "check which", "see which", "find out which",
+              "let me know which", "look which"),
     "STORE": ("store", "stow"),
     "CLEAR": ("clear",),
     "EMPTY": ("empty", "unload", "empty out", "clear out", "emptying", "unloading"),
@@ -450,6 +451,8 @@ def lex(text: str) -> list[tuple[str, str]]:
             continue  # "is there anything left on the table": anything there now
         if kind == "WORD" and phrase in POSTURES and after == "REL":
             continue  # "what's lying on the sofa": what is on it
+        if kind == "PUT" and phrase in ("take", "taking") and _says_nowhere(out[index + 1:]):
+            kind = "PICK"  # "take the cup (on the table) and throw it away": picked up
         if (kind in VERBS or kind in _CLOSED_AFTER) and " " not in phrase \
                 and before in ("DET", "QUANT"):
             kind = "WORD"  # "the robot", "the recycling"
@@ -695,6 +698,21 @@ def _last_verb(out: list[tuple[str, str]], also: set[str]) -> str | None:
     where."""
     return next((kind for kind, _ in reversed(out) if kind in VERBS and kind != "POLITE"
                  or kind in also), None)
+
+
+#: Word classes of noun phrases and of where they are (not of where they go).
+_NOUN_PHRASE_WORDS = frozenset({"DET", "QUANT", "WORD", "NUMBER", "OF", "PRONOUN",
+                                "EVERYTHING", "THAT_BE", "FROM", "REL", "POLITE"})
+
+
+def _says_nowhere(rest: list[tuple[str, str]]) -> bool:
+    """Whether the clause that ``rest`` begins (up to the next "and", "then" or comma)
+    is noun phrases alone, with no direction ("to", "into") among their places: after
+    "take" it says what, not where to ("take the cup on the table" picks it up, "take
+    the cup to the table" moves it)."""
+    clause = list(itertools.takewhile(lambda t: t[0] not in ("AND", "THEN", ","), rest))
+    return bool(clause) and all(kind in _NOUN_PHRASE_WORDS for kind, _ in clause) \
+        and not any(kind == "REL" and words in DIRECTIONS for kind, words in clause)
 
 
 def _begins_request(word: str) -> bool:

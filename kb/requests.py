@@ -801,15 +801,16 @@ class Interpreter(Goals):
 def _fold_picks(clauses: list[Clause]) -> list[Clause]:
     """"Take the cup off the table and put it in the dishwasher" is one put: a pick (or
     a fetch not said to be for the speaker: "grab the milk and put it away") whose "it"
-    the next clause puts, throws away or puts away is how that clause begins, so it is no
-    step of its own; the put moves what the pick named, from where it said. "Pick it up
-    and put it down" stays two: putting down is about what is held."""
+    the next clause puts, throws away, puts away or brings ("get the milk and give it to
+    me") is how that clause begins, so it is no step of its own; the next clause moves
+    what the pick named, from where it said. "Pick it up and put it down" stays two:
+    putting down is about what is held."""
     folded: list[Clause] = []
     for index, clause in enumerate(clauses):
         following = clauses[index + 1] if index + 1 < len(clauses) else None
         if following is not None and clause.form in ("pick", "fetch") and not clause.negated \
                 and not following.negated and following.form != "down" \
-                and following.intent in ("put", "put-away", "dispose") \
+                and following.intent in ("put", "put-away", "dispose", "bring") \
                 and following.objects and all(p.pronoun for p in following.objects):
             clauses[index + 1] = replace(following, objects=clause.objects,
                                          excepted=[*clause.excepted, *following.excepted],

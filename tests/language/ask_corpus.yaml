@@ -1239,6 +1239,24 @@ requests:
   - text: pick up the milk and put the cup on the counter in the dishwasher
     steps: [bring, put]
     goal: (then (holding CowsMilk-Product101) (in Cup81 Dishwasher30))
+  - text: get the milk and give it to me
+    steps: [bring]
+    goal: bring CowsMilk-Product101
+  - text: take the can on the left table and throw it away
+    map: recycling
+    intent: dispose
+    steps: [dispose]
+    goal: (in Can1 CanBin1)
+  # after "take", a place that is no direction says which one ("take X to Y" moves it)
+  - text: take the cup in the dishwasher
+    intent: bring
+    goal: (holding Cup34)
+  - text: take the cup on the counter to the kitchen table
+    intent: put
+    goal: (on Cup81 KitchenTable100)
+  - text: can you check which drawers are open
+    intent: query
+    query: {answer: false, open: []}
   # a put said as a statement: "X goes in Y"
   - text: the fork on the counter goes in the cutlery drawer
     intent: put
