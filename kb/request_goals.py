@@ -1246,7 +1246,9 @@ class Goals:
             return False
         if not target.misfits:
             step.status = UNKNOWN
-            step.answer = f"I don't know any {strip_det(target.phrase)} here."
+            step.answer = (f"I don't know what '{target.phrase}' means here: {target.reason}."
+                           if target.unresolved
+                           else f"I don't know any {strip_det(target.phrase)} here.")
             return True
         target.individuals = target.misfits[:1]
         step.status = IMPOSSIBLE

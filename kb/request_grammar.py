@@ -438,6 +438,10 @@ def lex(text: str) -> list[tuple[str, str]]:
             # "the stored milk": only "where is it stored" asks where it goes; "the cup
             # with the handle" joins two nouns as "of" does
             kind = "OF" if kind == "WITH" else "WORD"
+        elif kind == "THAT_BE" and phrase.startswith("which ") \
+                and previous in _CLAUSE_OPENERS:
+            out.append(("WHICH", "which"))  # "... and which are closed": a question
+            kind, phrase = "BE", phrase.split()[1]
         elif kind == "EXCEPT" and phrase == "do not touch" and opener is None:
             out.append(("NEG", "do not"))  # "don't touch the books and tidy up": a step
             kind, phrase = "TOUCH", "touch"
@@ -937,7 +941,10 @@ def _clause(tree: Tree) -> Clause:
         clause.form = "empty" if kind == "empty" else None
     elif kind in ("contents", "check", "is_empty", "is_open"):
         clause.form = kind
-        clause.target = _np(_child(tree, "np"))
+        target = _child(tree, "np")
+        # "... and which are closed": of those named before, as "which of them"
+        clause.target = (_np(target) if target is not None
+                         else Phrase(text="them", pronoun="them", definite=True))
         state = _token(tree, "OPEN_STATE")
         if state is not None:
             clause.state = state

@@ -43,6 +43,8 @@ class Grounded:
     #: The room or furniture a search for it is restricted to ("find a book in the
     #: kitchen"), which "it" in a later clause inherits ("... and then bring it").
     area: URIRef | None = None
+    #: A pronoun with nothing named before it ("what is in it?" said first).
+    unresolved: bool = False
 
     def to_dicts(self) -> list[dict[str, Any]]:
         """One JSON entry per individual meant (one without an individual for a class)."""

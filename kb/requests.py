@@ -335,7 +335,8 @@ class Interpreter(Goals):
                     grounded.reason += f", and it cannot be {_ROLE_WORDS.get(role, role)}"
                 return grounded
             return Grounded(phrase.said(), reason=f"nothing was named before that "
-                                                  f"'{phrase.said()}' could be")
+                                                  f"'{phrase.said()}' could be",
+                            unresolved=True)
         text = phrase.text
         if phrase.number is not None:
             # "two cups" is about cups: the number chooses, it is no part of the noun

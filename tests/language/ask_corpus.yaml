@@ -1257,6 +1257,20 @@ requests:
   - text: can you check which drawers are open
     intent: query
     query: {answer: false, open: []}
+  # "which are closed": of the drawers just named
+  - text: which drawers are open and which are closed
+    steps: [query, query]
+    answer: ["2. The tall pull-out (Drawer13), the cutlery drawer (Drawer50), Drawer57 and Drawer61 are closed."]
+  - text: which drawers are closed and which is empty
+    steps: [query, query]
+    answer: ["2. Drawer57 is empty; in the tall pull-out (Drawer13): Cup67"]
+  # a place said as "it" with nothing named before
+  - text: what is in it
+    error: true
+    answer: ["I don't know what 'it' means here: nothing was named before that 'it' could be."]
+  - text: which are closed
+    error: true
+    answer: ["I don't know what 'them' means here"]
   # a put said as a statement: "X goes in Y"
   - text: the fork on the counter goes in the cutlery drawer
     intent: put
