@@ -46,7 +46,8 @@ from __future__ import annotations
 
 import math
 import time
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterator, Sequence
+from contextlib import contextmanager
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -83,6 +84,7 @@ from homekb.executor.world import (
     LinkRef,
     World,
 )
+from homekb.kb.articulation import OPEN_FRACTION as KB_OPEN_FRACTION
 from homekb.kb.articulation import openings
 from homekb.kb.computables import relations_of
 from homekb.kb.geometry import rotation_about
@@ -194,6 +196,17 @@ RIM_ABOVE = 0.08
 #: ... into a container level from this far (metres) out in front of it; letting go, it
 #: draws back this far.
 RIM_OUT, RIM_BACK = 0.3, 0.12
+#: Putting an object down into a container from above, the hand comes down this far
+#: (metres) onto the spot; the hand and wrist reach this high over the grasp point, this
+#: far either way along the finger axis and across it: a spot with furniture over the
+#: container's top in that column (a counter top over a drawer pulled out only part of the
+#: way) cannot be reached from above.
+PLACE_DROP = 0.12
+HAND_TOP, HAND_HALF_LENGTH, HAND_HALF_THICKNESS = 0.12, 0.10, 0.035
+#: Opening a drawer only as far as what goes into it needs: joint values tried in steps
+#: of this (metres), and this much farther than the first that leaves a free spot (the
+#: drawer may be nudged back a little on the way).
+OPENING_STEP, OPENING_MARGIN = 0.01, 0.01
 
 
 def grasp_height(top: float, height: float) -> float:
@@ -377,6 +390,91 @@ class Primitives:
             return self._actuate(art, art.limits[0], container)
         return self._run("close", (container if articulation is None else articulation.name,),
                          body)
+
+    def opening_for(self, container: URIRef, puts: Sequence[URIRef],
+                    picks: Sequence[URIRef] = ()) -> float | None:
+        """How far (a share of its joint range) to open drawer ``container`` when opened
+        all the way (``OPEN_FRACTION``) it keeps some of ``picks`` (to be picked up before
+        ``puts`` go into it) out of the arm's reach from every base pose: a fork on the
+        counter right over the cutlery drawer was. Then it opens only as far as each of
+        ``puts`` (put into it from above) needs for a free spot (:meth:`_spots`, the
+        hand's and the object's way down clear of the furniture over it), and
+        ``OPENING_MARGIN`` farther; never less than what the KB counts as open
+        (``KB_OPEN_FRACTION``). None (open all the way) when every pick is in reach so,
+        when no such opening leaves them in reach, or for a door, an object held by its
+        rim or one without a free grasp yaw. The joint is tried at values
+        ``OPENING_STEP`` apart, the objects inside riding along, and put back as it was."""
+        world = self.world
+        art = world.articulation_of(container)
+        if art is None or art.kind != PRISMATIC or art.handle_local is None or not puts:
+            return None
+        columns = []
+        for obj in puts:
+            info = world.objects.get(obj)
+            if info is None or rim_graspable(info.size):
+                return None
+            yaw = self.grasp_yaw(obj)
+            if yaw is None:
+                return None
+            top = self._top_z(info.body)
+            pose = world.object_pose(obj)
+            finger_axis = np.array([math.cos(yaw), math.sin(yaw), 0.0])
+            columns.append((info, (grasp_height(top, info.size[2]) - (top - info.size[2]),
+                                   self.column_offsets(info.size, pose, finger_axis))))
+        low, high = art.limits
+        full = low + OPEN_FRACTION * (high - low)
+        with self._drawer_at(container, art) as (move, q0):
+            move(full)
+            if all(self.pick_reachable(obj) for obj in picks):
+                return None
+            start = max(q0, low + KB_OPEN_FRACTION * (high - low) - OPENING_MARGIN)
+            for q in np.arange(start, full - OPENING_MARGIN, OPENING_STEP):
+                move(float(q))
+                box, size = self.current_box(container)
+                if all(self._spots(info, box, size, True, column) for info, column in columns):
+                    chosen = float(q) + OPENING_MARGIN
+                    move(chosen)
+                    if all(self.pick_reachable(obj) for obj in picks):
+                        return (chosen - low) / (high - low)
+                    return None
+        return None
+
+    @contextmanager
+    def _drawer_at(self, container: URIRef, art: Articulation
+                   ) -> Iterator[tuple[Callable[[float], None], float]]:
+        """A way to set drawer ``container``'s joint (``art``) to a value, the objects in
+        it moved along (they slide out with it), for looking only, and the joint's value
+        on entering: on leaving, the joint, those objects and their velocities are as
+        they were."""
+        world, client = self.world, self.world.client
+        q0 = world.joint_value(art)
+        box0, size = self.current_box(container)
+        axis, _ = self._joint_frame(art)
+        riding = []
+        for other in world.objects.values():
+            pos, orn = p.getBasePositionAndOrientation(other.body, physicsClientId=client)
+            local = (np.linalg.inv(box0) @ np.append(pos, 1.0))[:3]
+            if np.all(np.abs(local) <= size / 2 + 0.01):
+                riding.append((other.body, np.asarray(pos), orn,
+                               p.getBaseVelocity(other.body, physicsClientId=client)))
+        velocity = p.getJointState(art.body, art.joint, physicsClientId=client)[1]
+
+        def move(q: float) -> None:
+            p.resetJointState(art.body, art.joint, q, physicsClientId=client)
+            for body, pos, orn, _ in riding:
+                p.resetBasePositionAndOrientation(body, (pos + (q - q0) * axis).tolist(),
+                                                  orn, physicsClientId=client)
+            p.performCollisionDetection(physicsClientId=client)
+
+        try:
+            yield move, q0
+        finally:
+            p.resetJointState(art.body, art.joint, q0, velocity, physicsClientId=client)
+            for body, pos, orn, (linear, angular) in riding:
+                p.resetBasePositionAndOrientation(body, pos.tolist(), orn,
+                                                  physicsClientId=client)
+                p.resetBaseVelocity(body, linear, angular, physicsClientId=client)
+            p.performCollisionDetection(physicsClientId=client)
 
     def open_joint(self, name: str, fraction: float = OPEN_FRACTION) -> ActionResult:
         """Open a world articulation by name (e.g. a URDF joint no KB individual names)."""
@@ -982,27 +1080,11 @@ class Primitives:
                 return False, "the hand already holds something", {}
             if rim_graspable(info.size):
                 return self._rim_pick(obj)
-            pose = world.object_pose(obj)
-            size = np.array(info.size)
-            top = self._top_z(info.body)
-            yaw = self.grasp_yaw(obj)
-            if yaw is None:
+            poses = self._pick_poses(obj)
+            if poses is None:
                 return False, f"no finger yaw leaves the fingers free around {name}", {}
-            finger_axis = np.array([math.cos(yaw), math.sin(yaw), 0.0])
-            rotation = gripper_rotation((0, 0, -1), finger_axis)
-            grasp_z = grasp_height(top, size[2])
-            grasp = np.eye(4)
-            grasp[:3, :3], grasp[:3, 3] = rotation, (pose[0, 3], pose[1, 3], grasp_z)
-            pre = grasp.copy()
-            pre[2, 3] = top + 0.12
-            # in a cupboard under a counter the arm, swinging down from its folded pose
-            # onto the object, ran into the counter's edge: it goes in level from the
-            # front instead, the hand just over the object (the wrist, 0.12 m over it,
-            # touched the counter)
-            under = self._in_container(obj) and self._furniture_above(pre[:3, 3],
-                                                                      UNDER_HEIGHT)
-            if under:
-                pre[2, 3] = top + UNDER_ABOVE
+            pre, grasp, under, yaw = poses
+            top = self._top_z(info.body)
             entry = None
             for stance in range(PICK_STANCES):  # an arm blocked on the way: another stance
                 ok, message = self._reach_from_base(pre, grasp, obj, skip=stance,
@@ -1369,6 +1451,50 @@ class Primitives:
         found = p.getOverlappingObjects(low, high, physicsClientId=self.world.client) or []
         return sorted({body for body, _ in found})
 
+    def _pick_poses(self, obj: URIRef) -> tuple[np.ndarray, np.ndarray, bool, float] | None:
+        """The hand's poses picking ``obj`` (not held by its rim) from above: over it, at
+        the grasp, whether it goes in level under furniture over it, and the finger yaw;
+        None when no finger yaw leaves the fingers free."""
+        info = self.world.objects[obj]
+        yaw = self.grasp_yaw(obj)
+        if yaw is None:
+            return None
+        pose = self.world.object_pose(obj)
+        top = self._top_z(info.body)
+        finger_axis = np.array([math.cos(yaw), math.sin(yaw), 0.0])
+        grasp = np.eye(4)
+        grasp[:3, :3] = gripper_rotation((0, 0, -1), finger_axis)
+        grasp[:3, 3] = (pose[0, 3], pose[1, 3], grasp_height(top, info.size[2]))
+        pre = grasp.copy()
+        pre[2, 3] = top + 0.12
+        # in a cupboard under a counter the arm, swinging down from its folded pose
+        # onto the object, ran into the counter's edge: it goes in level from the
+        # front instead, the hand just over the object (the wrist, 0.12 m over it,
+        # touched the counter)
+        under = self._in_container(obj) and self._furniture_above(pre[:3, 3], UNDER_HEIGHT)
+        if under:
+            pre[2, 3] = top + UNDER_ABOVE
+        return pre, grasp, under, yaw
+
+    def pick_reachable(self, obj: URIRef) -> bool:
+        """Whether some base pose (:meth:`_stances`) has ``obj``'s grasp from above in
+        reach, as the world is now; the robot does not move. An object held by its rim
+        or without a free finger yaw counts as reachable (this asks about reach only)."""
+        info = self.world.objects.get(obj)
+        if info is None or rim_graspable(info.size):
+            return True
+        poses = self._pick_poses(obj)
+        if poses is None:
+            return True
+        pre, grasp, under, _ = poses
+        if self._stances(pre, grasp, obj, under=under):
+            return True
+        if not under:
+            return False
+        pre = pre.copy()
+        pre[2, 3] = self._top_z(info.body) + 0.12  # from above, as pick tries next
+        return bool(self._stances(pre, grasp, obj))
+
     def _reach_from_base(self, pre: np.ndarray, grasp: np.ndarray,
                          about: URIRef | None = None, skip: int = 0, under: bool = False,
                          toward: np.ndarray | None = None,
@@ -1376,11 +1502,32 @@ class Primitives:
                          limit: float = APPROACH_LIMIT,
                          through: Sequence[np.ndarray] = ()) -> tuple[bool, str]:
         """Drive to a base pose from which both hand poses are within reach (the first
-        one found, or with ``skip`` the one after ``skip`` others); ``under``: one from
-        which the hand also gets level in to ``pre`` under the furniture over it
-        (:meth:`_way_in`); ``toward``: the direction from the target to try first;
-        ``directions``: the only ones to try; ``limit``: the longest drive there;
-        ``through``: more hand poses that must be within reach from there (a pull's end)."""
+        one :meth:`_stances` finds, or with ``skip`` the one after ``skip`` others)."""
+        robot = self.robot
+        candidates = self._stances(pre, grasp, about, skip + 1, under, toward, directions,
+                                   limit, through)
+        if len(candidates) <= skip:
+            return False, ("no free base pose within reach" if not candidates else
+                           f"no other free base pose within reach (tried {len(candidates)})")
+        x, y, yaw = candidates[skip]
+        if robot.grasp is None:
+            robot.tuck()
+        else:
+            robot.carry()
+        lift = float(np.clip(grasp[2, 3] - 0.05, *LIFT_RANGE))
+        ok, message, _ = self._drive_to(x, y, yaw, lift, limit)
+        return ok, message
+
+    def _stances(self, pre: np.ndarray, grasp: np.ndarray, about: URIRef | None = None,
+                 count: int = 1, under: bool = False, toward: np.ndarray | None = None,
+                 directions: list[np.ndarray] | None = None, limit: float = APPROACH_LIMIT,
+                 through: Sequence[np.ndarray] = ()) -> list[tuple[float, float, float]]:
+        """Up to ``count`` free base poses (x, y, yaw), best first, from which both hand
+        poses are within reach and which the base can drive to within ``limit``;
+        ``under``: from which the hand also gets level in to ``pre`` under the furniture
+        over it (:meth:`_way_in`); ``toward``: the direction from the target to try
+        first; ``directions``: the only ones to try; ``through``: more hand poses that
+        must be within reach from there (a pull's end)."""
         robot = self.robot
         grid = self.grid()
         target = grasp[:3, 3]
@@ -1389,7 +1536,7 @@ class Primitives:
                   else list(directions))
         if toward is not None:
             fronts.insert(0, toward)
-        candidates = []
+        candidates: list[tuple[float, float, float]] = []
         for direction in fronts:
             for distance in UNDER_REACHES if under else PICK_REACHES:
                 d = distance + ARM_FORWARD
@@ -1409,20 +1556,9 @@ class Primitives:
                 if under and not self._way_in(pre, x, y, yaw, lift):
                     continue
                 candidates.append((x, y, yaw))
-                if len(candidates) > skip:
-                    break
-            if len(candidates) > skip:
-                break
-        if len(candidates) <= skip:
-            return False, ("no free base pose within reach" if not candidates else
-                           f"no other free base pose within reach (tried {len(candidates)})")
-        x, y, yaw = candidates[skip]
-        if robot.grasp is None:
-            robot.tuck()
-        else:
-            robot.carry()
-        ok, message, _ = self._drive_to(x, y, yaw, lift, limit)
-        return ok, message
+                if len(candidates) >= count:
+                    return candidates
+        return candidates
 
     def _preferred_directions(self, about: URIRef | None, target: np.ndarray
                               ) -> list[np.ndarray]:
@@ -1494,13 +1630,19 @@ class Primitives:
         if info is None or robot.grasp is None or robot.grasp.body != info.body:
             return False, f"the hand does not hold {name}", {}
         pose, size = self.current_box(target)
-        spots = self._spots(info, pose, size, inside)
-        if not spots:
-            return False, f"no free spot {'in' if inside else 'on'} {where}", {}
         hand = robot.hand_pose()
         held = np.linalg.inv(hand) @ world.object_pose(obj)
         obj_half_h = info.size[2] / 2
         rim = robot.grasp.rim
+        column = None
+        if inside and not rim:
+            # the grasp point over the object's bottom, as it is held
+            now = world.object_pose(obj)
+            column = (obj_half_h + float(hand[2, 3] - now[2, 3]),
+                      self.column_offsets(info.size, now, hand[:3, 1]))
+        spots = self._spots(info, pose, size, inside, column)
+        if not spots:
+            return False, f"no free spot {'in' if inside else 'on'} {where}", {}
         tried = 0
         for spot, floor in spots:
             tried += 1
@@ -1517,7 +1659,7 @@ class Primitives:
                 goal_obj[:3, 3] = (spot[0], spot[1], floor + obj_half_h + 0.01)
                 down = goal_obj @ np.linalg.inv(held)
                 above = down.copy()
-                above[2, 3] += 0.12
+                above[2, 3] += PLACE_DROP
                 ok, message = self._reach_from_base(above, down, target)
                 if not ok:
                     continue
@@ -1621,8 +1763,14 @@ class Primitives:
         return np.array([n[0], n[1], 0.0]) / np.linalg.norm(n[:2])
 
     def _spots(self, info, pose: np.ndarray, size: np.ndarray,  # noqa: ANN001
-               inside: bool) -> list[tuple[np.ndarray, float]]:
-        """Free put-down points (x, y) with the height of what they stand on, best first."""
+               inside: bool, column: tuple[float, list[np.ndarray]] | None = None
+               ) -> list[tuple[np.ndarray, float]]:
+        """Free put-down points (x, y) with the height of what they stand on, best first.
+
+        ``column``: for an object put down into the container from above, the height of
+        the grasp point over the object's bottom and :meth:`column_offsets`; then a spot
+        is free only when no furniture over the container's top stands in the way down of
+        the hand and the object (:meth:`_covered`)."""
         world = self.world
         radius = float(np.hypot(info.size[0], info.size[1])) / 2 + 0.03
         if rim_graspable(info.size):
@@ -1654,6 +1802,10 @@ class Primitives:
                     continue  # another object
                 if inside and floor > top_z - info.size[2] * 0.5:
                     continue  # covered (a counter top above a drawer) or not the floor
+                if column is not None and self._covered(
+                        point, top_z, floor + 0.01 + column[0] + PLACE_DROP + HAND_TOP,
+                        column[1]):
+                    continue
                 if not inside and floor < top_z - 0.02:
                     continue
                 if self._crowded(point, floor, info, radius):
@@ -1663,6 +1815,37 @@ class Primitives:
         spots.sort(key=lambda s: (float(np.linalg.norm(s[0][:2] - robot_xy)),
                                   abs(s[3])))
         return [(s[0], s[1]) for s in spots]
+
+    @staticmethod
+    def column_offsets(size: Sequence[float], pose: np.ndarray, finger_axis: np.ndarray
+                       ) -> list[np.ndarray]:
+        """Horizontal offsets from an object's centre of what comes down with it onto a
+        spot, held from above: the object's footprint corners (``pose``'s axes, ``size``)
+        and the hand's middle, its ends along ``finger_axis`` and its sides across it."""
+        along = np.array([finger_axis[0], finger_axis[1], 0.0])
+        along = along / np.linalg.norm(along) if np.linalg.norm(along) > 1e-6 else \
+            np.array([1.0, 0.0, 0.0])
+        across = np.array([-along[1], along[0], 0.0])
+        ax = np.array([pose[0, 0], pose[1, 0], 0.0]) * size[0] / 2
+        ay = np.array([pose[0, 1], pose[1, 1], 0.0]) * size[1] / 2
+        return [np.zeros(3), HAND_HALF_LENGTH * along, -HAND_HALF_LENGTH * along,
+                HAND_HALF_THICKNESS * across, -HAND_HALF_THICKNESS * across,
+                ax + ay, ax - ay, -ax + ay, -ax - ay]
+
+    def _covered(self, point: np.ndarray, top_z: float, column_top: float,
+                 offsets: Sequence[np.ndarray]) -> bool:
+        """Whether furniture stands over a container's top (at height ``top_z``) in the
+        column the hand and what it holds sweep coming down onto ``point`` from above, up
+        to ``column_top``: rays down from there at ``point`` + each of ``offsets``
+        (:meth:`column_offsets`), each stopping just over the top (the container's own
+        walls end there)."""
+        if column_top <= top_z:
+            return False
+        starts = [[float(point[0] + o[0]), float(point[1] + o[1]), column_top] for o in offsets]
+        ends = [[x, y, top_z + 0.005] for x, y, _ in starts]
+        hits = p.rayTestBatch(starts, ends, collisionFilterMask=FURNITURE_GROUP,
+                              physicsClientId=self.world.client)
+        return any(hit[0] >= 0 and hit[0] in self.world.furniture for hit in hits)
 
     def _crowded(self, point: np.ndarray, floor: float, info, radius: float) -> bool:  # noqa: ANN001
         for other in self.world.objects.values():

@@ -522,7 +522,8 @@ class Executor:
         ``failures`` counts the failed tries of each action (name and arguments) in the
         phase: a step's attempt is one more than that."""
         assert answer.result is not None and answer.result.plan is not None
-        for ai in answer.result.plan.actions:
+        actions = answer.result.plan.actions
+        for index, ai in enumerate(actions):
             name = ai.action.name
             if name in BOOKKEEPING:
                 continue
@@ -533,8 +534,10 @@ class Executor:
                 raise _Stop("gave-up", f"the run reached its bound of {self.options.max_steps} "
                             "steps")
             key = (action, tuple(args))
+            fraction = (self._opening(hp, actions[index + 1:], iris[0])
+                        if action == "open" and iris[0] is not None else None)
             step = self._step(report, phase, hp, ai, action, iris, args,
-                              failures.get(key, 0) + 1)
+                              failures.get(key, 0) + 1, fraction)
             if step.outcome == "succeeded":
                 continue
             failures[key] = failures.get(key, 0) + 1
@@ -544,8 +547,39 @@ class Executor:
             return step
         return None
 
+    def _opening(self, hp: HouseholdProblem, later: Sequence[Any], container: URIRef
+                 ) -> float | None:
+        """How far (a share of its joint range) an ``open`` of ``container`` pulls it:
+        when the rest of the plan (``later``) picks things up and puts them into it
+        before closing it, and takes nothing out of it, what
+        :meth:`Primitives.opening_for` says (short of all the way only when a drawer
+        open all the way keeps a pick out of reach); None (the primitive's default)
+        otherwise."""
+        puts: list[URIRef] = []
+        picks: list[URIRef] = []
+        for ai in later:
+            name = ai.action.name
+            action = name[: -len(COUNTED)] if name.endswith(COUNTED) else name
+            iris = monitor.step_arguments(hp, ai)
+            if action == "close" and iris[0] == container:
+                break
+            if action == "pick-from" and iris[1] == container:
+                return None
+            if action == "place-in" and iris[1] == container and iris[0] is not None:
+                puts.append(iris[0])
+            elif action in PICKS and iris[0] is not None:
+                picks.append(iris[0])
+        if not puts or not picks:
+            return None
+        started = time.perf_counter()
+        try:
+            return self.prims.opening_for(container, puts, picks)
+        finally:
+            self._timing["simulation"] += time.perf_counter() - started
+
     def _step(self, report: RunReport, phase: int, hp: HouseholdProblem, ai: Any, action: str,
-              iris: list[URIRef | None], args: list[str], attempt: int) -> StepRecord:
+              iris: list[URIRef | None], args: list[str], attempt: int,
+              fraction: float | None = None) -> StepRecord:
         number = len(report.steps) + 1
         step = StepRecord(number, phase, action, args, "failed", attempt, "", 0.0, 0.0, 0.0)
         report.steps.append(step)
@@ -561,7 +595,7 @@ class Executor:
                 raise _Stop("failed", f"step {number} ({step.label}): {problem}", step)
             expectations = monitor.expected_effects(hp, ai)
             step.expected = [str(e) for e in expectations]
-            result, moved = self._act(step, action, iris, hp)
+            result, moved = self._act(step, action, iris, hp, fraction)
             step.message = result.message
             step.observed["primitive"] = {"success": result.success, **_jsonable(result.data)}
             state = self._sync(moved)
@@ -586,8 +620,11 @@ class Executor:
         return step
 
     def _act(self, step: StepRecord, action: str, iris: list[URIRef | None],
-             hp: HouseholdProblem) -> tuple[ActionResult, list[URIRef]]:
-        """Run the primitive for a step; also the objects it moved (to read back)."""
+             hp: HouseholdProblem, fraction: float | None = None
+             ) -> tuple[ActionResult, list[URIRef]]:
+        """Run the primitive for a step; also the objects it moved (to read back);
+        ``fraction``: how far an ``open`` opens (a share of the joint's range; None: the
+        primitive's default)."""
         prims = self.prims
         started = time.perf_counter()
         try:
@@ -614,7 +651,12 @@ class Executor:
                 assert container is not None
                 inside = [o for o in self.kb.derived.subjects(IN, container)
                           if isinstance(o, URIRef) and o in self.world.objects]
-                result = prims.open(container) if action == "open" else prims.close(container)
+                if action == "close":
+                    result = prims.close(container)
+                elif fraction is None:
+                    result = prims.open(container)
+                else:
+                    result = prims.open(container, fraction)
                 return result, inside
             if action in PICKS:
                 obj = iris[0]
