@@ -207,6 +207,9 @@ HAND_TOP, HAND_HALF_LENGTH, HAND_HALF_THICKNESS = 0.12, 0.10, 0.035
 #: of this (metres), and this much farther than the first that leaves a free spot (the
 #: drawer may be nudged back a little on the way).
 OPENING_STEP, OPENING_MARGIN = 0.01, 0.01
+#: Why a reach failed when no base pose has the hand poses in reach: a fact of the world
+#: as it is, which a retry from the same state does not change (``data["no_stance"]``).
+NO_STANCE = "no free base pose within reach"
 
 
 def grasp_height(top: float, height: float) -> float:
@@ -1093,7 +1096,9 @@ class Primitives:
                     under, pre[2, 3] = False, top + 0.12
                     ok, message = self._reach_from_base(pre, grasp, obj)
                 if not ok:
-                    return False, f"cannot reach {name}: {message}", {}
+                    # no stance at all, before anything moved: the same again on a retry
+                    return False, f"cannot reach {name}: {message}", {
+                        "no_stance": stance == 0 and message == NO_STANCE}
                 robot.set_fingers(min(2 * FINGER_TRAVEL, self._width_along(info, yaw) + 0.03),
                                   steps=30)
                 entry = self._entry_under(pre) if under else None
@@ -1159,7 +1164,8 @@ class Primitives:
         if not reached:
             return False, (f"cannot pick {name} by its rim: it lies {edges[0][1]:.2f} m or "
                            f"more in from every edge of {local_name(str(support))}, and from "
-                           "no side does the arm reach past its far rim to pull it out"), {}
+                           "no side does the arm reach past its far rim to pull it out"), {
+                               "no_stance": True}
         return False, f"cannot pick {name} by its rim: {message}", {}
 
     def _edges_by_distance(self, obj: URIRef, support: URIRef
@@ -1507,7 +1513,7 @@ class Primitives:
         candidates = self._stances(pre, grasp, about, skip + 1, under, toward, directions,
                                    limit, through)
         if len(candidates) <= skip:
-            return False, ("no free base pose within reach" if not candidates else
+            return False, (NO_STANCE if not candidates else
                            f"no other free base pose within reach (tried {len(candidates)})")
         x, y, yaw = candidates[skip]
         if robot.grasp is None:

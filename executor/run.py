@@ -34,7 +34,9 @@ steps, a find or bring searches at most ``max_places`` places (and never more th
 plan has); a planner call has ``plan_timeout`` seconds; every primitive bounds its own
 physics steps. Something no retry can
 change (an object too wide or too heavy to grasp, a container or object the
-simulated world does not have) ends the run at once.
+simulated world does not have) ends the run at once, and so does a pick with no base
+pose from which the arm reaches it (found before anything moves: a retry from the
+same state finds none either).
 
 Goals may also be a **sequence** ``(then G1 G2 ...)``: each ``Gi`` (any goal form)
 is planned, executed and verified in turn from the state the previous one left,
@@ -541,6 +543,10 @@ class Executor:
             if step.outcome == "succeeded":
                 continue
             failures[key] = failures.get(key, 0) + 1
+            if step.observed.get("primitive", {}).get("no_stance"):
+                raise _Stop("failed", f"step {step.number} ({step.label}): {step.message} "
+                            "(the robot and the world are as they were: a retry would find "
+                            "the same)", step)
             if failures[key] >= self.options.max_attempts:
                 raise _Stop("gave-up", f"step {step.number} ({step.label}) failed "
                             f"{failures[key]} times; the last time: {step.message}", step)

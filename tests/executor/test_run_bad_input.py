@@ -86,11 +86,15 @@ def test_a_flat_object_too_wide_for_the_hand_in_a_drawer_stops_at_its_pick_untri
 
 
 def test_a_book_beyond_the_arms_reach_from_every_edge_of_the_sofa_is_not_pulled():
-    report = run("(in Book111 Shelf115)", at=(7.5, 2.0), max_attempts=1)
-    assert report.status == "gave-up"
+    # no stance reaches past it: found before anything moves, so it is not tried again
+    report = run("(in Book111 Shelf115)", at=(7.5, 2.0))
+    assert report.status == "failed"
     assert report.failed_step["label"] == "pick-up Book111 Sofa110"
     assert "in from every edge of Sofa110" in report.reason
     assert "from no side does the arm reach past its far rim" in report.reason
+    assert "a retry would find the same" in report.reason
+    assert len([s for s in report.steps if s.action == "pick-up"]) == 1
+    assert report.replans == 0
 
 
 def test_unknown_names_and_malformed_goals_are_input_errors():
