@@ -2,7 +2,7 @@
 bench/RESULTS.md.
 
 * Interpretation accuracy on tests/language/ask_corpus.yaml (intent, goal exact, bad
-  input refused, every expectation of the entry), and on seven held-out sets of
+  input refused, every expectation of the entry), and on eight held-out sets of
   paraphrases below, each written before any of it was run; each set's first score is
   in its label (what failed then may have been fixed since, so later scores of a set
   measure less).
@@ -48,6 +48,8 @@ from homekb.kb.request_words import capital  # noqa: E402
 
 CORPUS = ROOT / "tests" / "language" / "ask_corpus.yaml"
 PASSES = 3
+#: The target for parsing and grounding one request after start-up (milliseconds).
+PARSE_GROUND_TARGET_MS = 20.0
 
 #: Paraphrases not in the corpus: (text, map, intent, goal, bad input); a goal of None
 #: means the request must give no goal (a count, a question, a negation).
@@ -337,6 +339,45 @@ HELD_OUT_7 = [
     ("sing me a song", "demo", None, None, True),
 ]
 
+#: Eighth held-out set, written 2026-12-24 before it was first run.
+HELD_OUT_8 = [
+    ("fetch me a yogurt from the fridge", "demo", "bring", "bring Yogurt27", False),
+    ("could you please put the fork from the counter in the cutlery drawer", "demo", "put",
+     "(in DinnerFork83 Drawer50)", False),
+    ("I'd like the cheese", "demo", "bring", "bring Cheese25", False),
+    ("move the book from the sofa to the bookshelf", "demo", "put", "(in Book111 Shelf115)",
+     False),
+    ("where's the butter", "demo", "find", "find Butter26", False),
+    ("are there any forks in the cutlery drawer", "demo", "query", None, False),
+    ("how many cups are there", "demo", "count", None, False),
+    ("put the remote on the sofa", "demo", "put", "(on RemoteControl113 Sofa110)", False),
+    ("carry the milk to the counter", "demo", "put", "(on CowsMilk-Product101 CounterTop80)",
+     False),
+    ("is the oven closed", "demo", "query", None, False),
+    ("what's on the kitchen table", "demo", "query", None, False),
+    ("don't touch the book", "demo", "none", None, False),
+    ("put the plate from the table in the wall cupboard", "demo", "put",
+     "(in DinnerPlate102 Cupboard90)", False),
+    ("recycle the cans", "recycling", "dispose", "(and (in Can1 CanBin1) (in Can2 CanBin1))",
+     False),
+    ("throw the bottle on the left table away", "recycling", "dispose",
+     "(in Bottle1 BottleBin1)", False),
+    ("what does the pouch weigh", "recycling", "weigh", "(holding Pouch1)", False),
+    ("put the milk back in the fridge please", "demo", "put",
+     "(in CowsMilk-Product101 Refrigerator20)", False),
+    ("hand me the remote", "demo", "bring", "bring RemoteControl113", False),
+    ("is the fridge empty", "demo", "query", None, False),
+    ("first bring me the butter, then the yogurt", "demo", "bring",
+     "(then (bring Butter26) (bring Yogurt27))", False),
+    ("please don't throw away the cans", "recycling", "none", None, False),
+    ("find the saucer", "demo", "find", "find Saucer65", False),
+    ("grab the cup from the coffee table and put it on the kitchen table", "demo", "put",
+     "(on Cup114 KitchenTable100)", False),
+    ("leave the cheese where it is", "demo", "none", None, False),
+    ("feed the cat", "demo", None, None, True),
+    ("what's the weather like", "demo", None, None, True),
+]
+
 #: Each held-out set with its label in the results (its first score in it).
 HELD_OUT_SETS = [
     ("held-out paraphrases", HELD_OUT),
@@ -351,6 +392,8 @@ HELD_OUT_SETS = [
      "intent and goal)", HELD_OUT_6),
     ("seventh held-out set (written 2026-12-23; first run 20/25 intent and goal)",
      HELD_OUT_7),
+    ("eighth held-out set (written 2026-12-24; first run 26/26 intent and goal)",
+     HELD_OUT_8),
 ]
 
 def _maps(tmp: Path) -> dict[str, str]:
@@ -473,6 +516,7 @@ def main() -> int:
             startup[name] = time.perf_counter() - began
         parse_ground, whole, searches, warm_parse = [], [], [], []
         slowest: dict[str, float] = {}
+        best_parse_ground: dict[str, float] = {}  # each request's fastest pass
         results = []
         for entry in corpus:
             maps = _map_list(files, entry.get("map", "demo"))
@@ -482,6 +526,8 @@ def main() -> int:
                 forget_parses()
                 timing = interpreter.interpret(entry["text"]).timing
                 parse_ground.append(timing["parse_ms"] + timing["ground_ms"])
+                best_parse_ground[entry["text"]] = min(
+                    best_parse_ground.get(entry["text"], math.inf), parse_ground[-1])
                 whole.append(timing["total_ms"])
                 slowest[entry["text"]] = max(slowest.get(entry["text"], 0.0),
                                              timing["total_ms"])
@@ -549,7 +595,13 @@ def main() -> int:
               f"{sum(stepwise_ms) / sum(whole_ms):.2f}); slowest request {max(whole_ms):.1f} "
               f"ms against {max(stepwise_ms):.1f} ms."]
     top = sorted(slowest.items(), key=lambda item: -item[1])[:3]
-    after_table = ["", "Slowest whole interpretations (beyond parsing and grounding they "
+    top_pg = sorted(best_parse_ground.items(), key=lambda item: -item[1])[:3]
+    over = sum(ms > PARSE_GROUND_TARGET_MS for ms in best_parse_ground.values())
+    after_table = ["", f"Parse + ground, each request's fastest of its {PASSES} passes (the "
+                   "max above also holds the machine's pauses): "
+                   f"{over} of {len(best_parse_ground)} over {PARSE_GROUND_TARGET_MS:.0f} ms; "
+                   "slowest " + "; ".join(f'"{text}" {ms:.1f} ms' for text, ms in top_pg)
+                   + ".", "", "Slowest whole interpretations (beyond parsing and grounding they "
                    "build the goal: a tidy goal judges every object of the room): "
                    + "; ".join(f'"{text}" {ms:.1f} ms' for text, ms in top) + "."]
     if searches:
