@@ -8,11 +8,12 @@
     >>> answer.status, [s["action"] for s in answer.steps][:2]   # doctest: +SKIP
     ('solved', ['navigate', 'open'])
 
-When :func:`homekb.planning.diagnose.diagnose` finds why the goal cannot be
-reached, the planner is not called and the answer is ``no-plan`` with the
-reasons. :func:`emit_pddl` writes the domain, problem and plan as PDDL files that
-any planner or validator can rerun; :func:`plan_pddl_files` plans a given PDDL
-domain and problem without a map.
+A satisficing plan's drives through places it does nothing at are merged
+(:mod:`homekb.planning.shortcuts`). When :func:`homekb.planning.diagnose.diagnose`
+finds why the goal cannot be reached, the planner is not called and the answer is
+``no-plan`` with the reasons. :func:`emit_pddl` writes the domain, problem and plan
+as PDDL files that any planner or validator can rerun; :func:`plan_pddl_files` plans
+a given PDDL domain and problem without a map.
 """
 
 from __future__ import annotations
@@ -36,6 +37,7 @@ from homekb.planning.problem import (
     build_problem,
     read_pddl,
 )
+from homekb.planning.shortcuts import shortcut
 from homekb.planning.solve import SolveResult, solve
 
 
@@ -91,6 +93,8 @@ def plan_household(kb: KnowledgeBase, goal: Goal | str | Mapping[str, Any], *,
         return HouseholdPlan("solved", cost=0.0, message="nothing to do: the goal holds",
                              notes=list(hp.notes), generation_seconds=generation, problem=hp)
     result = solve(hp.problem, optimal=optimal, timeout=timeout, anytime=anytime)
+    if not optimal:
+        result = shortcut(hp, result)  # lama-first may drive through idle places
     steps = hp.household_steps(result.plan) if result.plan is not None else []
     return HouseholdPlan(result.status, steps, result.cost, result.message,
                          notes=list(hp.notes), generation_seconds=generation,
