@@ -22,7 +22,7 @@ from homekb.kb.computables import IN, ON, relations_of
 from homekb.kb.fit import fits, object_size
 from homekb.kb.grounding import Lexicon, is_a, lexicon, split_relation, without_attributes
 from homekb.kb.namespaces import HOMEKB, KNOWROB, local_name, short
-from homekb.kb.request_grammar import OPEN_STATES, RELATION_WORDS, Clause
+from homekb.kb.request_grammar import NOT_EMPTY, OPEN_STATES, RELATION_WORDS, Clause, Phrase
 from homekb.kb.request_types import (
     AMBIGUOUS,
     IMPOSSIBLE,
@@ -1148,15 +1148,17 @@ class Goals:
             {"place": str(p), "objects": [str(o) for o in holding[p]]} for p in places]}
         full = [p for p in places if holding[p]]
         empty = [p for p in places if not holding[p]]
+        contents = [f"{self._where_word(p, holding[p])} {self.words.name(p)}: "
+                    f"{join_words([local_name(str(o)) for o in holding[p]])}" for p in full]
+        if clause.state == NOT_EMPTY:
+            self._not_empty(clause, step, empty, full, contents)
+            return
         if clause.which:  # "which drawer is empty?": those, or none
             step.query["empty"] = bool(empty)
-            noun = singular(self.lexicon, head_noun(clause.target.text))
             said = [f"{join_words([self.words.name(p) for p in empty])} "
                     f"{'is' if len(empty) == 1 else 'are'} empty"] if empty \
-                else [f"no {noun} is empty"]
-            said += [f"{self._where_word(p, holding[p])} {self.words.name(p)}: "
-                     f"{join_words([local_name(str(o)) for o in holding[p]])}" for p in full]
-            step.answer = capital("; ".join(said)) + "."
+                else [f"{self._none_of(clause.target)} is empty"]
+            step.answer = capital("; ".join(said + contents)) + "."
             return
         if not full:
             step.answer = "Yes, there is nothing in or on " + join_words(
@@ -1168,12 +1170,28 @@ class Goals:
             step.answer = "Yes: " + join_words([self.words.name(p) for p in empty]) + \
                 f" {'is' if len(empty) == 1 else 'are'} empty."
             return
-        said = "; ".join(
-            f"{self._where_word(p, holding[p])} {self.words.name(p)}: "
-            f"{join_words([local_name(str(o)) for o in holding[p]])}" for p in full)
         rest = (f"; {join_words([self.words.name(p) for p in empty])} "
                 f"{'is' if len(empty) == 1 else 'are'} empty") if empty else ""
-        step.answer = f"No: {said}{rest}."
+        step.answer = f"No: {'; '.join(contents)}{rest}."
+
+    def _not_empty(self, clause: Clause, step: Step, empty: list[URIRef],
+                   full: list[URIRef], contents: list[str]) -> None:
+        """"Which drawers are not empty?" names those with something in or on them, and
+        what; "is the dishwasher not empty?" says yes when something is in it (for "a
+        drawer", when one of them has something in it). ``query["empty"]`` keeps saying
+        whether the places are empty."""
+        emptied = (f"{join_words([self.words.name(p) for p in empty])} "
+                   f"{'is' if len(empty) == 1 else 'are'} empty") if empty else ""
+        if clause.which:
+            step.query["not_empty"] = bool(full)
+            said = contents or [f"{self._none_of(clause.target)} has anything in it"]
+            step.answer = capital("; ".join(said)) + "."
+            return
+        some = not self._plural(clause.target) and not clause.target.definite
+        yes = bool(full) if some else bool(full) and not empty
+        step.query["not_empty"] = yes
+        step.answer = f"{'Yes' if yes else 'No'}: " + "; ".join(
+            [*contents, *([emptied] if emptied else [])]) + "."
 
     def _is_open(self, clause: Clause, step: Step) -> None:
         """"Is the fridge open?": by the positions of its doors' or drawers' joints, yes or
@@ -1215,8 +1233,7 @@ class Goals:
             step.query["answer"] = bool(yes)
             state = "open" if asked_open else "closed"
             if not yes:
-                noun = singular(self.lexicon, head_noun(clause.target.text))
-                parts.insert(0, f"no {noun} is {state}")
+                parts.insert(0, f"{self._none_of(clause.target)} is {state}")
             step.answer = capital("; ".join(parts)) + "."
             return
         if every and not self._plural(clause.target):
@@ -1225,6 +1242,13 @@ class Goals:
             verdict = "Yes" if not no else "No"
         step.query["answer"] = verdict == "Yes"
         step.answer = f"{verdict}: " + "; ".join(parts) + "."
+
+    def _none_of(self, target: Phrase) -> str:
+        """"No drawer" ("which drawer is open?"), or "none of them" when the places were
+        named before ("... and which are not?")."""
+        if target.pronoun:
+            return f"none of {target.pronoun}"
+        return f"no {singular(self.lexicon, head_noun(target.text))}"
 
     def _where_word(self, place: URIRef, objects: list[URIRef]) -> str:
         """"In" when something is inside the place, else "on"."""

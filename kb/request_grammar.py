@@ -247,6 +247,8 @@ NOUN_VERBS = frozenset("""hand pass place set clear clean trash bin count store 
 carry pop dump search lift empty load help setting laying lay open close shut""".split())
 #: The last word of "is the fridge open?" and of "... closed?": whether it is open
 #: (None: "is it open or closed?" asks which).
+#: The state of "which drawers are not empty?" (``Clause.state`` of an is_empty).
+NOT_EMPTY = "not empty"
 OPEN_STATES: dict[str, bool | None] = {
     "open": True, "opened": True, "closed": False, "shut": False,
     **{phrase: None for phrase in LEXICON["OPEN_STATE"]}}
@@ -468,10 +470,12 @@ def lex(text: str) -> list[tuple[str, str]]:
             kind = "WORD"  # "the goose down pillow"
         elif kind == "WEIGHT" and after not in (None, ",", "AND", "THEN", "POLITE"):
             kind = "WORD"  # "what is the weight limit": only a last "weight" asks it
-        elif phrase == "empty" and after in (None, ",", "AND", "THEN", "POLITE") \
+        elif (kind, phrase) == ("EXCEPT", "not") and _negates_state(out, index):
+            kind = "NOT"  # "which drawers are not empty", "... and which are not"
+        elif phrase == "empty" and after in _CLAUSE_ENDS \
                 and _clause_opener(out, index) in ("BE", "CHECK_IF", "WHICH"):
             kind = "EMPTY"  # "is the dishwasher empty": the adjective ends the question
-        elif phrase in OPEN_STATES and after in (None, ",", "AND", "THEN", "POLITE") \
+        elif phrase in OPEN_STATES and after in _CLAUSE_ENDS \
                 and _clause_opener(out, index) in ("BE", "CHECK_IF", "WHICH"):
             kind = "OPEN_STATE"  # "is the fridge open", "are the drawers closed"
         if kind in ("HELP", "THANKS") and any(k not in ("POLITE", ",", "AND", "HELP", "THANKS")
@@ -733,6 +737,24 @@ def _asks_weight(rest: list[tuple[str, str]]) -> bool:
     return bool(kinds) and kinds[-1] == "WEIGHT" and not VERBS.intersection(kinds)
 
 
+#: The word classes after the last word of a clause (or None: the request's end).
+_CLAUSE_ENDS = (None, ",", "AND", "THEN", "POLITE")
+
+
+def _negates_state(out: list[tuple[str, str]], index: int) -> bool:
+    """Whether the "not" at ``index`` turns round the state a question asks about: just
+    before its last word, one state ("is the fridge not open", "which drawers are not
+    empty"), or itself the last word after "is" / "are" ("... and which are not")."""
+    if _clause_opener(out, index) not in ("BE", "CHECK_IF", "WHICH"):
+        return False
+    following = [kind for kind, _ in out[index + 1:index + 3]] + [None, None]
+    if following[0] in _CLAUSE_ENDS:
+        return out[index - 1][0] == "BE"
+    state = out[index + 1][1]
+    return following[1] in _CLAUSE_ENDS and (
+        state == "empty" or OPEN_STATES.get(state) is not None)
+
+
 def _clause_opener(out: list[tuple[str, str]], index: int) -> str | None:
     """The word class that opens the clause token ``index`` is in (polite words and a
     leading "robot," skipped): clauses are separated by "and", "then" and commas."""
@@ -778,8 +800,29 @@ def parse(text: str) -> list[list[Clause]]:
                 where = f" (lost at '{tokens[int(token)][1]}')"
             raise NotUnderstood(f"I could not read a request in {text.strip()!r}{where}"
                                 ) from None
-    return combine([[_body(fill(tree, [phrase for _, phrase in part])) for tree in trees]
-                    for part, trees in zip(parts, shapes, strict=True)])
+    return [_contraries(reading) for reading in combine(
+        [[_body(fill(tree, [phrase for _, phrase in part])) for tree in trees]
+         for part, trees in zip(parts, shapes, strict=True)])]
+
+
+def _contraries(clauses: list[Clause]) -> list[Clause]:
+    """"Which drawers are empty and which are not": a ``state_contrary`` clause asks,
+    of the places the question before it named ("them"), for the other state."""
+    for index, clause in enumerate(clauses):
+        if clause.form != "state_contrary":
+            continue
+        previous = clauses[index - 1] if index else None
+        if previous is None or previous.form not in ("is_empty", "is_open") or (
+                previous.form == "is_open" and previous.state is not None
+                and OPEN_STATES[previous.state] is None):  # "open or closed": no other
+            raise NotUnderstood("'which are not' says no more than the question before it, "
+                                "and there is none that asks whether something is empty, "
+                                "open or closed")
+        clause.form = previous.form
+        clause.state = contrary_state(previous.form, previous.state)
+        clause.target = Phrase(text="them", pronoun="them", definite=True)
+        clause.which = clause.ellipsis = True
+    return clauses
 
 
 def _kinds(tokens: list[tuple[str, str]]) -> tuple[str, ...]:
@@ -901,10 +944,18 @@ _INTENTS = {"bring": "bring", "pick": "bring", "find": "find", "put": "put",
             "put_away": "put-away", "clear": "put-away", "empty": "put-away", "tidy": "tidy",
             "dispose": "dispose", "count": "count", "weigh": "weigh", "contents": "query",
             "exists": "query", "check": "query", "is_empty": "query", "is_open": "query",
-            "robot_place": "query",
+            "robot_place": "query", "state_contrary": "query",
             "belongs_where": "query",
             "unwanted": "bring", "untouched": "put", "put_down": "put", "load": "put",
             "help": "none", "setting": "put", "open_close": "none"}
+
+
+def contrary_state(form: str, state: str | None) -> str | None:
+    """The state a question with "not" asks about: "not empty" (None: empty) for
+    ``form`` is_empty, else the other of open and closed."""
+    if form == "is_empty":
+        return None if state == NOT_EMPTY else NOT_EMPTY
+    return "closed" if OPEN_STATES[state or "open"] else "open"
 
 
 def _clause(tree: Tree) -> Clause:
@@ -948,11 +999,13 @@ def _clause(tree: Tree) -> Clause:
         state = _token(tree, "OPEN_STATE")
         if state is not None:
             clause.state = state
+        if _token(tree, "NOT") is not None:
+            clause.state = contrary_state(kind, clause.state)
         clause.which = _token(tree, "WHICH") is not None
     elif kind == "belongs_where" and _token(tree, "DO") == "did" \
             and _token(tree, "BELONG") == "go":
         clause.intent = "find"  # "where did the butter go": where it went, not belongs
-    elif kind in ("robot_place", "belongs_where"):
+    elif kind in ("robot_place", "belongs_where", "state_contrary"):
         clause.form = kind
     elif kind == "load":
         clause.form = "load"

@@ -1264,6 +1264,35 @@ requests:
   - text: which drawers are closed and which is empty
     steps: [query, query]
     answer: ["2. Drawer57 is empty; in the tall pull-out (Drawer13): Cup67"]
+  # "not" turns the state round; "which are not": the other state of those just named
+  - text: which drawers are not empty
+    intent: query
+    query: {empty: false, not_empty: true}
+    answer: ["In the tall pull-out (Drawer13): Cup67; in the cutlery drawer (Drawer50): DinnerFork54; in Drawer61: Saucer65."]
+  - text: is the dishwasher not empty?
+    intent: query
+    query: {not_empty: true}
+    answer: ["Yes: in the dishwasher (Dishwasher30): Cup34."]
+  - text: are the drawers not empty
+    intent: query
+    query: {not_empty: false}
+    answer: ["No: ", "Drawer57 is empty"]
+  - text: is the fridge not open
+    intent: query
+    query: {answer: true, open: []}
+    answer: ["Yes: the fridge (Refrigerator20) is closed."]
+  - text: which drawers are empty and which are not
+    steps: [query, query]
+    answer: ["2. In the tall pull-out (Drawer13): Cup67; in the cutlery drawer (Drawer50): DinnerFork54; in Drawer61: Saucer65."]
+  - text: which drawers are closed and which aren't
+    steps: [query, query]
+    answer: ["2. None of them is open; the tall pull-out (Drawer13)"]
+  - text: which drawers are not empty and which are not
+    steps: [query, query]
+    answer: ["2. Drawer57 is empty;"]
+  - text: what is on the table and which are not
+    error: true
+    answer: ["'which are not' says no more than the question before it"]
   # a place said as "it" with nothing named before
   - text: what is in it
     error: true

@@ -39,7 +39,11 @@ def whole(text: str) -> list[list[str]] | str:
     except Exception as exc:  # noqa: BLE001 - lark's error: no reading
         return f"none: {type(exc).__name__}"
     phrases = [phrase for _, phrase in tokens]
-    return as_text(combine([[grammar._body(fill(tree, phrases)) for tree in trees]]))
+    try:
+        return as_text([grammar._contraries(reading) for reading in combine(
+            [[grammar._body(fill(tree, phrases)) for tree in trees]])])
+    except NotUnderstood as exc:  # "... and which are not" after no state question
+        return f"none: {exc}"
 
 
 def stepwise(text: str) -> list[list[str]] | str:
