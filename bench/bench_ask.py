@@ -378,6 +378,45 @@ HELD_OUT_8 = [
     ("what's the weather like", "demo", None, None, True),
 ]
 
+#: Written 2026-12-24 (second session) before its first run, in shapes and words the
+#: corpus and the sets before do not use where possible.
+HELD_OUT_9 = [
+    ("would you mind bringing me the remote control", "demo", "bring",
+     "bring RemoteControl113", False),
+    ("stick the milk in the fridge", "demo", "put", "(in CowsMilk-Product101 Refrigerator20)",
+     False),
+    ("the plate on the table goes in the cupboard", "demo", "put",
+     "(in DinnerPlate102 Cupboard40)", False),
+    ("is there any cheese in the fridge", "demo", "query", None, False),
+    ("how many books are on the shelf", "demo", "count", None, False),
+    ("is anything on the sofa", "demo", "query", None, False),
+    ("get rid of the can on the right table", "recycling", "dispose", "(in Can2 CanBin1)",
+     False),
+    ("please recycle both bottles", "recycling", "dispose",
+     "(and (in Bottle1 BottleBin1) (in Bottle2 BottleBin1))", False),
+    ("how heavy is the pouch", "recycling", "weigh", "(holding Pouch1)", False),
+    ("take the book off the sofa and put it on the shelf", "demo", "put",
+     "(in Book111 Shelf115)", False),
+    ("put the cup from the coffee table in the sink", "demo", None, None, True),
+    ("bring me a glass of milk", "demo", "bring", "bring CowsMilk-Product101", False),
+    ("never put the remote in the drawer", "demo", "none", None, False),
+    ("what's inside the oven", "demo", "query", None, False),
+    ("count the cups in the wall cupboard", "demo", "count", None, False),
+    ("sing me a song", "demo", None, None, True),
+    ("bring me the purple elephant", "demo", None, None, True),
+    ("put the milk in the fridge and the plate in the cupboard", "demo", "put",
+     "(then (in CowsMilk-Product101 Refrigerator20) (in DinnerPlate102 Cupboard40))", False),
+    ("could you fetch the yoghurt", "demo", "bring", "bring Yogurt27", False),
+    ("where have you put the butter", "demo", "find", "find Butter26", False),
+    ("are all the drawers shut", "demo", "query", None, False),
+    ("which cupboard is open", "demo", "query", None, False),
+    ("move the cup on the counter onto the kitchen table", "demo", "put",
+     "(on Cup81 KitchenTable100)", False),
+    ("throw away the pouch", "recycling", "dispose", "(in Pouch1 SmallBin1)", False),
+    ("I want the saucer", "demo", "bring", "bring Saucer65", False),
+    ("put the remote control next to the book on the sofa", "demo", "put", None, False),
+]
+
 #: Each held-out set with its label in the results (its first score in it).
 HELD_OUT_SETS = [
     ("held-out paraphrases", HELD_OUT),
@@ -394,6 +433,7 @@ HELD_OUT_SETS = [
      HELD_OUT_7),
     ("eighth held-out set (written 2026-12-24; first run 26/26 intent and goal)",
      HELD_OUT_8),
+    ("ninth held-out set (written 2026-12-24, before its first run)", HELD_OUT_9),
 ]
 
 def _maps(tmp: Path) -> dict[str, str]:
