@@ -444,6 +444,7 @@ class Executor:
             record = PhaseRecord(goal if isinstance(goal, str) else json.dumps(dict(goal)))
             report.phases.append(record)
         failures: dict[tuple, int] = {}
+        failed_in: dict[tuple, tuple | None] = {}
         keep_closed: set[URIRef] | None = None
         extra = set(closed or ())
         replans = 0
@@ -479,7 +480,7 @@ class Executor:
                 return
             self._say(f"plan{' (replanned)' if replans else ''}: {len(answer.steps)} steps, "
                       f"cost {answer.cost:g}")
-            failure = self._execute(report, index, hp, answer, failures)
+            failure = self._execute(report, index, hp, answer, failures, failed_in)
             if failure is None:
                 self._sync([])
                 record.unmet = monitor.unmet(self.kb, formula)
@@ -519,10 +520,13 @@ class Executor:
 
     # ------------------------------------------------------------ steps
     def _execute(self, report: RunReport, phase: int, hp: HouseholdProblem,
-                 answer: HouseholdPlan, failures: dict[tuple, int]) -> StepRecord | None:
+                 answer: HouseholdPlan, failures: dict[tuple, int],
+                 failed_in: dict[tuple, tuple | None]) -> StepRecord | None:
         """Run a plan's steps; the failed step (after recording it), or None when all ran.
         ``failures`` counts the failed tries of each action (name and arguments) in the
-        phase: a step's attempt is one more than that."""
+        phase: a step's attempt is one more than that; ``failed_in`` keeps, for each, its
+        last failure's message and :meth:`_world_state` (None when a fault was injected):
+        the same again ends the run."""
         assert answer.result is not None and answer.result.plan is not None
         actions = answer.result.plan.actions
         for index, ai in enumerate(actions):
@@ -547,11 +551,31 @@ class Executor:
                 raise _Stop("failed", f"step {step.number} ({step.label}): {step.message} "
                             "(the robot and the world are as they were: a retry would find "
                             "the same)", step)
+            state = (step.message, self._world_state())
+            if not step.faults and failed_in.get(key) == state:
+                raise _Stop("failed", f"step {step.number} ({step.label}) failed as it did "
+                            f"the time before, with nothing in the world moved since: "
+                            f"{step.message} (a retry would most likely find the same)", step)
+            failed_in[key] = None if step.faults else state
             if failures[key] >= self.options.max_attempts:
                 raise _Stop("gave-up", f"step {step.number} ({step.label}) failed "
                             f"{failures[key]} times; the last time: {step.message}", step)
             return step
         return None
+
+    def _world_state(self) -> tuple:
+        """What a retry depends on besides the robot's own place: where each object is
+        (to the centimetre), what the hand holds and how far each door and drawer is
+        open (to the hundredth)."""
+        world = self.world
+        grasp = self.robot.grasp
+        held = None if grasp is None else grasp.body
+        return (held,
+                tuple((str(iri), *np.round(world.object_pose(iri)[:3, 3], 2))
+                      for iri, info in sorted(world.objects.items(), key=lambda o: str(o[0]))
+                      if info.body != held),  # the held one goes where the hand does
+                tuple((name, round(world.joint_value(art), 2))
+                      for name, art in sorted(world.articulations.items())))
 
     def _opening(self, hp: HouseholdProblem, later: Sequence[Any], container: URIRef
                  ) -> float | None:

@@ -97,6 +97,20 @@ def test_a_book_beyond_the_arms_reach_from_every_edge_of_the_sofa_is_not_pulled(
     assert report.replans == 0
 
 
+def test_a_put_that_fails_the_same_way_twice_with_nothing_moved_is_not_tried_again():
+    # no spot inside the dishwasher is in reach with its door let down (no pull-out rack
+    # is modelled); the put moves the base and the arm before it fails, so it is tried
+    # once more, and stops when that try fails as the first did
+    report = run("(in Cup114 Dishwasher30)", at=(5.0, 2.0))
+    assert report.status == "failed"
+    assert report.failed_step["label"] == "place-in Cup114 Dishwasher30"
+    assert "no reachable free spot in Dishwasher30" in report.reason
+    assert "failed as it did the time before, with nothing in the world moved" in report.reason
+    puts = [s for s in report.steps if s.action == "place-in"]
+    assert [s.attempts for s in puts] == [1, 2]
+    assert report.replans == 1
+
+
 def test_unknown_names_and_malformed_goals_are_input_errors():
     with pytest.raises(UnknownTermError, match="Cup999"):
         run("(in Cup999 Drawer50)")
