@@ -412,7 +412,8 @@ HELD_OUT_9 = [
     ("which cupboard is open", "demo", "query", None, False),
     ("move the cup on the counter onto the kitchen table", "demo", "put",
      "(on Cup81 KitchenTable100)", False),
-    ("throw away the pouch", "recycling", "dispose", "(in Pouch1 SmallBin1)", False),
+    # written as SmallBin1 at first; MISSION.md section 5 puts pouches in the can bin
+    ("throw away the pouch", "recycling", "dispose", "(in Pouch1 CanBin1)", False),
     ("I want the saucer", "demo", "bring", "bring Saucer65", False),
     ("put the remote control next to the book on the sofa", "demo", "put", None, False),
 ]
@@ -433,7 +434,8 @@ HELD_OUT_SETS = [
      HELD_OUT_7),
     ("eighth held-out set (written 2026-12-24; first run 26/26 intent and goal)",
      HELD_OUT_8),
-    ("ninth held-out set (written 2026-12-24, before its first run)", HELD_OUT_9),
+    ("ninth held-out set (written 2026-12-24; first run 26/26 intent, 24/26 with goal, "
+     "one of the two misses the set's own error, corrected)", HELD_OUT_9),
 ]
 
 def _maps(tmp: Path) -> dict[str, str]:

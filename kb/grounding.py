@@ -846,6 +846,12 @@ def _holds(kb: KnowledgeBase, relation: str, subject: URIRef, landmark: URIRef,
         return False
     from homekb.kb.directional import pairs
 
+    if relation == "side":
+        # "next to", "beside", "by" say close by. KnowRob's toTheSideOf is a direction in
+        # the viewpoint's frame with no bound on distance: the remote on the coffee table
+        # was "next to" the book on the sofa 2 m behind it, and without the speaker's
+        # viewpoint a side is no better known than a front
+        relation = "near"
     prop = _RELATION_PROPERTIES[relation]
     return bool(pairs(kb, prop, subject, landmark, viewpoint))
 

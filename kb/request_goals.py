@@ -499,11 +499,14 @@ class Goals:
     def _unplaceable(self, clause: Clause, step: Step, verb: str, how: str) -> bool:
         """A place said with a relation homekb does not plan with ("throw the can next to
         the mug"): impossible, and this reading loses against one where the place belongs
-        to the noun ("the can next to the mug")."""
+        to the noun ("the can next to the mug") and grounds, even when nothing fits there;
+        it wins against one whose noun names nothing here ("put the remote next to the book
+        on the sofa", the remote lying elsewhere) unless its own place names nothing here
+        either ("put the fork in the drawer left of the sink" with no sink)."""
         if clause.relation in ("in", "on", "to"):
             return False
         step.status = IMPOSSIBLE
-        step.score -= 2.0
+        step.score -= 0.5 if step.target is not None and step.target.candidates else 2.0
         step.answer = (f"I can {verb} things {how} something, not "
                        f"{clause.relation_words} it.")
         return True

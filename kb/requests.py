@@ -685,7 +685,10 @@ class Interpreter(Goals):
                            "nothing to do.")
             return step
         if clause.target is not None:
-            step.target = self._ground(clause.target, "target", context, head)
+            # a place beside or under which to put something may be a thing that moves
+            # ("put the remote next to the book"): only in and on need a receptacle
+            role = "target" if clause.relation in RECEPTACLE_RELATIONS else "thing"
+            step.target = self._ground(clause.target, role, context, head)
             step.relation = clause.relation
             step.score += _score(step.target)
         if clause.area is not None:
@@ -821,6 +824,8 @@ def _fold_picks(clauses: list[Clause]) -> list[Clause]:
     return folded
 
 
+#: The relations of a clause's target that make it a receptacle (None: not said).
+RECEPTACLE_RELATIONS = (None, "in", "on", "to", "from")
 #: Pronouns that stand for all of what was named before ("count the cups and bring them").
 PLURAL_PRONOUNS = ("them", "they", "those", "these")
 _ROLE_WORDS = {"area": "a room or a piece of furniture to tidy"}

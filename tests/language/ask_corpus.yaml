@@ -1751,6 +1751,19 @@ requests:
     intent: put
     goal: (in Can1 CanBin1)
     answer: [I took CanBin1, where Can1 belongs]
+  # "next to", "beside", "by": close by (within 0.5 m), whichever side
+  - text: bring me the plate next to the milk
+    intent: bring
+    goal: bring DinnerPlate102
+  - text: bring me the remote control next to the book
+    error: true
+    answer: ["I see RemoteControl113, but it is not next to the book."]
+  # the place read as where to put, not as where the remote is: the remote is not there
+  - text: put the remote control next to the book on the sofa
+    intent: put
+    status: impossible
+    goal: null
+    answer: ["I can put things in or on something, not next to it."]
   - text: throw away the can next to the mug
     map: recycling
     intent: dispose
