@@ -1167,7 +1167,7 @@ class Goals:
             step.answer = "Yes, there is nothing in or on " + join_words(
                 [self.words.name(p) for p in places]) + "."
             return
-        if empty and not self._plural(clause.target) and not clause.target.definite:
+        if empty and self._any_asked(clause.target):
             # "is a drawer empty?": yes, when one of them is
             step.query["empty"] = True
             step.answer = "Yes: " + join_words([self.words.name(p) for p in empty]) + \
@@ -1190,8 +1190,7 @@ class Goals:
             said = contents or [f"{self._none_of(clause.target)} has anything in it"]
             step.answer = capital("; ".join(said)) + "."
             return
-        some = not self._plural(clause.target) and not clause.target.definite
-        yes = bool(full) if some else bool(full) and not empty
+        yes = bool(full) if self._any_asked(clause.target) else bool(full) and not empty
         step.query["not_empty"] = yes
         step.answer = f"{'Yes' if yes else 'No'}: " + "; ".join(
             [*contents, *([emptied] if emptied else [])]) + "."
@@ -1239,12 +1238,19 @@ class Goals:
                 parts.insert(0, f"{self._none_of(clause.target)} is {state}")
             step.answer = capital("; ".join(parts)) + "."
             return
-        if every and not self._plural(clause.target):
+        if every and self._any_asked(clause.target):
             verdict = "Yes" if yes else "No"  # "is a drawer open?": whether any is
         else:
             verdict = "Yes" if not no else "No"
         step.query["answer"] = verdict == "Yes"
         step.answer = f"{verdict}: " + "; ".join(parts) + "."
+
+    def _any_asked(self, target: Phrase) -> bool:
+        """Whether a yes-or-no question asks if one of the places is so: "is a drawer
+        empty?", "are any drawers open?"; not "are (all) the drawers closed?"."""
+        if target.quant is not None:
+            return target.quant == "any"
+        return not self._plural(target) and not target.definite
 
     def _none_of(self, target: Phrase) -> str:
         """"No drawer" ("which drawer is open?"), or "none of them" when the places were

@@ -247,6 +247,8 @@ NOUN_VERBS = frozenset("""hand pass place set clear clean trash bin count store 
 carry pop dump search lift empty load help setting laying lay open close shut""".split())
 #: The last word of "is the fridge open?" and of "... closed?": whether it is open
 #: (None: "is it open or closed?" asks which).
+#: Quantifiers that say all of them ("all the cups", "each drawer").
+UNIVERSAL = frozenset({"all", "all of", "every", "each"})
 #: The state of "which drawers are not empty?" (``Clause.state`` of an is_empty).
 NOT_EMPTY = "not empty"
 OPEN_STATES: dict[str, bool | None] = {
@@ -470,7 +472,9 @@ def lex(text: str) -> list[tuple[str, str]]:
             kind = "WORD"  # "the goose down pillow"
         elif kind == "WEIGHT" and after not in (None, ",", "AND", "THEN", "POLITE"):
             kind = "WORD"  # "what is the weight limit": only a last "weight" asks it
-        elif (kind, phrase) == ("EXCEPT", "not") and _negates_state(out, index):
+        if (kind, phrase) == ("EXCEPT", "not") and _asks_negatively(out, index):
+            continue  # "isn't the fridge open?" asks whether it is open
+        if (kind, phrase) == ("EXCEPT", "not") and _negates_state(out, index):
             kind = "NOT"  # "which drawers are not empty", "... and which are not"
         elif phrase == "empty" and after in _CLAUSE_ENDS \
                 and _clause_opener(out, index) in ("BE", "CHECK_IF", "WHICH"):
@@ -741,6 +745,22 @@ def _asks_weight(rest: list[tuple[str, str]]) -> bool:
 _CLAUSE_ENDS = (None, ",", "AND", "THEN", "POLITE")
 
 
+def _asks_negatively(out: list[tuple[str, str]], index: int) -> bool:
+    """Whether the "not" at ``index`` makes a question about a state a negative question
+    ("isn't the fridge open?", "aren't the drawers empty?"), which asks what the positive
+    one does: it follows the "is" or "are" that opens the clause, and the clause ends in
+    one state."""
+    start = index - 1
+    if start < 0 or out[start][0] != "BE" or (start > 0 and out[start - 1][0] not in (
+            *_SEPARATORS, "POLITE")):
+        return False
+    end = next((j for j in range(index + 1, len(out)) if out[j][0] in _SEPARATORS), len(out))
+    if end <= index + 1:
+        return False
+    state = out[end - 1][1]
+    return state == "empty" or OPEN_STATES.get(state) is not None
+
+
 def _negates_state(out: list[tuple[str, str]], index: int) -> bool:
     """Whether the "not" at ``index`` turns round the state a question asks about: just
     before its last word, one state ("is the fridge not open", "which drawers are not
@@ -899,7 +919,7 @@ def _item(tree: Tree) -> Phrase:
             phrase.quant = "random"
         elif said in COUNTS:
             phrase.quant, phrase.number = "number", COUNTS[said]
-        elif said in ("all", "all of", "every", "each"):
+        elif said in UNIVERSAL:
             phrase.quant = "all"
         else:
             phrase.quant = "any"
@@ -996,6 +1016,9 @@ def _clause(tree: Tree) -> Clause:
         # "... and which are closed": of those named before, as "which of them"
         clause.target = (_np(target) if target is not None
                          else Phrase(text="them", pronoun="them", definite=True))
+        said = _token(tree, "QUANT")  # "are any drawers open", "are all the drawers shut"
+        if said is not None:
+            clause.target.quant = "all" if said in UNIVERSAL else "any"
         state = _token(tree, "OPEN_STATE")
         if state is not None:
             clause.state = state

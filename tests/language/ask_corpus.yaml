@@ -1281,6 +1281,29 @@ requests:
     intent: query
     query: {answer: true, open: []}
     answer: ["Yes: the fridge (Refrigerator20) is closed."]
+  - text: are any drawers not empty
+    intent: query
+    query: {not_empty: true}
+    answer: ["Yes: in the tall pull-out (Drawer13): Cup67"]
+  - text: are all the drawers not empty
+    intent: query
+    query: {not_empty: false}
+  # "any" asks whether one of them is so, "all" whether each is
+  - text: are any drawers empty
+    intent: query
+    query: {empty: true}
+    answer: ["Yes: Drawer57 is empty."]
+  - text: are all the drawers closed
+    intent: query
+    query: {answer: true}
+  # a negative question asks what the positive one does
+  - text: isn't the fridge open?
+    intent: query
+    query: {answer: false}
+    answer: ["No: the fridge (Refrigerator20) is closed."]
+  - text: aren't the drawers closed
+    intent: query
+    query: {answer: true}
   - text: which drawers are empty and which are not
     steps: [query, query]
     answer: ["2. In the tall pull-out (Drawer13): Cup67; in the cutlery drawer (Drawer50): DinnerFork54; in Drawer61: Saucer65."]
