@@ -1336,8 +1336,17 @@ class Goals:
                 g.individuals = [o for o in g.individuals if o in holding]
         if not target.individuals:
             target.individuals = self._nearest(target.candidates)[:1]
-        step.query = {"holds": bool(holding), "objects": [str(o) for o in holding]}
-        if holding:
+        # "are the forks in a drawer?" asks of each of them; "is a fork ..." of any
+        each = any(self._plural(p) and (p.definite or p.quant == "all")
+                   for p in clause.objects if not p.everything)
+        elsewhere = [o for o in objects if o not in holding] if each else []
+        step.query = {"holds": bool(holding) and not elsewhere,
+                      "objects": [str(o) for o in holding]}
+        if holding and elsewhere:
+            step.answer = "No, not all: " + join_words(
+                [f"{local_name(str(o))} is {self.words.place(o)}"
+                 for o in elsewhere + holding]) + "."
+        elif holding:
             step.answer = "Yes: " + join_words([f"{local_name(str(o))} is {self.words.place(o)}"
                                            for o in holding]) + "."
         else:

@@ -113,7 +113,7 @@ LEXICON: dict[str, tuple[str, ...]] = {
                  "i would not like", "i no longer need", "i do not want any",
                  "i do not need any"),
     "BRING": ("bring", "fetch", "get", "grab", "bringing", "fetching", "getting",
-              "go get", "go fetch", "go and get"),
+              "go get", "go fetch", "go and get", "bring back"),
     "GIVE": ("give", "hand", "pass", "giving", "handing", "passing"),
     "WANT": ("i need", "i want", "i would like", "i would love", "we need", "we want",
              "i could use", "can i have", "could i have", "may i have", "can i get",
@@ -154,7 +154,7 @@ LEXICON: dict[str, tuple[str, ...]] = {
                    "do you have any idea where", "have you any idea where", "show me where",
                    "can you show me where", "could you show me where"),
     "PUT": ("put", "place", "move", "stick", "take", "carry", "putting", "placing",
-            "moving", "taking", "pop"),
+            "moving", "taking", "pop", "return", "returning"),
     # "set the cup on the table" puts; "set the table (for two)" lays it (FOR only there)
     "SET": ("set", "lay", "setting", "laying"),
     "FOR": ("for",),
@@ -461,6 +461,9 @@ def lex(text: str) -> list[tuple[str, str]]:
             continue  # "what's lying on the sofa": what is on it
         if kind == "PUT" and phrase in ("take", "taking") and _says_nowhere(out[index + 1:]):
             kind = "PICK"  # "take the cup (on the table) and throw it away": picked up
+        elif kind == "PUT" and phrase in ("return", "returning") \
+                and _says_nowhere(out[index + 1:]):
+            kind = "STORE"  # "return the book": to where it belongs
         if (kind in VERBS or kind in _CLOSED_AFTER) and " " not in phrase \
                 and before in ("DET", "QUANT"):
             kind = "WORD"  # "the robot", "the recycling"

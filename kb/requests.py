@@ -395,6 +395,12 @@ class Interpreter(Goals):
                 kept += [c for c in found if c not in kept and c.cls is not None
                          and c.confidence >= TIE * UNLABELLED * top
                          and any(is_a(self.kb, c.cls, k) for k in kinds)]
+            if classes and classes[0].cls == KNOWROB.Food:
+                # food that is a drink too (milk) is drunk: "something to eat", "I'm
+                # hungry" mean the rest, when there is any
+                eaten = [c for c in kept if c.cls is None or not is_a(self.kb, c.cls,
+                                                                      KNOWROB.Drink)]
+                kept = eaten or kept
             grounded.candidates = [c.iri for c in kept]
             grounded.confidence = top
             if not classes or not any(is_a(self.kb, c.cls, grounded.cls) for c in kept

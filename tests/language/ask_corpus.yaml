@@ -988,9 +988,25 @@ requests:
     intent: query
     query: {holds: true}
     target: Drawer13
+  # "the books" asks of each of them: one is on the sofa ("are books on the shelf": any)
   - text: are the books on the shelf?
     intent: query
+    query: {holds: false}
+    answer: ["No, not all: Book111 is on the sofa (Sofa110), Book116 is in the bookshelf"]
+  - text: are books on the shelf?
+    intent: query
     query: {holds: true}
+  - text: is the fork in a drawer
+    intent: query
+    query: {holds: true}
+    answer: ["Yes: DinnerFork54 is in the cutlery drawer (Drawer50)."]
+  - text: does the fridge contain cheese
+    intent: query
+    query: {holds: true}
+  - text: does the fridge contain milk
+    intent: query
+    query: {holds: false}
+    answer: ["No: CowsMilk-Product101 is on the kitchen table (KitchenTable100)."]
   - text: is the milk in the fridge?
     intent: query
     query: {holds: false}
@@ -1775,6 +1791,23 @@ requests:
     goal: (in Can1 CanBin1)
     answer: [I took CanBin1, where Can1 belongs]
   # "next to", "beside", "by": close by (within 0.5 m), whichever side
+  # food that is a drink too (milk) is not what "something to eat" means
+  - text: bring me something to eat
+    intent: bring
+    goal: bring BreakfastCereal45
+  - text: I'm hungry
+    intent: bring
+    goal: bring BreakfastCereal45
+  # "return": put back (to where it belongs when no place is said); "bring back": bring
+  - text: return the book to the shelf
+    intent: put
+    goal: (in Book111 Shelf115)
+  - text: return the book
+    intent: put-away
+    goal: (in Book111 Shelf115)
+  - text: bring back the remote
+    intent: bring
+    goal: bring RemoteControl113
   - text: bring me the plate next to the milk
     intent: bring
     goal: bring DinnerPlate102
