@@ -1342,7 +1342,12 @@ class Goals:
         elsewhere = [o for o in objects if o not in holding] if each else []
         step.query = {"holds": bool(holding) and not elsewhere,
                       "objects": [str(o) for o in holding]}
-        if holding and elsewhere:
+        if clause.which:  # "which drawer is the fork in?": where it is, or none
+            said = join_words([f"{local_name(str(o))} is {self.words.place(o)}"
+                               for o in (holding + elsewhere or objects[:3])])
+            step.answer = capital(said if holding else
+                                  f"{self._none_of(clause.target)} has it: {said}") + "."
+        elif holding and elsewhere:
             step.answer = "No, not all: " + join_words(
                 [f"{local_name(str(o))} is {self.words.place(o)}"
                  for o in elsewhere + holding]) + "."

@@ -537,6 +537,9 @@ def _which_place(found: list[str]) -> list[str]:
         return [found[asks], "there", *found[1:asks], *found[asks + 1:]]
     if len(found) < 5 or found[-1] not in ("in", "on", "into", "onto"):
         return found
+    if found[asks] in ("is", "are") and not any(
+            _PHRASES.get((w,)) in ("KEPT", "BELONG") for w in found[asks + 1:]):
+        return found  # "which drawer is the fork in": where it is among the drawers
     return ["where", *found[asks:-1]]
 
 

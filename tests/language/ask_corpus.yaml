@@ -1000,6 +1000,18 @@ requests:
     intent: query
     query: {holds: true}
     answer: ["Yes: DinnerFork54 is in the cutlery drawer (Drawer50)."]
+  - text: which drawer is the fork in
+    intent: query
+    query: {holds: true}
+    answer: ["DinnerFork54 is in the cutlery drawer (Drawer50)."]
+  - text: which drawers are the forks in
+    intent: query
+    query: {holds: false}
+    answer: ["DinnerFork54 is in the cutlery drawer (Drawer50) and DinnerFork83 is on the counter"]
+  - text: which cupboard is the milk in?
+    intent: query
+    query: {holds: false}
+    answer: ["No cupboard has it: CowsMilk-Product101 is on the kitchen table (KitchenTable100)."]
   - text: does the fridge contain cheese
     intent: query
     query: {holds: true}
