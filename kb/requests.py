@@ -491,9 +491,13 @@ class Interpreter(Goals):
             relation, where = phrase.location
             places = self._individuals(where.text)
             if places:
-                place = places[0].iri
-                members = [m for m in members if self._at(m, relation, place)]
-                reason = f"every movable object {relation} {local_name(str(place))}"
+                # "on the tables": on any of them; "on the table": the best named
+                named = [c.iri for c in places if c.confidence >= TIE * places[0].confidence
+                         ] if self._plural(where) else [places[0].iri]
+                members = [m for m in members if any(self._at(m, relation, place)
+                                                     for place in named)]
+                reason = (f"every movable object {relation} "
+                          f"{join_words([local_name(str(p)) for p in named])}")
             else:
                 members = []
                 reason = f"nothing is called '{where.text}' here"

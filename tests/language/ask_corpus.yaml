@@ -1832,6 +1832,19 @@ requests:
     status: impossible
     goal: null
     answer: ["I can put things in or on something, not next to it."]
+  # "everything that is on ...", "whatever is on ..."; "the tables": on any of them
+  - text: recycle everything that is on the left table
+    map: recycling
+    intent: dispose
+    goal: (and (in Bottle1 BottleBin1) (in Can1 CanBin1))
+  - text: recycle whatever is on the left table
+    map: recycling
+    intent: dispose
+    goal: (and (in Bottle1 BottleBin1) (in Can1 CanBin1))
+  - text: how many things are on the tables
+    map: recycling
+    intent: count
+    query: {count: 6}
   - text: throw away the can next to the mug
     map: recycling
     intent: dispose
