@@ -94,6 +94,12 @@ class Goals:
             verb = "put" if clause.intent == "put" else "throw"
             said = f"{verb} {what} {clause.relation_words} {clause.target.said()}"
         step.answer = f"All right, I won't {said}."
+        target = step.target
+        if clause.intent == "dispose" and target is not None and target.candidates \
+                and not set(target.candidates) & set(self._bins()):
+            # "don't recycle the cans except the one on the left table": the table is
+            # where the one is, not a bin the cans would go into
+            step.score -= 2.0
         for g in step.objects:
             g.individuals = self._nearest(g.candidates)[:1] if not g.individuals else \
                 g.individuals

@@ -62,6 +62,7 @@ _SETTING_FOR = {"one": 1, "myself": 1, "breakfast": 1, "lunch": 1, "dinner": 1,
 LEXICON: dict[str, tuple[str, ...]] = {
     "POLITE": ("please", "could you", "can you", "would you", "will you", "would you mind",
                "do you mind", "kindly", "robot", "hey", "ok", "okay", "hi", "hello", "just",
+               "only",
                "quickly", "i want you to", "i would like you to", "i need you to", "go and",
                "go ahead and", "for me", "if you can",
                "when you can", "if possible", "right now", "now", "soon", "could you please",
@@ -486,6 +487,9 @@ def lex(text: str) -> list[tuple[str, str]]:
         elif phrase in OPEN_STATES and after in _CLAUSE_ENDS \
                 and _clause_opener(out, index) in ("BE", "CHECK_IF", "WHICH"):
             kind = "OPEN_STATE"  # "is the fridge open", "are the drawers closed"
+        if kind == "POLITE" and phrase in ("just", "only") and before in (",", "AND") \
+                and _clause_opener(out, index - 1) == "NEG":
+            kind, phrase = "EXCEPT", "but"  # "don't recycle the cans, just the bottles"
         if kind in ("HELP", "THANKS") and any(k not in ("POLITE", ",", "AND", "HELP", "THANKS")
                                               for k, _ in out):
             kind = "POLITE"  # "help me tidy up", "thanks, and bring me the milk"

@@ -267,7 +267,7 @@ class Interpreter(Goals):
         spared = [p for c in clauses if c.negated and c.intent in ("put", "put-away", "dispose")
                   for p in c.objects if not (p.everything or p.pronoun)]
         self._picked_up.clear()
-        for clause in _fold_picks(list(clauses)):
+        for clause in _fold_picks(_excepted_done(list(clauses))):
             if spared and not clause.negated and (
                     clause.intent == "tidy" or clause.form in ("load", "setting")
                     or any(p.everything or p.quant == "all" for p in clause.objects)):
@@ -810,6 +810,26 @@ class Interpreter(Goals):
                 step.answer = f"I don't see any {noun} here{nearest}."
             return True
         return False
+
+
+def _excepted_done(clauses: list[Clause]) -> list[Clause]:
+    """"Don't recycle the cans but the bottles", "don't throw anything away except the
+    cans": what a refusal to move things excepts is to be moved, a step of its own after
+    the refusal (its "one" is the refused thing: "don't recycle the cans except the one
+    on the left table")."""
+    out: list[Clause] = []
+    for clause in clauses:
+        if not (clause.negated and clause.excepted
+                and clause.intent in ("put", "put-away", "dispose", "bring")):
+            out.append(clause)
+            continue
+        head = next((head_noun(p.text) for p in clause.objects if not p.everything), None)
+        done = [replace(p, text=" ".join(head if w in ("one", "ones") and head else w
+                                          for w in p.text.split()))
+                for p in clause.excepted]
+        out += [replace(clause, excepted=[]),
+                replace(clause, negated=False, objects=done, excepted=[], ellipsis=True)]
+    return out
 
 
 def _fold_picks(clauses: list[Clause]) -> list[Clause]:

@@ -1845,6 +1845,27 @@ requests:
     map: recycling
     intent: count
     query: {count: 6}
+  # what a refusal excepts is to be done: "but", ", just", "except"
+  - text: don't recycle the cans but the bottles
+    map: recycling
+    steps: [none, dispose]
+    goal: (and (in Bottle1 BottleBin1) (in Bottle2 BottleBin1))
+    answer: ["All right, I won't throw the cans away."]
+  - text: don't recycle the cans, just the bottles
+    map: recycling
+    steps: [none, dispose]
+    goal: (and (in Bottle1 BottleBin1) (in Bottle2 BottleBin1))
+  - text: don't recycle the cans except the one on the left table
+    map: recycling
+    steps: [none, dispose]
+    goal: (in Can1 CanBin1)
+  - text: don't throw anything away except the cans
+    map: recycling
+    goal: (and (in Can1 CanBin1) (in Can2 CanBin1))
+  - text: recycle only the bottles
+    map: recycling
+    intent: dispose
+    goal: (and (in Bottle1 BottleBin1) (in Bottle2 BottleBin1))
   - text: throw away the can next to the mug
     map: recycling
     intent: dispose
