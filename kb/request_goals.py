@@ -1037,6 +1037,62 @@ class Goals:
                                   for _, found in members]}
         step.answer = " ".join(sentences)
 
+    def _out_of_place(self, clause: Clause, step: Step) -> None:
+        """"What is out of place?", "is anything out of place in the kitchen?", "which cups
+        are out of place?", "is the milk where it belongs?": which of the things are in
+        none of their storage places (by the person's preferences or the ontology's
+        storage rules), where each is and where it belongs. Things nothing says a place
+        for are neither."""
+        if self._missing(step, clause.objects):
+            return
+        things = list(dict.fromkeys(o for g in step.objects for o in g.candidates
+                                    if o in self._movable))
+        judged = [o for o in things if self._storage(o)]
+        away = [o for o in judged if not self._in_place(o)]
+        placed = [o for o in judged if o not in away]
+        misplaced = clause.state == "misplaced"
+        for g in step.objects:  # "... and then put them away": those asked about
+            g.individuals = [o for o in g.candidates if o in (away if misplaced else placed)]
+        step.query = {"out_of_place": [str(o) for o in away],
+                      "in_place": [str(o) for o in placed],
+                      "unknown": [str(o) for o in things if o not in judged]}
+        # "are the cups where they belong?" asks of each; "is anything out of place?"
+        # whether one is
+        yes = bool(away) if misplaced else bool(placed) and not away
+        step.query["answer"] = yes
+        if not judged:
+            step.answer = ("I know no place where " + join_words(
+                [self.words.name(o) for o in things[:3]]) + " belongs." if things else
+                "There is nothing there.")
+            return
+        said = [self._misplaced_sentence(o) for o in away[:SHOWN_PLACES]]
+        if len(away) > SHOWN_PLACES:
+            said.append(f"({len(away) - SHOWN_PLACES} more in --json.)")
+        if placed and not (misplaced and clause.which):
+            names = [capital(self.words.name(o)) for o in placed[:SHOWN_PLACES]]
+            if len(placed) > SHOWN_PLACES:
+                names.append(f"{len(placed) - SHOWN_PLACES} more")
+            said.append(f"{join_words(names)} {'is' if len(placed) == 1 else 'are'} where "
+                        f"{'it belongs' if len(placed) == 1 else 'they belong'}.")
+        if clause.which:  # "what is out of place?", "which cups are ...?": those
+            if misplaced and not away:
+                said = ["Everything is where it belongs." if any(
+                    p.everything for p in clause.objects) else
+                    f"{capital(self._none_of(clause.objects[0]))} is out of place."]
+            step.answer = " ".join(said)
+            return
+        step.answer = f"{'Yes' if yes else 'No'}: " + " ".join(said)
+
+    def _misplaced_sentence(self, obj: URIRef) -> str:
+        """"The milk (CowsMilk-Product101) is on the kitchen table; it belongs in the
+        fridge (Refrigerator20)."."""
+        found = self._belonging(obj)
+        shown = join_words([self.words.name(p) for p in found.places[:3]], "or")
+        where = (f"{found.relation} {shown}" if found.places else
+                 f"in a {found.wanted}, which this home has none of")
+        return (f"{capital(self.words.name(obj))} is {self.words.place(obj)}; it belongs "
+                f"{where}.")
+
     def _belonging(self, obj: URIRef) -> Belonging:
         """Where ``obj`` (an individual or a class) belongs, its places in the map nearest
         first, and why."""

@@ -186,6 +186,10 @@ LEXICON: dict[str, tuple[str, ...]] = {
     "THROW": ("throw", "toss", "chuck", "throwing"),
     "DISPOSE": ("recycle", "discard", "trash", "bin", "dispose of", "get rid of",
                 "recycling", "dump"),
+    # "what is out of place?"; its opposite is AWAY ("is the milk where it belongs?")
+    "MISPLACED": ("out of place", "misplaced", "in the wrong place", "not where it belongs",
+                  "not where they belong", "not in its place", "not in their place",
+                  "not put away"),
     "AWAY": ("away", "where it belongs", "where they belong", "where it goes",
              "where they go", "in its place", "in their place", "to its place",
              "to their place", "back where it belongs", "back where they belong"),
@@ -975,7 +979,7 @@ _INTENTS = {"bring": "bring", "pick": "bring", "find": "find", "put": "put",
             "put_away": "put-away", "clear": "put-away", "empty": "put-away", "tidy": "tidy",
             "dispose": "dispose", "count": "count", "weigh": "weigh", "contents": "query",
             "exists": "query", "check": "query", "is_empty": "query", "is_open": "query",
-            "robot_place": "query", "state_contrary": "query",
+            "robot_place": "query", "state_contrary": "query", "out_of_place": "query",
             "belongs_where": "query",
             "unwanted": "bring", "untouched": "put", "put_down": "put", "load": "put",
             "help": "none", "setting": "put", "open_close": "none"}
@@ -1041,6 +1045,14 @@ def _clause(tree: Tree) -> Clause:
         clause.intent = "find"  # "where did the butter go": where it went, not belongs
     elif kind in ("robot_place", "belongs_where", "state_contrary"):
         clause.form = kind
+    elif kind == "out_of_place":
+        clause.form = kind
+        clause.state = "misplaced" if _token(tree, "MISPLACED") is not None else "in place"
+        clause.which = _token(tree, "WHICH") is not None or _token(tree, "WHAT") is not None
+        if not clause.objects:  # "what is out of place (in the kitchen)?": of everything
+            where = _child(tree, "location")
+            clause.objects = [Phrase(text="everything", everything=True, quant="all",
+                                     location=None if where is None else _location(where))]
     elif kind == "load":
         clause.form = "load"
         clause.relation, clause.relation_words = "in", "in"

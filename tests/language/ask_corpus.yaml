@@ -1803,6 +1803,33 @@ requests:
     goal: (in Can1 CanBin1)
     answer: [I took CanBin1, where Can1 belongs]
   # "next to", "beside", "by": close by (within 0.5 m), whichever side
+  # out of place: in none of the storage places the preferences or storage rules give
+  - text: what is out of place in the kitchen?
+    intent: query
+    goal: null
+    query: {answer: true}
+    answer: ["The milk (CowsMilk-Product101) is on the kitchen table (KitchenTable100); it belongs in the fridge (Refrigerator20).", "DinnerFork83 is on the counter (CounterTop80)"]
+  - text: is anything out of place in the fridge
+    intent: query
+    query: {answer: false, out_of_place: []}
+    answer: ["No: Butter26, Cheese25 and Yogurt27 are where they belong."]
+  - text: is the milk where it belongs?
+    intent: query
+    query: {answer: false}
+    answer: ["No: The milk (CowsMilk-Product101) is on the kitchen table"]
+  - text: is the cheese where it belongs
+    intent: query
+    query: {answer: true}
+    answer: ["Yes: Cheese25 is where it belongs."]
+  - text: which cups are out of place
+    intent: query
+    answer: ["Cup114 is on the coffee table (CoffeeTable112)", "Cup81 is on the counter (CounterTop80)"]
+  - text: is the milk out of place
+    intent: query
+    query: {answer: true}
+  - text: which cups are out of place? put them in the dishwasher
+    steps: [query, put]
+    goal: (and (in Cup114 Dishwasher30) (in Cup81 Dishwasher30))
   # food that is a drink too (milk) is not what "something to eat" means
   - text: bring me something to eat
     intent: bring
