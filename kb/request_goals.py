@@ -1083,6 +1083,88 @@ class Goals:
             return
         step.answer = f"{'Yes' if yes else 'No'}: " + " ".join(said)
 
+    def _belongs_check(self, clause: Clause, step: Step) -> None:
+        """"Does the milk belong in the fridge?", "should the milk be in the fridge?": yes
+        when the place is one of those :meth:`_belonging` gives (the person's preferences,
+        the storage rules or, when neither says, the best place by the placement
+        judgement); else where it belongs instead."""
+        for phrase, g in zip(clause.objects, step.objects, strict=False):
+            if not g.candidates and g.cls is not None and g.confidence >= KNOWN \
+                    and not g.misses and not g.misfits \
+                    and is_a(self.kb, g.cls, HOMEKB.EverydayObject):
+                g.candidates = [g.cls]  # "does a vase belong on the table": of the class
+            self._select(phrase, g, step)
+        if self._missing(step, clause.objects):
+            return
+        target = step.target
+        assert target is not None
+        if self._no_place(step, target):
+            return
+        places = set(target.candidates)
+        target.individuals = self._nearest(target.candidates)[:1]
+        rows, said, answers = [], [], []
+        for obj in chosen_objects(step):
+            found = self._belonging(obj)
+            there = [p for p in found.places
+                     if p in places or places & set(wholes(self.kb, p))]
+            answers.append(bool(there))
+            rows.append({**found.row, "belongs_there": bool(there)})
+            name = capital(self.words.name(obj)) if obj in self._movable else \
+                self._class_said(obj)[0]
+            if there:
+                said.append(f"{name} belongs {found.relation} "
+                            f"{join_words([self.words.name(p) for p in there], 'or')}, "
+                            f"{found.why}.")
+            elif found.places:
+                shown = join_words([self.words.name(p) for p in found.places[:3]], "or")
+                asked = next((j for j, p in self._judged_places(obj) if p in places), None) \
+                    if found.row.get("by") == "placement judgement" else None
+                judged = (f"; {self.words.name(target.individuals[0])} scores "
+                          f"{asked.score:.2f} ({asked.verdict})") if asked is not None else ""
+                said.append(f"{name} belongs {found.relation} {shown}, {found.why}{judged}.")
+            elif found.why:
+                said.append(f"{name} belongs in a {found.wanted} {found.why}, and this home "
+                            "has none.")
+            else:
+                said.append(f"I know no place where {self.words.name(obj)} belongs.")
+        step.query = {"answer": all(answers), "belongs": rows}
+        step.answer = f"{'Yes' if all(answers) else 'No'}: " + " ".join(said)
+
+    def _belongs_in(self, clause: Clause, step: Step) -> None:
+        """"What belongs in the fridge?": the home's things whose places (by
+        :meth:`_belonging`) are it, and which of them are elsewhere now."""
+        step.objects = []
+        target = step.target
+        assert target is not None
+        if self._no_place(step, target):
+            return
+        place = self._nearest(target.candidates)[0]
+        target.individuals = [place]
+        if len(target.candidates) > 1 and clause.target is not None \
+                and clause.target.definite:
+            self._looked_at_nearest(step, place, target.candidates)
+        members = [o for o in sorted(self._movable, key=str)
+                   if any(p == place or place in wholes(self.kb, p)
+                          for p in self._belonging(o).places)]
+        # of those not there, the ones out of place (not those in another of theirs)
+        elsewhere = [o for o in members if not (self._at(o, "in", place)
+                                                or self._at(o, "on", place))
+                     and not self._in_place(o)]
+        step.query = {"place": str(place), "objects": [str(o) for o in members],
+                      "elsewhere": [str(o) for o in elsewhere]}
+        if not members:
+            step.answer = f"Nothing here belongs {clause.relation or 'in'} " \
+                          f"{self.words.name(place)}, that I know of."
+            return
+        names = [local_name(str(o)) for o in members]
+        verb = "belongs" if len(members) == 1 else "belong"
+        step.answer = (f"{join_words(names)} {verb} {clause.relation or 'in'} "
+                       f"{self.words.name(place)}.")
+        if elsewhere:
+            step.answer += " " + " ".join(
+                f"{capital(self.words.name(o))} is {self.words.place(o)} now."
+                for o in elsewhere[:SHOWN_PLACES])
+
     def _misplaced_sentence(self, obj: URIRef) -> str:
         """"The milk (CowsMilk-Product101) is on the kitchen table; it belongs in the
         fridge (Refrigerator20)."."""

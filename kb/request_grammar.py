@@ -148,6 +148,8 @@ LEXICON: dict[str, tuple[str, ...]] = {
     "BELONG": ("go", "belong", "goes", "belongs", "be kept", "be stored", "be put away",
                "go back", "be put"),
     "SHOULD": ("should", "shall", "must", "ought to"),
+    # "should the milk be in the fridge?" (only after SHOULD, see _CLOSED_AFTER)
+    "BE_INF": ("be",),
     "KEPT": ("kept", "stored", "usually kept", "normally kept", "supposed to go",
              "supposed to be kept", "meant to go", "supposed to be"),
     "KNOW_WHERE": ("do you know where", "tell me where", "can you tell me where",
@@ -288,7 +290,9 @@ GO_WORDS = frozenset({"go", "goes", "belong", "belongs", "go back"})
 #: classes ("where is the milk kept", "load the dishwasher with the cups", "put the cup
 #: down"); elsewhere they are open words ("bring me the stored milk", "the cup with the
 #: handle", "the down pillow").
-_CLOSED_AFTER = {"BELONG": {"WHERE"}, "SHOULD": {"WHERE"}, "KEPT": {"WHERE"},
+_CLOSED_AFTER = {"BELONG": {"WHERE", "DO", "WHAT", "SHOULD"},
+                 "SHOULD": {"WHERE", "WHAT", None}, "KEPT": {"WHERE", "WHAT"},
+                 "BE_INF": {"SHOULD"},
                  "WITH": {"LOAD", "SET"}, "DOWN": {"PUT", "SET"}, "WEIGHT": {"WHAT", None},
                  "FOR": {"SET", "PUT", "LEAVE", "BRING", "GIVE"}}
 _PHRASES: dict[tuple[str, ...], str] = {}
@@ -436,6 +440,8 @@ def lex(text: str) -> list[tuple[str, str]]:
         elif (kind == "GOES" or kind == "BELONG" and phrase in GO_WORDS) \
                 and opener in _NOUN_OPENERS:
             kind = "GOES"
+        elif kind == "GOES" and opener == "WHAT" and found[i] in LEXICON["SHOULD"]:
+            kind, n, phrase = "SHOULD", 1, found[i]  # "what should go in the fridge"
         elif kind == "GOES":
             kind, n, phrase = "WORD", 1, found[i]
         elif kind == "FIRST":
@@ -980,6 +986,7 @@ _INTENTS = {"bring": "bring", "pick": "bring", "find": "find", "put": "put",
             "dispose": "dispose", "count": "count", "weigh": "weigh", "contents": "query",
             "exists": "query", "check": "query", "is_empty": "query", "is_open": "query",
             "robot_place": "query", "state_contrary": "query", "out_of_place": "query",
+            "belongs_check": "query", "belongs_in": "query",
             "belongs_where": "query",
             "unwanted": "bring", "untouched": "put", "put_down": "put", "load": "put",
             "help": "none", "setting": "put", "open_close": "none"}
@@ -1045,6 +1052,11 @@ def _clause(tree: Tree) -> Clause:
         clause.intent = "find"  # "where did the butter go": where it went, not belongs
     elif kind in ("robot_place", "belongs_where", "state_contrary"):
         clause.form = kind
+    elif kind in ("belongs_check", "belongs_in"):
+        clause.form = kind
+        clause.relation = RELATIONS[_token(tree, "REL") or "in"]
+        clause.relation_words = _token(tree, "REL")
+        clause.target = _np(_child(tree, "np"))
     elif kind == "out_of_place":
         clause.form = kind
         clause.state = "misplaced" if _token(tree, "MISPLACED") is not None else "in place"

@@ -1830,6 +1830,30 @@ requests:
   - text: which cups are out of place? put them in the dishwasher
     steps: [query, put]
     goal: (and (in Cup114 Dishwasher30) (in Cup81 Dishwasher30))
+  # whether a thing belongs in a place, and what belongs there
+  - text: does the milk belong in the fridge?
+    intent: query
+    goal: null
+    query: {answer: true}
+    answer: ["Yes: The milk (CowsMilk-Product101) belongs in the fridge (Refrigerator20), by the ontology's storage rules (knowrob:Perishable)."]
+  - text: should the milk be in the cupboard
+    intent: query
+    query: {answer: false}
+    answer: ["No: The milk (CowsMilk-Product101) belongs in the fridge (Refrigerator20)"]
+  - text: does a vase belong on the kitchen table
+    intent: query
+    query: {answer: false}
+    answer: ["the kitchen table (KitchenTable100) scores"]
+  - text: what belongs in the fridge
+    intent: query
+    answer: ["Butter26, Cheese25, CowsMilk-Product101 and Yogurt27 belong in the fridge (Refrigerator20). The milk (CowsMilk-Product101) is on the kitchen table (KitchenTable100) now."]
+  - text: what should go on the bookshelf
+    intent: query
+    query: {elsewhere: [http://knowrob.org/kb/knowrob.owl#Book111]}
+    answer: ["Book111, Book116 and Book117 belong on the bookshelf (Shelf115)."]
+  - text: what belongs in the oven
+    intent: query
+    answer: ["Nothing here belongs in the oven (Oven70), that I know of."]
   # food that is a drink too (milk) is not what "something to eat" means
   - text: bring me something to eat
     intent: bring
