@@ -957,6 +957,7 @@ def ground_individual(kb: KnowledgeBase, phrase: str, viewpoint: np.ndarray | No
             else:
                 candidates[iri] = (conf * 0.3, why + f"; it is {nearest_colour(rgb)}, "
                                                      f"not {word}", cls)
+    _keep_in_state(kb, candidates, attributes)
     # a stated relation must hold
     if relation is not None:
         head = split_relation(landmark_words)[0][-1:]
@@ -984,6 +985,41 @@ def ground_individual(kb: KnowledgeBase, phrase: str, viewpoint: np.ndarray | No
     ranked = sorted(candidates.items(), key=lambda kv: (-kv[1][0], str(kv[0])))
     return [IndividualCandidate(iri, round(conf, 3), why, cls)
             for iri, (conf, why, cls) in ranked[:limit]]
+
+
+#: Attributes that say a state the map holds: open or closed by the joints, empty or
+#: full by what is in or on the thing.
+STATE_WORDS = {"open": True, "opened": True, "closed": False, "empty": True, "full": False}
+
+
+def _keep_in_state(kb: KnowledgeBase,
+                   candidates: dict[URIRef, tuple[float, str, URIRef | None]],
+                   attributes: list[str]) -> None:
+    """"The open drawers", "an empty cup": keep the candidates in that state. A thing
+    with nothing to open is neither open nor closed, and stays."""
+    from homekb.kb.articulation import container_is_open, openings
+    from homekb.kb.computables import IN, ON
+    from homekb.kb.verify import movable_objects
+
+    asked = [w for w in attributes if w in STATE_WORDS]
+    movable = set(movable_objects(kb)) if asked else set()
+    for word in asked:
+        wanted = STATE_WORDS[word]
+        for iri, (conf, why, cls) in list(candidates.items()):
+            if word in ("empty", "full"):
+                # what lies in the drawer above is not "on" the one below
+                held = {o for o in kb.derived.subjects(IN, iri) if o in movable} | {
+                    o for o in kb.derived.subjects(ON, iri)
+                    if o in movable and not any(kb.derived.objects(o, IN))}
+                state = not held
+            elif openings(kb, iri):
+                state = container_is_open(kb, iri)
+            else:
+                continue
+            if state == wanted:
+                candidates[iri] = (conf, why + f"; it is {word}", cls)
+            else:
+                del candidates[iri]
 
 
 def is_a(kb: KnowledgeBase, cls: Node, ancestor: Node) -> bool:

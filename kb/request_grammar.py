@@ -406,7 +406,7 @@ def lex(text: str) -> list[tuple[str, str]]:
     :data:`LEXICON` at each point, else a WORD (or a NUMBER). A verb that is also a noun
     is a verb only where a clause starts; a comma is an AND unless it stands next to a
     polite phrase, a "then" or an "except", or at either end."""
-    found = _which_place(words(text))
+    found = _how_many_in_state(_which_place(words(text)))
     out: list[tuple[str, str]] = []
     i = 0
     while i < len(found):
@@ -535,11 +535,31 @@ def lex(text: str) -> list[tuple[str, str]]:
 _WHICH_ASKS = frozenset({"do", "does", "did", "should", "shall", "must", "is", "are"})
 
 
+#: The states "how many drawers are empty?" may ask of, as the attribute that says it.
+_STATE_ADJECTIVES = {"empty": "empty", "full": "full", "open": "open", "opened": "open",
+                     "closed": "closed", "shut": "closed"}
+
+
+def _how_many_in_state(found: list[str]) -> list[str]:
+    """"How many drawers are empty?" counts the empty drawers: read as "how many empty
+    drawers"."""
+    if len(found) < 5 or found[:2] != ["how", "many"] or found[-2] not in ("are", "is") \
+            or found[-1] not in _STATE_ADJECTIVES:
+        return found
+    return ["how", "many", _STATE_ADJECTIVES[found[-1]], *found[2:-2]]
+
+
 def _which_place(found: list[str]) -> list[str]:
     """"Which bin does the can go in?" asks where the can goes: read as "where does the
     can go" (so "which drawer are the forks kept in", "which shelf should the book go
     on"); "which bottle is on the table" as "is there a bottle on the table", which names
     them; any other "which" is left as it is."""
+    if len(found) >= 4 and found[0] == "what" and found[-1] in ("in", "on") \
+            and found[1] not in _WHICH_ASKS and (found[1],) not in _PHRASES:
+        found = ["which", *found[1:]]  # "what room is the sofa in"
+    elif len(found) >= 4 and found[0] == "what" and found[1] in ("is", "are") \
+            and found[-1] in ("in", "on") and _PHRASES.get((found[2],)) != "REL":
+        return ["where", *found[1:-1]]  # "what is the milk in": where it is
     if len(found) < 4 or found[0] != "which":
         return found
     if found[1] == "of":  # "which of the cups is on the counter"

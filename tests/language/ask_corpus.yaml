@@ -1854,6 +1854,32 @@ requests:
   - text: what belongs in the oven
     intent: query
     answer: ["Nothing here belongs in the oven (Oven70), that I know of."]
+  # a state said as an attribute is the map's state: open or closed, empty or full
+  - text: count the empty drawers
+    intent: count
+    query: {count: 1}
+    answer: ["There is 1 empty drawer: Drawer57."]
+  - text: count the open drawers
+    intent: count
+    query: {count: 0}
+  - text: how many drawers are closed
+    intent: count
+    query: {count: 4}
+  - text: how many drawers are empty?
+    intent: count
+    query: {count: 1}
+  - text: put the cup on the counter in the empty drawer
+    intent: put
+    goal: (in Cup81 Drawer57)
+  - text: put the cup in the open drawer
+    error: true
+    answer: ["There is no open drawer here"]
+  - text: what room is the sofa in
+    intent: query
+    answer: ["Sofa110 is in the living room (LivingRoom1)."]
+  - text: what is the cheese in
+    intent: find
+    goal: find Cheese25
   # food that is a drink too (milk) is not what "something to eat" means
   - text: bring me something to eat
     intent: bring
