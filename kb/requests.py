@@ -50,6 +50,7 @@ from homekb.kb.extremes import ALL_SAME_SIZE, POSITION_WORDS, SIZE_WORDS
 from homekb.kb.grounding import (
     ATTRIBUTES,
     OBJECTS,
+    STATE_WORDS,
     UNLABELLED,
     IndividualCandidate,
     analyse,
@@ -536,6 +537,13 @@ class Interpreter(Goals):
             candidates = sorted(candidates, key=lambda i: not prefer(i))
         if not candidates:
             return
+        unjudged = _unjudged(phrase)
+        if unjudged:
+            # "a clean cup", "the dirty plates", "a cold drink": the map does not say, and
+            # the answer says so
+            which = "whether it is" if len(candidates) == 1 else \
+                "which are" if self._plural(phrase) or phrase.everything else "which is"
+            step.notes.append(f"the map does not say {which} {join_words(unjudged)}")
         if phrase.number is not None:
             grounded.individuals = candidates[:phrase.number]
             if len(candidates) < phrase.number:
@@ -586,9 +594,6 @@ class Interpreter(Goals):
         # the candidates named are all of the kind: "the dirty cup" among 7 cups, of no
         # known colour or of one size, names 7 cups, not 7 dirty cups
         noun = without_attributes(noun)
-        unjudged = [w for w in phrase.text.split() if w in ATTRIBUTES and w not in COLOURS
-                    and w not in SIZE_WORDS and w not in POSITION_WORDS and w not in NEAREST
-                    and w not in FARTHEST and w != "other"]
         nouns = "things it could be" if phrase.pronoun else plural(noun)
         step.notes.append(f"there are {len(candidates)} {nouns}: "
                           f"{join_words(names)}; I took {local_name(str(candidates[0]))}"
@@ -597,8 +602,6 @@ class Interpreter(Goals):
             step.notes.append("the map records no colour for them")
         if same_size:
             step.notes.append(ALL_SAME_SIZE)
-        if unjudged:
-            step.notes.append(f"I did not judge which is {join_words(unjudged)}")
 
     def _colour_missed(self, attributes: Sequence[str], found: list[IndividualCandidate]
                        ) -> str:
@@ -810,6 +813,15 @@ class Interpreter(Goals):
                 step.answer = f"I don't see any {noun} here{nearest}."
             return True
         return False
+
+
+def _unjudged(phrase: Phrase) -> list[str]:
+    """The attributes of a phrase that nothing in the map decides ("clean", "broken",
+    "cold"): not a colour, a size, a position, a distance, "other" or a state the map
+    holds (open, empty ...)."""
+    return [w for w in phrase.text.split() if w in ATTRIBUTES and w not in COLOURS
+            and w not in SIZE_WORDS and w not in POSITION_WORDS and w not in NEAREST
+            and w not in FARTHEST and w != "other" and w not in STATE_WORDS]
 
 
 def _excepted_done(clauses: list[Clause]) -> list[Clause]:

@@ -548,7 +548,16 @@ requests:
   - text: put the dirty cup in the dishwasher
     intent: put
     goal: (in Cup114 Dishwasher30)
-    answer: [there are 7 cups, I did not judge which is dirty]
+    answer: [there are 7 cups, the map does not say which is dirty]
+  # an attribute the map does not decide is said, for one thing or all of them too
+  - text: bring me a cold drink
+    intent: bring
+    goal: bring CowsMilk-Product101
+    answer: [the map does not say whether it is cold]
+  - text: put the dirty plates in the dishwasher
+    intent: put
+    goal: (and (in DinnerPlate102 Dishwasher30) (in DinnerPlate44 Dishwasher30))
+    answer: [the map does not say which are dirty]
   # ------------------------------------------------------------------ put away
   - text: put the milk away
     intent: put-away
