@@ -562,6 +562,18 @@ def _which_place(found: list[str]) -> list[str]:
         return ["where", *found[1:-1]]  # "what is the milk in": where it is
     if len(found) < 4 or found[0] != "which":
         return found
+    has = next((i for i in range(2, len(found) - 2) if found[i] in ("has", "have")), None)
+    if has is not None and found[-2] == "in" and found[-1] in ("it", "them") \
+            and has + 1 < len(found) - 2:
+        # "which drawers have something in them": the ones not empty; "... nothing in
+        # them": the empty ones; "which drawer has the fork in it": where the fork is
+        be = "is" if found[has] == "has" else "are"
+        held = found[has + 1:-2]
+        if held in (["something"], ["anything"], ["things"], ["stuff"]):
+            return [*found[:has], be, "not", "empty"]
+        if held in (["nothing"], ["no", "things"]):
+            return [*found[:has], be, "empty"]
+        return [*found[:has], be, *held, "in"]
     if found[1] == "of":  # "which of the cups is on the counter"
         found = [found[0], *found[2:]]
     asks = next((i for i in range(2, len(found) - 1) if found[i] in _WHICH_ASKS), None)

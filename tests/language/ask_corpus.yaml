@@ -1017,6 +1017,18 @@ requests:
     intent: query
     query: {holds: false}
     answer: ["DinnerFork54 is in the cutlery drawer (Drawer50) and DinnerFork83 is on the counter"]
+  - text: which drawer has the saucer in it
+    intent: query
+    query: {holds: true}
+    answer: ["Saucer65 is in Drawer61."]
+  - text: which drawers have something in them
+    intent: query
+    query: {not_empty: true}
+    answer: ["In the tall pull-out (Drawer13): Cup67; in the cutlery drawer (Drawer50): DinnerFork54; in Drawer61: Saucer65."]
+  - text: which drawers have nothing in them
+    intent: query
+    query: {empty: true}
+    answer: ["Drawer57 is empty"]
   - text: which cupboard is the milk in?
     intent: query
     query: {holds: false}
