@@ -418,6 +418,43 @@ HELD_OUT_9 = [
     ("put the remote control next to the book on the sofa", "demo", "put", None, False),
 ]
 
+#: Written 2026-12-24 (second session, after its changes) before its first run.
+HELD_OUT_10 = [
+    ("could you grab me the butter", "demo", "bring", "bring Butter26", False),
+    ("pop the yogurt on the kitchen table", "demo", "put", "(on Yogurt27 KitchenTable100)",
+     False),
+    ("is there anything in the oven", "demo", "query", None, False),
+    ("are the drawers all closed", "demo", "query", None, False),
+    ("what's left on the counter", "demo", "query", None, False),
+    ("where do the forks belong", "demo", "query", None, False),
+    ("is the book on the sofa out of place", "demo", "query", None, False),
+    ("put the cup from the counter into the cupboard please", "demo", "put",
+     "(in Cup81 Cupboard40)", False),
+    ("can you throw the can on the left table in the can bin", "recycling", "dispose",
+     "(in Can1 CanBin1)", False),
+    ("recycle every bottle", "recycling", "dispose",
+     "(and (in Bottle1 BottleBin1) (in Bottle2 BottleBin1))", False),
+    ("how many bottles are on the tables", "recycling", "count", None, False),
+    ("don't throw away the mug", "recycling", "none", None, False),
+    ("weigh the pouch on the right table", "recycling", "weigh", "(holding Pouch1)", False),
+    ("bring me the remote and then the book from the sofa", "demo", "bring",
+     "(then (bring RemoteControl113) (bring Book111))", False),
+    ("where are my keys", "demo", "find", "find homekb:Key", False),
+    ("take the plate off the table and put it in the dishwasher", "demo", "put",
+     "(in DinnerPlate102 Dishwasher30)", False),
+    ("is the cutlery drawer shut", "demo", "query", None, False),
+    ("what's in the wall cupboard", "demo", "query", None, False),
+    ("make me a sandwich", "demo", None, None, True),
+    ("tidy the living room", "demo", "tidy", None, False),
+    ("fetch the saucer from the drawer", "demo", "bring", "bring Saucer65", False),
+    ("put the milk where it goes", "demo", "put-away",
+     "(in CowsMilk-Product101 Refrigerator20)", False),
+    ("which drawer is empty", "demo", "query", None, False),
+    ("bring me a spoon", "demo", "bring", "bring homekb:Spoon", False),
+    ("is the yogurt in the fridge", "demo", "query", None, False),
+    ("blorp the frobnicator", "demo", None, None, True),
+]
+
 #: Each held-out set with its label in the results (its first score in it).
 HELD_OUT_SETS = [
     ("held-out paraphrases", HELD_OUT),
@@ -436,6 +473,7 @@ HELD_OUT_SETS = [
      HELD_OUT_8),
     ("ninth held-out set (written 2026-12-24; first run 26/26 intent, 24/26 with goal, "
      "one of the two misses the set's own error, corrected)", HELD_OUT_9),
+    ("tenth held-out set (written 2026-12-24, before its first run)", HELD_OUT_10),
 ]
 
 def _maps(tmp: Path) -> dict[str, str]:
