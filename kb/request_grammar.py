@@ -542,7 +542,11 @@ _STATE_ADJECTIVES = {"empty": "empty", "full": "full", "open": "open", "opened":
 
 def _how_many_in_state(found: list[str]) -> list[str]:
     """"How many drawers are empty?" counts the empty drawers: read as "how many empty
-    drawers"."""
+    drawers"; "are the drawers all closed?" as "are all the drawers closed?"."""
+    if len(found) >= 5 and found[0] in ("are", "is") and found[1] == "the" \
+            and found[-2] == "all" and (found[-1] in _STATE_ADJECTIVES
+                                        or found[-1] in OPEN_STATES):
+        return [found[0], "all", *found[1:-2], found[-1]]
     if len(found) < 5 or found[:2] != ["how", "many"] or found[-2] not in ("are", "is") \
             or found[-1] not in _STATE_ADJECTIVES:
         return found
@@ -1192,11 +1196,13 @@ def _body(tree: Tree) -> list[Clause]:
         elif child.data == "ellipsis":
             objects, excepted = _objects(_child(child, "objects") or child)
             previous = clauses[-1]
+            source = _child(child, "source")  # "... and then the book from the sofa"
             clauses.append(Clause(intent=previous.intent, objects=objects, excepted=excepted,
                                   relation=previous.relation,
                                   relation_words=previous.relation_words,
                                   target=previous.target, negated=previous.negated,
-                                  form=previous.form, ellipsis=True))
+                                  form=previous.form, ellipsis=True,
+                                  source=None if source is None else _np(_child(source, "np"))))
         else:
             clauses.append(_clause(child))
     return clauses

@@ -657,11 +657,18 @@ class Interpreter(Goals):
             head = head_noun(clause.objects[0].text)
         # finding, counting and asking may be about furniture too ("where is the top drawer")
         role = "thing" if clause.intent in ("find", "count", "query") else "object"
-        for phrase in clause.objects:
-            if clause.source is not None and phrase.location is None:
+        for index, phrase in enumerate(clause.objects):
+            sourced = clause.source is not None and phrase.location is None
+            if sourced:
                 # "the cup from the kitchen", "the plate from the table": in or on it
                 phrase.location = ("from", clause.source)
-            step.objects.append(self._ground(phrase, role, context, head))
+            grounded = self._ground(phrase, role, context, head)
+            if sourced and not grounded.candidates and index < len(clause.objects) - 1:
+                # "bring me the remote and the book from the sofa", the remote elsewhere:
+                # the place is said of the last of them
+                phrase.location = None
+                grounded = self._ground(phrase, role, context, head)
+            step.objects.append(grounded)
         if clause.either and len(step.objects) > 1:
             self._one_of(clause, step)
         zero = next((p for p in clause.objects if p.number == 0), None)

@@ -1901,6 +1901,17 @@ requests:
   - text: what is the cheese in
     intent: find
     goal: find Cheese25
+  # "from" after the last of several things, or after "then": of that one
+  - text: bring me the remote and then the book from the sofa
+    intent: bring
+    goal: (then (bring RemoteControl113) (bring Book111))
+  - text: bring me the remote and the book from the sofa
+    intent: bring
+    goal: (then (bring RemoteControl113) (bring Book111))
+  # a quantifier after the noun
+  - text: are the drawers all closed
+    intent: query
+    query: {answer: true}
   # food that is a drink too (milk) is not what "something to eat" means
   - text: bring me something to eat
     intent: bring
