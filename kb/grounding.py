@@ -820,6 +820,14 @@ def _drop_other_kinds(lex: Lexicon,
             del candidates[iri]
 
 
+def relation_holds(kb: KnowledgeBase, relation: str, subject: URIRef, landmark: URIRef,
+                   viewpoint: np.ndarray | None = None) -> bool:
+    """Whether ``subject`` stands in a phrase's ``relation`` (``split_relation``'s names:
+    in, on, left, right, front, behind, above, below, side, near, part, having) to
+    ``landmark``, in the map frame unless a ``viewpoint`` is given."""
+    return _holds(kb, relation, subject, landmark, viewpoint)
+
+
 def _holds(kb: KnowledgeBase, relation: str, subject: URIRef, landmark: URIRef,
            viewpoint: np.ndarray | None) -> bool:
     from homekb.kb.computables import IN, ON
@@ -1031,5 +1039,6 @@ def is_a(kb: KnowledgeBase, cls: Node, ancestor: Node) -> bool:
 
 __all__ = ["ALT_LABEL", "Analysis", "FURNITURE", "Grounding", "IndividualCandidate", "LABEL",
            "Lexicon", "OBJECTS", "ROOMS", "UNLABELLED", "analyse", "ground", "ground_individual",
-           "ground_or_fail", "is_a", "lexicon", "split_relation", "without_attributes",
+           "ground_or_fail", "is_a", "lexicon", "relation_holds", "split_relation",
+           "without_attributes",
            "words_of"]

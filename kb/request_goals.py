@@ -13,14 +13,21 @@ and the caches.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Any
 
 from rdflib import OWL, RDF, URIRef
 
 from homekb.kb.computables import IN, ON, relations_of
 from homekb.kb.fit import fits, object_size
-from homekb.kb.grounding import Lexicon, is_a, lexicon, split_relation, without_attributes
+from homekb.kb.grounding import (
+    Lexicon,
+    is_a,
+    lexicon,
+    relation_holds,
+    split_relation,
+    without_attributes,
+)
 from homekb.kb.namespaces import HOMEKB, KNOWROB, local_name, short
 from homekb.kb.request_grammar import NOT_EMPTY, OPEN_STATES, RELATION_WORDS, Clause, Phrase
 from homekb.kb.request_types import (
@@ -770,6 +777,14 @@ class Goals:
         if self._select_objects(clause, step):
             return
         objects = chosen_objects(step)
+        bins = set(self._bins())
+        if clause.form == "take_out" and objects and not any(
+                bins & set(self._specific_storage(o)) for o in objects):
+            # "take out the trash" throws it away; "open the drawer and take out the cup"
+            # takes the cup, which belongs in no bin, out: a pick
+            step.intent = "bring"
+            self._bring(replace(clause, intent="bring", form="pick"), step)
+            return
         if clause.target is not None:
             if self._unplaceable(clause, step, "throw", "into"):
                 return
@@ -1469,17 +1484,33 @@ class Goals:
             return
         if self._no_place(step, target):
             return
-        relation = clause.relation if clause.relation in ("in", "on") else "in"
+        relation = clause.relation or "in"
         objects = chosen_objects(step)
-        holding = [o for o in objects if any(self._at(o, relation, p)
-                                             for p in target.candidates)]
+
+        def holds(obj: URIRef, place: URIRef) -> bool:
+            if relation in ("in", "on"):
+                return self._at(obj, relation, place)
+            # "is the cutlery drawer left of the dishwasher": the computed relation
+            return obj != place and relation_holds(self.kb, relation, obj, place)
+
+        holding = [o for o in objects if any(holds(o, p) for p in target.candidates)]
         target.individuals = sorted({p for o in holding for p in target.candidates
-                                     if self._at(o, relation, p)}, key=str)
+                                     if holds(o, p)}, key=str)
         for phrase, g in zip(clause.objects, step.objects, strict=False):
             if phrase.everything:
                 g.individuals = [o for o in g.individuals if o in holding]
         if not target.individuals:
             target.individuals = self._nearest(target.candidates)[:1]
+        if relation not in ("in", "on"):
+            landmark = self.words.name(target.individuals[0])
+            how = RELATION_WORDS.get(relation, relation)
+            step.query = {"holds": bool(holding), "objects": [str(o) for o in holding]}
+            step.answer = (f"Yes: {join_words([self.words.name(o) for o in holding])} "
+                           f"{'is' if len(holding) == 1 else 'are'} {how} {landmark}."
+                           if holding else
+                           f"No: {join_words([self.words.name(o) for o in objects[:3]])} "
+                           f"{'is' if len(objects[:3]) == 1 else 'are'} not {how} {landmark}.")
+            return
         # "are the forks in a drawer?" asks of each of them; "is a fork ..." of any
         each = any(self._plural(p) and (p.definite or p.quant == "all")
                    for p in clause.objects if not p.everything)

@@ -1086,6 +1086,8 @@ def _clause(tree: Tree) -> Clause:
     elif kind == "belongs_where" and _token(tree, "DO") == "did" \
             and _token(tree, "BELONG") == "go":
         clause.intent = "find"  # "where did the butter go": where it went, not belongs
+    elif kind == "dispose" and _token(tree, "PUT") is not None:
+        clause.form = "take_out"  # "take out the trash"; "take out the cup" is a pick
     elif kind in ("robot_place", "belongs_where", "state_contrary"):
         clause.form = kind
     elif kind in ("belongs_check", "belongs_in"):

@@ -1908,6 +1908,28 @@ requests:
   - text: bring me the remote and the book from the sofa
     intent: bring
     goal: (then (bring RemoteControl113) (bring Book111))
+  # a check of another relation than in or on asks that relation (it was read as "in")
+  - text: is the milk next to the plate
+    intent: query
+    query: {holds: true}
+    answer: ["Yes: the milk (CowsMilk-Product101) is next to DinnerPlate102."]
+  # the oven stands right beside the drawers' unit, the dishwasher 0.6 m from it
+  - text: is the cutlery drawer near the oven
+    intent: query
+    query: {holds: true}
+  - text: is the cutlery drawer near the dishwasher
+    intent: query
+    query: {holds: false}
+    answer: ["No: the cutlery drawer (Drawer50) is not near the dishwasher (Dishwasher30)."]
+  # "take out the trash" throws it away; "take out the cup" picks it up
+  - text: take out the mug
+    map: recycling
+    intent: bring
+    goal: (holding Mug1)
+  - text: take out the trash
+    map: recycling
+    intent: dispose
+    goal: (and (in Bottle1 BottleBin1) (in Bottle2 BottleBin1) (in Can1 CanBin1) (in Can2 CanBin1) (in Pouch1 CanBin1))
   # a quantifier after the noun
   - text: are the drawers all closed
     intent: query
