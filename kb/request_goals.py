@@ -971,17 +971,25 @@ class Goals:
             else self._nearest(target.candidates)[:1]
         place = places[0]
         target.individuals = places
-        if clause.relation not in ("in", "on", None):
-            # the map's computed relations are in and on: 'under' would be answered wrongly
+        relation = clause.relation or "in"
+        if relation not in RELATION_WORDS or relation in ("to", "from", "part", "having"):
             step.status = IMPOSSIBLE
-            step.answer = (f"I know what is in or on {self.words.name(place)}, not what is "
-                           f"{clause.relation_words} it.")
+            step.answer = (f"I know what is in, on, under or next to "
+                           f"{self.words.name(place)}, not what is {clause.relation_words} it.")
             return
-        relation = clause.relation if clause.relation in ("in", "on") else "in"
-        holding = {p: sorted({o for o in self._movable if self._at(o, relation, p)}, key=str)
+
+        def there(obj: URIRef, place: URIRef) -> bool:
+            if relation in ("in", "on"):
+                return self._at(obj, relation, place)
+            # "what is next to the milk", "what is under the table": computed
+            return obj != place and relation_holds(self.kb, relation, obj, place)
+
+        holding = {p: sorted({o for o in self._movable if there(o, p)}, key=str)
                    for p in places}
+        said_relation = relation
+        relation = RELATION_WORDS[relation]
         inside = sorted({o for p in places for o in holding[p]}, key=str)
-        step.query = {"place": str(place), "relation": relation,
+        step.query = {"place": str(place), "relation": said_relation,
                       "objects": [str(o) for o in inside]}
         if every:
             step.query["places"] = [{"place": str(p), "objects": [str(o) for o in holding[p]]}

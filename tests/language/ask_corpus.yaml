@@ -1794,10 +1794,19 @@ requests:
   - text: put the milk where it belongs
     intent: put-away
     goal: (in CowsMilk-Product101 Refrigerator20)
+  # other relations than in and on are computed (belowOf, toTheLeftOf, near ...)
   - text: what's under the table
     intent: query
-    status: impossible
-    answer: [not what is under it]
+    status: ambiguous
+    query: {relation: below, objects: []}
+    answer: [There is nothing under the coffee table (CoffeeTable112).]
+  - text: what is next to the milk
+    intent: query
+    query: {relation: side, objects: [http://knowrob.org/kb/knowrob.owl#DinnerPlate102]}
+    answer: ["Next to the milk (CowsMilk-Product101): DinnerPlate102."]
+  - text: what is above the cutlery drawer
+    intent: query
+    query: {objects: [http://knowrob.org/kb/knowrob.owl#DinnerFork83]}
   - text: bring me one of the cups
     intent: bring
     goal: bring Cup114
