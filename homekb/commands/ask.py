@@ -36,6 +36,8 @@ examples:
   homekb ask "put the cup on the counter in the drawer"
   homekb ask "put everything away except the cups"
   homekb ask "recycle a bottle and then a can" --map recycling.yaml
+  homekb ask "what is out of place in the kitchen?"
+  homekb ask "which drawers are empty and which are not?"
   homekb ask "put the milk in the fridge" --run
   homekb ask --batch requests.jsonl
 """
@@ -57,7 +59,8 @@ def register(commands: Any) -> None:
         formatter_class=argparse.RawDescriptionHelpFormatter, epilog=EXAMPLES,
         description="Parse a request (bring, find, put X in/on Y, put X down, put away, "
                     "load the dishwasher, set the table, tidy up, throw "
-                    "away / recycle, count, weigh, what is in / is there ...; negation, "
+                    "away / recycle, count, weigh, what is in / next to / is there, is Y "
+                    "open / empty, what is out of place, does X belong in Y ...; negation, "
                     "'except', 'first ... then' sequences, polite forms; 'the red cup', "
                     "'the big plate', 'the top drawer'), ground its noun phrases "
                     "in the home, and answer: a sentence, the planner goal, a search plan "
