@@ -1010,7 +1010,7 @@ def _keep_in_state(kb: KnowledgeBase,
     from homekb.kb.verify import movable_objects
 
     asked = [w for w in attributes if w in STATE_WORDS]
-    movable = set(movable_objects(kb)) if asked else set()
+    movable = set(movable_objects(kb)) if {"empty", "full"} & set(asked) else set()
     for word in asked:
         wanted = STATE_WORDS[word]
         for iri, (conf, why, cls) in list(candidates.items()):
