@@ -554,7 +554,7 @@ class Executor:
             state = (step.message, self._world_state())
             if not step.faults and failed_in.get(key) == state:
                 raise _Stop("failed", f"step {step.number} ({step.label}) failed as it did "
-                            f"the time before, with nothing in the world moved since: "
+                            f"the time before, with no object, door or drawer moved since: "
                             f"{step.message} (a retry would most likely find the same)", step)
             failed_in[key] = None if step.faults else state
             if failures[key] >= self.options.max_attempts:

@@ -114,9 +114,10 @@ def pairs(kb: KnowledgeBase, prop: URIRef, subject: Node | None = None,
                                 None if obj is None else index[obj])
     if len(first) == 0:
         return []
-    if subject is None or obj is None:
-        close = _gaps(boxes, first, second) <= DIRECTIONAL_RANGE
-        first, second = first[close], second[close]
+    # the range holds for one pair asked about as for all (it was skipped when both
+    # were given: the butter in the fridge, 7 m away, was "behind" the sofa)
+    close = _gaps(boxes, first, second) <= DIRECTIONAL_RANGE
+    first, second = first[close], second[close]
     holds = rule(boxes, first, second)
     return [(ids[a], ids[b]) for a, b in zip(first[holds], second[holds], strict=True)]
 

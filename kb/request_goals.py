@@ -783,6 +783,7 @@ class Goals:
             # "take out the trash" throws it away; "open the drawer and take out the cup"
             # takes the cup, which belongs in no bin, out: a pick
             step.intent = "bring"
+            step.notes.clear()  # the pick selects them again, and says so
             self._bring(replace(clause, intent="bring", form="pick"), step)
             return
         if clause.target is not None:
@@ -977,15 +978,8 @@ class Goals:
             step.answer = (f"I know what is in, on, under or next to "
                            f"{self.words.name(place)}, not what is {clause.relation_words} it.")
             return
-
-        def there(obj: URIRef, place: URIRef) -> bool:
-            if relation in ("in", "on"):
-                return self._at(obj, relation, place)
-            # "what is next to the milk", "what is under the table": computed
-            return obj != place and relation_holds(self.kb, relation, obj, place)
-
-        holding = {p: sorted({o for o in self._movable if there(o, p)}, key=str)
-                   for p in places}
+        holding = {p: sorted({o for o in self._movable if self._related(o, relation, p)},
+                             key=str) for p in places}
         said_relation = relation
         relation = RELATION_WORDS[relation]
         inside = sorted({o for p in places for o in holding[p]}, key=str)
@@ -1066,10 +1060,15 @@ class Goals:
         none of their storage places (by the person's preferences or the ontology's
         storage rules), where each is and where it belongs. Things nothing says a place
         for are neither."""
+        for phrase, g in zip(clause.objects, step.objects, strict=False):
+            if not phrase.everything:  # "is the book where it belongs": the nearest one
+                self._select(phrase, g, step)
         if self._missing(step, clause.objects):
             return
-        things = list(dict.fromkeys(o for g in step.objects for o in g.candidates
-                                    if o in self._movable))
+        things = list(dict.fromkeys(
+            o for p, g in zip(clause.objects, step.objects, strict=False)
+            for o in (g.candidates if p.everything else g.individuals or g.candidates)
+            if o in self._movable))
         judged = [o for o in things if self._storage(o)]
         away = [o for o in judged if not self._in_place(o)]
         placed = [o for o in judged if o not in away]
@@ -1083,10 +1082,9 @@ class Goals:
         # whether one is
         yes = bool(away) if misplaced else bool(placed) and not away
         step.query["answer"] = yes
-        if not judged:
-            step.answer = ("I know no place where " + join_words(
-                [self.words.name(o) for o in things[:3]]) + " belongs." if things else
-                "There is nothing there.")
+        if not judged:  # "is the remote out of place": what is known of where it goes
+            step.answer = " ".join(self._belonging_sentence([(o, self._belonging(o))])
+                                   for o in things[:3]) if things else "There is nothing there."
             return
         said = [self._misplaced_sentence(o) for o in away[:SHOWN_PLACES]]
         if len(away) > SHOWN_PLACES:
@@ -1104,6 +1102,7 @@ class Goals:
                     f"{capital(self._none_of(clause.objects[0]))} is out of place."]
             step.answer = " ".join(said)
             return
+        said[0] = said[0][:1].lower() + said[0][1:] if said[0].startswith("The ") else said[0]
         step.answer = f"{'Yes' if yes else 'No'}: " + " ".join(said)
 
     def _belongs_check(self, clause: Clause, step: Step) -> None:
@@ -1128,11 +1127,10 @@ class Goals:
         rows, said, answers = [], [], []
         for obj in chosen_objects(step):
             found = self._belonging(obj)
-            there = [p for p in found.places
-                     if p in places or places & set(wholes(self.kb, p))]
+            there = [p for p in found.places if self._belongs_at(p, places)]
             answers.append(bool(there))
             rows.append({**found.row, "belongs_there": bool(there)})
-            name = capital(self.words.name(obj)) if obj in self._movable else \
+            name = self.words.name(obj) if obj in self._movable else \
                 self._class_said(obj)[0]
             if there:
                 said.append(f"{name} belongs {found.relation} "
@@ -1161,28 +1159,31 @@ class Goals:
         assert target is not None
         if self._no_place(step, target):
             return
-        place = self._nearest(target.candidates)[0]
-        target.individuals = [place]
-        if len(target.candidates) > 1 and clause.target is not None \
+        # "what belongs in the drawers": in any of them; "... the drawer": the nearest
+        every = clause.target is not None and self._plural(clause.target)
+        asked = sorted(target.candidates, key=str) if every else \
+            self._nearest(target.candidates)[:1]
+        place = asked[0]
+        target.individuals = asked
+        if not every and len(target.candidates) > 1 and clause.target is not None \
                 and clause.target.definite:
             self._looked_at_nearest(step, place, target.candidates)
         members = [o for o in sorted(self._movable, key=str)
-                   if any(p == place or place in wholes(self.kb, p)
-                          for p in self._belonging(o).places)]
+                   if any(self._belongs_at(p, set(asked)) for p in self._belonging(o).places)]
         # of those not there, the ones out of place (not those in another of theirs)
-        elsewhere = [o for o in members if not (self._at(o, "in", place)
-                                                or self._at(o, "on", place))
-                     and not self._in_place(o)]
+        elsewhere = [o for o in members if not any(
+            self._at(o, "in", p) or self._at(o, "on", p) for p in asked)
+            and not self._in_place(o)]
         step.query = {"place": str(place), "objects": [str(o) for o in members],
                       "elsewhere": [str(o) for o in elsewhere]}
+        how = clause.relation_words or "in"
+        said = join_words([self.words.name(p) for p in asked], "or")
         if not members:
-            step.answer = f"Nothing here belongs {clause.relation or 'in'} " \
-                          f"{self.words.name(place)}, that I know of."
+            step.answer = f"Nothing here belongs {how} {said}, that I know of."
             return
         names = [local_name(str(o)) for o in members]
         verb = "belongs" if len(members) == 1 else "belong"
-        step.answer = (f"{join_words(names)} {verb} {clause.relation or 'in'} "
-                       f"{self.words.name(place)}.")
+        step.answer = f"{join_words(names)} {verb} {how} {said}."
         if elsewhere:
             step.answer += " " + " ".join(
                 f"{capital(self.words.name(o))} is {self.words.place(o)} now."
@@ -1193,10 +1194,8 @@ class Goals:
         fridge (Refrigerator20)."."""
         found = self._belonging(obj)
         shown = join_words([self.words.name(p) for p in found.places[:3]], "or")
-        where = (f"{found.relation} {shown}" if found.places else
-                 f"in a {found.wanted}, which this home has none of")
         return (f"{capital(self.words.name(obj))} is {self.words.place(obj)}; it belongs "
-                f"{where}.")
+                f"{found.relation} {shown}.")
 
     def _belonging(self, obj: URIRef) -> Belonging:
         """Where ``obj`` (an individual or a class) belongs, its places in the map nearest
@@ -1426,6 +1425,19 @@ class Goals:
             return f"none of {target.pronoun}"
         return f"no {singular(self.lexicon, head_noun(target.text))}"
 
+    def _related(self, obj: URIRef, relation: str, place: URIRef) -> bool:
+        """Whether ``obj`` is in or on ``place`` (a room: in it), or in another relation
+        to it as computed ("next to the milk", "under the table", "left of the oven")."""
+        if relation in ("in", "on"):
+            return self._at(obj, relation, place)
+        return obj != place and relation_holds(self.kb, relation, obj, place)
+
+    def _belongs_at(self, place: URIRef, asked: set[URIRef]) -> bool:
+        """Whether a place something belongs is one of those ``asked``, a part of one, or
+        in one of them when they are rooms ("does the milk belong in the kitchen")."""
+        return place in asked or bool(asked & set(wholes(self.kb, place))) or any(
+            (place, HOMEKB.inRoom, room) in self.kb.dataset for room in asked)
+
     def _where_word(self, place: URIRef, objects: list[URIRef]) -> str:
         """"In" when something is inside the place, else "on"."""
         return "in" if any(self._at(o, "in", place) for o in objects) else "on"
@@ -1494,16 +1506,10 @@ class Goals:
             return
         relation = clause.relation or "in"
         objects = chosen_objects(step)
-
-        def holds(obj: URIRef, place: URIRef) -> bool:
-            if relation in ("in", "on"):
-                return self._at(obj, relation, place)
-            # "is the cutlery drawer left of the dishwasher": the computed relation
-            return obj != place and relation_holds(self.kb, relation, obj, place)
-
-        holding = [o for o in objects if any(holds(o, p) for p in target.candidates)]
+        holding = [o for o in objects
+                   if any(self._related(o, relation, p) for p in target.candidates)]
         target.individuals = sorted({p for o in holding for p in target.candidates
-                                     if holds(o, p)}, key=str)
+                                     if self._related(o, relation, p)}, key=str)
         for phrase, g in zip(clause.objects, step.objects, strict=False):
             if phrase.everything:
                 g.individuals = [o for o in g.individuals if o in holding]
@@ -1526,7 +1532,14 @@ class Goals:
         step.query = {"holds": bool(holding) and not elsewhere,
                       "objects": [str(o) for o in holding]}
         if clause.which:  # "which drawer is the fork in?": where it is, or none
-            said = join_words([f"{local_name(str(o))} is {self.words.place(o)}"
+            rooms = set(target.candidates) <= set(self._rooms)
+
+            def where(obj: URIRef) -> str:  # "which room is the book in": the room
+                room = next((r for r in target.candidates if self._at(obj, "in", r)), None)
+                return f"in {self.words.name(room)}" if rooms and room is not None \
+                    else self.words.place(obj)
+
+            said = join_words([f"{local_name(str(o))} is {where(o)}"
                                for o in (holding + elsewhere or objects[:3])])
             step.answer = capital(said if holding else
                                   f"{self._none_of(clause.target)} has it: {said}") + "."

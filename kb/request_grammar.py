@@ -253,12 +253,12 @@ LEXICON: dict[str, tuple[str, ...]] = {
 #: clause starts (after the start, a polite word, a negation, "and" or "then").
 NOUN_VERBS = frozenset("""hand pass place set clear clean trash bin count store stick move take
 carry pop dump search lift empty load help setting laying lay open close shut""".split())
-#: The last word of "is the fridge open?" and of "... closed?": whether it is open
-#: (None: "is it open or closed?" asks which).
 #: Quantifiers that say all of them ("all the cups", "each drawer").
 UNIVERSAL = frozenset({"all", "all of", "every", "each"})
 #: The state of "which drawers are not empty?" (``Clause.state`` of an is_empty).
 NOT_EMPTY = "not empty"
+#: The last word of "is the fridge open?" and of "... closed?": whether it is open
+#: (None: "is it open or closed?" asks which).
 OPEN_STATES: dict[str, bool | None] = {
     "open": True, "opened": True, "closed": False, "shut": False,
     **{phrase: None for phrase in LEXICON["OPEN_STATE"]}}
@@ -380,6 +380,8 @@ class Clause:
     state: str | None = None
     #: "Which drawer is open?": the places in that state are asked for, not a yes or no.
     which: bool = False
+    #: The words that began ``excepted`` ("except", "but", "but leave", "without" ...).
+    except_words: str | None = None
 
 
 def words(text: str) -> list[str]:
@@ -498,7 +500,7 @@ def lex(text: str) -> list[tuple[str, str]]:
                 and _clause_opener(out, index) in ("BE", "CHECK_IF", "WHICH"):
             kind = "OPEN_STATE"  # "is the fridge open", "are the drawers closed"
         if kind == "POLITE" and phrase in ("just", "only") and before in (",", "AND") \
-                and _clause_opener(out, index - 1) == "NEG":
+                and after not in VERBS and _clause_opener(out, index - 1) == "NEG":
             kind, phrase = "EXCEPT", "but"  # "don't recycle the cans, just the bottles"
         if kind in ("HELP", "THANKS") and any(k not in ("POLITE", ",", "AND", "HELP", "THANKS")
                                               for k, _ in out):
@@ -550,7 +552,10 @@ def _how_many_in_state(found: list[str]) -> list[str]:
     if len(found) < 5 or found[:2] != ["how", "many"] or found[-2] not in ("are", "is") \
             or found[-1] not in _STATE_ADJECTIVES:
         return found
-    return ["how", "many", _STATE_ADJECTIVES[found[-1]], *found[2:-2]]
+    state = _STATE_ADJECTIVES[found[-1]]
+    if found[2:4] == ["of", "the"]:  # "how many of the drawers are empty"
+        return ["how", "many", state, *found[4:-2]]
+    return ["how", "many", state, *found[2:-2]]
 
 
 def _which_place(found: list[str]) -> list[str]:
@@ -892,9 +897,11 @@ def _contraries(clauses: list[Clause]) -> list[Clause]:
         if previous is None or previous.form not in ("is_empty", "is_open") or (
                 previous.form == "is_open" and previous.state is not None
                 and OPEN_STATES[previous.state] is None):  # "open or closed": no other
-            raise NotUnderstood("'which are not' says no more than the question before it, "
-                                "and there is none that asks whether something is empty, "
-                                "open or closed")
+            raise NotUnderstood(
+                "'which are not' asks the other state of the question before it, and "
+                + ("'open or closed' has no other" if previous is not None
+                   and previous.form == "is_open" else
+                   "there is none that asks whether something is empty, open or closed"))
         clause.form = previous.form
         clause.state = contrary_state(previous.form, previous.state)
         clause.target = Phrase(text="them", pronoun="them", definite=True)
@@ -1046,6 +1053,10 @@ def _clause(tree: Tree) -> Clause:
     holder_of_objects = _child(tree, "objects")
     clause.either = holder_of_objects is not None and _token(holder_of_objects, "OR") is not None
     clause.excepted = excepted + _except(_child(tree, "except"))
+    for holder_of_except in (_child(tree, "objects"), tree):
+        said_except = None if holder_of_except is None else _child(holder_of_except, "except")
+        if said_except is not None:
+            clause.except_words = _token(said_except, "EXCEPT")
     holder = _child(tree, "relation_target") or tree
     said = _token(holder, "REL")
     if said is not None:

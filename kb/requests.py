@@ -831,14 +831,20 @@ def _unjudged(phrase: Phrase) -> list[str]:
             and w not in FARTHEST and w != "other" and w not in STATE_WORDS]
 
 
+#: The words that, after a refusal, say what is to be done instead ("don't recycle the
+#: cans but the bottles"); the others ("but not", "and leave", "without" ...) spare more.
+DONE_EXCEPT = frozenset({"but", "except", "except for", "apart from", "other than"})
+
+
 def _excepted_done(clauses: list[Clause]) -> list[Clause]:
     """"Don't recycle the cans but the bottles", "don't throw anything away except the
-    cans": what a refusal to move things excepts is to be moved, a step of its own after
-    the refusal (its "one" is the refused thing: "don't recycle the cans except the one
-    on the left table")."""
+    cans": what a refusal to move things excepts with :data:`DONE_EXCEPT` is to be
+    moved, a step of its own after the refusal (its "one" is the refused thing: "don't
+    recycle the cans except the one on the left table"); "don't throw anything away and
+    don't touch the mug" spares the mug too."""
     out: list[Clause] = []
     for clause in clauses:
-        if not (clause.negated and clause.excepted
+        if not (clause.negated and clause.excepted and clause.except_words in DONE_EXCEPT
                 and clause.intent in ("put", "put-away", "dispose", "bring")):
             out.append(clause)
             continue
@@ -847,7 +853,8 @@ def _excepted_done(clauses: list[Clause]) -> list[Clause]:
                                           for w in p.text.split()))
                 for p in clause.excepted]
         out += [replace(clause, excepted=[]),
-                replace(clause, negated=False, objects=done, excepted=[], ellipsis=True)]
+                replace(clause, negated=False, objects=done, excepted=[], ellipsis=True,
+                    except_words=None)]
     return out
 
 

@@ -105,7 +105,8 @@ def test_a_put_that_fails_the_same_way_twice_with_nothing_moved_is_not_tried_aga
     assert report.status == "failed"
     assert report.failed_step["label"] == "place-in Cup114 Dishwasher30"
     assert "no reachable free spot in Dishwasher30" in report.reason
-    assert "failed as it did the time before, with nothing in the world moved" in report.reason
+    assert "failed as it did the time before, with no object, door or drawer moved" \
+        in report.reason
     puts = [s for s in report.steps if s.action == "place-in"]
     assert [s.attempts for s in puts] == [1, 2]
     assert report.replans == 1

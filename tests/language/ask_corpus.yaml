@@ -1364,7 +1364,10 @@ requests:
     answer: ["2. Drawer57 is empty;"]
   - text: what is on the table and which are not
     error: true
-    answer: ["'which are not' says no more than the question before it"]
+    answer: ["'which are not' asks the other state of the question before it, and there is none that asks whether something is empty, open or closed"]
+  - text: which drawers are open or closed and which are not
+    error: true
+    answer: ["'open or closed' has no other"]
   # a place said as "it" with nothing named before
   - text: what is in it
     error: true
@@ -1846,7 +1849,7 @@ requests:
   - text: is the milk where it belongs?
     intent: query
     query: {answer: false}
-    answer: ["No: The milk (CowsMilk-Product101) is on the kitchen table"]
+    answer: ["No: the milk (CowsMilk-Product101) is on the kitchen table"]
   - text: is the cheese where it belongs
     intent: query
     query: {answer: true}
@@ -1865,11 +1868,11 @@ requests:
     intent: query
     goal: null
     query: {answer: true}
-    answer: ["Yes: The milk (CowsMilk-Product101) belongs in the fridge (Refrigerator20), by the ontology's storage rules (knowrob:Perishable)."]
+    answer: ["Yes: the milk (CowsMilk-Product101) belongs in the fridge (Refrigerator20), by the ontology's storage rules (knowrob:Perishable)."]
   - text: should the milk be in the cupboard
     intent: query
     query: {answer: false}
-    answer: ["No: The milk (CowsMilk-Product101) belongs in the fridge (Refrigerator20)"]
+    answer: ["No: the milk (CowsMilk-Product101) belongs in the fridge (Refrigerator20)"]
   - text: does a vase belong on the kitchen table
     intent: query
     query: {answer: false}
@@ -1985,7 +1988,30 @@ requests:
     map: recycling
     intent: count
     query: {count: 6}
-  # what a refusal excepts is to be done: "but", ", just", "except"
+  # what a refusal excepts is to be done: "but", ", just", "except"; not what it spares
+  # with "but not", "and leave", "don't touch"
+  - text: don't recycle the cans but not the bottles
+    map: recycling
+    intent: none
+    goal: null
+  - text: don't throw anything away and do not touch the mug
+    map: recycling
+    goal: null
+  - text: don't recycle the cans and just recycle the bottles
+    map: recycling
+    steps: [none, dispose]
+    goal: (and (in Bottle1 BottleBin1) (in Bottle2 BottleBin1))
+  - text: how many of the drawers are empty
+    intent: count
+    query: {count: 1}
+  - text: what belongs in the kitchen
+    answer: ["Butter26, Cheese25, CowsMilk-Product101"]
+  - text: does the milk belong in the kitchen
+    query: {answer: true}
+  - text: which room is the book on the sofa in
+    answer: ["Book111 is in the living room (LivingRoom1)."]
+  - text: what is behind the sofa
+    query: {objects: [http://knowrob.org/kb/knowrob.owl#Book111, http://knowrob.org/kb/knowrob.owl#RemoteControl113]}
   - text: don't recycle the cans but the bottles
     map: recycling
     steps: [none, dispose]
