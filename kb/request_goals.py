@@ -960,18 +960,29 @@ class Goals:
     def _query(self, clause: Clause, step: Step) -> None:
         getattr(self, "_" + (clause.form or "exists"))(clause, step)
 
-    def _contents(self, clause: Clause, step: Step) -> None:
+    def _places_looked_at(self, clause: Clause, step: Step) -> tuple[list[URIRef], bool] | None:
+        """The places a question about what is at a place looks at ("what is in the
+        drawers": each of them; "... the drawer": the nearest), and whether it is each;
+        None when the place is none (the step ended)."""
         step.objects = []
         target = step.target
         assert target is not None
         if self._no_place(step, target):
-            return
-        # "what is in the drawers" looks into each of them, "... the drawer" the nearest
+            return None
         every = clause.target is not None and self._plural(clause.target)
         places = sorted(target.candidates, key=str) if every \
             else self._nearest(target.candidates)[:1]
-        place = places[0]
         target.individuals = places
+        return places, every
+
+    def _contents(self, clause: Clause, step: Step) -> None:
+        looked = self._places_looked_at(clause, step)
+        if looked is None:
+            return
+        places, every = looked
+        target = step.target
+        assert target is not None
+        place = places[0]
         relation = clause.relation or "in"
         if relation not in RELATION_WORDS or relation in ("to", "from", "part", "having"):
             step.status = IMPOSSIBLE
@@ -1154,17 +1165,13 @@ class Goals:
     def _belongs_in(self, clause: Clause, step: Step) -> None:
         """"What belongs in the fridge?": the home's things whose places (by
         :meth:`_belonging`) are it, and which of them are elsewhere now."""
-        step.objects = []
+        looked = self._places_looked_at(clause, step)
+        if looked is None:
+            return
+        asked, every = looked  # "what belongs in the drawers": in any of them
         target = step.target
         assert target is not None
-        if self._no_place(step, target):
-            return
-        # "what belongs in the drawers": in any of them; "... the drawer": the nearest
-        every = clause.target is not None and self._plural(clause.target)
-        asked = sorted(target.candidates, key=str) if every else \
-            self._nearest(target.candidates)[:1]
         place = asked[0]
-        target.individuals = asked
         if not every and len(target.candidates) > 1 and clause.target is not None \
                 and clause.target.definite:
             self._looked_at_nearest(step, place, target.candidates)
