@@ -733,8 +733,7 @@ def ground_or_fail(kb: KnowledgeBase, phrase: str, within: Iterable[URIRef] | No
 _RELATION_PROPERTIES = {
     "left": KNOWROB.toTheLeftOf, "right": KNOWROB.toTheRightOf,
     "front": KNOWROB["inFrontOf-Generally"], "behind": KNOWROB["behind-Generally"],
-    "above": KNOWROB.aboveOf, "below": KNOWROB.belowOf, "side": KNOWROB.toTheSideOf,
-    "near": HOMEKB.near,
+    "above": KNOWROB.aboveOf, "below": KNOWROB.belowOf, "near": HOMEKB.near,
 }
 
 
@@ -1038,7 +1037,6 @@ def is_a(kb: KnowledgeBase, cls: Node, ancestor: Node) -> bool:
 
 
 __all__ = ["ALT_LABEL", "Analysis", "FURNITURE", "Grounding", "IndividualCandidate", "LABEL",
-           "Lexicon", "OBJECTS", "ROOMS", "UNLABELLED", "analyse", "ground", "ground_individual",
-           "ground_or_fail", "is_a", "lexicon", "relation_holds", "split_relation",
-           "without_attributes",
-           "words_of"]
+           "Lexicon", "OBJECTS", "ROOMS", "STATE_WORDS", "UNLABELLED", "analyse", "ground",
+           "ground_individual", "ground_or_fail", "is_a", "lexicon", "relation_holds",
+           "split_relation", "without_attributes", "words_of"]
