@@ -408,7 +408,7 @@ def lex(text: str) -> list[tuple[str, str]]:
     :data:`LEXICON` at each point, else a WORD (or a NUMBER). A verb that is also a noun
     is a verb only where a clause starts; a comma is an AND unless it stands next to a
     polite phrase, a "then" or an "except", or at either end."""
-    found = _how_many_in_state(_which_place(words(text)))
+    found = _state_said_first(_which_place(words(text)))
     out: list[tuple[str, str]] = []
     i = 0
     while i < len(found):
@@ -542,9 +542,10 @@ _STATE_ADJECTIVES = {"empty": "empty", "full": "full", "open": "open", "opened":
                      "closed": "closed", "shut": "closed"}
 
 
-def _how_many_in_state(found: list[str]) -> list[str]:
-    """"How many drawers are empty?" counts the empty drawers: read as "how many empty
-    drawers"; "are the drawers all closed?" as "are all the drawers closed?"."""
+def _state_said_first(found: list[str]) -> list[str]:
+    """A state question said with the state or the quantifier after the noun, read as
+    if said before it: "how many drawers are empty?" as "how many empty drawers"
+    (counting them), "are the drawers all closed?" as "are all the drawers closed?"."""
     if len(found) >= 5 and found[0] in ("are", "is") and found[1] == "the" \
             and found[-2] == "all" and (found[-1] in _STATE_ADJECTIVES
                                         or found[-1] in OPEN_STATES):
