@@ -777,9 +777,8 @@ class Goals:
         if self._select_objects(clause, step):
             return
         objects = chosen_objects(step)
-        bins = set(self._bins())
         if clause.form == "take_out" and objects and not any(
-                bins & set(self._specific_storage(o)) for o in objects):
+                set(self._bins()) & set(self._specific_storage(o)) for o in objects):
             # "take out the trash" throws it away; "open the drawer and take out the cup"
             # takes the cup, which belongs in no bin, out: a pick
             step.intent = "bring"
@@ -960,16 +959,19 @@ class Goals:
     def _query(self, clause: Clause, step: Step) -> None:
         getattr(self, "_" + (clause.form or "exists"))(clause, step)
 
-    def _places_looked_at(self, clause: Clause, step: Step) -> tuple[list[URIRef], bool] | None:
-        """The places a question about what is at a place looks at ("what is in the
-        drawers": each of them; "... the drawer": the nearest), and whether it is each;
+    def _places_looked_at(self, clause: Clause, step: Step, indefinite_all: bool = False
+                          ) -> tuple[list[URIRef], bool] | None:
+        """The places a question about a place looks at, and whether it is each of them:
+        "what is in the drawers" looks into each, "... the drawer" into the nearest; with
+        ``indefinite_all`` (a yes-or-no question) "is a drawer empty" looks at all too.
         None when the place is none (the step ended)."""
         step.objects = []
         target = step.target
         assert target is not None
         if self._no_place(step, target):
             return None
-        every = clause.target is not None and self._plural(clause.target)
+        said = clause.target
+        every = said is not None and (self._plural(said) or indefinite_all and not said.definite)
         places = sorted(target.candidates, key=str) if every \
             else self._nearest(target.candidates)[:1]
         target.individuals = places
@@ -1297,18 +1299,11 @@ class Goals:
         about every one: "are the drawers empty" and "is a drawer empty" look at all of
         them (the second asks whether any is), "is the drawer empty" at the nearest (and
         the answer says so). None when the step ended: the place is none."""
-        step.objects = []
-        target = step.target
-        assert target is not None and clause.target is not None
-        if self._no_place(step, target):
-            return None
-        every = self._plural(clause.target) or not clause.target.definite
-        places = sorted(target.candidates, key=str) if every \
-            else self._nearest(target.candidates)[:1]
-        target.individuals = places
-        if len(places) == 1 and clause.target.definite:
-            self._looked_at_nearest(step, places[0], target.candidates)
-        return places, every
+        assert clause.target is not None
+        looked = self._places_looked_at(clause, step, indefinite_all=True)
+        if looked is not None and len(looked[0]) == 1 and clause.target.definite:
+            self._looked_at_nearest(step, looked[0][0], step.target.candidates)  # type: ignore[union-attr]
+        return looked
 
     def _is_empty(self, clause: Clause, step: Step) -> None:
         """"Is the dishwasher empty?": whether anything is in or on the place, yes or no;
