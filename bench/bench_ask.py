@@ -460,6 +460,43 @@ HELD_OUT_10 = [
     ("blorp the frobnicator", "demo", None, None, True),
 ]
 
+HELD_OUT_11 = [
+    ("would you mind fetching the cheese", "demo", "bring", "bring Cheese25", False),
+    ("I'd like the remote please", "demo", "bring", "bring RemoteControl113", False),
+    ("set the saucer down on the kitchen table", "demo", "put",
+     "(on Saucer65 KitchenTable100)", False),
+    ("stick the yogurt on the counter", "demo", "put", "(on Yogurt27 CounterTop80)", False),
+    ("is there milk on the kitchen table", "demo", "query", None, False),
+    ("what's in the top drawer", "demo", "query", None, False),
+    ("how many cups are in the kitchen", "demo", "count", None, False),
+    ("count the books", "demo", "count", None, False),
+    ("first bring me the yogurt, then the cheese", "demo", "bring",
+     "(then (bring Yogurt27) (bring Cheese25))", False),
+    ("put the book from the sofa on the shelf", "demo", "put", "(in Book111 Shelf115)",
+     False),
+    ("is the oven door open", "demo", "query", None, False),
+    ("can you put the cup from the coffee table in the dishwasher", "demo", "put",
+     "(in Cup114 Dishwasher30)", False),
+    ("feed the cat", "demo", None, None, True),
+    ("what is on the coffee table", "demo", "query", None, False),
+    ("is the fridge empty", "demo", "query", None, False),
+    ("are there any plates in the cupboard", "demo", "query", None, False),
+    ("take the cheese out of the fridge and put it on the kitchen table", "demo", "put",
+     "(on Cheese25 KitchenTable100)", False),
+    ("qwerty uiop", "demo", None, None, True),
+    ("move both books from the shelf to the coffee table", "demo", "put",
+     "(and (on Book116 CoffeeTable112) (on Book117 CoffeeTable112))", False),
+    ("hand me the fork from the counter", "demo", "bring", "bring DinnerFork83", False),
+    ("chuck the can on the right table", "recycling", "dispose", "(in Can2 CanBin1)", False),
+    ("get rid of all the cans", "recycling", "dispose",
+     "(and (in Can1 CanBin1) (in Can2 CanBin1))", False),
+    ("please don't recycle the pouch", "recycling", "none", None, False),
+    ("throw out everything on the left table except the bottle", "recycling", "dispose",
+     "(in Can1 CanBin1)", False),
+    ("how heavy is the pouch", "recycling", "weigh", "(holding Pouch1)", False),
+    ("what's on the right table", "recycling", "query", None, False),
+]
+
 #: Each held-out set with its label in the results (its first score in it).
 HELD_OUT_SETS = [
     ("held-out paraphrases", HELD_OUT),
@@ -481,6 +518,8 @@ HELD_OUT_SETS = [
     ("tenth held-out set (written 2026-12-24; first run 24/26 intent, 21/26 with goal: 3 "
      "misses the set's own errors, corrected; 'are the drawers all closed' and 'bring me "
      "the remote and then the book from the sofa' fixed after)", HELD_OUT_10),
+    ("eleventh held-out set (written 2026-12-24, third session, before any change in it; "
+     "first run 26/26 intent and goal)", HELD_OUT_11),
 ]
 
 def _maps(tmp: Path) -> dict[str, str]:
