@@ -122,6 +122,21 @@ def pairs(kb: KnowledgeBase, prop: URIRef, subject: Node | None = None,
     return [(ids[a], ids[b]) for a, b in zip(first[holds], second[holds], strict=True)]
 
 
+def gaps(kb: KnowledgeBase, subjects: list[URIRef], landmark: URIRef) -> dict[URIRef, float]:
+    """The distance (m) between the closest points of each subject's box and the
+    landmark's (footprints and vertical gap), for the subjects that have a box."""
+    relations = relations_of(kb)
+    index = {o: k for k, o in enumerate(relations.objects())}
+    if landmark not in index:
+        return {}
+    known = [s for s in subjects if s in index and s != landmark]
+    if not known:
+        return {}
+    first = np.array([index[s] for s in known], dtype=int)
+    distances = _gaps(relations.boxes(), first, np.full(len(first), index[landmark]))
+    return {s: float(d) for s, d in zip(known, distances, strict=True)}
+
+
 def materialize(kb: KnowledgeBase) -> int:
     """Write the map-frame directional relations into :data:`DIRECTIONAL_GRAPH`.
 

@@ -1,5 +1,5 @@
 """Which individual a position or size word picks out: "the top drawer", "the leftmost
-cup", "the big plate", "the tallest bottle".
+cup", "the big plate", "the tallest bottle", "the cup closest to the sofa".
 
 Each word names a measure of an individual (a coordinate of its pose, seen from the
 viewpoint, or an extent of its box) and a direction; of several candidates the word
@@ -13,6 +13,7 @@ from __future__ import annotations
 import numpy as np
 from rdflib import URIRef
 
+from homekb.kb.namespaces import local_name
 from homekb.kb.store import KnowledgeBase
 
 #: Position words: the axis of the viewpoint's frame and its direction.
@@ -120,4 +121,44 @@ def apply_extremes(kb: KnowledgeBase, candidates: Candidates, attributes: list[s
         _pick(candidates, measured, f"the {most}", f"not the {most}")
 
 
-__all__ = ["ALL_SAME_SIZE", "POSITION_WORDS", "SIZE_WORDS", "apply_extremes"]
+#: The relations of "the cup closest to the sofa" (``split_relation``'s names): the
+#: sign that makes the one meant the largest, and how the reason says it.
+DISTANCE_RELATIONS = {"nearest": (-1, "nearest"), "farthest": (1, "farthest")}
+
+
+def apply_distance(kb: KnowledgeBase, candidates: Candidates, relation: str,
+                   landmarks: list[URIRef]) -> None:
+    """Lower, in place, the confidence of the candidates that are not the nearest to
+    (or farthest from) the ``landmarks`` (the nearest of them), by the gap between their
+    boxes; a candidate with no box, or itself a landmark, counts as not picked out. With
+    fewer than two measured, nothing changes but the reasons."""
+    from homekb.kb.directional import gaps
+
+    sign, said = DISTANCE_RELATIONS[relation]
+    distances: dict[URIRef, tuple[float, URIRef]] = {}
+    for landmark in landmarks:
+        for iri, gap in gaps(kb, list(candidates), landmark).items():
+            if iri not in distances or gap < distances[iri][0]:
+                distances[iri] = (gap, landmark)
+
+    def away(iri: URIRef) -> str:
+        if iri not in distances:
+            return "no known distance"
+        gap, landmark = distances[iri]
+        return f"{gap:.2f} m from {local_name(str(landmark))}"
+
+    if len(distances) < 2:
+        for iri, (conf, why, cls) in list(candidates.items()):
+            candidates[iri] = (conf, f"{why}; {away(iri)}", cls)
+        return
+    chosen = max(distances, key=lambda i: (sign * distances[i][0], str(i)))
+    for iri, (conf, why, cls) in list(candidates.items()):
+        if iri == chosen:
+            candidates[iri] = (conf, f"{why}; the one {said}, {away(iri)}", cls)
+        else:
+            candidates[iri] = (conf * NOT_MEANT, f"{why}; not the one {said}, {away(iri)}",
+                               cls)
+
+
+__all__ = ["ALL_SAME_SIZE", "DISTANCE_RELATIONS", "POSITION_WORDS", "SIZE_WORDS",
+           "apply_distance", "apply_extremes"]

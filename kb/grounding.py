@@ -57,7 +57,13 @@ from rdflib.term import Node
 
 from homekb.kb.colours import COLOURS, colour_of, nearest_colour
 from homekb.kb.errors import InputError, UnknownTermError
-from homekb.kb.extremes import POSITION_WORDS, SIZE_WORDS, apply_extremes
+from homekb.kb.extremes import (
+    DISTANCE_RELATIONS,
+    POSITION_WORDS,
+    SIZE_WORDS,
+    apply_distance,
+    apply_extremes,
+)
 from homekb.kb.namespaces import HOMEKB, KNOWROB, local_name, short
 from homekb.kb.store import KnowledgeBase
 from homekb.kb.wordnet import WordNet, default_wordnet
@@ -124,6 +130,8 @@ RELATION_WORDS: tuple[tuple[tuple[str, ...], str], ...] = (
     (("below",), "below"), (("beneath",), "below"), (("above",), "above"),
     (("over",), "above"), (("behind",), "behind"), (("beside",), "side"),
     (("by",), "side"), (("near",), "near"), (("at",), "near"),
+    (("closest", "to"), "nearest"), (("nearest", "to"), "nearest"),
+    (("farthest", "from"), "farthest"), (("furthest", "from"), "farthest"),
 )
 
 
@@ -978,7 +986,15 @@ def ground_individual(kb: KnowledgeBase, phrase: str, viewpoint: np.ndarray | No
             # "a book of poems", "the remote of the tv": of what the home has no such
             # thing, "of" says what it is about or for, no place
             relation = None
-    if relation is not None:
+    if relation in DISTANCE_RELATIONS:
+        # "the cup closest to the sofa": all cups, the closest picked out
+        if landmarks:
+            # "the can bin" is that one, not any bin it might mean at a lower confidence
+            best = [lm.iri for lm in landmarks if lm.confidence >= landmarks[0].confidence]
+            apply_distance(kb, candidates, relation, best)
+        else:
+            candidates = {}
+    elif relation is not None:
         kept: dict[URIRef, tuple[float, str, URIRef | None]] = {}
         for iri, (conf, why, cls) in candidates.items():
             for lm in landmarks:

@@ -1118,6 +1118,33 @@ class Goals:
         said[0] = said[0][:1].lower() + said[0][1:] if said[0].startswith("The ") else said[0]
         step.answer = f"{'Yes' if yes else 'No'}: " + " ".join(said)
 
+    def _which_ranked(self, clause: Clause, step: Step) -> None:
+        """"Which cup is closest to the sofa?": the one the grounding picked out by its
+        distance (:func:`homekb.kb.extremes.apply_distance`), where it is and how far."""
+        from homekb.kb.directional import gaps
+
+        if self._select_objects(clause, step):
+            return
+        target = step.target
+        assert target is not None
+        if self._no_place(step, target):
+            return
+        landmarks = target.candidates
+        said, rows = [], []
+        for obj in chosen_objects(step):
+            away = {lm: gaps(self.kb, [obj], lm).get(obj) for lm in landmarks}
+            known = {lm: d for lm, d in away.items() if d is not None}
+            line = f"{capital(self.words.name(obj))} is {self.words.place(obj)}"
+            if known:
+                landmark = min(known, key=lambda lm: (known[lm], str(lm)))
+                line += f", {known[landmark]:.2f} m from {self.words.name(landmark)}"
+                rows.append({"object": str(obj), "landmark": str(landmark),
+                             "distance_m": round(known[landmark], 3)})
+            said.append(line)
+        target.individuals = [URIRef(rows[0]["landmark"])] if rows else []
+        step.query = {"relation": clause.relation, "objects": rows}
+        step.answer = "; ".join(said) + "."
+
     def _belongs_check(self, clause: Clause, step: Step) -> None:
         """"Does the milk belong in the fridge?", "should the milk be in the fridge?": yes
         when the place is one of those :meth:`_belonging` gives (the person's preferences,

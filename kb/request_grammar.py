@@ -248,6 +248,8 @@ LEXICON: dict[str, tuple[str, ...]] = {
             "beside", "next to", "near", "by", "in front of", "left of", "right of",
             "to the left of", "to the right of", "on the left of", "on the right of",
             "close to", "back in", "back on", "back into", "back onto", "back to"),
+    # "the cup closest to the sofa": which one, never where something goes
+    "RANK": ("closest to", "nearest to", "farthest from", "furthest from"),  # RANKS
 }
 #: Verbs that are also nouns ("hand me the towel", "the hand towel"): verbs only where a
 #: clause starts (after the start, a polite word, a negation, "and" or "then").
@@ -321,6 +323,9 @@ RELATIONS = {
     "to the left of": "left", "to the right of": "right", "on the left of": "left",
     "on the right of": "right",
 }
+#: The words of "the cup closest to the sofa" to the relation the grounding ranks by.
+RANKS = {"closest to": "nearest", "nearest to": "nearest", "farthest from": "farthest",
+         "furthest from": "farthest"}
 #: How a relation reads in an answer.
 RELATION_WORDS = {"in": "in", "on": "on", "to": "to", "near": "near", "below": "under",
                   "above": "above", "behind": "behind", "side": "next to",
@@ -675,7 +680,7 @@ def _own_places(phrase: list[tuple[str, str]]) -> list[tuple[str, str]]:
 
 #: What "I ... X" says before a request about the X: "I left my book on the sofa, ...".
 _TOLD = frozenset({"left", "dropped", "forgot", "placed", "found", "spilled", "spilt"})
-_NOUN_PHRASE = frozenset({"DET", "QUANT", "NUMBER", "WORD", "REL", "OF", "THAT_BE"})
+_NOUN_PHRASE = frozenset({"DET", "QUANT", "NUMBER", "WORD", "REL", "RANK", "OF", "THAT_BE"})
 
 
 def _said_before(tokens: list[tuple[str, str]]) -> list[tuple[str, str]]:
@@ -959,7 +964,7 @@ def _np(tree: Tree) -> Phrase:
     pp = _child(tree, "pp")
     odd = False
     if pp is not None:
-        said = _token(pp, "REL") or ""
+        said = _token(pp, "REL") or _token(pp, "RANK") or ""
         odd = said in DIRECTIONS
         parts += [w for w in _words(pp) if w not in LEXICON["THAT_BE"]]
     phrase = Phrase(text=" ".join(parts), definite=det is not None,
@@ -1031,7 +1036,7 @@ _INTENTS = {"bring": "bring", "pick": "bring", "find": "find", "put": "put",
             "exists": "query", "check": "query", "is_empty": "query", "is_open": "query",
             "robot_place": "query", "state_contrary": "query", "out_of_place": "query",
             "belongs_check": "query", "belongs_in": "query",
-            "belongs_where": "query",
+            "belongs_where": "query", "which_ranked": "query",
             "unwanted": "bring", "untouched": "put", "put_down": "put", "load": "put",
             "help": "none", "setting": "put", "open_close": "none"}
 
@@ -1100,6 +1105,14 @@ def _clause(tree: Tree) -> Clause:
         clause.intent = "find"  # "where did the butter go": where it went, not belongs
     elif kind == "dispose" and _token(tree, "PUT") is not None:
         clause.form = "take_out"  # "take out the trash"; "take out the cup" is a pick
+    elif kind == "which_ranked":
+        # "which cup is closest to the sofa": the one meant, and where it is
+        clause.form = kind
+        said, landmark = (_np(np) for np in tree.children if isinstance(np, Tree))
+        rank = _token(tree, "RANK") or ""
+        clause.objects = [Phrase(text=f"{said.text} {rank} {landmark.text}", definite=True)]
+        clause.relation, clause.relation_words = RANKS[rank], rank
+        clause.target = landmark
     elif kind in ("robot_place", "belongs_where", "state_contrary"):
         clause.form = kind
     elif kind in ("belongs_check", "belongs_in"):

@@ -1975,6 +1975,36 @@ requests:
     status: impossible
     goal: null
     answer: ["I can put things in or on something, not next to it."]
+  # "closest to", "nearest to", "farthest from": of several, the one at that distance
+  # from the landmark (the gap between their boxes), not a place to put it
+  - text: bring me the cup closest to the sofa
+    intent: bring
+    goal: bring Cup114
+    objects: [{individual: Cup114}]
+  - text: bring me the cup farthest from the sofa
+    intent: bring
+    goal: bring Cup67
+  - text: put the cup that is nearest to the milk in the dishwasher
+    intent: put
+    goal: (in Cup46 Dishwasher30)
+  - text: get the fork nearest to the sink
+    error: true
+    answer: ["I see 2 forks, but there is no sink here."]
+  - text: which cup is closest to the sofa
+    intent: query
+    target: Sofa110
+    answer: ["Cup114 is on the coffee table (CoffeeTable112), 1.23 m from the sofa (Sofa110)."]
+  - text: which book is furthest from the sofa
+    intent: query
+    answer: ["m from the sofa (Sofa110)."]
+  - text: which can is closest to the can bin
+    map: recycling
+    intent: query
+    answer: ["Can2 is on the right table (TableB), 2.81 m from CanBin1."]
+  - text: throw away the bottle farthest from the bottle bin
+    map: recycling
+    intent: dispose
+    goal: (in Bottle2 BottleBin1)
   # "everything that is on ...", "whatever is on ..."; "the tables": on any of them
   - text: recycle everything that is on the left table
     map: recycling
