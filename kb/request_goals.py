@@ -1356,7 +1356,8 @@ class Goals:
             said = [f"{join_words([self.words.name(p) for p in empty])} "
                     f"{'is' if len(empty) == 1 else 'are'} empty"] if empty \
                 else [f"{self._none_of(clause.target)} is empty"]
-            step.answer = capital("; ".join(said + contents)) + "."
+            step.answer = capital("; ".join(said + ([] if clause.contrasted else contents))
+                                  ) + "."
             return
         if not full:
             step.answer = "Yes, there is nothing in or on " + join_words(
@@ -1429,6 +1430,8 @@ class Goals:
         if clause.which:  # "which drawer is open?": those, or none
             step.query["answer"] = bool(yes)
             state = "open" if asked_open else "closed"
+            if clause.contrasted:  # "... and which are closed" names those
+                parts = [said(yes, state)] if yes else []
             if not yes:
                 parts.insert(0, f"{self._none_of(clause.target)} is {state}")
             step.answer = capital("; ".join(parts)) + "."

@@ -385,6 +385,9 @@ class Clause:
     state: str | None = None
     #: "Which drawer is open?": the places in that state are asked for, not a yes or no.
     which: bool = False
+    #: "Which drawers are empty and which are not": each of the two asks one state, and
+    #: names only the places in it (alone, "which drawers are empty" says the others too).
+    contrasted: bool = False
     #: The words that began ``excepted`` ("except", "but", "but leave", "without" ...).
     except_words: str | None = None
 
@@ -413,7 +416,7 @@ def lex(text: str) -> list[tuple[str, str]]:
     :data:`LEXICON` at each point, else a WORD (or a NUMBER). A verb that is also a noun
     is a verb only where a clause starts; a comma is an AND unless it stands next to a
     polite phrase, a "then" or an "except", or at either end."""
-    found = _state_said_first(_which_place(words(text)))
+    found = _state_said_first(_which_place(_which_one(words(text))))
     out: list[tuple[str, str]] = []
     i = 0
     while i < len(found):
@@ -501,6 +504,12 @@ def lex(text: str) -> list[tuple[str, str]]:
         elif phrase == "empty" and after in _CLAUSE_ENDS \
                 and _clause_opener(out, index) in ("BE", "CHECK_IF", "WHICH"):
             kind = "EMPTY"  # "is the dishwasher empty": the adjective ends the question
+        elif phrase == "full" and after in _CLAUSE_ENDS and _clause_opener(out, index) == "WHICH" \
+                and any(k == "EMPTY" for k, _ in tokens):
+            # "which drawers are empty and which are full": the ones not empty. Alone,
+            # "is the fridge full?" asks whether more fits, which the map does not say
+            tokens += [("NOT", "not"), ("EMPTY", "empty")]
+            continue
         elif phrase in OPEN_STATES and after in _CLAUSE_ENDS \
                 and _clause_opener(out, index) in ("BE", "CHECK_IF", "WHICH"):
             kind = "OPEN_STATE"  # "is the fridge open", "are the drawers closed"
@@ -564,6 +573,14 @@ def _state_said_first(found: list[str]) -> list[str]:
     return ["how", "many", state, *found[2:-2]]
 
 
+def _which_one(found: list[str]) -> list[str]:
+    """"Which one is closed?", "... and which ones are empty?": "which" alone (of the
+    ones meant)."""
+    return [w for i, w in enumerate(found)
+            if not (w in ("one", "ones") and i and found[i - 1] == "which"
+                    and found[i + 1:i + 2] and found[i + 1] in _WHICH_ASKS)]
+
+
 def _which_place(found: list[str]) -> list[str]:
     """"Which bin does the can go in?" asks where the can goes: read as "where does the
     can go" (so "which drawer are the forks kept in", "which shelf should the book go
@@ -591,6 +608,7 @@ def _which_place(found: list[str]) -> list[str]:
         return [*found[:has], be, *held, "in"]
     if found[1] == "of":  # "which of the cups is on the counter"
         found = [found[0], *found[2:]]
+
     asks = next((i for i in range(2, len(found) - 1) if found[i] in _WHICH_ASKS), None)
     if asks is None:
         return found
@@ -895,11 +913,19 @@ def parse(text: str) -> list[list[Clause]]:
 
 def _contraries(clauses: list[Clause]) -> list[Clause]:
     """"Which drawers are empty and which are not": a ``state_contrary`` clause asks,
-    of the places the question before it named ("them"), for the other state."""
+    of the places the question before it named ("them"), for the other state. The two
+    clauses (and those of "which drawers are open and which are closed") are marked
+    ``contrasted``: each names only the places in its state."""
     for index, clause in enumerate(clauses):
+        previous = clauses[index - 1] if index else None
+        if clause.form in ("is_empty", "is_open") and clause.which and previous is not None \
+                and previous.which and previous.form == clause.form \
+                and previous.state != clause.state and clause.target is not None \
+                and clause.target.pronoun == "them":
+            # "which drawers are open and which are closed": the same, said in full
+            previous.contrasted = clause.contrasted = True
         if clause.form != "state_contrary":
             continue
-        previous = clauses[index - 1] if index else None
         if previous is None or previous.form not in ("is_empty", "is_open") or (
                 previous.form == "is_open" and previous.state is not None
                 and OPEN_STATES[previous.state] is None):  # "open or closed": no other
@@ -912,6 +938,7 @@ def _contraries(clauses: list[Clause]) -> list[Clause]:
         clause.state = contrary_state(previous.form, previous.state)
         clause.target = Phrase(text="them", pronoun="them", definite=True)
         clause.which = clause.ellipsis = True
+        previous.contrasted = clause.contrasted = True
     return clauses
 
 

@@ -1353,15 +1353,26 @@ requests:
   - text: aren't the drawers closed
     intent: query
     query: {answer: true}
+  # each of the two names only the places in its state
   - text: which drawers are empty and which are not
     steps: [query, query]
-    answer: ["2. In the tall pull-out (Drawer13): Cup67; in the cutlery drawer (Drawer50): DinnerFork54; in Drawer61: Saucer65."]
+    answer: ["1. Drawer57 is empty. 2. In the tall pull-out (Drawer13): Cup67; in the cutlery drawer (Drawer50): DinnerFork54; in Drawer61: Saucer65."]
   - text: which drawers are closed and which aren't
     steps: [query, query]
-    answer: ["2. None of them is open; the tall pull-out (Drawer13)"]
+    answer: ["Drawer57 and Drawer61 are closed. 2. None of them is open."]
   - text: which drawers are not empty and which are not
     steps: [query, query]
-    answer: ["2. Drawer57 is empty;"]
+    answer: ["in Drawer61: Saucer65. 2. Drawer57 is empty."]
+  - text: which drawers are open and which are closed
+    steps: [query, query]
+    answer: ["1. No drawer is open. 2. The tall pull-out (Drawer13), the cutlery drawer (Drawer50), Drawer57 and Drawer61 are closed."]
+  - text: which drawers are open and which one is closed
+    steps: [query, query]
+    answer: ["1. No drawer is open. 2. The tall pull-out (Drawer13), the cutlery drawer (Drawer50), Drawer57 and Drawer61 are closed."]
+  # "full" against "empty": the ones with something in them
+  - text: which drawers are empty and which are full
+    steps: [query, query]
+    answer: ["1. Drawer57 is empty. 2. In the tall pull-out (Drawer13): Cup67; in the cutlery drawer (Drawer50): DinnerFork54; in Drawer61: Saucer65."]
   - text: what is on the table and which are not
     error: true
     answer: ["'which are not' asks the other state of the question before it, and there is none that asks whether something is empty, open or closed"]
