@@ -59,6 +59,7 @@ from homekb.kb.colours import COLOURS, colour_of, nearest_colour
 from homekb.kb.errors import InputError, UnknownTermError
 from homekb.kb.extremes import (
     DISTANCE_RELATIONS,
+    NOT_MEANT,
     POSITION_WORDS,
     SIZE_WORDS,
     apply_distance,
@@ -980,8 +981,10 @@ def ground_individual(kb: KnowledgeBase, phrase: str, viewpoint: np.ndarray | No
                                       wordnet=wordnet, limit=limit,
                                       others=bool(head) and lex.lemma(head[0]) != head[0])
         if landmarks:
+            # within half of the best, but not those a position, size or distance word
+            # set aside ("from the top drawer" is from that one, not from any drawer)
             top = landmarks[0].confidence
-            landmarks = [lm for lm in landmarks if lm.confidence >= 0.5 * top]
+            landmarks = [lm for lm in landmarks if lm.confidence > NOT_MEANT * top]
         elif relation == "part":
             # "a book of poems", "the remote of the tv": of what the home has no such
             # thing, "of" says what it is about or for, no place

@@ -777,10 +777,11 @@ class Goals:
         if self._select_objects(clause, step):
             return
         objects = chosen_objects(step)
-        if clause.form == "take_out" and objects and not any(
+        if clause.form == "take_out" and objects and not all(
                 set(self._bins()) & set(self._specific_storage(o)) for o in objects):
             # "take out the trash" throws it away; "open the drawer and take out the cup"
-            # takes the cup, which belongs in no bin, out: a pick
+            # takes the cup, which belongs in no bin, out: a pick (and so "take out the
+            # can and the mug": the mug is not thrown away on a guess)
             step.intent = "bring"
             step.notes.clear()  # the pick selects them again, and says so
             self._bring(replace(clause, intent="bring", form="pick"), step)

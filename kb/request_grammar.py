@@ -30,7 +30,7 @@ from __future__ import annotations
 import itertools
 import re
 import unicodedata
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 from lark import Token, Tree
 from lark.exceptions import LarkError
@@ -416,7 +416,7 @@ def lex(text: str) -> list[tuple[str, str]]:
     :data:`LEXICON` at each point, else a WORD (or a NUMBER). A verb that is also a noun
     is a verb only where a clause starts; a comma is an AND unless it stands next to a
     polite phrase, a "then" or an "except", or at either end."""
-    found = _state_said_first(_which_place(_which_one(words(text))))
+    found = _state_said_first(_which_place(_which_one(_have_in_it(words(text)))))
     out: list[tuple[str, str]] = []
     i = 0
     while i < len(found):
@@ -571,6 +571,19 @@ def _state_said_first(found: list[str]) -> list[str]:
     if found[2:4] == ["of", "the"]:  # "how many of the drawers are empty"
         return ["how", "many", state, *found[4:-2]]
     return ["how", "many", state, *found[2:-2]]
+
+
+def _have_in_it(found: list[str]) -> list[str]:
+    """"Does the fridge have cheese in it?", "do the drawers have forks in them?": what
+    "does the fridge contain cheese?" asks."""
+    ends = (["in", "it"], ["in", "them"], ["inside", "it"], ["inside", "them"], ["inside"])
+    end = next((e for e in ends if found[-len(e):] == e), None)
+    if end is None or not found or found[0] not in ("do", "does", "did"):
+        return found
+    have = next((i for i, w in enumerate(found) if w in ("have", "has") and i > 1), None)
+    if have is None or have + 1 >= len(found) - len(end):
+        return found
+    return [*found[:have], "contain", *found[have + 1:-len(end)]]
 
 
 def _which_one(found: list[str]) -> list[str]:
@@ -906,7 +919,7 @@ def parse(text: str) -> list[list[Clause]]:
                 where = f" (lost at '{tokens[int(token)][1]}')"
             raise NotUnderstood(f"I could not read a request in {text.strip()!r}{where}"
                                 ) from None
-    return [_contraries(reading) for reading in combine(
+    return [resolve_between(reading) for reading in combine(
         [[_body(fill(tree, [phrase for _, phrase in part])) for tree in trees]
          for part, trees in zip(parts, shapes, strict=True)])]
 
@@ -939,6 +952,26 @@ def _contraries(clauses: list[Clause]) -> list[Clause]:
         clause.target = Phrase(text="them", pronoun="them", definite=True)
         clause.which = clause.ellipsis = True
         previous.contrasted = clause.contrasted = True
+    return clauses
+
+
+def resolve_between(clauses: list[Clause]) -> list[Clause]:
+    """What a clause takes from the one before it, once the request is parsed:
+    :func:`_contraries` and :func:`_from_opened`."""
+    return _from_opened(_contraries(clauses))
+
+
+def _from_opened(clauses: list[Clause]) -> list[Clause]:
+    """"Open the top drawer and take out the cup": the cup in that drawer. A take-out
+    or pick with no place said, right after an "open", takes from what was opened
+    ("open the fridge and bring me the milk" brings the milk from where it is)."""
+    for previous, clause in zip(clauses, clauses[1:], strict=False):
+        if previous.form != "open" or previous.target is None or clause.source is not None \
+                or clause.form not in ("pick", "take_out") \
+                or any(p.location is not None or p.everything or p.pronoun
+                       for p in clause.objects):
+            continue
+        clause.source = replace(previous.target)
     return clauses
 
 
@@ -1263,4 +1296,4 @@ def _body(tree: Tree) -> list[Clause]:
 
 
 __all__ = ["Clause", "LEXICON", "MAX_READINGS", "NotUnderstood", "Phrase", "RELATIONS",
-           "RELATION_WORDS", "forget_parses", "lex", "parse", "words"]
+           "RELATION_WORDS", "forget_parses", "lex", "parse", "resolve_between", "words"]

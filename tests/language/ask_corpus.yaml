@@ -1040,6 +1040,19 @@ requests:
     intent: query
     query: {holds: false}
     answer: ["No: CowsMilk-Product101 is on the kitchen table (KitchenTable100)."]
+  # "have ... in it" is "contain"
+  - text: does the fridge have cheese in it
+    intent: query
+    query: {holds: true}
+    answer: ["Yes: Cheese25 is in the fridge (Refrigerator20)."]
+  - text: does the fridge have milk in it?
+    intent: query
+    query: {holds: false}
+    answer: ["No: CowsMilk-Product101 is on the kitchen table (KitchenTable100)."]
+  - text: does the cupboard have any cups inside
+    intent: query
+    query: {holds: true}
+    answer: ["Yes: Cup46 is in the cupboard (Cupboard40)."]
   - text: is the milk in the fridge?
     intent: query
     query: {holds: false}
@@ -1431,6 +1444,20 @@ requests:
     intent: none
     status: impossible
     answer: [I don't close things on request]
+  # what is taken out right after an "open" is taken from what was opened
+  - text: open the top drawer and take out the cup
+    error: true
+    answer: ["I see 7 cups, but none is in or on the top drawer."]
+  - text: open the fridge and take out the cheese
+    steps: [none, bring]
+    goal: (holding Cheese25)
+  - text: open the cupboard and take out a cup
+    steps: [none, bring]
+    goal: (holding Cup46)
+  # "the top drawer" as a landmark is that one, not any drawer
+  - text: bring me the fork from the top drawer
+    intent: bring
+    goal: bring DinnerFork54
   - text: open the box of cereal
     intent: none
     status: impossible
@@ -1949,6 +1976,16 @@ requests:
     map: recycling
     intent: bring
     goal: (holding Mug1)
+  # a mug among them: taken out, not thrown away on a guess (one hand: one of them)
+  - text: take out the can and the mug
+    map: recycling
+    intent: bring
+    goal: (holding Can1)
+    answer: ["I have one hand"]
+  - text: take out the cans
+    map: recycling
+    intent: dispose
+    goal: (and (in Can1 CanBin1) (in Can2 CanBin1))
   - text: take out the trash
     map: recycling
     intent: dispose

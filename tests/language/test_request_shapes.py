@@ -40,7 +40,7 @@ def whole(text: str) -> list[list[str]] | str:
         return f"none: {type(exc).__name__}"
     phrases = [phrase for _, phrase in tokens]
     try:
-        return as_text([grammar._contraries(reading) for reading in combine(
+        return as_text([grammar.resolve_between(reading) for reading in combine(
             [[grammar._body(fill(tree, phrases)) for tree in trees]])])
     except NotUnderstood as exc:  # "... and which are not" after no state question
         return f"none: {exc}"
