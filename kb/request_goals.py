@@ -29,7 +29,14 @@ from homekb.kb.grounding import (
     without_attributes,
 )
 from homekb.kb.namespaces import HOMEKB, KNOWROB, local_name, short
-from homekb.kb.request_grammar import NOT_EMPTY, OPEN_STATES, RELATION_WORDS, Clause, Phrase
+from homekb.kb.request_grammar import (
+    FULL,
+    NOT_EMPTY,
+    OPEN_STATES,
+    RELATION_WORDS,
+    Clause,
+    Phrase,
+)
 from homekb.kb.request_types import (
     AMBIGUOUS,
     IMPOSSIBLE,
@@ -1351,6 +1358,15 @@ class Goals:
                     f"{join_words([local_name(str(o)) for o in holding[p]])}" for p in full]
         if clause.state == NOT_EMPTY:
             self._not_empty(clause, step, empty, full, contents)
+            return
+        if clause.state == FULL:
+            # "is the fridge full?": whether more fits is not in the map; what is in it is
+            step.query["full"] = None
+            emptied = [f"{join_words([self.words.name(p) for p in empty])} "
+                       f"{'is' if len(empty) == 1 else 'are'} empty"] if empty else []
+            which = "whether more fits" if len(places) == 1 else "where more fits"
+            step.answer = (f"I can't tell {which}: the map says what is in a place, not "
+                           f"how much room is left; " + "; ".join(contents + emptied) + ".")
             return
         if clause.which:  # "which drawer is empty?": those, or none
             step.query["empty"] = bool(empty)

@@ -259,6 +259,9 @@ carry pop dump search lift empty load help setting laying lay open close shut"""
 UNIVERSAL = frozenset({"all", "all of", "every", "each"})
 #: The state of "which drawers are not empty?" (``Clause.state`` of an is_empty).
 NOT_EMPTY = "not empty"
+#: "Is the fridge full?": whether more fits, which the map does not say (``Clause.state``
+#: of an is_empty; the answer says what is in it).
+FULL = "full"
 #: The last word of "is the fridge open?" and of "... closed?": whether it is open
 #: (None: "is it open or closed?" asks which).
 OPEN_STATES: dict[str, bool | None] = {
@@ -507,9 +510,13 @@ def lex(text: str) -> list[tuple[str, str]]:
         elif phrase == "full" and after in _CLAUSE_ENDS and _clause_opener(out, index) == "WHICH" \
                 and any(k == "EMPTY" for k, _ in tokens):
             # "which drawers are empty and which are full": the ones not empty. Alone,
-            # "is the fridge full?" asks whether more fits, which the map does not say
+            # "is the fridge full?" asks whether more fits (FULL)
             tokens += [("NOT", "not"), ("EMPTY", "empty")]
             continue
+        elif phrase == "full" and after in _CLAUSE_ENDS \
+                and not (index and out[index - 1][1] == "not") \
+                and _clause_opener(out, index) in ("BE", "CHECK_IF", "WHICH"):
+            kind = "EMPTY"
         elif phrase in OPEN_STATES and after in _CLAUSE_ENDS \
                 and _clause_opener(out, index) in ("BE", "CHECK_IF", "WHICH"):
             kind = "OPEN_STATE"  # "is the fridge open", "are the drawers closed"
@@ -1157,6 +1164,8 @@ def _clause(tree: Tree) -> Clause:
         state = _token(tree, "OPEN_STATE")
         if state is not None:
             clause.state = state
+        if _token(tree, "EMPTY") == FULL:
+            clause.state = FULL
         if _token(tree, "NOT") is not None:
             clause.state = contrary_state(kind, clause.state)
         clause.which = _token(tree, "WHICH") is not None
@@ -1295,5 +1304,5 @@ def _body(tree: Tree) -> list[Clause]:
     return clauses
 
 
-__all__ = ["Clause", "LEXICON", "MAX_READINGS", "NotUnderstood", "Phrase", "RELATIONS",
+__all__ = ["FULL", "Clause", "LEXICON", "MAX_READINGS", "NotUnderstood", "Phrase", "RELATIONS",
            "RELATION_WORDS", "forget_parses", "lex", "parse", "resolve_between", "words"]

@@ -1382,6 +1382,15 @@ requests:
   - text: which drawers are open and which one is closed
     steps: [query, query]
     answer: ["1. No drawer is open. 2. The tall pull-out (Drawer13), the cutlery drawer (Drawer50), Drawer57 and Drawer61 are closed."]
+  # "full" alone asks whether more fits, which the map does not say: what is in it
+  - text: is the fridge full?
+    intent: query
+    query: {full: null, empty: false}
+    answer: ["I can't tell whether more fits", "in the fridge (Refrigerator20): Butter26, Cheese25 and Yogurt27."]
+  - text: are the drawers full
+    intent: query
+    query: {full: null}
+    answer: ["I can't tell where more fits", "Drawer57 is empty."]
   # "full" against "empty": the ones with something in them
   - text: which drawers are empty and which are full
     steps: [query, query]
