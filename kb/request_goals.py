@@ -233,6 +233,9 @@ class Goals:
         if clause.form == "setting":
             self._set_table(clause, step)
             return
+        if clause.form == "found_at":
+            self._put_back(clause, step)
+            return
         # "move the plate to the table": of several plates, one not on the table already
         places = step.target.candidates if step.target is not None else []
         if self._select_objects(clause, step, prefer=lambda o: not any(
@@ -274,6 +277,40 @@ class Goals:
         step.goal = conjunction(atoms)
         step.answer = (f"I'll put {join_words([self.words.name(o) for o in objects])} {relation} "
                        f"{self.words.name(target)}.")
+
+    def _put_back(self, clause: Clause, step: Step) -> None:
+        """"Put the book back where you found it": in or on what holds it in the map, which
+        is where it was when asked (so "bring me the book from the sofa and then put it
+        back where you found it" ends with the book on the sofa). Said of a thing named
+        in this clause, not taken by a step before, it is there already."""
+        if self._select_objects(clause, step):
+            return
+        atoms, wheres, places = [], [], []
+        for obj in chosen_objects(step):
+            holder = next(((relation, place) for prop, relation in ((IN, "in"), (ON, "on"))
+                           for place in sorted(self.kb.derived.objects(obj, prop), key=str)
+                           if isinstance(place, URIRef)), None)
+            if holder is None:
+                step.status = IMPOSSIBLE
+                step.answer = (f"The map does not say where {self.words.name(obj)} was: "
+                               f"say where it goes.")
+                return
+            relation, place = holder
+            atoms.append(f"({relation} {local_name(str(obj))} {local_name(str(place))})")
+            wheres.append((self.words.name(obj), f"{relation} {self.words.name(place)}"))
+            places.append(place)
+        step.goal = conjunction(atoms)
+        step.relation = atoms[0].split()[0].lstrip("(")
+        if step.target is None:
+            step.target = Grounded(phrase="where it was")
+        step.target.individuals = list(dict.fromkeys(places))
+        was = "it was" if len(atoms) == 1 else "they were"
+        if not all(p.pronoun for p in clause.objects):
+            step.answer = capital(join_words([f"{name} is {where}" for name, where in wheres])
+                                  ) + f", where {was}: nothing to put back."
+            return
+        step.answer = ("I'll put " + join_words([f"{name} back {where}" for name, where in wheres])
+                       + f", where {was}.")
 
     def _load(self, clause: Clause, step: Step) -> None:
         """"Load the dishwasher": the things out of place that are kept in it, and fit,

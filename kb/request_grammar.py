@@ -248,6 +248,12 @@ LEXICON: dict[str, tuple[str, ...]] = {
             "beside", "next to", "near", "by", "in front of", "left of", "right of",
             "to the left of", "to the right of", "on the left of", "on the right of",
             "close to", "back in", "back on", "back into", "back onto", "back to"),
+    # "put the book back where you found it": where the map has it now
+    "FOUND_AT": ("where you found it", "where you found them", "where it was",
+                 "where they were", "where you got it", "where you got them",
+                 "where you got it from", "where you got them from", "where it came from",
+                 "where they came from", "where you took it from",
+                 "where you took them from"),
     # "the cup closest to the sofa": which one, never where something goes
     "RANK": ("closest to", "nearest to", "farthest from", "furthest from"),  # RANKS
 }
@@ -1103,7 +1109,7 @@ _INTENTS = {"bring": "bring", "pick": "bring", "find": "find", "put": "put",
             "exists": "query", "check": "query", "is_empty": "query", "is_open": "query",
             "robot_place": "query", "state_contrary": "query", "out_of_place": "query",
             "belongs_check": "query", "belongs_in": "query",
-            "belongs_where": "query", "which_ranked": "query",
+            "belongs_where": "query", "which_ranked": "query", "put_back": "put",
             "unwanted": "bring", "untouched": "put", "put_down": "put", "load": "put",
             "help": "none", "setting": "put", "open_close": "none"}
 
@@ -1221,6 +1227,8 @@ def _clause(tree: Tree) -> Clause:
         clause.form = "thanks" if _token(tree, "THANKS") is not None else "help"
     elif kind == "exists":
         clause.form = "exists"
+    if kind == "put_back":
+        clause.form = "found_at"
     if kind == "put_away" and _token(tree, "BACK") is not None:
         clause.form = "back"
     if kind == "pick":

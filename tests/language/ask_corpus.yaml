@@ -2062,6 +2062,17 @@ requests:
     map: recycling
     intent: dispose
     goal: (in Bottle2 BottleBin1)
+  # "where you found it", "where it was": what holds it in the map
+  - text: bring me the book from the sofa and then put it back where you found it
+    steps: [bring, put]
+    goal: (then (bring Book111) (on Book111 Sofa110))
+    answer: ["2. I'll put Book111 back on the sofa (Sofa110), where it was."]
+  - text: pick up the saucer and put it back where it was
+    goal: (in Saucer65 Drawer61)
+  - text: put the remote back where you got it from
+    intent: put
+    goal: (on RemoteControl113 CoffeeTable112)
+    answer: ["RemoteControl113 is on the coffee table (CoffeeTable112), where it was: nothing to put back."]
   # "everything that is on ...", "whatever is on ..."; "the tables": on any of them
   - text: recycle everything that is on the left table
     map: recycling
