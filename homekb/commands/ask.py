@@ -60,9 +60,11 @@ def register(commands: Any) -> None:
         description="Parse a request (bring, find, put X in/on Y, put X down, put away, "
                     "load the dishwasher, set the table, tidy up, throw "
                     "away / recycle, count, weigh, what is in / next to / is there, is Y "
-                    "open / empty, what is out of place, does X belong in Y ...; negation, "
+                    "open / empty, what is out of place, does X belong in Y, put X back where you "
+                    "found it ...; negation, "
                     "'except', 'first ... then' sequences, polite forms; 'the red cup', "
-                    "'the big plate', 'the top drawer'), ground its noun phrases "
+                    "'the big plate', 'the top drawer', 'the cup closest to the sofa'), ground "
+                    "its noun phrases "
                     "in the home, and answer: a sentence, the planner goal, a search plan "
                     "for what the map does not show. --run carries the goal out on the "
                     "simulated robot as homekb run does.")
