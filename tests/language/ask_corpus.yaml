@@ -1995,6 +1995,17 @@ requests:
     map: recycling
     intent: dispose
     goal: (and (in Can1 CanBin1) (in Can2 CanBin1))
+  # the particle after the things, and a source
+  - text: take the cans out
+    map: recycling
+    intent: dispose
+    goal: (and (in Can1 CanBin1) (in Can2 CanBin1))
+  - text: take out the cheese from the fridge
+    intent: bring
+    goal: (holding Cheese25)
+  - text: open the fridge and take the cheese out
+    steps: [none, bring]
+    goal: (holding Cheese25)
   - text: take out the trash
     map: recycling
     intent: dispose
