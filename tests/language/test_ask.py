@@ -5,6 +5,7 @@ from __future__ import annotations
 import argparse
 import gc
 import json
+import random
 from pathlib import Path
 
 import pytest
@@ -13,6 +14,7 @@ import yaml
 from homekb.cli import main
 from homekb.commands.ask import AskError, Session
 from homekb.kb.namespaces import local_name, short
+from homekb.kb.request_grammar import LEXICON
 
 CORPUS = yaml.safe_load((Path(__file__).parent / "ask_corpus.yaml").read_text("utf-8"))
 REQUESTS = CORPUS["requests"]
@@ -400,3 +402,47 @@ def test_run_without_a_goal_answers_and_exits_0(capsys):
     assert status == 0
     assert "There are 7 cups" in out.out and "goal:" not in out.out
     assert "nothing to carry out" in out.err
+
+
+def _mutated(text: str, rng, pool: list[str]) -> str:
+    """``text`` with one word dropped, inserted, swapped or replaced, or its end taken
+    from another request."""
+    said = text.split()
+    how = rng.randrange(5)
+    if how == 0 and len(said) > 1:
+        del said[rng.randrange(len(said))]
+    elif how == 1:
+        said.insert(rng.randrange(len(said) + 1), rng.choice(pool))
+    elif how == 2 and len(said) > 1:
+        i, j = rng.randrange(len(said)), rng.randrange(len(said))
+        said[i], said[j] = said[j], said[i]
+    elif how == 3:
+        other = rng.choice(REQUESTS)["text"].split()
+        said = said[:rng.randrange(len(said) + 1)] + other[rng.randrange(len(other) + 1):]
+    elif said:
+        said[rng.randrange(len(said))] = rng.choice(pool)
+    return " ".join(said)
+
+
+def test_mutated_corpus_requests_get_an_answer_or_a_plain_error(session, home_files):
+    """Requests the corpus does not hold (its own, a word dropped, added, swapped or
+    replaced by one of the lexicon's phrases or a noun): each is answered or refused
+    with a one-line sentence, never a traceback."""
+    rng = random.Random(7)
+    pool = [p for phrases in LEXICON.values() for p in phrases] + \
+        "cup milk fridge drawer table sofa it them cans everything".split()
+    usable = [e for e in REQUESTS if e.get("map", "demo") in ("demo", "recycling")]
+    answered = refused = 0
+    for _ in range(400):
+        entry = rng.choice(usable)
+        text = _mutated(entry["text"], rng, pool)
+        maps = [home_files[entry.get("map", "demo")]]
+        try:
+            data = session.answer(text, maps)
+        except AskError as exc:
+            assert str(exc) and "\n" not in str(exc) and "Traceback" not in str(exc), text
+            refused += 1
+            continue
+        assert isinstance(data["answer"], str) and data["answer"], text
+        answered += 1
+    assert answered > 50 and refused > 50  # both paths were taken
