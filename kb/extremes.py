@@ -121,44 +121,58 @@ def apply_extremes(kb: KnowledgeBase, candidates: Candidates, attributes: list[s
         _pick(candidates, measured, f"the {most}", f"not the {most}")
 
 
-#: The relations of "the cup closest to the sofa" (``split_relation``'s names): the
-#: sign that makes the one meant the largest, and how the reason says it.
+#: The phrases of "the cup closest to the sofa" and the relation each ranks by.
+RANK_PHRASES = {"closest to": "nearest", "nearest to": "nearest", "farthest from": "farthest",
+                "furthest from": "farthest"}
+#: Each ranking relation: the sign that makes the one meant the largest, and its word.
 DISTANCE_RELATIONS = {"nearest": (-1, "nearest"), "farthest": (1, "farthest")}
+#: Gaps within this many metres of each other are the same distance.
+SAME_DISTANCE = 0.02
+
+
+def distances_to(kb: KnowledgeBase, subjects: list[URIRef], landmarks: list[URIRef]
+                 ) -> dict[URIRef, tuple[float, URIRef]]:
+    """Each subject's gap (m) to the nearest of ``landmarks`` (between the boxes' closest
+    points) and that landmark, for the subjects that have a box and are no landmark."""
+    from homekb.kb.directional import gaps
+
+    found: dict[URIRef, tuple[float, URIRef]] = {}
+    for landmark in landmarks:
+        for iri, gap in gaps(kb, subjects, landmark).items():
+            if iri not in landmarks and (iri not in found or gap < found[iri][0]):
+                found[iri] = (gap, landmark)
+    return found
 
 
 def apply_distance(kb: KnowledgeBase, candidates: Candidates, relation: str,
-                   landmarks: list[URIRef]) -> None:
-    """Lower, in place, the confidence of the candidates that are not the nearest to
-    (or farthest from) the ``landmarks`` (the nearest of them), by the gap between their
-    boxes; a candidate with no box, or itself a landmark, counts as not picked out. With
-    fewer than two measured, nothing changes but the reasons."""
-    from homekb.kb.directional import gaps
-
+                   landmarks: list[URIRef], count: int = 1) -> None:
+    """Lower, in place, the confidence of the candidates that are not the ``count``
+    nearest to (or farthest from) the ``landmarks``, by :func:`distances_to`; those as
+    near as the last one meant (within :data:`SAME_DISTANCE`) are meant too, and a
+    candidate with no box, or itself a landmark, is not. Only the candidates still
+    meant are ranked (of "the top drawer closest to the oven", the top one): the
+    others keep their lower confidence, and all give their distance in the reason."""
     sign, said = DISTANCE_RELATIONS[relation]
-    distances: dict[URIRef, tuple[float, URIRef]] = {}
-    for landmark in landmarks:
-        for iri, gap in gaps(kb, list(candidates), landmark).items():
-            if iri not in distances or gap < distances[iri][0]:
-                distances[iri] = (gap, landmark)
-
-    def away(iri: URIRef) -> str:
-        if iri not in distances:
-            return "no known distance"
-        gap, landmark = distances[iri]
-        return f"{gap:.2f} m from {local_name(str(landmark))}"
-
-    if len(distances) < 2:
-        for iri, (conf, why, cls) in list(candidates.items()):
-            candidates[iri] = (conf, f"{why}; {away(iri)}", cls)
-        return
-    chosen = max(distances, key=lambda i: (sign * distances[i][0], str(i)))
+    top = max((conf for conf, _why, _cls in candidates.values()), default=0.0)
+    meant = [iri for iri, (conf, _why, _cls) in candidates.items() if conf > NOT_MEANT * top]
+    distances = distances_to(kb, list(candidates), landmarks)
+    ranked = sorted((i for i in meant if i in distances),
+                    key=lambda i: (-sign * distances[i][0], str(i)))
+    if len(ranked) < 2:
+        chosen = set(ranked)
+    else:
+        last = distances[ranked[min(count, len(ranked)) - 1]][0]
+        chosen = {i for i in ranked if sign * (distances[i][0] - last) >= -SAME_DISTANCE}
+    tied = len(chosen) > count
     for iri, (conf, why, cls) in list(candidates.items()):
-        if iri == chosen:
-            candidates[iri] = (conf, f"{why}; the one {said}, {away(iri)}", cls)
+        away = f"{distances[iri][0]:.2f} m from {local_name(str(distances[iri][1]))}" \
+            if iri in distances else "no known distance"
+        if iri in chosen:
+            verdict = f"as {said} as another" if tied else f"the {said}"
+            candidates[iri] = (conf, f"{why}; {verdict}, {away}", cls)
         else:
-            candidates[iri] = (conf * NOT_MEANT, f"{why}; not the one {said}, {away(iri)}",
-                               cls)
+            candidates[iri] = (conf * NOT_MEANT, f"{why}; not the {said}, {away}", cls)
 
 
-__all__ = ["ALL_SAME_SIZE", "DISTANCE_RELATIONS", "POSITION_WORDS", "SIZE_WORDS",
-           "apply_distance", "apply_extremes"]
+__all__ = ["ALL_SAME_SIZE", "DISTANCE_RELATIONS", "POSITION_WORDS", "RANK_PHRASES",
+           "SAME_DISTANCE", "SIZE_WORDS", "apply_distance", "apply_extremes", "distances_to"]

@@ -58,9 +58,9 @@ from rdflib.term import Node
 from homekb.kb.colours import COLOURS, colour_of, nearest_colour
 from homekb.kb.errors import InputError, UnknownTermError
 from homekb.kb.extremes import (
-    DISTANCE_RELATIONS,
     NOT_MEANT,
     POSITION_WORDS,
+    RANK_PHRASES,
     SIZE_WORDS,
     apply_distance,
     apply_extremes,
@@ -131,9 +131,11 @@ RELATION_WORDS: tuple[tuple[tuple[str, ...], str], ...] = (
     (("below",), "below"), (("beneath",), "below"), (("above",), "above"),
     (("over",), "above"), (("behind",), "behind"), (("beside",), "side"),
     (("by",), "side"), (("near",), "near"), (("at",), "near"),
-    (("closest", "to"), "nearest"), (("nearest", "to"), "nearest"),
-    (("farthest", "from"), "farthest"), (("furthest", "from"), "farthest"),
 )
+#: "Closest to", "farthest from" ...: which of them, by distance; these bind loosest ("the
+#: cup in the wall cupboard closest to the fridge" is, of the cups in the wall cupboard,
+#: the one closest to the fridge).
+RANK_WORDS = tuple((tuple(said.split()), relation) for said, relation in RANK_PHRASES.items())
 
 
 class Grounding(NamedTuple):
@@ -437,7 +439,11 @@ def split_relation(words: Sequence[str]) -> tuple[list[str], str | None, list[st
     "Of" after a word that does not measure ("the top shelf of the fridge", not "a cup of
     tea") is the relation ``part``: the target is a part of the landmark, or in it;
     "with" is ``having``, the converse ("the cup with the handle", "the bowl with the
-    apples": the landmark is a part of the target, or in or on it)."""
+    apples": the landmark is a part of the target, or in or on it). A rank phrase
+    (:func:`split_rank`) binds loosest and comes first."""
+    ranked = split_rank(words)
+    if ranked is not None:
+        return ranked
     for i in range(1, len(words)):
         for pattern, relation in RELATION_WORDS:
             if tuple(words[i:i + len(pattern)]) == pattern and len(words) > i + len(pattern):
@@ -932,6 +938,10 @@ def ground_individual(kb: KnowledgeBase, phrase: str, viewpoint: np.ndarray | No
     words = _strip_determiners(words_of(phrase))
     if not words:
         return []
+    ranked = split_rank(words)
+    if ranked is not None:
+        return _ground_ranked(kb, ranked, viewpoint, wordnet=wordnet, limit=limit,
+                              others=others, by_modifiers=by_modifiers)
     target, relation, landmark_words = split_relation(words)
     labelled = _individual_label_matches(kb, lex, target)
     candidates: dict[URIRef, tuple[float, str, URIRef | None]] = {
@@ -989,15 +999,7 @@ def ground_individual(kb: KnowledgeBase, phrase: str, viewpoint: np.ndarray | No
             # "a book of poems", "the remote of the tv": of what the home has no such
             # thing, "of" says what it is about or for, no place
             relation = None
-    if relation in DISTANCE_RELATIONS:
-        # "the cup closest to the sofa": all cups, the closest picked out
-        if landmarks:
-            # "the can bin" is that one, not any bin it might mean at a lower confidence
-            best = [lm.iri for lm in landmarks if lm.confidence >= landmarks[0].confidence]
-            apply_distance(kb, candidates, relation, best)
-        else:
-            candidates = {}
-    elif relation is not None:
+    if relation is not None:
         kept: dict[URIRef, tuple[float, str, URIRef | None]] = {}
         for iri, (conf, why, cls) in candidates.items():
             for lm in landmarks:
@@ -1011,6 +1013,49 @@ def ground_individual(kb: KnowledgeBase, phrase: str, viewpoint: np.ndarray | No
     ranked = sorted(candidates.items(), key=lambda kv: (-kv[1][0], str(kv[0])))
     return [IndividualCandidate(iri, round(conf, 3), why, cls)
             for iri, (conf, why, cls) in ranked[:limit]]
+
+
+def split_rank(words: Sequence[str]) -> tuple[list[str], str, list[str]] | None:
+    """``words`` split at the first rank phrase (:data:`RANK_WORDS`): (what is ranked,
+    relation, landmark), or None."""
+    for i in range(1, len(words)):
+        for pattern, relation in RANK_WORDS:
+            if tuple(words[i:i + len(pattern)]) == pattern and len(words) > i + len(pattern):
+                return list(words[:i]), relation, list(words[i + len(pattern):])
+    return None
+
+
+def _ground_ranked(kb: KnowledgeBase, ranked: tuple[list[str], str, list[str]],
+                   viewpoint: np.ndarray | None, *, wordnet: WordNet | None | bool,
+                   limit: int, others: bool, by_modifiers: bool
+                   ) -> list[IndividualCandidate]:
+    """"The cup (in the wall cupboard) closest to the fridge", "the 2 cups farthest from
+    the sofa": the individuals the words before the rank phrase mean, the one (or the
+    number said) at that distance from the landmark picked out
+    (:func:`homekb.kb.extremes.apply_distance`). A landmark the home lacks means none."""
+    before, relation, landmark_words = ranked
+    count = 1
+    if before[0].isdigit() and len(before) > 1:  # "the 2 cups closest to the sofa"
+        count, before = int(before[0]), before[1:]
+    found = ground_individual(kb, " ".join(before), viewpoint, wordnet=wordnet, limit=64,
+                              others=others, by_modifiers=by_modifiers)
+    landmarks = landmarks_of(kb, " ".join(landmark_words), viewpoint, wordnet=wordnet,
+                             limit=limit)
+    if not found or not landmarks:
+        return []
+    candidates = {c.iri: (c.confidence, c.reason, c.cls) for c in found}
+    apply_distance(kb, candidates, relation, landmarks, count)
+    ordered = sorted(candidates.items(), key=lambda kv: (-kv[1][0], str(kv[0])))
+    return [IndividualCandidate(iri, round(conf, 3), why, cls)
+            for iri, (conf, why, cls) in ordered[:limit]]
+
+
+def landmarks_of(kb: KnowledgeBase, phrase: str, viewpoint: np.ndarray | None = None, *,
+                 wordnet: WordNet | None | bool = True, limit: int = 8) -> list[URIRef]:
+    """The individuals a rank phrase's landmark means: those of the best confidence ("the
+    can bin" is that one, not any bin it might mean at a lower one; "the tables" all)."""
+    found = ground_individual(kb, phrase, viewpoint, wordnet=wordnet, limit=limit)
+    return [c.iri for c in found if c.confidence >= found[0].confidence] if found else []
 
 
 #: Attributes that say a state the map holds: open or closed by the joints, empty or
@@ -1057,5 +1102,6 @@ def is_a(kb: KnowledgeBase, cls: Node, ancestor: Node) -> bool:
 
 __all__ = ["ALT_LABEL", "Analysis", "FURNITURE", "Grounding", "IndividualCandidate", "LABEL",
            "Lexicon", "OBJECTS", "ROOMS", "STATE_WORDS", "UNLABELLED", "analyse", "ground",
-           "ground_individual", "ground_or_fail", "is_a", "lexicon", "relation_holds",
+           "ground_individual", "ground_or_fail", "is_a", "landmarks_of", "lexicon",
+           "relation_holds", "split_rank",
            "split_relation", "without_attributes", "words_of"]

@@ -23,6 +23,7 @@ from homekb.kb.fit import fits, object_size
 from homekb.kb.grounding import (
     Lexicon,
     is_a,
+    landmarks_of,
     lexicon,
     relation_holds,
     split_relation,
@@ -91,6 +92,7 @@ class Goals:
     _rooms: set[URIRef]
     #: What an earlier step of the request being read picks up (its goal holds it).
     _picked_up: set[URIRef]
+    _moved: set[URIRef]
 
     def _negated(self, clause: Clause, step: Step) -> Step:
         step.negated, step.intent, step.status = clause.intent, "none", NEGATED
@@ -281,11 +283,11 @@ class Goals:
     def _put_back(self, clause: Clause, step: Step) -> None:
         """"Put the book back where you found it": in or on what holds it in the map, which
         is where it was when asked (so "bring me the book from the sofa and then put it
-        back where you found it" ends with the book on the sofa). Said of a thing named
-        in this clause, not taken by a step before, it is there already."""
+        back where you found it" ends with the book on the sofa). Of a thing no step
+        before carries anywhere, it is there already."""
         if self._select_objects(clause, step):
             return
-        atoms, wheres, places = [], [], []
+        atoms, wheres, places, relations = [], [], [], []
         for obj in chosen_objects(step):
             holder = next(((relation, place) for prop, relation in ((IN, "in"), (ON, "on"))
                            for place in sorted(self.kb.derived.objects(obj, prop), key=str)
@@ -299,13 +301,14 @@ class Goals:
             atoms.append(f"({relation} {local_name(str(obj))} {local_name(str(place))})")
             wheres.append((self.words.name(obj), f"{relation} {self.words.name(place)}"))
             places.append(place)
+            relations.append(relation)
         step.goal = conjunction(atoms)
-        step.relation = atoms[0].split()[0].lstrip("(")
+        step.relation = relations[0]
         if step.target is None:
             step.target = Grounded(phrase="where it was")
         step.target.individuals = list(dict.fromkeys(places))
         was = "it was" if len(atoms) == 1 else "they were"
-        if not all(p.pronoun for p in clause.objects):
+        if not self._moved & set(chosen_objects(step)):
             step.answer = capital(join_words([f"{name} is {where}" for name, where in wheres])
                                   ) + f", where {was}: nothing to put back."
             return
@@ -1166,29 +1169,36 @@ class Goals:
     def _which_ranked(self, clause: Clause, step: Step) -> None:
         """"Which cup is closest to the sofa?": the one the grounding picked out by its
         distance (:func:`homekb.kb.extremes.apply_distance`), where it is and how far."""
-        from homekb.kb.directional import gaps
+        from homekb.kb.extremes import DISTANCE_RELATIONS, distances_to
 
-        if self._select_objects(clause, step):
+        for g in step.objects:  # a question: all that are as near, not one chosen
+            g.individuals = list(g.candidates)
+        if self._missing(step, clause.objects):
             return
         target = step.target
-        assert target is not None
+        assert target is not None and clause.target is not None
         if self._no_place(step, target):
             return
-        landmarks = target.candidates
+        landmarks = landmarks_of(self.kb, clause.target.said())
+        chosen = chosen_objects(step)
+        distances = distances_to(self.kb, chosen, landmarks)
         said, rows = [], []
-        for obj in chosen_objects(step):
-            away = {lm: gaps(self.kb, [obj], lm).get(obj) for lm in landmarks}
-            known = {lm: d for lm, d in away.items() if d is not None}
-            line = f"{capital(self.words.name(obj))} is {self.words.place(obj)}"
-            if known:
-                landmark = min(known, key=lambda lm: (known[lm], str(lm)))
-                line += f", {known[landmark]:.2f} m from {self.words.name(landmark)}"
+        for obj in chosen:
+            where = self.words.place(obj, rooms_first=obj not in self._movable)
+            line = f"{self.words.name(obj)} is {where}"
+            if obj in distances:
+                gap, landmark = distances[obj]
+                line += f", {gap:.2f} m from {self.words.name(landmark)}"
                 rows.append({"object": str(obj), "landmark": str(landmark),
-                             "distance_m": round(known[landmark], 3)})
+                             "distance_m": round(gap, 3)})
             said.append(line)
-        target.individuals = [URIRef(rows[0]["landmark"])] if rows else []
+        target.individuals = list(dict.fromkeys(distances[o][1] for o in chosen
+                                                if o in distances))
         step.query = {"relation": clause.relation, "objects": rows}
-        step.answer = "; ".join(said) + "."
+        step.answer = capital("; ".join(said)) + "."
+        if len(chosen) > 1:
+            how = "near" if DISTANCE_RELATIONS[clause.relation or "nearest"][0] < 0 else "far"
+            step.answer = f"{len(chosen)} are equally {how}: " + "; ".join(said) + "."
 
     def _belongs_check(self, clause: Clause, step: Step) -> None:
         """"Does the milk belong in the fridge?", "should the milk be in the fridge?": yes
@@ -1398,9 +1408,15 @@ class Goals:
             return
         if clause.state == FULL:
             # "is the fridge full?": whether more fits is not in the map; what is in it is
-            step.query["full"] = None
             emptied = [f"{join_words([self.words.name(p) for p in empty])} "
                        f"{'is' if len(empty) == 1 else 'are'} empty"] if empty else []
+            if not full:  # empty, so not full
+                step.query["full"] = False
+                step.answer = f"No: {emptied[0]}."
+                return
+            step.query["full"] = None
+            if clause.contrasted:  # "... and which are empty" says those
+                emptied = []
             which = "whether more fits" if len(places) == 1 else "where more fits"
             step.answer = (f"I can't tell {which}: the map says what is in a place, not "
                            f"how much room is left; " + "; ".join(contents + emptied) + ".")

@@ -30,11 +30,12 @@ from __future__ import annotations
 import itertools
 import re
 import unicodedata
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, field
 
 from lark import Token, Tree
 from lark.exceptions import LarkError
 
+from homekb.kb.extremes import RANK_PHRASES
 from homekb.kb.request_parser import MAX_READINGS, combine, cut, fill, forget_parses, readings
 
 #: Words of one request, at most: Earley parsing grows with the cube of the length, and
@@ -255,7 +256,7 @@ LEXICON: dict[str, tuple[str, ...]] = {
                  "where they came from", "where you took it from",
                  "where you took them from"),
     # "the cup closest to the sofa": which one, never where something goes
-    "RANK": ("closest to", "nearest to", "farthest from", "furthest from"),  # RANKS
+    "RANK": tuple(RANK_PHRASES),
 }
 #: Verbs that are also nouns ("hand me the towel", "the hand towel"): verbs only where a
 #: clause starts (after the start, a polite word, a negation, "and" or "then").
@@ -332,9 +333,6 @@ RELATIONS = {
     "to the left of": "left", "to the right of": "right", "on the left of": "left",
     "on the right of": "right",
 }
-#: The words of "the cup closest to the sofa" to the relation the grounding ranks by.
-RANKS = {"closest to": "nearest", "nearest to": "nearest", "farthest from": "farthest",
-         "furthest from": "farthest"}
 #: How a relation reads in an answer.
 RELATION_WORDS = {"in": "in", "on": "on", "to": "to", "near": "near", "below": "under",
                   "above": "above", "behind": "behind", "side": "next to",
@@ -397,6 +395,9 @@ class Clause:
     #: "Which drawers are empty and which are not": each of the two asks one state, and
     #: names only the places in it (alone, "which drawers are empty" says the others too).
     contrasted: bool = False
+    #: "Open the drawer and take out the fork": ``source`` is what the open before it was
+    #: of, as that step chose it.
+    from_opened: bool = False
     #: The words that began ``excepted`` ("except", "but", "but leave", "without" ...).
     except_words: str | None = None
 
@@ -513,10 +514,12 @@ def lex(text: str) -> list[tuple[str, str]]:
         elif phrase == "empty" and after in _CLAUSE_ENDS \
                 and _clause_opener(out, index) in ("BE", "CHECK_IF", "WHICH"):
             kind = "EMPTY"  # "is the dishwasher empty": the adjective ends the question
-        elif phrase == "full" and after in _CLAUSE_ENDS and _clause_opener(out, index) == "WHICH" \
+        elif phrase == "full" and after in _CLAUSE_ENDS and index > 1 \
+                and [k for k, _ in out[index - 2:index]] == ["WHICH", "BE"] \
                 and any(k == "EMPTY" for k, _ in tokens):
-            # "which drawers are empty and which are full": the ones not empty. Alone,
-            # "is the fridge full?" asks whether more fits (FULL)
+            # "which drawers are empty and which are full": the ones not empty. Alone, or
+            # with a noun ("... and which drawers are full"), "full" asks whether more
+            # fits (FULL)
             tokens += [("NOT", "not"), ("EMPTY", "empty")]
             continue
         elif phrase == "full" and after in _CLAUSE_ENDS \
@@ -588,15 +591,31 @@ def _state_said_first(found: list[str]) -> list[str]:
 
 def _have_in_it(found: list[str]) -> list[str]:
     """"Does the fridge have cheese in it?", "do the drawers have forks in them?": what
-    "does the fridge contain cheese?" asks."""
-    ends = (["in", "it"], ["in", "them"], ["inside", "it"], ["inside", "them"], ["inside"])
-    end = next((e for e in ends if found[-len(e):] == e), None)
-    if end is None or not found or found[0] not in ("do", "does", "did"):
-        return found
-    have = next((i for i, w in enumerate(found) if w in ("have", "has") and i > 1), None)
-    if have is None or have + 1 >= len(found) - len(end):
-        return found
-    return [*found[:have], "contain", *found[have + 1:-len(end)]]
+    "does the fridge contain cheese?" asks, in each clause that ends so; "does the fridge
+    have room (for the milk) in it?" asks whether it is full. Left as said when the
+    clause says "no" or "not" (what is not there is no question homekb answers)."""
+    ends = (("in", "it"), ("in", "them"), ("inside", "it"), ("inside", "them"), ("inside",))
+    out = list(found)
+    for stop in range(len(out), 0, -1):
+        if stop < len(out) and out[stop] not in (",", "and", "then"):
+            continue
+        end = next((e for e in ends if tuple(out[max(0, stop - len(e)):stop]) == e), None)
+        if end is None:
+            continue
+        begin = next((i for i in range(stop - len(end) - 1, -1, -1)
+                      if out[i] in ("do", "does", "did")), None)
+        have = None if begin is None else next(
+            (i for i in range(begin + 2, stop - len(end)) if out[i] in ("have", "has")), None)
+        if have is None or have + 1 >= stop - len(end):
+            continue
+        held = out[have + 1:stop - len(end)]
+        if {"no", "not", "nothing"} & set(out[begin:stop]):
+            continue
+        if held[0] in ("room", "space") or held[:2] in (["any", "room"], ["any", "space"]):
+            out[begin:stop] = ["is", *out[begin + 1:have], "full"]  # "have room in it"
+        else:
+            out[begin:stop] = [*out[begin:have], "contain", *held]
+    return out
 
 
 def _which_one(found: list[str]) -> list[str]:
@@ -981,10 +1000,12 @@ def _from_opened(clauses: list[Clause]) -> list[Clause]:
     for previous, clause in zip(clauses, clauses[1:], strict=False):
         if previous.form != "open" or previous.target is None or clause.source is not None \
                 or clause.form not in ("pick", "take_out") \
-                or any(p.location is not None or p.everything or p.pronoun
-                       for p in clause.objects):
+                or any(p.location is not None or p.pronoun for p in clause.objects):
             continue
-        clause.source = replace(previous.target)
+        # grounded as the open's step chose it (homekb.kb.requests): "the drawer" there
+        # is the nearest; grounded again here, any drawer with a fork would do
+        clause.source = Phrase(text=previous.target.text, definite=True)
+        clause.from_opened = True
     return clauses
 
 
@@ -1186,7 +1207,7 @@ def _clause(tree: Tree) -> Clause:
         said, landmark = (_np(np) for np in tree.children if isinstance(np, Tree))
         rank = _token(tree, "RANK") or ""
         clause.objects = [Phrase(text=f"{said.text} {rank} {landmark.text}", definite=True)]
-        clause.relation, clause.relation_words = RANKS[rank], rank
+        clause.relation, clause.relation_words = RANK_PHRASES[rank], rank
         clause.target = landmark
     elif kind in ("robot_place", "belongs_where", "state_contrary"):
         clause.form = kind

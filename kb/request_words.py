@@ -78,7 +78,8 @@ QUANTITY = ("all of", "both of", "one of", "any of", "some of", "a couple of", "
             "every", "each", "both", "any", "some", "several", "a random", "random")
 #: Words that start the place a noun phrase states ("cups on the table").
 PLACE_WORDS = frozenset("""in into inside on onto under underneath below beneath above over
-behind beside next near by at from of with left right front""".split())
+behind beside next near by at from of with left right front closest nearest farthest
+furthest""".split())
 
 
 def without_quantity(text: str) -> str:

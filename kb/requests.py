@@ -42,7 +42,7 @@ from collections.abc import Callable, Sequence
 from dataclasses import replace
 from typing import Any
 
-from rdflib import RDF, URIRef
+from rdflib import RDF, RDFS, URIRef
 
 from homekb.kb.colours import COLOURS, colour_of, nearest_colour
 from homekb.kb.computables import IN, ON, relations_of
@@ -57,6 +57,7 @@ from homekb.kb.grounding import (
     ground_individual,
     is_a,
     lexicon,
+    split_rank,
     split_relation,
     without_attributes,
     words_of,
@@ -127,6 +128,9 @@ class Interpreter(Goals):
         self.lexicon = lexicon(kb)
         self._ground_seconds = 0.0
         self._picked_up: set[URIRef] = set()
+        #: What an earlier step of the request carries somewhere ("... and then put it back
+        #: where you found it" is not where it is then).
+        self._moved: set[URIRef] = set()
         self._fresh()
 
     def warm(self) -> None:
@@ -268,11 +272,17 @@ class Interpreter(Goals):
         spared = [p for c in clauses if c.negated and c.intent in ("put", "put-away", "dispose")
                   for p in c.objects if not (p.everything or p.pronoun)]
         self._picked_up.clear()
+        self._moved.clear()
         for clause in _fold_picks(_excepted_done(list(clauses))):
             if spared and not clause.negated and (
                     clause.intent == "tidy" or clause.form in ("load", "setting")
                     or any(p.everything or p.quant == "all" for p in clause.objects)):
                 clause = replace(clause, excepted=[*clause.excepted, *spared])
+            if clause.from_opened and steps and steps[-1].target is not None \
+                    and len(steps[-1].target.individuals) == 1:
+                opened = steps[-1].target.individuals[0]
+                clause = replace(clause, source=Phrase(text=self._said_as(opened),
+                                                       definite=True))
             step = self._step(clause, context)
             if clause.form in ("open", "close") and step.status == IMPOSSIBLE \
                     and step.target is not None and step.target.individuals \
@@ -286,6 +296,8 @@ class Interpreter(Goals):
                 held = step.goal.removeprefix("(holding ").removesuffix(")")
                 self._picked_up.update(o for o in chosen_objects(step)
                                        if local_name(str(o)) == held)
+            if step.goal and step.intent in ("bring", "put", "put-away", "dispose"):
+                self._moved.update(chosen_objects(step))
             # "it" may be the thing or the place named before: "what is in the fridge and
             # then put the milk in it"
             named = [*step.objects, *([step.target] if step.target is not None else [])]
@@ -298,6 +310,17 @@ class Interpreter(Goals):
                 context = named
             steps.append(step)
         return steps
+
+    def _said_as(self, iri: URIRef) -> str:
+        """Words that ground to ``iri`` first: its label when that names it, else its
+        name."""
+        label = self.kb.map.value(iri, RDFS.label)
+        if label is not None:
+            found = self._individuals(str(label))
+            if found and found[0].iri == iri and (len(found) == 1
+                                                  or found[1].confidence < found[0].confidence):
+                return str(label)
+        return local_name(str(iri))
 
     # ------------------------------------------------------------------ grounding
     def _ground(self, phrase: Phrase, role: str, context: list[Grounded],
@@ -339,8 +362,9 @@ class Interpreter(Goals):
                                                   f"'{phrase.said()}' could be",
                             unresolved=True)
         text = phrase.text
-        if phrase.number is not None:
-            # "two cups" is about cups: the number chooses, it is no part of the noun
+        if phrase.number is not None and split_rank(text.split()) is None:
+            # "two cups" is about cups: the number chooses, it is no part of the noun (but
+            # of "the 2 cups closest to the sofa" it says how many are closest)
             said = text.split()
             if str(phrase.number) in said:
                 said.remove(str(phrase.number))
@@ -559,7 +583,9 @@ class Interpreter(Goals):
             step.notes.append(f"picked {local_name(str(grounded.individuals[0]))} at random "
                               f"of {len(candidates)}")
             return
-        farthest = [w for w in phrase.text.split() if w in FARTHEST]
+        # "the farthest cup" is the farthest from me; "the cup farthest from the sofa" not
+        ranked = split_rank(phrase.text.split())
+        farthest = [w for w in (ranked[0] if ranked else phrase.text.split()) if w in FARTHEST]
         known = [c for c in candidates if self._distance(c) < math.inf] if farthest else []
         known = self._nearest([c for c in known if prefer is None or prefer(c)] or known)
         if len(known) > 1:

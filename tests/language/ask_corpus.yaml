@@ -1391,6 +1391,20 @@ requests:
     intent: query
     query: {full: null}
     answer: ["I can't tell where more fits", "Drawer57 is empty."]
+  - text: is Drawer57 full
+    intent: query
+    query: {full: false}
+    answer: ["No: Drawer57 is empty."]
+  - text: does the fridge have room for the milk in it
+    intent: query
+    query: {full: null}
+    answer: ["I can't tell whether more fits"]
+  - text: which drawers are full and which are empty
+    steps: [query, query]
+    answer: ["in Drawer61: Saucer65. 2. Drawer57 is empty."]
+  - text: does the fridge have cheese in it and is the dishwasher empty
+    steps: [query, query]
+    answer: ["1. Yes: Cheese25 is in the fridge (Refrigerator20). 2. No: in the dishwasher (Dishwasher30): Cup34."]
   # "full" against "empty": the ones with something in them
   - text: which drawers are empty and which are full
     steps: [query, query]
@@ -1456,7 +1470,14 @@ requests:
   # what is taken out right after an "open" is taken from what was opened
   - text: open the top drawer and take out the cup
     error: true
-    answer: ["I see 7 cups, but none is in or on the top drawer."]
+    answer: ["I see 7 cups, but none is in or on the cutlery drawer."]
+  # the drawer the open chose, not any drawer with a fork
+  - text: open the drawer and take out the fork
+    error: true
+    answer: ["I open the tall pull-out (Drawer13)", "I see 2 forks, but none is in or on the tall pull out."]
+  - text: open the fridge and take out everything
+    steps: [none, bring]
+    goal: (holding Yogurt27)
   - text: open the fridge and take out the cheese
     steps: [none, bring]
     goal: (holding Cheese25)
@@ -2065,6 +2086,28 @@ requests:
   - text: which book is furthest from the sofa
     intent: query
     answer: ["m from the sofa (Sofa110)."]
+  # the rank binds loosest: of the cups in the wall cupboard, the closest to the fridge
+  - text: which cup in the wall cupboard is closest to the fridge
+    intent: query
+    answer: ["Cup94 is in the wall cupboard (Cupboard90), 0.56 m from the fridge (Refrigerator20)."]
+  - text: bring me the cup in the wall cupboard farthest from the fridge
+    intent: bring
+    goal: bring Cup95
+  # ties are said, not broken silently
+  - text: which drawer is farthest from the fridge
+    intent: query
+    answer: ["3 are equally far: the cutlery drawer (Drawer50) is in the kitchen (Kitchen1), 1.60 m from the fridge (Refrigerator20); Drawer57"]
+  - text: which can is closest to the bottle
+    map: recycling
+    intent: query
+    answer: ["2 are equally near: Can1 is on the left table (TableA), 0.55 m from Bottle1; Can2"]
+  # a number says how many are closest
+  - text: bring me the two cups closest to the sofa
+    intent: bring
+    goal: (then (bring Cup114) (bring Cup46))
+  - text: bring me the cup closest to the dog
+    error: true
+    answer: ["I see 7 cups, but there is no dog here."]
   - text: which can is closest to the can bin
     map: recycling
     intent: query
@@ -2080,6 +2123,10 @@ requests:
     answer: ["2. I'll put Book111 back on the sofa (Sofa110), where it was."]
   - text: pick up the saucer and put it back where it was
     goal: (in Saucer65 Drawer61)
+  # an earlier step moved it: back from there
+  - text: put the book in the fridge and then put the book back where it was
+    goal: (then (in Book111 Refrigerator20) (on Book111 Sofa110))
+    answer: ["2. I'll put Book111 back on the sofa (Sofa110), where it was."]
   - text: put the remote back where you got it from
     intent: put
     goal: (on RemoteControl113 CoffeeTable112)
