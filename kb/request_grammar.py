@@ -426,7 +426,7 @@ def lex(text: str) -> list[tuple[str, str]]:
     :data:`LEXICON` at each point, else a WORD (or a NUMBER). A verb that is also a noun
     is a verb only where a clause starts; a comma is an AND unless it stands next to a
     polite phrase, a "then" or an "except", or at either end."""
-    found = _state_said_first(_which_place(_which_one(_have_in_it(words(text)))))
+    found = _state_said_first(_which_place(_which_one(_have_in_it(_rank_order(words(text))))))
     out: list[tuple[str, str]] = []
     i = 0
     while i < len(found):
@@ -587,6 +587,37 @@ def _state_said_first(found: list[str]) -> list[str]:
     if found[2:4] == ["of", "the"]:  # "how many of the drawers are empty"
         return ["how", "many", state, *found[4:-2]]
     return ["how", "many", state, *found[2:-2]]
+
+
+_RANK_FIRST = {tuple(p.split())[0]: tuple(p.split())[1] for p in RANK_PHRASES}
+
+
+def _rank_order(found: list[str]) -> list[str]:
+    """Other orders of "the cup closest to the sofa": "the closest cup to the sofa", "the
+    cup nearest the sofa", "which cup is the closest to the sofa"."""
+    out = list(found)
+    i = 0
+    while i < len(out):
+        word, link = out[i], _RANK_FIRST.get(out[i])
+        if link is None or i == 0:
+            i += 1
+            continue
+        if out[i + 1:i + 2] == [link]:
+            if i >= 2 and out[i - 1] == "the" and out[i - 2] in ("is", "are"):
+                del out[i - 1]  # "which cup is the closest to the sofa"
+            i += 1
+            continue
+        link_at = next((j for j in range(i + 2, min(i + 5, len(out))) if out[j] == link),
+                       None)
+        if link_at is not None and out[i - 1] in ("the", "a") \
+                and all((w,) not in _PHRASES for w in out[i + 1:link_at]):
+            # "the closest cup to the sofa": the rank after the noun
+            out[i:link_at + 1] = [*out[i + 1:link_at], word, link]
+        elif out[i + 1:i + 2] and out[i + 1] in ("the", "a", "my", "your") \
+                and (out[i - 1],) not in _PHRASES:
+            out.insert(i + 1, link)  # "the cup nearest the sofa"
+        i += 1
+    return out
 
 
 def _have_in_it(found: list[str]) -> list[str]:

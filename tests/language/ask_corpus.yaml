@@ -2101,6 +2101,16 @@ requests:
     map: recycling
     intent: query
     answer: ["2 are equally near: Can1 is on the left table (TableA), 0.55 m from Bottle1; Can2"]
+  # other orders of the rank phrase
+  - text: bring me the closest cup to the sofa
+    intent: bring
+    goal: bring Cup114
+  - text: bring me the cup nearest the sofa
+    intent: bring
+    goal: bring Cup114
+  - text: which cup is the closest to the sofa
+    intent: query
+    answer: ["Cup114 is on the coffee table (CoffeeTable112), 1.23 m from the sofa (Sofa110)."]
   # a number says how many are closest
   - text: bring me the two cups closest to the sofa
     intent: bring
