@@ -1607,6 +1607,12 @@ class Goals:
         if self._no_place(step, target):
             return
         relation = clause.relation or "in"
+        if relation in ("to", "from", "part", "having") or relation not in RELATION_WORDS:
+            step.status = IMPOSSIBLE  # "is the cup to the sofa": no relation that holds
+            step.answer = (f"I can tell whether something is in, on, next to, under or left "
+                           f"of {self.words.name(target.candidates[0])}, not whether it is "
+                           f"{clause.relation_words} it.")
+            return
         objects = chosen_objects(step)
         holding = [o for o in objects
                    if any(self._related(o, relation, p) for p in target.candidates)]

@@ -2101,6 +2101,11 @@ requests:
     map: recycling
     intent: query
     answer: ["2 are equally near: Can1 is on the left table (TableA), 0.55 m from Bottle1; Can2"]
+  # a check with a relation nothing computes
+  - text: is the cup to the sofa
+    intent: query
+    status: impossible
+    answer: ["not whether it is to it."]
   # other orders of the rank phrase
   - text: bring me the closest cup to the sofa
     intent: bring
