@@ -1584,6 +1584,14 @@ class Goals:
         if located is not None:
             where = f"{RELATION_WORDS.get(located[0], 'at')} {located[1].text}"
         step.query = {"exists": bool(found), "objects": [str(i) for i in found]}
+        if all(p.text.split()[:1] == ["no"] for p in clause.objects):
+            # "is there no milk in the fridge?": yes when there is none
+            step.query["none"] = not found
+            said = " ".join(said.split()[1:]) if said.split()[:1] == ["no"] else said
+            step.answer = (f"Yes: I don't see any {said} {where}." if not found else "No: "
+                           + join_words([f"{local_name(str(i))} {self.words.place(i)}"
+                                         for i in found]) + ".")
+            return
         if found:
             step.answer = "Yes: " + join_words([
                 f"{local_name(str(i))} " + (f"is {self._room_place(i)}" if i in self._rooms
@@ -1639,6 +1647,13 @@ class Goals:
         elsewhere = [o for o in objects if o not in holding] if each else []
         step.query = {"holds": bool(holding) and not elsewhere,
                       "objects": [str(o) for o in holding]}
+        if not clause.which and all(p.text.split()[:1] == ["no"] for p in clause.objects):
+            # "does the fridge contain no cheese?": yes when none of it is there
+            step.query["holds"] = not holding
+            said = join_words([f"{local_name(str(o))} is {self.words.place(o)}"
+                               for o in (holding or objects[:3])])
+            step.answer = f"{'No' if holding else 'Yes'}: {said}."
+            return
         if clause.which:  # "which drawer is the fork in?": where it is, or none
             rooms = set(target.candidates) <= set(self._rooms)
 

@@ -1040,6 +1040,23 @@ requests:
     intent: query
     query: {holds: false}
     answer: ["No: CowsMilk-Product101 is on the kitchen table (KitchenTable100)."]
+  # "no" asks the other way round
+  - text: does the fridge contain no cheese
+    intent: query
+    query: {holds: false}
+    answer: ["No: Cheese25 is in the fridge (Refrigerator20)."]
+  - text: is there no milk in the fridge
+    intent: query
+    query: {exists: false, none: true}
+    answer: ["Yes: I don't see any milk in the fridge."]
+  - text: is there no butter in the fridge
+    intent: query
+    query: {exists: true, none: false}
+    answer: ["No: Butter26 in the fridge (Refrigerator20)."]
+  - text: does the fridge contain no milk
+    intent: query
+    query: {holds: true}
+    answer: ["Yes: CowsMilk-Product101 is on the kitchen table (KitchenTable100)."]
   # "have ... in it" is "contain"
   - text: does the fridge have cheese in it
     intent: query
