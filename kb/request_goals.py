@@ -1587,7 +1587,8 @@ class Goals:
         if all(p.text.split()[:1] == ["no"] for p in clause.objects):
             # "is there no milk in the fridge?": yes when there is none
             step.query["none"] = not found
-            said = " ".join(said.split()[1:]) if said.split()[:1] == ["no"] else said
+            said = join_words([strip_det(without_quantity(p.said())).removeprefix("no ")
+                               for p in clause.objects])
             step.answer = (f"Yes: I don't see any {said} {where}." if not found else "No: "
                            + join_words([f"{local_name(str(i))} {self.words.place(i)}"
                                          for i in found]) + ".")

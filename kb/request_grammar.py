@@ -525,7 +525,7 @@ def lex(text: str) -> list[tuple[str, str]]:
         elif phrase == "full" and after in _CLAUSE_ENDS \
                 and not (index and out[index - 1][1] == "not") \
                 and _clause_opener(out, index) in ("BE", "CHECK_IF", "WHICH"):
-            kind = "EMPTY"
+            kind = "EMPTY"  # "is the fridge full?": the state FULL of an is_empty
         elif phrase in OPEN_STATES and after in _CLAUSE_ENDS \
                 and _clause_opener(out, index) in ("BE", "CHECK_IF", "WHICH"):
             kind = "OPEN_STATE"  # "is the fridge open", "are the drawers closed"
@@ -684,7 +684,6 @@ def _which_place(found: list[str]) -> list[str]:
         return [*found[:has], be, *held, "in"]
     if found[1] == "of":  # "which of the cups is on the counter"
         found = [found[0], *found[2:]]
-
     asks = next((i for i in range(2, len(found) - 1) if found[i] in _WHICH_ASKS), None)
     if asks is None:
         return found
