@@ -1584,7 +1584,7 @@ class Goals:
         if located is not None:
             where = f"{RELATION_WORDS.get(located[0], 'at')} {located[1].text}"
         step.query = {"exists": bool(found), "objects": [str(i) for i in found]}
-        if all(p.text.split()[:1] == ["no"] for p in clause.objects):
+        if _asks_for_none(clause):
             # "is there no milk in the fridge?": yes when there is none
             step.query["none"] = not found
             said = join_words([strip_det(without_quantity(p.said())).removeprefix("no ")
@@ -1648,7 +1648,7 @@ class Goals:
         elsewhere = [o for o in objects if o not in holding] if each else []
         step.query = {"holds": bool(holding) and not elsewhere,
                       "objects": [str(o) for o in holding]}
-        if not clause.which and all(p.text.split()[:1] == ["no"] for p in clause.objects):
+        if not clause.which and _asks_for_none(clause):
             # "does the fridge contain no cheese?": yes when none of it is there
             step.query["holds"] = not holding
             said = join_words([f"{local_name(str(o))} is {self.words.place(o)}"
@@ -1677,6 +1677,12 @@ class Goals:
         else:
             step.answer = "No: " + join_words([f"{local_name(str(o))} is {self.words.place(o)}"
                                           for o in objects[:3]]) + "."
+
+
+def _asks_for_none(clause: Clause) -> bool:
+    """Whether a question asks about "no X" ("is there no milk in the fridge?", "does the
+    fridge contain no cheese?"): yes when none is there."""
+    return bool(clause.objects) and all(p.text.split()[:1] == ["no"] for p in clause.objects)
 
 
 def conjunction(atoms: list[str]) -> str:
