@@ -497,6 +497,43 @@ HELD_OUT_11 = [
     ("what's on the right table", "recycling", "query", None, False),
 ]
 
+HELD_OUT_12 = [
+    ("could you grab me the butter from the fridge", "demo", "bring", "bring Butter26", False),
+    ("I'm looking for the remote", "demo", "find", "find RemoteControl113", False),
+    ("where can I find the cereal", "demo", "find", "find BreakfastCereal45", False),
+    ("pop the milk back in the fridge", "demo", "put",
+     "(in CowsMilk-Product101 Refrigerator20)", False),
+    ("lay the fork from the counter on the kitchen table", "demo", "put",
+     "(on DinnerFork83 KitchenTable100)", False),
+    ("how many forks do we have", "demo", "count", None, False),
+    ("are the books on the shelf", "demo", "query", None, False),
+    ("is there anything on the sofa", "demo", "query", None, False),
+    ("carry the plate from the kitchen table to the counter", "demo", "put",
+     "(on DinnerPlate102 CounterTop80)", False),
+    ("I could use a yogurt", "demo", "bring", "bring Yogurt27", False),
+    ("what do we have in the fridge", "demo", "query", None, False),
+    ("where does the cheese belong", "demo", "query", None, False),
+    ("go and get the saucer", "demo", "bring", "bring Saucer65", False),
+    ("put the saucer in the cupboard", "demo", "put", "(in Saucer65 Cupboard40)", False),
+    ("bake me a cake", "demo", None, None, True),
+    ("is the cutlery drawer closed", "demo", "query", None, False),
+    ("put the cup on the coffee table into the dishwasher", "demo", "put",
+     "(in Cup114 Dishwasher30)", False),
+    ("could you take the books off the shelf and put them on the coffee table", "demo",
+     "put", "(and (on Book116 CoffeeTable112) (on Book117 CoffeeTable112))", False),
+    ("recycle the bottle on the left table", "recycling", "dispose",
+     "(in Bottle1 BottleBin1)", False),
+    ("bin both cans", "recycling", "dispose", "(and (in Can1 CanBin1) (in Can2 CanBin1))",
+     False),
+    ("how many bottles are on the right table", "recycling", "count", None, False),
+    ("leave the mug where it is", "recycling", "none", None, False),
+    ("dispose of the can on the left table and then the bottle on the right table",
+     "recycling", "dispose", "(then (in Can1 CanBin1) (in Bottle2 BottleBin1))", False),
+    ("what's the weight of the pouch", "recycling", "weigh", "(holding Pouch1)", False),
+    ("zzz blorp fnord", "demo", None, None, True),
+    ("where is the milk right now", "demo", "find", "find CowsMilk-Product101", False),
+]
+
 #: Each held-out set with its label in the results (its first score in it).
 HELD_OUT_SETS = [
     ("held-out paraphrases", HELD_OUT),
@@ -520,6 +557,8 @@ HELD_OUT_SETS = [
      "the remote and then the book from the sofa' fixed after)", HELD_OUT_10),
     ("eleventh held-out set (written 2026-12-24, third session, before any change in it; "
      "first run 26/26 intent and goal)", HELD_OUT_11),
+    ("twelfth held-out set (written 2026-12-24, fourth session, before any change in it)",
+     HELD_OUT_12),
 ]
 
 def _maps(tmp: Path) -> dict[str, str]:
