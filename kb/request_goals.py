@@ -33,6 +33,7 @@ from homekb.kb.namespaces import HOMEKB, KNOWROB, local_name, short
 from homekb.kb.request_grammar import (
     FULL,
     NOT_EMPTY,
+    NOT_FULL,
     OPEN_STATES,
     RELATION_WORDS,
     Clause,
@@ -1406,20 +1407,31 @@ class Goals:
         if clause.state == NOT_EMPTY:
             self._not_empty(clause, step, empty, full, contents)
             return
-        if clause.state == FULL:
+        if clause.state in (FULL, NOT_FULL):
             # "is the fridge full?": whether more fits is not in the map; what is in it is
             emptied = [f"{join_words([self.words.name(p) for p in empty])} "
                        f"{'is' if len(empty) == 1 else 'are'} empty"] if empty else []
             if not full:  # empty, so not full
                 step.query["full"] = False
-                step.answer = f"No: {emptied[0]}."
+                step.answer = f"{'No' if clause.state == FULL else 'Yes'}: {emptied[0]}."
                 return
             step.query["full"] = None
-            if clause.contrasted:  # "... and which are empty" says those
-                emptied = []
             which = "whether more fits" if len(places) == 1 else "where more fits"
-            step.answer = (f"I can't tell {which}: the map says what is in a place, not "
-                           f"how much room is left; " + "; ".join(contents + emptied) + ".")
+            cannot = (f"I can't tell {which}: the map says what is in a place, not how much "
+                      f"room is left; ")
+            if emptied and (clause.state == NOT_FULL or not clause.which
+                            and not self._any_asked(clause.target)):
+                # "which drawers are not full": the empty ones surely are not; "are the
+                # drawers full": not all, when one is empty
+                if clause.state == FULL:
+                    step.query["full"] = False
+                said = f"No: {emptied[0]}" if clause.state == FULL \
+                    else capital(f"{emptied[0]}, so not full")
+                step.answer = f"{said}; for the others {cannot}" + "; ".join(contents) + "."
+                return
+            if clause.contrasted:  # "which are empty and which are full": not those again
+                emptied = []
+            step.answer = cannot + "; ".join(contents + emptied) + "."
             return
         if clause.which:  # "which drawer is empty?": those, or none
             step.query["empty"] = bool(empty)
@@ -1571,34 +1583,58 @@ class Goals:
         return True
 
     def _exists(self, clause: Clause, step: Step) -> None:
-        found = []
+        """"Is there milk in the fridge?": yes or no, and where it is instead; "is there milk
+        and cheese in the fridge?" is yes when each of them is there; "is there no milk in
+        the fridge?" when none is."""
+        found_of: list[list[URIRef]] = []
         for phrase, g in zip(clause.objects, step.objects, strict=False):
             g.individuals = self._nearest(g.candidates)
-            found += g.individuals
             if not g.individuals and (g.cls is None or g.confidence < KNOWN):
                 self._missing(step, [phrase], [g])
                 return
-        said = join_words([strip_det(without_quantity(p.said())) for p in clause.objects])
+            found_of.append(g.individuals)
+        found = [i for individuals in found_of for i in individuals]
         where = "here"
         located = next((p.location for p in clause.objects if p.location), None)
         if located is not None:
             where = f"{RELATION_WORDS.get(located[0], 'at')} {located[1].text}"
-        step.query = {"exists": bool(found), "objects": [str(i) for i in found]}
+        step.query = {"exists": all(found_of), "objects": [str(i) for i in found]}
         if _asks_for_none(clause):
             # "is there no milk in the fridge?": yes when there is none
             step.query["none"] = not found
             said = join_words([strip_det(without_quantity(p.said())).removeprefix("no ")
-                               for p in clause.objects])
+                               for p in clause.objects], "or")
             step.answer = (f"Yes: I don't see any {said} {where}." if not found else "No: "
                            + join_words([f"{local_name(str(i))} {self.words.place(i)}"
                                          for i in found]) + ".")
             return
-        if found:
+        if all(found_of):
             step.answer = "Yes: " + join_words([
                 f"{local_name(str(i))} " + (f"is {self._room_place(i)}" if i in self._rooms
                                             else self.words.place(i)) for i in found]) + "."
+            return
+        missing = [p for p, individuals in zip(clause.objects, found_of, strict=False)
+                   if not individuals]
+        said = join_words([strip_det(without_quantity(p.said())) for p in missing], "or")
+        instead = self._found_elsewhere(missing) if located is not None else []
+        lacking = f"I don't see any {said} {where}" + (
+            ": " + join_words(instead) if instead else "")
+        if found:  # "is there milk and cheese in the fridge", the milk elsewhere
+            step.answer = "Not all: " + join_words(
+                [f"{local_name(str(i))} is {self.words.place(i)}" for i in found]) + \
+                f", but {lacking}."
         else:
-            step.answer = f"No, I don't see any {said} {where}."
+            step.answer = f"No, {lacking}."
+
+    def _found_elsewhere(self, phrases: list[Phrase]) -> list[str]:
+        """Where the things the phrases name are when not where they were said to be
+        ("CowsMilk-Product101 is on the kitchen table ..."), a few of each."""
+        said = []
+        for phrase in phrases:
+            anywhere = self._ground(replace(phrase, location=None), "thing", [])
+            said += [f"{local_name(str(i))} is {self.words.place(i)}"
+                     for i in self._nearest(anywhere.candidates)[:3]]
+        return said
 
     def _check(self, clause: Clause, step: Step) -> None:
         target = step.target

@@ -269,6 +269,8 @@ NOT_EMPTY = "not empty"
 #: "Is the fridge full?": whether more fits, which the map does not say (``Clause.state``
 #: of an is_empty; the answer says what is in it).
 FULL = "full"
+#: "Is the dishwasher not full?": whether more fits, turned round.
+NOT_FULL = "not full"
 #: The last word of "is the fridge open?" and of "... closed?": whether it is open
 #: (None: "is it open or closed?" asks which).
 OPEN_STATES: dict[str, bool | None] = {
@@ -426,7 +428,8 @@ def lex(text: str) -> list[tuple[str, str]]:
     :data:`LEXICON` at each point, else a WORD (or a NUMBER). A verb that is also a noun
     is a verb only where a clause starts; a comma is an AND unless it stands next to a
     polite phrase, a "then" or an "except", or at either end."""
-    found = _state_said_first(_which_place(_which_one(_have_in_it(_rank_order(words(text))))))
+    found = _state_said_first(_which_place(_which_one(_have_in_it(_nothing_there(
+        _rank_order(words(text)))))))
     out: list[tuple[str, str]] = []
     i = 0
     while i < len(found):
@@ -523,7 +526,6 @@ def lex(text: str) -> list[tuple[str, str]]:
             tokens += [("NOT", "not"), ("EMPTY", "empty")]
             continue
         elif phrase == "full" and after in _CLAUSE_ENDS \
-                and not (index and out[index - 1][1] == "not") \
                 and _clause_opener(out, index) in ("BE", "CHECK_IF", "WHICH"):
             kind = "EMPTY"  # "is the fridge full?": the state FULL of an is_empty
         elif phrase in OPEN_STATES and after in _CLAUSE_ENDS \
@@ -624,7 +626,8 @@ def _have_in_it(found: list[str]) -> list[str]:
     """"Does the fridge have cheese in it?", "do the drawers have forks in them?": what
     "does the fridge contain cheese?" asks, in each clause that ends so; "does the fridge
     have room (for the milk) in it?" asks whether it is full. Left as said when the
-    clause says "no" or "not" (what is not there is no question homekb answers)."""
+    clause says "not"; "does the fridge have no cheese in it" asks what "does the fridge
+    contain no cheese" does, and "... have nothing in it" whether it is empty."""
     ends = (("in", "it"), ("in", "them"), ("inside", "it"), ("inside", "them"), ("inside",))
     out = list(found)
     for stop in range(len(out), 0, -1):
@@ -640,12 +643,33 @@ def _have_in_it(found: list[str]) -> list[str]:
         if have is None or have + 1 >= stop - len(end):
             continue
         held = out[have + 1:stop - len(end)]
-        if {"no", "not", "nothing"} & set(out[begin:stop]):
+        if held == ["nothing"]:  # "does the fridge have nothing in it": is it empty
+            out[begin:stop] = ["is", *out[begin + 1:have], "empty"]
+            continue
+        if {"not", "nothing"} & set(out[begin:stop]):
             continue
         if held[0] in ("room", "space") or held[:2] in (["any", "room"], ["any", "space"]):
             out[begin:stop] = ["is", *out[begin + 1:have], "full"]  # "have room in it"
         else:
             out[begin:stop] = [*out[begin:have], "contain", *held]
+    return out
+
+
+def _nothing_there(found: list[str]) -> list[str]:
+    """"Is there nothing in the fridge?", "is nothing on the table?": whether it is empty,
+    read as "is the fridge empty" (the place runs to the end of the clause)."""
+    out = list(found)
+    for start in range(len(out) - 1, -1, -1):
+        if out[start] != "is" or (start and out[start - 1] not in (",", "and", "then")):
+            continue
+        after = start + 2 if out[start + 1:start + 2] == ["there"] else start + 1
+        if out[after:after + 2] not in (["nothing", "in"], ["nothing", "inside"],
+                                         ["nothing", "on"]):
+            continue
+        stop = next((i for i in range(after + 2, len(out)) if out[i] in (",", "and", "then")),
+                    len(out))
+        if stop > after + 2:
+            out[start:stop] = ["is", *out[after + 2:stop], "empty"]
     return out
 
 
@@ -919,7 +943,7 @@ def _asks_negatively(out: list[tuple[str, str]], index: int) -> bool:
     if end <= index + 1:
         return False
     state = out[end - 1][1]
-    return state == "empty" or OPEN_STATES.get(state) is not None
+    return state in ("empty", "full") or OPEN_STATES.get(state) is not None
 
 
 def _negates_state(out: list[tuple[str, str]], index: int) -> bool:
@@ -933,7 +957,7 @@ def _negates_state(out: list[tuple[str, str]], index: int) -> bool:
         return out[index - 1][0] == "BE"
     state = out[index + 1][1]
     return following[1] in _CLAUSE_ENDS and (
-        state == "empty" or OPEN_STATES.get(state) is not None)
+        state in ("empty", "full") or OPEN_STATES.get(state) is not None)
 
 
 def _clause_opener(out: list[tuple[str, str]], index: int) -> str | None:
@@ -1143,6 +1167,23 @@ def _location(tree: Tree) -> tuple[str, Phrase]:
     return RELATIONS[_token(tree, "REL") or "in"], _np(_child(tree, "np"))
 
 
+def _share_place(phrases: list[Phrase], items: list[Tree]) -> None:
+    """"Is there milk and cheese in the fridge": the place said after the last noun is
+    said of each one before it that has none of its own."""
+    def place_of(item: Tree) -> Tree | None:
+        np = _child(item, "np")
+        pp = None if np is None else _child(np, "pp")
+        return pp if pp is not None and _token(pp, "REL") is not None else None
+
+    last = place_of(items[-1]) if items else None
+    if last is None:
+        return
+    words = [w for w in _words(last) if w not in LEXICON["THAT_BE"]]
+    for phrase, item in zip(phrases[:-1], items[:-1], strict=True):
+        if not phrase.everything and not phrase.pronoun and place_of(item) is None:
+            phrase.text = " ".join([phrase.text, *words])
+
+
 def _objects(tree: Tree | None) -> tuple[list[Phrase], list[Phrase]]:
     if tree is None:
         return [], []
@@ -1169,7 +1210,7 @@ def contrary_state(form: str, state: str | None) -> str | None:
     """The state a question with "not" asks about: "not empty" (None: empty) for
     ``form`` is_empty, else the other of open and closed."""
     if form == "is_empty":
-        return None if state == NOT_EMPTY else NOT_EMPTY
+        return {NOT_EMPTY: None, FULL: NOT_FULL, NOT_FULL: FULL}.get(state or "", NOT_EMPTY)
     return "closed" if OPEN_STATES[state or "open"] else "open"
 
 
@@ -1182,6 +1223,14 @@ def _clause(tree: Tree) -> Clause:
     clause.objects, excepted = _objects(_child(tree, "objects"))
     holder_of_objects = _child(tree, "objects")
     clause.either = holder_of_objects is not None and _token(holder_of_objects, "OR") is not None
+    if clause.either and clause.objects[0].text.split()[:1] == ["no"]:
+        # "is there no milk or cheese": neither of them, not a choice
+        clause.either = False
+        for phrase in clause.objects[1:]:
+            if phrase.text.split()[:1] != ["no"]:
+                phrase.text = "no " + phrase.text
+    if kind == "exists" and holder_of_objects is not None:
+        _share_place(clause.objects, _children(holder_of_objects, "item"))
     clause.excepted = excepted + _except(_child(tree, "except"))
     for holder_of_except in (_child(tree, "objects"), tree):
         said_except = None if holder_of_except is None else _child(holder_of_except, "except")
@@ -1363,5 +1412,6 @@ def _body(tree: Tree) -> list[Clause]:
     return clauses
 
 
-__all__ = ["FULL", "Clause", "LEXICON", "MAX_READINGS", "NotUnderstood", "Phrase", "RELATIONS",
-           "RELATION_WORDS", "forget_parses", "lex", "parse", "resolve_between", "words"]
+__all__ = ["FULL", "NOT_FULL", "Clause", "LEXICON", "MAX_READINGS", "NotUnderstood", "Phrase",
+           "RELATIONS", "RELATION_WORDS", "forget_parses", "lex", "parse", "resolve_between",
+           "words"]

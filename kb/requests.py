@@ -449,8 +449,13 @@ class Interpreter(Goals):
         target, relation, landmark = split_relation(words)
         if relation is None:
             return ""
-        others = [c.iri for c in self._individuals(" ".join(target))
-                  if self._fits_role(c.iri, role)]
+        named = self._individuals(" ".join(target))
+        readings = self._classes(" ".join(target), None).groundings
+        if readings and readings[0].confidence < KNOWN:
+            # a guess at the words ("cake" as some food) is not what they are: as in
+            # _ground_phrase, only individuals named by their label count
+            named = [c for c in named if c.confidence >= KNOWN]
+        others = [c.iri for c in named if self._fits_role(c.iri, role)]
         if not others:
             return ""
         noun = singular(self.lexicon, head_noun(" ".join(target)))  # "books" -> "book"

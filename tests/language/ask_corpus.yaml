@@ -988,7 +988,35 @@ requests:
   - text: is there milk in the fridge?
     intent: query
     query: {exists: false}
-    answer: ["No"]
+    answer: ["No, I don't see any milk in the fridge: CowsMilk-Product101 is on the kitchen table (KitchenTable100)."]
+  # the place is said of each thing named; yes only when each is there
+  - text: is there milk and cheese in the fridge
+    intent: query
+    query: {exists: false}
+    objects: [{class: knowrob:Milk}, {individual: Cheese25}]
+    answer: ["Not all: Cheese25 is in the fridge (Refrigerator20), but I don't see any milk in the fridge: CowsMilk-Product101 is on the kitchen table (KitchenTable100)."]
+  - text: do we have butter and cheese in the fridge
+    intent: query
+    query: {exists: true}
+    answer: ["Yes: Butter26 in the fridge (Refrigerator20) and Cheese25 in the fridge (Refrigerator20)."]
+  - text: is there milk on the kitchen table and cheese in the fridge
+    intent: query
+    query: {exists: true}
+    answer: ["Yes: CowsMilk-Product101 on the kitchen table (KitchenTable100) and Cheese25 in the fridge"]
+  - text: is there any milk here
+    intent: query
+    query: {exists: true}
+    answer: ["Yes: CowsMilk-Product101 on the kitchen table (KitchenTable100)."]
+  - text: how many books are there here
+    intent: count
+    answer: ["There are 3 books"]
+  # a guess at an unknown word is no reason to name things that are not it
+  - text: is there cake in the fridge
+    error: true
+    answer: ["I don't see any cakes here (the nearest thing I know is food"]
+  - text: is there no milk and no cake in the fridge
+    error: true
+    answer: ["I don't see any cakes here"]
   - text: is there a cup in the dishwasher?
     intent: query
     query: {exists: true}
@@ -1049,6 +1077,31 @@ requests:
     intent: query
     query: {exists: false, none: true}
     answer: ["Yes: I don't see any milk in the fridge."]
+  # "no milk or cheese" is neither of them, not a choice
+  - text: is there no milk or cheese in the fridge
+    intent: query
+    query: {exists: false, none: false}
+    answer: ["No: Cheese25 in the fridge (Refrigerator20)."]
+  - text: is there no milk or yogurt on the kitchen table
+    intent: query
+    query: {none: false}
+    answer: ["No: CowsMilk-Product101 on the kitchen table (KitchenTable100)."]
+  - text: does the fridge have no cheese in it
+    intent: query
+    query: {holds: false}
+    answer: ["No: Cheese25 is in the fridge (Refrigerator20)."]
+  - text: is there nothing in the fridge
+    intent: query
+    query: {empty: false}
+    answer: ["No: in the fridge (Refrigerator20): Butter26, Cheese25 and Yogurt27."]
+  - text: does Drawer57 have nothing in it
+    intent: query
+    query: {empty: true}
+    answer: ["Yes, there is nothing in or on Drawer57."]
+  - text: is nothing on the sofa
+    intent: query
+    query: {empty: false}
+    answer: ["No: on the sofa (Sofa110): Book111."]
   - text: is there no butter in the fridge
     intent: query
     query: {exists: true, none: false}
@@ -1406,8 +1459,24 @@ requests:
     answer: ["I can't tell whether more fits", "in the fridge (Refrigerator20): Butter26, Cheese25 and Yogurt27."]
   - text: are the drawers full
     intent: query
+    query: {full: false}
+    answer: ["No: Drawer57 is empty; for the others I can't tell where more fits"]
+  - text: is a drawer full
+    intent: query
     query: {full: null}
     answer: ["I can't tell where more fits", "Drawer57 is empty."]
+  - text: is the dishwasher not full
+    intent: query
+    query: {full: null}
+    answer: ["I can't tell whether more fits", "in the dishwasher (Dishwasher30): Cup34."]
+  - text: is Drawer57 not full
+    intent: query
+    query: {full: false}
+    answer: ["Yes: Drawer57 is empty."]
+  - text: which drawers are full and which are not
+    intent: query
+    steps: [query, query]
+    answer: ["1. I can't tell where more fits", "Saucer65. 2. Drawer57 is empty, so not full; for the others I can't tell"]
   - text: is Drawer57 full
     intent: query
     query: {full: false}
