@@ -1183,6 +1183,9 @@ class Goals:
         landmarks = landmarks_of(self.kb, clause.target.said())
         chosen = chosen_objects(step)
         distances = distances_to(self.kb, chosen, landmarks)
+        sign, word = DISTANCE_RELATIONS[clause.relation or "nearest"]
+        chosen.sort(key=lambda o: (o not in distances, sign * -distances[o][0]
+                                   if o in distances else 0.0, str(o)))
         said, rows = [], []
         for obj in chosen:
             where = self.words.place(obj, rooms_first=obj not in self._movable)
@@ -1197,8 +1200,12 @@ class Goals:
                                                 if o in distances))
         step.query = {"relation": clause.relation, "objects": rows}
         step.answer = capital("; ".join(said)) + "."
-        if len(chosen) > 1:
-            how = "near" if DISTANCE_RELATIONS[clause.relation or "nearest"][0] < 0 else "far"
+        asked = clause.objects[0].number or 1
+        if asked > 1:  # "which two cups are closest to the sofa": those, nearest first
+            ties = f" ({len(chosen)}, with a tie)" if len(chosen) > asked else ""
+            step.answer = f"The {asked} {word}{ties}: " + "; ".join(said) + "."
+        elif len(chosen) > 1:
+            how = "near" if sign < 0 else "far"
             step.answer = f"{len(chosen)} are equally {how}: " + "; ".join(said) + "."
 
     def _belongs_check(self, clause: Clause, step: Step) -> None:

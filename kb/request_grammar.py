@@ -429,7 +429,7 @@ def lex(text: str) -> list[tuple[str, str]]:
     is a verb only where a clause starts; a comma is an AND unless it stands next to a
     polite phrase, a "then" or an "except", or at either end."""
     found = _state_said_first(_which_place(_which_one(_have_in_it(_nothing_there(
-        _rank_order(words(text)))))))
+        _what_ranked(_rank_order(words(text))))))))
     out: list[tuple[str, str]] = []
     i = 0
     while i < len(found):
@@ -619,6 +619,32 @@ def _rank_order(found: list[str]) -> list[str]:
                 and (out[i - 1],) not in _PHRASES:
             out.insert(i + 1, link)  # "the cup nearest the sofa"
         i += 1
+    return out
+
+
+def _what_ranked(found: list[str]) -> list[str]:
+    """"What is closest to the sofa?", "what is the cup nearest to the fridge?", "which
+    are the two cups closest to the sofa?": which ones are, read as "which thing is
+    closest to the sofa", "which cup is nearest to the fridge" and "which two cups are
+    closest to the sofa" (after :func:`_rank_order`, so "what is the closest cup to the
+    sofa" too)."""
+    def ranks(j: int) -> bool:  # "closest to" begins at j
+        return j + 1 < len(out) and _RANK_FIRST.get(out[j]) == out[j + 1]
+
+    out = list(found)
+    for start in range(len(out) - 3, -1, -1):
+        if out[start] not in ("what", "which") or out[start + 1] not in ("is", "are") \
+                or (start and out[start - 1] not in (",", "and", "then")):
+            continue
+        begin = start + 2
+        if out[start] == "what" and ranks(begin):
+            out[start:begin] = ["which", "thing", out[start + 1]]  # "what is closest to"
+            continue
+        if out[begin] != "the":
+            continue
+        rank = next((j for j in range(begin + 2, min(begin + 6, len(out))) if ranks(j)), None)
+        if rank is not None and all((w,) not in _PHRASES for w in out[begin + 1:rank]):
+            out[start:rank] = ["which", *out[begin + 1:rank], out[start + 1]]
     return out
 
 
@@ -1285,7 +1311,11 @@ def _clause(tree: Tree) -> Clause:
         clause.form = kind
         said, landmark = (_np(np) for np in tree.children if isinstance(np, Tree))
         rank = _token(tree, "RANK") or ""
-        clause.objects = [Phrase(text=f"{said.text} {rank} {landmark.text}", definite=True)]
+        # said as "the two cups closest to the sofa", so that the number stays the count
+        # (a phrase's leading number is its quantity, cut before grounding)
+        meant = said.text if said.definite else f"the {said.text}"
+        clause.objects = [Phrase(text=f"{meant} {rank} {landmark.text}", definite=True,
+                                 number=said.number)]
         clause.relation, clause.relation_words = RANK_PHRASES[rank], rank
         clause.target = landmark
     elif kind in ("robot_place", "belongs_where", "state_contrary"):

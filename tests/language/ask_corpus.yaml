@@ -2186,7 +2186,7 @@ requests:
   - text: which can is closest to the bottle
     map: recycling
     intent: query
-    answer: ["2 are equally near: Can1 is on the left table (TableA), 0.55 m from Bottle1; Can2"]
+    answer: ["2 are equally near: Can2 is on the right table (TableB), 0.55 m from Bottle2; Can1"]
   # a check with a relation nothing computes
   - text: is the cup to the sofa
     intent: query
@@ -2217,6 +2217,25 @@ requests:
     map: recycling
     intent: dispose
     goal: (in Bottle2 BottleBin1)
+  # a rank with no noun is of things (not furniture); with a number, that many, nearest
+  # first (distances checked by hand from the boxes)
+  - text: what is closest to the can bin
+    map: recycling
+    intent: query
+    answer: ["Mug1 is on the right table (TableB), 2.53 m from CanBin1."]
+  - text: what is the closest bottle to the can bin
+    map: recycling
+    intent: query
+    answer: ["Bottle2 is on the right table (TableB), 2.85 m from CanBin1."]
+  - text: which two cups are closest to the sofa
+    intent: query
+    answer: ["The 2 nearest: Cup114 is on the coffee table (CoffeeTable112), 1.23 m from the sofa (Sofa110); Cup46 is in the cupboard (Cupboard40), 4.63 m from the sofa (Sofa110)."]
+  - text: which are the 3 cups farthest from the sofa
+    intent: query
+    answer: ["The 3 farthest: Cup67 is in the tall pull-out (Drawer13), 5.62 m", "Cup94 is in the wall cupboard (Cupboard90), 5.30 m", "Cup34 is in the dishwasher (Dishwasher30), 5.21 m"]
+  - text: which 2 drawers are farthest from the fridge
+    intent: query
+    answer: ["The 2 farthest (3, with a tie): the cutlery drawer (Drawer50) is in the kitchen (Kitchen1), 1.60 m from the fridge (Refrigerator20)"]
   # "where you found it", "where it was": what holds it in the map
   - text: bring me the book from the sofa and then put it back where you found it
     steps: [bring, put]
