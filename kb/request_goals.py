@@ -19,6 +19,7 @@ from typing import Any
 from rdflib import OWL, RDF, URIRef
 
 from homekb.kb.computables import IN, ON, relations_of
+from homekb.kb.extremes import ALL_SAME_SIZE
 from homekb.kb.fit import fits, object_size
 from homekb.kb.grounding import (
     Lexicon,
@@ -1207,6 +1208,22 @@ class Goals:
         elif len(chosen) > 1:
             how = "near" if sign < 0 else "far"
             step.answer = f"{len(chosen)} are equally {how}: " + "; ".join(said) + "."
+
+    def _identify(self, clause: Clause, step: Step) -> None:
+        """"Which is the biggest plate?", "what is the top drawer?": the individuals the
+        words mean (a size or position word picks among them, as in any noun phrase:
+        :mod:`homekb.kb.extremes`), and where each is."""
+        for g in step.objects:  # a question: all that the words fit as well, not one chosen
+            g.individuals = list(g.candidates)
+        if self._missing(step, clause.objects):
+            return
+        chosen = chosen_objects(step)
+        step.query = {"objects": [str(o) for o in chosen]}
+        step.answer = capital("; ".join(
+            f"{self.words.name(o)} is {self.words.place(o, rooms_first=o not in self._movable)}"
+            for o in chosen)) + "."
+        if len(chosen) > 1 and any(ALL_SAME_SIZE in g.reason for g in step.objects):
+            step.notes.append(ALL_SAME_SIZE)  # "which is the biggest cup", of one size
 
     def _belongs_check(self, clause: Clause, step: Step) -> None:
         """"Does the milk belong in the fridge?", "should the milk be in the fridge?": yes

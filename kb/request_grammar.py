@@ -35,7 +35,7 @@ from dataclasses import dataclass, field
 from lark import Token, Tree
 from lark.exceptions import LarkError
 
-from homekb.kb.extremes import RANK_PHRASES
+from homekb.kb.extremes import POSITION_WORDS, RANK_PHRASES, SIZE_WORDS
 from homekb.kb.request_parser import MAX_READINGS, combine, cut, fill, forget_parses, readings
 
 #: Words of one request, at most: Earley parsing grows with the cube of the length, and
@@ -429,7 +429,7 @@ def lex(text: str) -> list[tuple[str, str]]:
     is a verb only where a clause starts; a comma is an AND unless it stands next to a
     polite phrase, a "then" or an "except", or at either end."""
     found = _state_said_first(_which_place(_which_one(_have_in_it(_nothing_there(
-        _what_ranked(_rank_order(words(text))))))))
+        _which_extreme(_what_ranked(_rank_order(words(text)))))))))
     out: list[tuple[str, str]] = []
     i = 0
     while i < len(found):
@@ -645,6 +645,31 @@ def _what_ranked(found: list[str]) -> list[str]:
         rank = next((j for j in range(begin + 2, min(begin + 6, len(out))) if ranks(j)), None)
         if rank is not None and all((w,) not in _PHRASES for w in out[begin + 1:rank]):
             out[start:rank] = ["which", *out[begin + 1:rank], out[start + 1]]
+    return out
+
+
+def _which_extreme(found: list[str]) -> list[str]:
+    """"Which cup is the biggest?", "which drawer is the top one?", "which plate is
+    biggest?": read as "which is the biggest cup" (an identify question), when the clause
+    ends in the size or position word (and "one")."""
+    out = list(found)
+    for start in range(len(out) - 3, -1, -1):
+        if out[start] != "which" or (start and out[start - 1] not in (",", "and", "then")):
+            continue
+        stop = next((i for i in range(start + 1, len(out)) if out[i] in (",", "and", "then")),
+                    len(out))
+        tail = out[start + 1:stop]
+        if tail[-1:] in (["one"], ["ones"]):
+            tail = tail[:-1]
+        be = next((i for i, w in enumerate(tail) if w in ("is", "are")), None)
+        if be is None or be == 0 or len(tail) - be not in (2, 3) \
+                or any((w,) in _PHRASES for w in tail[:be]):
+            continue
+        extreme = tail[be + 1:]
+        if extreme[0] == "the":
+            extreme = extreme[1:]
+        if len(extreme) == 1 and (extreme[0] in SIZE_WORDS or extreme[0] in POSITION_WORDS):
+            out[start:stop] = ["which", tail[be], "the", extreme[0], *tail[:be]]
     return out
 
 
@@ -1227,7 +1252,8 @@ _INTENTS = {"bring": "bring", "pick": "bring", "find": "find", "put": "put",
             "exists": "query", "check": "query", "is_empty": "query", "is_open": "query",
             "robot_place": "query", "state_contrary": "query", "out_of_place": "query",
             "belongs_check": "query", "belongs_in": "query",
-            "belongs_where": "query", "which_ranked": "query", "put_back": "put",
+            "belongs_where": "query", "which_ranked": "query", "identify": "query",
+            "put_back": "put",
             "unwanted": "bring", "untouched": "put", "put_down": "put", "load": "put",
             "help": "none", "setting": "put", "open_close": "none"}
 
@@ -1320,6 +1346,9 @@ def _clause(tree: Tree) -> Clause:
         clause.target = landmark
     elif kind in ("robot_place", "belongs_where", "state_contrary"):
         clause.form = kind
+    elif kind == "identify":
+        clause.form = kind
+        clause.objects = [_np(_child(tree, "np"))]
     elif kind in ("belongs_check", "belongs_in"):
         clause.form = kind
         clause.relation = RELATIONS[_token(tree, "REL") or "in"]

@@ -2217,6 +2217,26 @@ requests:
     map: recycling
     intent: dispose
     goal: (in Bottle2 BottleBin1)
+  # "which is the biggest plate", "what is the top drawer": which one the words mean
+  - text: which is the top drawer
+    intent: query
+    query: {objects: ["http://knowrob.org/kb/knowrob.owl#Drawer50"]}
+    answer: ["The cutlery drawer (Drawer50) is in the kitchen (Kitchen1)."]
+  - text: which drawer is the bottom one
+    intent: query
+    answer: ["Drawer61 is in the kitchen (Kitchen1)."]
+  - text: what is the milk
+    intent: query
+    answer: ["The milk (CowsMilk-Product101) is on the kitchen table (KitchenTable100)."]
+  - text: what is the biggest thing on the kitchen table
+    intent: query
+    answer: ["DinnerPlate102 is on the kitchen table (KitchenTable100)."]
+  - text: which plate is the biggest
+    intent: query
+    answer: ["DinnerPlate102 is on the kitchen table (KitchenTable100); DinnerPlate44 is in the cupboard (Cupboard40). (they are all the same size)"]
+  - text: what is it
+    error: true
+    answer: ["I don't know what 'it' means here"]
   # a rank with no noun is of things (not furniture); with a number, that many, nearest
   # first (distances checked by hand from the boxes)
   - text: what is closest to the can bin
