@@ -1622,7 +1622,11 @@ class Goals:
         located = next((p.location for p in clause.objects if p.location), None)
         if located is not None:
             where = f"{RELATION_WORDS.get(located[0], 'at')} {located[1].text}"
-        step.query = {"exists": all(found_of), "objects": [str(i) for i in found]}
+        # "are there two cups on the counter": as many as said
+        enough = [bool(f) and len(f) >= (p.number or 1)
+                  for p, f in zip(clause.objects, found_of, strict=False)]
+        step.query = {"exists": any(enough) if clause.either else all(enough),
+                      "objects": [str(i) for i in found]}
         if _asks_for_none(clause):
             # "is there no milk in the fridge?": yes when there is none
             step.query["none"] = not found
@@ -1632,23 +1636,34 @@ class Goals:
                            + join_words([f"{local_name(str(i))} {self.words.place(i)}"
                                          for i in found]) + ".")
             return
-        if all(found_of):
+        if step.query["exists"]:  # each of them, or one for "is there cheese or milk"
             step.answer = "Yes: " + join_words([
                 f"{local_name(str(i))} " + (f"is {self._room_place(i)}" if i in self._rooms
                                             else self.words.place(i)) for i in found]) + "."
             return
         missing = [p for p, individuals in zip(clause.objects, found_of, strict=False)
                    if not individuals]
-        said = join_words([strip_det(without_quantity(p.said())) for p in missing], "or")
-        instead = self._found_elsewhere(missing) if located is not None else []
-        lacking = f"I don't see any {said} {where}" + (
-            ": " + join_words(instead) if instead else "")
-        if found:  # "is there milk and cheese in the fridge", the milk elsewhere
+        lacking = []
+        if missing:
+            said = join_words([strip_det(without_quantity(p.said())) for p in missing], "or")
+            instead = self._found_elsewhere(missing) if located is not None else []
+            lacking.append(f"I don't see any {said} {where}" + (
+                ": " + join_words(instead) if instead else ""))
+        for phrase, individuals, ok in zip(clause.objects, found_of, enough, strict=False):
+            if individuals and not ok:  # "two cups", one there
+                noun = singular(self.lexicon, head_noun(strip_det(without_quantity(
+                    phrase.text))))
+                nouns = plural(noun) if len(individuals) > 1 else noun
+                lacking.append(f"I see only {len(individuals)} {nouns} {where}: "
+                               + join_words([local_name(str(i)) for i in individuals]))
+        there = [i for individuals, ok in zip(found_of, enough, strict=False) if ok
+                 for i in individuals]
+        if there:  # "is there milk and cheese in the fridge", the milk elsewhere
             step.answer = "Not all: " + join_words(
-                [f"{local_name(str(i))} is {self.words.place(i)}" for i in found]) + \
-                f", but {lacking}."
+                [f"{local_name(str(i))} is {self.words.place(i)}" for i in there]) + \
+                f", but {'; '.join(lacking)}."
         else:
-            step.answer = f"No, {lacking}."
+            step.answer = f"No, {'; '.join(lacking)}."
 
     def _found_elsewhere(self, phrases: list[Phrase]) -> list[str]:
         """Where the things the phrases name are when not where they were said to be
@@ -1702,12 +1717,11 @@ class Goals:
                            f"No: {join_words([self.words.name(o) for o in objects[:3]])} "
                            f"{'is' if len(objects[:3]) == 1 else 'are'} not {how} {landmark}.")
             return
-        # "are the forks in a drawer?" asks of each of them; "is a fork ..." of any
-        each = any(self._plural(p) and (p.definite or p.quant == "all")
-                   for p in clause.objects if not p.everything)
-        elsewhere = [o for o in objects if o not in holding] if each else []
-        step.query = {"holds": bool(holding) and not elsewhere,
-                      "objects": [str(o) for o in holding]}
+        verdicts = [self._holds_for(p, g, holding)
+                    for p, g in zip(clause.objects, step.objects, strict=False)]
+        holds = any(v[0] for v in verdicts) if clause.either else all(v[0] for v in verdicts)
+        elsewhere = [] if holds else [o for v in verdicts for o in v[1]]
+        step.query = {"holds": holds, "objects": [str(o) for o in holding]}
         if not clause.which and _asks_for_none(clause):
             # "does the fridge contain no cheese?": yes when none of it is there
             step.query["holds"] = not holding
@@ -1727,16 +1741,30 @@ class Goals:
                                for o in (holding + elsewhere or objects[:3])])
             step.answer = capital(said if holding else
                                   f"{self._none_of(clause.target)} has it: {said}") + "."
-        elif holding and elsewhere:
+        elif holding and not holds:
             step.answer = "No, not all: " + join_words(
                 [f"{local_name(str(o))} is {self.words.place(o)}"
                  for o in elsewhere + holding]) + "."
-        elif holding:
+        elif holds:
             step.answer = "Yes: " + join_words([f"{local_name(str(o))} is {self.words.place(o)}"
                                            for o in holding]) + "."
         else:
             step.answer = "No: " + join_words([f"{local_name(str(o))} is {self.words.place(o)}"
                                           for o in objects[:3]]) + "."
+
+    def _holds_for(self, phrase: Phrase, grounded: Grounded, holding: list[URIRef]
+                   ) -> tuple[bool, list[URIRef]]:
+        """Whether a check holds for one phrase, and which of its individuals it fails for:
+        "are the forks in a drawer?" asks of each fork, "is a fork (are any of the forks)
+        in a drawer?" and "is the cup on the counter?" (several cups) of any one."""
+        mine = grounded.individuals
+        held = [o for o in mine if o in holding]
+        every = not phrase.everything and phrase.quant != "any" and self._plural(phrase) \
+            and (phrase.definite or phrase.quant == "all")
+        if every:
+            missed = [o for o in mine if o not in holding]
+            return not missed and bool(held), missed
+        return bool(held), [] if held else mine[:1]
 
 
 def _asks_for_none(clause: Clause) -> bool:

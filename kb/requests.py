@@ -700,7 +700,9 @@ class Interpreter(Goals):
                 phrase.location = None
                 grounded = self._ground(phrase, role, context, head)
             step.objects.append(grounded)
-        if clause.either and len(step.objects) > 1:
+        if clause.either and len(step.objects) > 1 and clause.form not in ("check", "exists"):
+            # "bring me the cheese or the butter": one of them; "is the remote or the book
+            # on the sofa?" asks of both
             self._one_of(clause, step)
         zero = next((p for p in clause.objects if p.number == 0), None)
         if zero is not None:

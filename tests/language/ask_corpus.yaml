@@ -989,6 +989,45 @@ requests:
     intent: query
     query: {exists: false}
     answer: ["No, I don't see any milk in the fridge: CowsMilk-Product101 is on the kitchen table (KitchenTable100)."]
+  # a check asks of each thing named ("and"), of any ("or", "any of"); a number counts
+  - text: are the cheese and the milk in the fridge
+    intent: query
+    query: {holds: false}
+    answer: ["No, not all: CowsMilk-Product101 is on the kitchen table (KitchenTable100) and Cheese25 is in the fridge (Refrigerator20)."]
+  - text: are the cheese and the butter in the fridge
+    intent: query
+    query: {holds: true}
+    answer: ["Yes: Cheese25 is in the fridge (Refrigerator20) and Butter26 is in the fridge (Refrigerator20)."]
+  - text: are the cup, the fork and the plate on the counter
+    intent: query
+    query: {holds: false}
+    answer: ["No, not all: DinnerPlate102 is on the kitchen table (KitchenTable100)"]
+  - text: is the remote or the book on the sofa
+    intent: query
+    query: {holds: true}
+    answer: ["Yes: Book111 is on the sofa (Sofa110)."]
+  - text: are any of the cups on the counter
+    intent: query
+    query: {holds: true}
+    answer: ["Yes: Cup81 is on the counter (CounterTop80)."]
+  - text: is the mug or the can on the left table
+    map: recycling
+    intent: query
+    query: {holds: true}
+    answer: ["Yes: Can1 is on the left table (TableA)."]
+  - text: are there two cups on the counter
+    intent: query
+    query: {exists: false}
+    answer: ["No, I see only 1 cup on the counter: Cup81."]
+  - text: are there two cups in the wall cupboard
+    intent: query
+    query: {exists: true}
+    answer: ["Yes: Cup95 in the wall cupboard (Cupboard90) and Cup94 in the wall cupboard (Cupboard90)."]
+  - text: are there two bottles on the right table
+    map: recycling
+    intent: query
+    query: {exists: false}
+    answer: ["No, I see only 1 bottle on the right table: Bottle2."]
   # the place is said of each thing named; yes only when each is there
   - text: is there milk and cheese in the fridge
     intent: query
