@@ -51,8 +51,8 @@ _CONTRACTIONS = {
     "we've": "we have", "you've": "you have", "isn't": "is not", "aren't": "are not",
     "how's": "how is", "that's": "that is",
 }
-_NUMBERS = {"two": "2", "three": "3", "four": "4", "five": "5", "six": "6", "seven": "7",
-            "eight": "8", "nine": "9", "ten": "10", "eleven": "11", "twelve": "12"}
+_NUMBERS = {"zero": "0", "two": "2", "three": "3", "four": "4", "five": "5", "six": "6",
+            "seven": "7", "eight": "8", "nine": "9", "ten": "10", "eleven": "11", "twelve": "12"}
 #: What "set the table for ..." may say besides a number: one person, or a meal (one
 #: place setting; the map does not say how many live in the home).
 _SETTING_FOR = {"one": 1, "myself": 1, "breakfast": 1, "lunch": 1, "dinner": 1,

@@ -339,9 +339,17 @@ class Interpreter(Goals):
             if context:
                 # the first named before that can play the part: "put the milk in the
                 # fridge and then the cheese in it" puts the cheese in the fridge
-                inherited = next((g for g in context if any(
-                    self._fits_role(i, role) for i in g.individuals or g.candidates)),
-                    context[0])
+                fitting = [g for g in context if any(
+                    self._fits_role(i, role) for i in g.individuals or g.candidates)]
+                inherited = fitting[0] if fitting else context[0]
+                if phrase.pronoun in PLURAL_PRONOUNS and len(fitting) > 1 and role == "object":
+                    # "bring me the milk and the cheese and then put them in the fridge":
+                    # every thing named before (a place they went to cannot be moved)
+                    inherited = Grounded(
+                        join_words([g.phrase for g in fitting]), fitting[0].cls,
+                        [i for g in fitting for i in g.individuals], fitting[0].confidence,
+                        "named before",
+                        candidates=[i for g in fitting for i in g.individuals or g.candidates])
                 named = join_words([local_name(str(i)) for i in inherited.individuals])
                 meant = list(inherited.individuals or inherited.candidates)
                 # "it" plays the part the new clause gives it, as a named phrase does:
@@ -704,7 +712,9 @@ class Interpreter(Goals):
             # "bring me the cheese or the butter": one of them; "is the remote or the book
             # on the sofa?" asks of both
             self._one_of(clause, step)
-        zero = next((p for p in clause.objects if p.number == 0), None)
+        # "bring me 0 cups", "bring me no cups" (a question may ask about "no cups")
+        zero = next((p for p in clause.objects if p.number == 0 or (
+            p.text.split()[:1] == ["no"] and clause.form not in ("check", "exists"))), None)
         if zero is not None:
             step.status = NOT_UNDERSTOOD
             step.answer = ("A table set for no one needs nothing on it." if clause.form ==

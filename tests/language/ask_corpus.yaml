@@ -989,6 +989,23 @@ requests:
     intent: query
     query: {exists: false}
     answer: ["No, I don't see any milk in the fridge: CowsMilk-Product101 is on the kitchen table (KitchenTable100)."]
+  # "them" after two things named is both of them
+  - text: bring me the milk and the cheese and then put them in the fridge
+    intent: bring
+    goal: (then (then (bring CowsMilk-Product101) (bring Cheese25)) (and (in CowsMilk-Product101 Refrigerator20) (in Cheese25 Refrigerator20)))
+  - text: bring me the cheese and the butter and then put them back where you found them
+    intent: bring
+    goal: (then (then (bring Cheese25) (bring Butter26)) (and (in Butter26 Refrigerator20) (in Cheese25 Refrigerator20)))
+  - text: find the milk and the remote and bring them to me
+    intent: find
+    goal: (then (then (find CowsMilk-Product101) (find RemoteControl113)) (then (bring RemoteControl113) (bring CowsMilk-Product101)))
+  # "no cups", "zero cups": nothing to do
+  - text: bring me no cups
+    error: true
+    answer: ["You asked for no cups: there is nothing to do."]
+  - text: bring me zero forks
+    error: true
+    answer: ["You asked for 0 forks: there is nothing to do."]
   # a check asks of each thing named ("and"), of any ("or", "any of"); a number counts
   - text: are the cheese and the milk in the fridge
     intent: query
