@@ -947,6 +947,17 @@ class Goals:
         if clause.form == "amount" and total:
             step.notes.append("the map says how many there are, not how much is in each")
 
+    def _compare(self, clause: Clause, step: Step) -> None:
+        """"Are there more cups than plates (in the kitchen)?": both counted (as
+        :meth:`_count` counts), then compared."""
+        self._count(clause, step)
+        if step.status != OK or step.query is None:
+            return  # a phrase meant nothing
+        first, second = (len(g.individuals) for g in step.objects)
+        holds = first > second if clause.state == "more" else first < second
+        step.query = {"holds": holds, "counts": [first, second]}
+        step.answer = f"{'Yes' if holds else 'No'}: " + step.answer[0].lower() + step.answer[1:]
+
     def _weigh(self, clause: Clause, step: Step) -> None:
         if self._select_objects(clause, step):
             return

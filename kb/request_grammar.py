@@ -266,6 +266,8 @@ carry pop dump search lift empty load help setting laying lay open close shut"""
 UNIVERSAL = frozenset({"all", "all of", "every", "each"})
 #: The state of "which drawers are not empty?" (``Clause.state`` of an is_empty).
 NOT_EMPTY = "not empty"
+#: "Are there more cups than plates?": the words that compare two counts, and which way.
+COMPARATIVES = {"more": "more", "fewer": "fewer", "less": "fewer"}
 #: "Is the fridge full?": whether more fits, which the map does not say (``Clause.state``
 #: of an is_empty; the answer says what is in it).
 FULL = "full"
@@ -494,6 +496,12 @@ def lex(text: str) -> list[tuple[str, str]]:
             continue  # "is there anything left on the table": anything there now
         if kind == "WORD" and phrase in POSTURES and after == "REL":
             continue  # "what's lying on the sofa": what is on it
+        if kind == "WORD" and phrase in COMPARATIVES and before in ("THERE_BE", "HAVE_Q") \
+                and ("WORD", "than") in itertools.takewhile(
+                    lambda t: t[0] not in _SEPARATORS, out[index + 1:]):
+            kind = "COMPARE"  # "are there more cups than plates"
+        elif (kind, phrase) == ("WORD", "than") and any(k == "COMPARE" for k, _ in tokens):
+            kind = "THAN"
         if kind == "PUT" and phrase in ("take", "taking") and _says_nowhere(out[index + 1:]):
             kind = "PICK"  # "take the cup (on the table) and throw it away": picked up
         elif kind == "PUT" and phrase in ("return", "returning") \
@@ -1222,7 +1230,7 @@ def _share_place(phrases: list[Phrase], items: list[Tree]) -> None:
     """"Is there milk and cheese in the fridge": the place said after the last noun is
     said of each one before it that has none of its own."""
     def place_of(item: Tree) -> Tree | None:
-        np = _child(item, "np")
+        np = item if item.data == "np" else _child(item, "np")
         pp = None if np is None else _child(np, "pp")
         return pp if pp is not None and _token(pp, "REL") is not None else None
 
@@ -1253,6 +1261,7 @@ _INTENTS = {"bring": "bring", "pick": "bring", "find": "find", "put": "put",
             "robot_place": "query", "state_contrary": "query", "out_of_place": "query",
             "belongs_check": "query", "belongs_in": "query",
             "belongs_where": "query", "which_ranked": "query", "identify": "query",
+            "compare": "query",
             "put_back": "put",
             "unwanted": "bring", "untouched": "put", "put_down": "put", "load": "put",
             "help": "none", "setting": "put", "open_close": "none"}
@@ -1346,6 +1355,15 @@ def _clause(tree: Tree) -> Clause:
         clause.target = landmark
     elif kind in ("robot_place", "belongs_where", "state_contrary"):
         clause.form = kind
+    elif kind == "compare":
+        clause.form, clause.state = kind, COMPARATIVES[_token(tree, "COMPARE") or "more"]
+        nps = _children(tree, "np")
+        clause.objects = [_np(np) for np in nps]
+        _share_place(clause.objects, nps)
+        location = _child(tree, "location")
+        if location is not None:  # "... than plates in the kitchen", said of both
+            for phrase in clause.objects:
+                phrase.location = _location(location)
     elif kind == "identify":
         clause.form = kind
         clause.objects = [_np(_child(tree, "np"))]

@@ -989,6 +989,22 @@ requests:
     intent: query
     query: {exists: false}
     answer: ["No, I don't see any milk in the fridge: CowsMilk-Product101 is on the kitchen table (KitchenTable100)."]
+  # "are there more X than Y": both counted, compared
+  - text: are there more plates than cups
+    intent: query
+    query: {holds: false, counts: [2, 7]}
+    answer: ["No: there are 2 plates: DinnerPlate102 and DinnerPlate44; there are 7 cups"]
+  - text: do we have fewer books than cups
+    intent: query
+    query: {holds: true, counts: [3, 7]}
+  - text: are there more cups than plates in the kitchen
+    intent: query
+    query: {holds: true, counts: [6, 2]}
+    answer: ["there are 6 cups in the kitchen", "there are 2 plates in the kitchen"]
+  - text: are there more cans than bottles
+    map: recycling
+    intent: query
+    query: {holds: false, counts: [2, 2]}
   # "them" after two things named is both of them
   - text: bring me the milk and the cheese and then put them in the fridge
     intent: bring
