@@ -2378,8 +2378,17 @@ requests:
     query: {answer: true}
   - text: which room is the book on the sofa in
     answer: ["Book111 is in the living room (LivingRoom1)."]
+  # (what lies on the sofa is not behind it, nor next to it)
   - text: what is behind the sofa
-    query: {objects: [http://knowrob.org/kb/knowrob.owl#Book111, http://knowrob.org/kb/knowrob.owl#RemoteControl113]}
+    query: {objects: [http://knowrob.org/kb/knowrob.owl#RemoteControl113]}
+  - text: what is next to the fridge
+    query: {objects: [http://knowrob.org/kb/knowrob.owl#Cup67]}
+    answer: ["Next to the fridge (Refrigerator20): Cup67."]
+  - text: what is on top of the dishwasher
+    query: {objects: []}
+    answer: ["There is nothing on the dishwasher (Dishwasher30)."]
+  - text: what is on the bookshelf
+    query: {objects: [http://knowrob.org/kb/knowrob.owl#Book116, http://knowrob.org/kb/knowrob.owl#Book117]}
   - text: don't recycle the cans but the bottles
     map: recycling
     steps: [none, dispose]
