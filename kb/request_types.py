@@ -45,6 +45,9 @@ class Grounded:
     area: URIRef | None = None
     #: A pronoun with nothing named before it ("what is in it?" said first).
     unresolved: bool = False
+    #: What the answer says of how the phrase was read ("there are 2 tables: ...; I took
+    #: the left table, the nearest to me").
+    note: str = ""
 
     def to_dicts(self) -> list[dict[str, Any]]:
         """One JSON entry per individual meant (one without an individual for a class)."""

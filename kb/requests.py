@@ -529,9 +529,18 @@ class Interpreter(Goals):
             relation, where = phrase.location
             places = self._individuals(where.text)
             if places:
-                # "on the tables": on any of them; "on the table": the best named
-                named = [c.iri for c in places if c.confidence >= TIE * places[0].confidence
-                         ] if self._plural(where) else [places[0].iri]
+                # "on the tables": on any of them; "on the table": the best named, the
+                # nearest of those named as well (and the answer says which)
+                best = [c.iri for c in places if c.confidence >= TIE * places[0].confidence]
+                named = best if self._plural(where) else self._nearest(best)[:1]
+                if len(best) > 1 and not self._plural(where):
+                    note = (f"there are {len(best)} {plural(head_noun(strip_det(where.text)))}"
+                            f": {join_words([self.words.name(p) for p in best])}; I took "
+                            f"{self.words.name(named[0])}")
+                    grounded_note = note + (", the nearest to me" if self.start is not None
+                                            else "")
+                else:
+                    grounded_note = ""
                 members = [m for m in members if any(self._at(m, relation, place)
                                                      for place in named)]
                 reason = (f"every movable object {relation} "
@@ -541,6 +550,8 @@ class Interpreter(Goals):
                 reason = f"nothing is called '{where.text}' here"
         grounded = Grounded(phrase.said(), HOMEKB.EverydayObject, [], 1.0, reason)
         grounded.candidates = members
+        if phrase.location is not None and places:
+            grounded.note = grounded_note
         return grounded
 
     def _at(self, obj: URIRef, relation: str, place: URIRef) -> bool:
@@ -708,6 +719,8 @@ class Interpreter(Goals):
                 phrase.location = None
                 grounded = self._ground(phrase, role, context, head)
             step.objects.append(grounded)
+            if grounded.note:
+                step.notes.append(grounded.note)
         if clause.either and len(step.objects) > 1 and clause.form not in ("check", "exists"):
             # "bring me the cheese or the butter": one of them; "is the remote or the book
             # on the sofa?" asks of both
@@ -732,13 +745,20 @@ class Interpreter(Goals):
         excluded = self._excluded(step)
         for g in step.excepted:
             g.individuals = list(g.candidates)
-        emptied = []
+        emptied, removed = [], []
         for g in step.objects:
             had = bool(g.candidates)
+            removed += [c for c in g.candidates if c in excluded]
             g.candidates = [c for c in g.candidates if c not in excluded]
             if had and not g.candidates:
                 emptied.append(g)
         step.score = sum(_score(g) for g in step.objects + step.excepted)
+        if emptied and len(emptied) == len(step.objects) and clause.form == "exists":
+            # "is there anything on the sofa besides the book?": no, only the book
+            step.query = {"exists": False, "objects": []}
+            step.answer = "No, only " + join_words(
+                [local_name(str(i)) for i in dict.fromkeys(removed)]) + "."
+            return step
         if emptied and len(emptied) == len(step.objects):
             # "bring me the cup except the cup": nothing named is left, nothing to search
             step.status = NOT_UNDERSTOOD

@@ -989,6 +989,19 @@ requests:
     intent: query
     query: {exists: false}
     answer: ["No, I don't see any milk in the fridge: CowsMilk-Product101 is on the kitchen table (KitchenTable100)."]
+  # "besides" in a question: what else is there
+  - text: is there anything on the sofa besides the book
+    intent: query
+    query: {exists: false}
+    answer: ["No, only Book111."]
+  - text: is there anything on the counter except the cup
+    intent: query
+    query: {exists: true}
+    answer: ["Yes: DinnerFork83 on the counter (CounterTop80)."]
+  # "the table" of two: the nearest, and the answer says which
+  - text: clear the table
+    intent: put-away
+    answer: ["there are 2 tables: the coffee table (CoffeeTable112) and the kitchen table (KitchenTable100); I took the coffee table (CoffeeTable112), the nearest to me"]
   # "are there more X than Y": both counted, compared
   - text: are there more plates than cups
     intent: query
