@@ -35,6 +35,7 @@ from homekb.kb.request_grammar import (
     FULL,
     NOT_EMPTY,
     NOT_FULL,
+    NOT_THERE,
     OPEN_STATES,
     RELATION_WORDS,
     Clause,
@@ -1729,6 +1730,13 @@ class Goals:
                 g.individuals = [o for o in g.individuals if o in holding]
         if not target.individuals:
             target.individuals = self._nearest(target.candidates)[:1]
+        if clause.state == NOT_THERE:
+            # "is the milk not in the fridge?": yes when none of what is named is there
+            step.query = {"holds": not holding, "objects": [str(o) for o in holding]}
+            step.answer = f"{'No' if holding else 'Yes'}: " + join_words(
+                [f"{local_name(str(o))} is {self.words.place(o)}"
+                 for o in (holding or objects[:3])]) + "."
+            return
         if relation not in ("in", "on"):
             landmark = self.words.name(target.individuals[0])
             how = RELATION_WORDS.get(relation, relation)

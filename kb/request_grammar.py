@@ -266,6 +266,8 @@ carry pop dump search lift empty load help setting laying lay open close shut"""
 UNIVERSAL = frozenset({"all", "all of", "every", "each"})
 #: The state of "which drawers are not empty?" (``Clause.state`` of an is_empty).
 NOT_EMPTY = "not empty"
+#: "Is the milk not in the fridge?": a check turned round (``Clause.state`` of a check).
+NOT_THERE = "not there"
 #: "Are there more cups than plates?": the words that compare two counts, and which way.
 COMPARATIVES = {"more": "more", "fewer": "fewer", "less": "fewer"}
 #: "Is the fridge full?": whether more fits, which the map does not say (``Clause.state``
@@ -522,6 +524,9 @@ def lex(text: str) -> list[tuple[str, str]]:
             continue  # "isn't the fridge open?" asks whether it is open
         if (kind, phrase) == ("EXCEPT", "not") and _negates_state(out, index):
             kind = "NOT"  # "which drawers are not empty", "... and which are not"
+        elif (kind, phrase) == ("EXCEPT", "not") and after == "REL" and index > 1 \
+                and _clause_opener(out, index) == "BE" and before in ("WORD", "PRONOUN"):
+            kind = "NOT"  # "is the milk not in the fridge?"
         elif phrase == "empty" and after in _CLAUSE_ENDS \
                 and _clause_opener(out, index) in ("BE", "CHECK_IF", "WHICH"):
             kind = "EMPTY"  # "is the dishwasher empty": the adjective ends the question
@@ -1002,7 +1007,10 @@ def _asks_negatively(out: list[tuple[str, str]], index: int) -> bool:
     if end <= index + 1:
         return False
     state = out[end - 1][1]
-    return state in ("empty", "full") or OPEN_STATES.get(state) is not None
+    # "isn't the milk in the fridge?" asks whether it is
+    checks = out[index + 1][0] in ("DET", "WORD", "QUANT", "NUMBER") and any(
+        kind == "REL" for kind, _ in out[index + 2:end])
+    return state in ("empty", "full") or OPEN_STATES.get(state) is not None or checks
 
 
 def _negates_state(out: list[tuple[str, str]], index: int) -> bool:
@@ -1334,7 +1342,8 @@ def _clause(tree: Tree) -> Clause:
         if _token(tree, "EMPTY") == FULL:
             clause.state = FULL
         if _token(tree, "NOT") is not None:
-            clause.state = contrary_state(kind, clause.state)
+            # "is the milk not in the fridge?": the check turned round (NOT_THERE)
+            clause.state = NOT_THERE if kind == "check" else contrary_state(kind, clause.state)
         clause.which = _token(tree, "WHICH") is not None
     elif kind == "belongs_where" and _token(tree, "DO") == "did" \
             and _token(tree, "BELONG") == "go":
@@ -1489,6 +1498,7 @@ def _body(tree: Tree) -> list[Clause]:
     return clauses
 
 
-__all__ = ["FULL", "NOT_FULL", "Clause", "LEXICON", "MAX_READINGS", "NotUnderstood", "Phrase",
+__all__ = ["FULL", "NOT_FULL", "NOT_THERE", "Clause", "LEXICON", "MAX_READINGS", "NotUnderstood",
+           "Phrase",
            "RELATIONS", "RELATION_WORDS", "forget_parses", "lex", "parse", "resolve_between",
            "words"]

@@ -989,6 +989,23 @@ requests:
     intent: query
     query: {exists: false}
     answer: ["No, I don't see any milk in the fridge: CowsMilk-Product101 is on the kitchen table (KitchenTable100)."]
+  # "is the milk not in the fridge?" turns the check round; "isn't it ..." asks it
+  - text: is the milk not in the fridge
+    intent: query
+    query: {holds: true}
+    answer: ["Yes: CowsMilk-Product101 is on the kitchen table (KitchenTable100)."]
+  - text: is the cheese not in the fridge
+    intent: query
+    query: {holds: false}
+    answer: ["No: Cheese25 is in the fridge (Refrigerator20)."]
+  - text: isn't the milk in the fridge
+    intent: query
+    query: {holds: false}
+    answer: ["No: CowsMilk-Product101 is on the kitchen table (KitchenTable100)."]
+  - text: isn't the cheese in the fridge?
+    intent: query
+    query: {holds: true}
+    answer: ["Yes: Cheese25 is in the fridge (Refrigerator20)."]
   # "besides" in a question: what else is there
   - text: is there anything on the sofa besides the book
     intent: query
