@@ -433,7 +433,7 @@ def lex(text: str) -> list[tuple[str, str]]:
     is a verb only where a clause starts; a comma is an AND unless it stands next to a
     polite phrase, a "then" or an "except", or at either end."""
     found = _state_said_first(_which_place(_which_one(_have_in_it(_nothing_there(
-        _which_extreme(_what_ranked(_rank_order(words(text)))))))))
+        _which_holds(_which_extreme(_what_ranked(_rank_order(words(text))))))))))
     out: list[tuple[str, str]] = []
     i = 0
     while i < len(found):
@@ -683,6 +683,46 @@ def _which_extreme(found: list[str]) -> list[str]:
             extreme = extreme[1:]
         if len(extreme) == 1 and (extreme[0] in SIZE_WORDS or extreme[0] in POSITION_WORDS):
             out[start:stop] = ["which", tail[be], "the", extreme[0], *tail[:be]]
+    return out
+
+
+#: Verbs of "which drawer has the forks?" (asked as "which drawer are the forks in?").
+_HOLDING_VERBS = frozenset({"has", "have", "contains", "contain", "holds", "hold"})
+
+
+def _which_holds(found: list[str]) -> list[str]:
+    """"Which drawer has the forks?", "which of the tables has the milk on it?", "in which
+    drawer is the fork?": read as "which drawer is the fork in" (a check of each), when
+    the clause is only that."""
+    out = list(found)
+    for start in range(len(out) - 3, -1, -1):
+        if start and out[start - 1] not in (",", "and", "then"):
+            continue
+        stop = next((i for i in range(start + 1, len(out)) if out[i] in (",", "and", "then")),
+                    len(out))
+        clause = out[start:stop]
+        if clause[0] in ("in", "on") and clause[1:2] == ["which"]:
+            be = next((i for i, w in enumerate(clause) if w in ("is", "are")), None)
+            if be is not None and be > 2 and be + 1 < len(clause):
+                # "in which drawer is the fork"
+                out[start:stop] = ["which", *clause[2:be], clause[be], *clause[be + 1:],
+                                   clause[0]]
+            continue
+        if clause[0] != "which":
+            continue
+        verb = next((i for i, w in enumerate(clause) if w in _HOLDING_VERBS), None)
+        if verb is None or verb < 2 or verb + 1 >= len(clause) \
+                or any((w,) in _PHRASES for w in clause[1:verb] if w not in ("of", "the")):
+            continue
+        held, relation = clause[verb + 1:], "in"
+        if held[-2:] in (["in", "it"], ["on", "it"], ["in", "them"], ["on", "them"]):
+            held, relation = held[:-2], held[-2]
+        if held in (["something"], ["anything"]):  # "which drawers have something in them"
+            out[start:stop] = ["which", *clause[1:verb], "are", "not", "empty"]
+        elif held == ["nothing"]:
+            out[start:stop] = ["which", *clause[1:verb], "are", "empty"]
+        elif held and not any(w in ("in", "on", "inside") for w in held):
+            out[start:stop] = ["which", *clause[1:verb], "is", *held, relation]
     return out
 
 

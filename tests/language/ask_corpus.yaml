@@ -1159,6 +1159,23 @@ requests:
     intent: query
     query: {empty: true}
     answer: ["Drawer57 is empty"]
+  - text: which drawers have something in them
+    intent: query
+    query: {not_empty: true}
+    answer: ["In the tall pull-out (Drawer13): Cup67; in the cutlery drawer (Drawer50): DinnerFork54; in Drawer61: Saucer65."]
+  # "which drawer has the forks", "in which drawer is the fork": where they are
+  - text: which cupboard has the cereal
+    intent: query
+    answer: ["BreakfastCereal45 is in the cupboard (Cupboard40)."]
+  - text: which of the drawers contains the saucer
+    intent: query
+    answer: ["Saucer65 is in Drawer61."]
+  - text: which of the tables has the milk on it
+    intent: query
+    answer: ["CowsMilk-Product101 is on the kitchen table (KitchenTable100)."]
+  - text: in which drawer is the fork
+    intent: query
+    answer: ["DinnerFork54 is in the cutlery drawer (Drawer50)."]
   - text: which cupboard is the milk in?
     intent: query
     query: {holds: false}
