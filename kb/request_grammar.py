@@ -433,7 +433,7 @@ def lex(text: str) -> list[tuple[str, str]]:
     is a verb only where a clause starts; a comma is an AND unless it stands next to a
     polite phrase, a "then" or an "except", or at either end."""
     found = _state_said_first(_which_place(_which_one(_have_in_it(_nothing_there(
-        _which_holds(_which_extreme(_what_ranked(_rank_order(words(text))))))))))
+        _which_holds(_which_extreme(_what_ranked(_rank_order(_at_least(words(text)))))))))))
     out: list[tuple[str, str]] = []
     i = 0
     while i < len(found):
@@ -632,6 +632,22 @@ def _rank_order(found: list[str]) -> list[str]:
                 and (out[i - 1],) not in _PHRASES:
             out.insert(i + 1, link)  # "the cup nearest the sofa"
         i += 1
+    return out
+
+
+def _at_least(found: list[str]) -> list[str]:
+    """"Is there more than one book on the shelf?", "are there at least two cups?": the
+    number they need at least ("2 books", "2 cups"), which a question counts."""
+    out = list(found)
+    for i in range(len(out) - 3, -1, -1):
+        said = out[i + 2]
+        n = 1 if said == "one" else int(said) if said.isdigit() else None
+        if n is None or out[i + 3:i + 4] == [] or (out[i + 3],) in _PHRASES:
+            continue
+        if out[i:i + 2] == ["more", "than"]:
+            out[i:i + 3] = [str(n + 1)]
+        elif out[i:i + 2] == ["at", "least"] and n > 1:
+            out[i:i + 3] = [str(n)]
     return out
 
 

@@ -1086,6 +1086,18 @@ requests:
     intent: query
     query: {exists: true}
     answer: ["Yes: Cup95 in the wall cupboard (Cupboard90) and Cup94 in the wall cupboard (Cupboard90)."]
+  - text: is there more than one book on the shelf
+    intent: query
+    query: {exists: true}
+    answer: ["Yes: Book116 in the bookshelf (Shelf115) and Book117 in the bookshelf (Shelf115)."]
+  - text: are there at least 8 cups
+    intent: query
+    query: {exists: false}
+    answer: ["No, I see only 7 cups here"]
+  - text: is there more than one milk
+    intent: query
+    query: {exists: false}
+    answer: ["No, I see only 1 milk here: CowsMilk-Product101."]
   - text: are there two bottles on the right table
     map: recycling
     intent: query
