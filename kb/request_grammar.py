@@ -433,7 +433,8 @@ def lex(text: str) -> list[tuple[str, str]]:
     is a verb only where a clause starts; a comma is an AND unless it stands next to a
     polite phrase, a "then" or an "except", or at either end."""
     found = _state_said_first(_which_place(_which_one(_have_in_it(_nothing_there(
-        _which_holds(_which_extreme(_what_ranked(_rank_order(_at_least(words(text)))))))))))
+        _which_holds(_which_extreme(_what_ranked(_rank_order(_at_least(_and_from(
+            words(text))))))))))))
     out: list[tuple[str, str]] = []
     i = 0
     while i < len(found):
@@ -632,6 +633,29 @@ def _rank_order(found: list[str]) -> list[str]:
                 and (out[i - 1],) not in _PHRASES:
             out.insert(i + 1, link)  # "the cup nearest the sofa"
         i += 1
+    return out
+
+
+def _and_from(found: list[str]) -> list[str]:
+    """"Bring me the cheese from the fridge and the milk (from the table)": two fetches,
+    each from its place, read as "... and then the milk from the table" (the verb not
+    said again): an "and" after a "from" place, before a noun phrase alone or with a
+    "from" place of its own."""
+    out = list(found)
+    for i in range(len(out) - 2, 0, -1):
+        if out[i] != "and" or out[i + 1] in ("then", "from"):
+            continue
+        before = list(itertools.takewhile(lambda w: w not in (",", "and", "then"),
+                                          reversed(out[:i])))
+        after = list(itertools.takewhile(lambda w: w not in (",", "and", "then"),
+                                         out[i + 1:]))
+        if "from" not in before:
+            continue
+        # "... and the milk from the table", or "... and the milk" to the end of the clause
+        said = after[:after.index("from")] if "from" in after[1:] else after
+        if said and all(_PHRASES.get((w,)) not in VERBS and _PHRASES.get((w,)) != "REL"
+                        for w in said):
+            out.insert(i + 1, "then")
     return out
 
 

@@ -1035,6 +1035,16 @@ requests:
     map: recycling
     intent: query
     query: {holds: false, counts: [2, 2]}
+  # two fetches, each from its place, the verb said once
+  - text: bring me the cheese from the fridge and the milk from the table
+    intent: bring
+    goal: (then (bring Cheese25) (bring CowsMilk-Product101))
+  - text: get the book from the sofa and the remote from the coffee table
+    intent: bring
+    goal: (then (bring Book111) (bring RemoteControl113))
+  - text: bring me the yogurt from the fridge and the milk
+    intent: bring
+    goal: (then (bring Yogurt27) (bring CowsMilk-Product101))
   # "them" after two things named is both of them
   - text: bring me the milk and the cheese and then put them in the fridge
     intent: bring
