@@ -63,7 +63,7 @@ _SETTING_FOR = {"one": 1, "myself": 1, "breakfast": 1, "lunch": 1, "dinner": 1,
 LEXICON: dict[str, tuple[str, ...]] = {
     "POLITE": ("please", "could you", "can you", "would you", "will you", "would you mind",
                "do you mind", "kindly", "robot", "hey", "ok", "okay", "hi", "hello", "just",
-               "only",
+               "only", "actually", "um", "uh", "hmm", "oh",
                "quickly", "i want you to", "i would like you to", "i need you to", "go and",
                "go ahead and", "for me", "if you can",
                "when you can", "if possible", "right now", "now", "soon", "could you please",
@@ -434,7 +434,7 @@ def lex(text: str) -> list[tuple[str, str]]:
     polite phrase, a "then" or an "except", or at either end."""
     found = _state_said_first(_which_place(_which_one(_have_in_it(_nothing_there(
         _which_holds(_which_extreme(_what_ranked(_rank_order(_at_least(_and_from(
-            words(text))))))))))))
+            _corrected(words(text)))))))))))))
     out: list[tuple[str, str]] = []
     i = 0
     while i < len(found):
@@ -633,6 +633,44 @@ def _rank_order(found: list[str]) -> list[str]:
                 and (out[i - 1],) not in _PHRASES:
             out.insert(i + 1, link)  # "the cup nearest the sofa"
         i += 1
+    return out
+
+
+#: Words that take back what was just said: "bring me the cheese, no wait, the butter".
+_SELF_CORRECTIONS = (("no", "wait"), ("wait", "no"), ("no", "i", "mean"),
+                     ("sorry", "i", "mean"), ("i", "mean"), ("or", "rather"))
+
+
+def _corrected(found: list[str]) -> list[str]:
+    """"Bring me the cheese, no wait, the butter": the noun phrase before the correction
+    replaced by the one after it ("bring me the butter"); a whole request after it
+    ("... no wait, put the milk away") replaces the clause."""
+    out = list(found)
+    for n in range(len(out) - 1, 0, -1):
+        mark = next((m for m in _SELF_CORRECTIONS if tuple(out[n:n + len(m)]) == m), None)
+        if mark is None:
+            continue
+        after = out[n + len(mark):]
+        while after[:1] == [","]:
+            after = after[1:]
+        before = out[:n]
+        while before[-1:] == [","]:
+            before = before[:-1]
+        if not after or not before:
+            continue
+        start = next((i for i in range(len(before) - 1, -1, -1)
+                      if before[i] in (",", "and", "then")), -1) + 1
+        if _begins_request(after[0]) or after[0] in ("please", "could", "can"):
+            return before[:start] + after
+        det = next((i for i in range(len(before) - 1, start - 1, -1)
+                    if before[i] in ("the", "a", "an", "my", "some", "your")), None)
+        if det is not None and after[0] in ("the", "a", "an", "my", "some", "your"):
+            return before[:det] + after
+        places = ("in", "into", "on", "onto", "inside")
+        rel = next((i for i in range(len(before) - 1, start, -1) if before[i] in places),
+                   None)
+        if rel is not None and after[0] in places:  # "in the fridge, no wait, in the ..."
+            return before[:rel] + after
     return out
 
 

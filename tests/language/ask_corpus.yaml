@@ -1035,6 +1035,22 @@ requests:
     map: recycling
     intent: query
     query: {holds: false, counts: [2, 2]}
+  # taking back what was just said, and fillers
+  - text: bring me the cheese, no wait, the butter
+    intent: bring
+    goal: bring Butter26
+  - text: put the milk in the fridge, no wait, in the cupboard
+    intent: put
+    goal: (in CowsMilk-Product101 Cupboard40)
+  - text: bring me the cheese, no wait, put the milk away
+    intent: put-away
+    goal: (in CowsMilk-Product101 Refrigerator20)
+  - text: actually, bring me the butter
+    intent: bring
+    goal: bring Butter26
+  - text: um, where is the remote
+    intent: find
+    goal: find RemoteControl113
   # two fetches, each from its place, the verb said once
   - text: bring me the cheese from the fridge and the milk from the table
     intent: bring
