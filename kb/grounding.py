@@ -597,6 +597,11 @@ def analyse(kb: KnowledgeBase, phrase: str, within: Iterable[URIRef] | None = No
     return analysis
 
 
+#: Head nouns that name no kind of their own ("food items" are food).
+GENERIC_HEADS = frozenset("item items thing things stuff product products object objects"
+                          .split())
+
+
 def _ground_words(lex: Lexicon, words: list[str], found: _Candidates,
                   analysis: Analysis) -> None:
     phrase = " ".join(words)
@@ -618,6 +623,19 @@ def _ground_words(lex: Lexicon, words: list[str], found: _Candidates,
         if first:
             words = first
             phrase = " ".join(words)
+    # "food items", "kitchen things": a head that names no kind says nothing the nouns
+    # in front do not (when they name a kind)
+    if len(words) >= 2 and words[-1] in GENERIC_HEADS:
+        named, kinds = words[:-1], _Candidates(found.allowed)
+        _lexicon_matches(lex, named, kinds, 1.0,
+                         f"'{phrase}': '{words[-1]}' of a kind, '{' '.join(named)}': ")
+        things = lex.descendants(OBJECTS)
+        kept = [g for g in kinds.ranked() if g.cls in things]  # not "kitchen items"
+        if kept:
+            for g in kept:
+                found.add(g.cls, g.confidence, g.reason)
+            analysis.head, analysis.modifiers = named, []
+            return
     # the longest final run of words the ontology names is the head
     for start in range(len(words)):
         head, modifiers = words[start:], words[:start]

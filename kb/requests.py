@@ -428,9 +428,9 @@ class Interpreter(Goals):
                 kept += [c for c in found if c not in kept and c.cls is not None
                          and c.confidence >= TIE * UNLABELLED * top
                          and any(is_a(self.kb, c.cls, k) for k in kinds)]
-            if classes and classes[0].cls == KNOWROB.Food:
+            if classes and classes[0].cls == KNOWROB.Food and "eat" in text.split():
                 # food that is a drink too (milk) is drunk: "something to eat", "I'm
-                # hungry" mean the rest, when there is any
+                # hungry" mean the rest, when there is any ("put the food away" is all)
                 eaten = [c for c in kept if c.cls is None or not is_a(self.kb, c.cls,
                                                                       KNOWROB.Drink)]
                 kept = eaten or kept

@@ -1035,6 +1035,20 @@ requests:
     map: recycling
     intent: query
     query: {holds: false, counts: [2, 2]}
+  # a head that names no kind ("items", "things", "products") is what the nouns in front
+  # name; food is all food unless it is to eat
+  - text: how many food items are there
+    intent: count
+    answer: ["There are 5 food items: CowsMilk-Product101, BreakfastCereal45, Yogurt27, Butter26 and Cheese25."]
+  - text: count the dairy products
+    intent: count
+    answer: ["There are 4 dairy products"]
+  - text: count the kitchen items
+    intent: count
+    answer: ["There are 16 kitchen items"]
+  - text: put the food away
+    intent: put-away
+    goal: (in CowsMilk-Product101 Refrigerator20)
   # taking back what was just said, and fillers
   - text: bring me the cheese, no wait, the butter
     intent: bring
