@@ -1709,7 +1709,14 @@ class Goals:
             step.query = {"holds": False, "objects": []}
             step.answer = f"No, I don't see any {said} in the map."
             return
-        if self._missing(step, clause.objects):
+        # "is the cheese in the fridge and the milk on the table": a thing said with its
+        # own place is checked there (its grounding did), the others at the place said last
+        own = [i < len(clause.objects) - 1 and not p.everything
+               and split_relation(p.text.split())[1] is not None
+               for i, p in enumerate(clause.objects)]
+        pairs = list(zip(clause.objects, step.objects, own, strict=False))
+        if self._missing(step, [p for p, g, mine in pairs if not (mine and g.misses)],
+                         [g for p, g, mine in pairs if not (mine and g.misses)]):
             return
         if self._no_place(step, target):
             return
@@ -1721,10 +1728,19 @@ class Goals:
                            f"{clause.relation_words} it.")
             return
         objects = chosen_objects(step)
-        holding = [o for o in objects
-                   if any(self._related(o, relation, p) for p in target.candidates)]
+        placed = {i for p, g, mine in pairs if mine for i in g.individuals}
+
+        def related(obj: URIRef, place: URIRef) -> bool:
+            if clause.which and relation in ("in", "on"):
+                # "which table has the milk", "which drawer is it in": in or on it
+                return self._at(obj, "in", place) or self._related(obj, "on", place)
+            return self._related(obj, relation, place)
+
+        holding = [o for o in objects if o not in placed
+                   and any(related(o, p) for p in target.candidates)]
         target.individuals = sorted({p for o in holding for p in target.candidates
-                                     if self._related(o, relation, p)}, key=str)
+                                     if related(o, p)}, key=str)
+        holding += [o for o in objects if o in placed]
         for phrase, g in zip(clause.objects, step.objects, strict=False):
             if phrase.everything:
                 g.individuals = [o for o in g.individuals if o in holding]
@@ -1747,9 +1763,10 @@ class Goals:
                            f"No: {join_words([self.words.name(o) for o in objects[:3]])} "
                            f"{'is' if len(objects[:3]) == 1 else 'are'} not {how} {landmark}.")
             return
-        verdicts = [self._holds_for(p, g, holding)
-                    for p, g in zip(clause.objects, step.objects, strict=False)]
-        holds = any(v[0] for v in verdicts) if clause.either else all(v[0] for v in verdicts)
+        verdicts = [self._own_place_holds(p, g) if mine else self._holds_for(p, g, holding)
+                    for p, g, mine in pairs]
+        either = clause.either or len(pairs) > 1 and clause.objects[0].quant == "any"
+        holds = any(v[0] for v in verdicts) if either else all(v[0] for v in verdicts)
         elsewhere = [] if holds else [o for v in verdicts for o in v[1]]
         step.query = {"holds": holds, "objects": [str(o) for o in holding]}
         if not clause.which and _asks_for_none(clause):
@@ -1782,6 +1799,17 @@ class Goals:
             step.answer = "No: " + join_words([f"{local_name(str(o))} is {self.words.place(o)}"
                                           for o in objects[:3]]) + "."
 
+    def _own_place_holds(self, phrase: Phrase, grounded: Grounded
+                         ) -> tuple[bool, list[URIRef]]:
+        """A check of a thing said with its own place ("the cheese in the fridge", before
+        "and the milk on the table"): whether one is there, else where it is instead."""
+        if grounded.individuals:
+            return True, []
+        said = split_relation(phrase.text.split())[0]
+        anywhere = self._ground(Phrase(text=" ".join(said), definite=phrase.definite),
+                                "thing", [])
+        return False, self._nearest(anywhere.candidates)[:1]
+
     def _holds_for(self, phrase: Phrase, grounded: Grounded, holding: list[URIRef]
                    ) -> tuple[bool, list[URIRef]]:
         """Whether a check holds for one phrase, and which of its individuals it fails for:
@@ -1789,8 +1817,8 @@ class Goals:
         in a drawer?" and "is the cup on the counter?" (several cups) of any one."""
         mine = grounded.individuals
         held = [o for o in mine if o in holding]
-        every = not phrase.everything and phrase.quant != "any" and self._plural(phrase) \
-            and (phrase.definite or phrase.quant == "all")
+        every = not phrase.everything and (phrase.quant == "all" or phrase.quant != "any"
+                                           and self._plural(phrase) and phrase.definite)
         if every:
             missed = [o for o in mine if o not in holding]
             return not missed and bool(held), missed

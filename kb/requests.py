@@ -266,6 +266,9 @@ class Interpreter(Goals):
     def _reading(self, clauses: list[Clause]) -> list[Step]:
         steps: list[Step] = []
         context: list[Grounded] = []
+        # the things of the steps of one verb in a row ("take the milk from the table and
+        # the cheese from the fridge"), which a later "them" means together
+        run: list[Grounded] = []
         # "leave the books alone and tidy up", "don't throw the bottle away and then
         # recycle everything": a step over many things leaves out what another said not
         # to move (not what it said not to bring or count)
@@ -306,8 +309,13 @@ class Interpreter(Goals):
                 # "what is on the counter and then bring them": the things found there
                 named.insert(0, Grounded("what is there", None, found, 1.0,
                                          "what I found there", candidates=found))
+            if steps and step.intent == steps[-1].intent \
+                    and not any(p.pronoun for p in clause.objects):
+                run += step.objects
+            else:
+                run = list(step.objects)
             if named:
-                context = named
+                context = named + [g for g in run if g not in named]
             steps.append(step)
         return steps
 
@@ -935,9 +943,19 @@ def _fold_picks(clauses: list[Clause]) -> list[Clause]:
                 and not following.negated and following.form != "down" \
                 and following.intent in ("put", "put-away", "dispose", "bring") \
                 and following.objects and all(p.pronoun for p in following.objects):
-            clauses[index + 1] = replace(following, objects=clause.objects,
-                                         excepted=[*clause.excepted, *following.excepted],
-                                         source=following.source or clause.source)
+            picks = [clause]
+            if any(p.pronoun in PLURAL_PRONOUNS for p in following.objects):
+                # "take the milk from the table and the cheese from the fridge and put
+                # them on the counter": every pick in a row, each from its own place
+                while folded and folded[-1].form == clause.form and not folded[-1].negated:
+                    picks.insert(0, folded.pop())
+            objects = [replace(p, location=("from", pick.source))
+                       if len(picks) > 1 and pick.source is not None and p.location is None
+                       else p for pick in picks for p in pick.objects]
+            clauses[index + 1] = replace(
+                following, objects=objects,
+                excepted=[*(e for pick in picks for e in pick.excepted), *following.excepted],
+                source=following.source or (clause.source if len(picks) == 1 else None))
             continue
         folded.append(clause)
     return folded

@@ -989,6 +989,51 @@ requests:
     intent: query
     query: {exists: false}
     answer: ["No, I don't see any milk in the fridge: CowsMilk-Product101 is on the kitchen table (KitchenTable100)."]
+  # a thing said with its own place is checked there; "every" and "each" ask of each
+  - text: is the cheese in the fridge and the milk on the table
+    intent: query
+    query: {holds: true}
+    answer: ["Yes: CowsMilk-Product101 is on the kitchen table (KitchenTable100) and Cheese25 is in the fridge (Refrigerator20)."]
+  - text: is the cheese in the cupboard or the milk on the table
+    intent: query
+    query: {holds: true}
+    answer: ["Yes: CowsMilk-Product101 is on the kitchen table (KitchenTable100)."]
+  - text: is the cheese in the cupboard and the milk on the table
+    intent: query
+    query: {holds: false}
+    answer: ["No, not all: Cheese25 is in the fridge (Refrigerator20)"]
+  - text: is the mug on the right table and the can on the left table
+    map: recycling
+    intent: query
+    query: {holds: true}
+  - text: are any of the cheese and the milk in the fridge
+    intent: query
+    query: {holds: true}
+    answer: ["Yes: Cheese25 is in the fridge (Refrigerator20)."]
+  - text: is every cup in a cupboard
+    intent: query
+    query: {holds: false}
+  - text: is each book on the shelf
+    intent: query
+    query: {holds: false}
+    answer: ["No, not all: Book111 is on the sofa (Sofa110)"]
+  - text: which table has the milk
+    intent: query
+    answer: ["CowsMilk-Product101 is on the kitchen table (KitchenTable100)."]
+  - text: which table has the mug
+    map: recycling
+    intent: query
+    answer: ["Mug1 is on the right table (TableB)."]
+  # "them" after things fetched or picked in a row, each from its place: all of them
+  - text: take the milk from the table and the cheese from the fridge and put them on the counter
+    intent: put
+    goal: (and (on CowsMilk-Product101 CounterTop80) (on Cheese25 CounterTop80))
+  - text: bring me the milk and then the cheese and then put them in the fridge
+    intent: bring
+    goal: (then (bring CowsMilk-Product101) (bring Cheese25) (and (in CowsMilk-Product101 Refrigerator20) (in Cheese25 Refrigerator20)))
+  - text: bring me the milk and then the cheese and then put it in the fridge
+    intent: bring
+    goal: (then (bring CowsMilk-Product101) (bring Cheese25) (in Cheese25 Refrigerator20))
   # "is the milk not in the fridge?" turns the check round; "isn't it ..." asks it
   - text: is the milk not in the fridge
     intent: query
