@@ -647,10 +647,10 @@ def _stepwise_against_whole(texts: list[str]) -> tuple[list[float], list[float]]
     """Milliseconds of the Earley parse per readable request, step by step and whole."""
     stepwise, whole = [], []
     for text in texts:
-        kinds = tuple(kind for kind, _ in lex(text))
         try:
+            kinds = tuple(kind for kind, _ in lex(text))
             readings(kinds, whole=True)
-        except Exception:  # noqa: BLE001 - lark's error: a request the grammar refuses
+        except Exception:  # noqa: BLE001 - a request the lexer or the grammar refuses
             continue
         best = {True: math.inf, False: math.inf}
         for _ in range(3):

@@ -646,8 +646,11 @@ def _corrected(found: list[str]) -> list[str]:
     replaced by the one after it ("bring me the butter"); a whole request after it
     ("... no wait, put the milk away") replaces the clause."""
     out = list(found)
+    dets = ("the", "a", "an", "my", "some", "your")
     for n in range(len(out) - 1, 0, -1):
         mark = next((m for m in _SELF_CORRECTIONS if tuple(out[n:n + len(m)]) == m), None)
+        if mark is None and out[n - 1:n + 2] == [",", "no", ","]:
+            mark = ("no",)  # "bring me the cheese, no, the butter"
         if mark is None:
             continue
         after = out[n + len(mark):]
@@ -662,11 +665,17 @@ def _corrected(found: list[str]) -> list[str]:
                       if before[i] in (",", "and", "then")), -1) + 1
         if _begins_request(after[0]) or after[0] in ("please", "could", "can"):
             return before[:start] + after
-        det = next((i for i in range(len(before) - 1, start - 1, -1)
-                    if before[i] in ("the", "a", "an", "my", "some", "your")), None)
-        if det is not None and after[0] in ("the", "a", "an", "my", "some", "your"):
-            return before[:det] + after
         places = ("in", "into", "on", "onto", "inside")
+        det = next((i for i in range(len(before) - 1, start - 1, -1)
+                    if before[i] in dets or before[i].isdigit()), None)
+        if det is not None and (after[0] in dets or after[0].isdigit()):
+            if any(w in places or w == "from" for w in before[start:]):
+                # "put the cup in the dishwasher, no wait, the plate": the cup or the place?
+                raise NotUnderstood(
+                    f"I could not tell what '{' '.join(mark)}' takes back in "
+                    f"'{' '.join(found).replace(' ,', ',')}': say the request again "
+                    f"as it should be")
+            return before[:det] + after
         rel = next((i for i in range(len(before) - 1, start, -1) if before[i] in places),
                    None)
         if rel is not None and after[0] in places:  # "in the fridge, no wait, in the ..."

@@ -733,9 +733,19 @@ class Interpreter(Goals):
             # "bring me the cheese or the butter": one of them; "is the remote or the book
             # on the sofa?" asks of both
             self._one_of(clause, step)
-        # "bring me 0 cups", "bring me no cups" (a question may ask about "no cups")
-        zero = next((p for p in clause.objects if p.number == 0 or (
-            p.text.split()[:1] == ["no"] and clause.form not in ("check", "exists"))), None)
+        # "bring me 0 cups", "bring me no cups" (a question may ask about "no cups");
+        # "bring me the milk and no cups" brings the milk
+        zeros = [] if clause.form in ("check", "exists") else [
+            k for k, p in enumerate(clause.objects)
+            if p.number == 0 or p.text.split()[:1] == ["no"]]
+        if zeros and len(zeros) < len(clause.objects):
+            step.notes.append("no " + join_words([strip_det(without_quantity(
+                clause.objects[k].text)) for k in zeros]) + ", as you said")
+            kept = [k for k in range(len(clause.objects)) if k not in zeros]
+            clause = replace(clause, objects=[clause.objects[k] for k in kept])
+            step.objects = [step.objects[k] for k in kept]
+            zeros = []
+        zero = clause.objects[zeros[0]] if zeros else None
         if zero is not None:
             step.status = NOT_UNDERSTOOD
             step.answer = ("A table set for no one needs nothing on it." if clause.form ==

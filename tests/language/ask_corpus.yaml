@@ -1104,6 +1104,23 @@ requests:
   - text: bring me the cheese, no wait, put the milk away
     intent: put-away
     goal: (in CowsMilk-Product101 Refrigerator20)
+  - text: bring me the cheese, no, the butter
+    intent: bring
+    goal: bring Butter26
+  - text: bring me two cups, no wait, three cups
+    intent: bring
+    goal: (then (bring Cup114) (bring Cup46) (bring Cup81))
+  # the cup or the dishwasher? not guessed
+  - text: put the cup in the dishwasher, no wait, the plate
+    error: true
+    answer: ["I could not tell what 'no wait' takes back"]
+  - text: bring me the milk and no cups
+    intent: bring
+    goal: bring CowsMilk-Product101
+    answer: ["(no cups, as you said)"]
+  - text: are there zero cups on the sofa
+    intent: query
+    query: {none: true}
   - text: actually, bring me the butter
     intent: bring
     goal: bring Butter26

@@ -33,7 +33,10 @@ def as_text(found: list[list]) -> list[list[str]]:
 
 def whole(text: str) -> list[list[str]] | str:
     """The readings of the request parsed whole from ``start``, not cut into steps."""
-    tokens = lex(text)
+    try:
+        tokens = lex(text)
+    except NotUnderstood as exc:  # "..., no wait, ..." that takes back nothing clear
+        return f"none: {exc}"
     try:
         trees = readings(tuple(kind for kind, _ in tokens), whole=True)
     except Exception as exc:  # noqa: BLE001 - lark's error: no reading
