@@ -10,6 +10,8 @@ none and says so, rather than taking one at random.
 
 from __future__ import annotations
 
+from collections.abc import Callable
+
 import numpy as np
 from rdflib import URIRef
 
@@ -40,6 +42,8 @@ SIZE_WORDS: dict[str, tuple[str, int, str]] = {
     for word in said.split()}
 #: Sizes within this ratio of each other are the same size.
 SAME_SIZE = 1.05
+#: Positions within this many metres of each other are the same position (a tie).
+SAME_POSITION = 0.01
 #: What a candidate that is not the one meant keeps of its confidence.
 NOT_MEANT = 0.5
 #: The reason's words when a size word tells none apart (the answer looks for them).
@@ -73,10 +77,13 @@ def _position(kb: KnowledgeBase, iri: URIRef, axis: str, viewpoint: np.ndarray |
 
 
 def _pick(candidates: Candidates, measured: dict[URIRef, float], meant: str,
-          not_meant: str) -> None:
-    chosen = max(measured, key=lambda i: (measured[i], str(i)))
+          not_meant: str, same: Callable[[float, float], bool]) -> None:
+    """Keep the candidates whose measure is the largest, or the ``same`` as it (a tie,
+    which the answer then names); lower the others."""
+    best = max(measured.values())
+    chosen = {i for i, v in measured.items() if same(v, best)}
     for iri, (conf, why, cls) in list(candidates.items()):
-        if iri == chosen:
+        if iri in chosen:
             candidates[iri] = (conf, f"{why}; {meant}", cls)
         else:
             candidates[iri] = (conf * NOT_MEANT, f"{why}; {not_meant}", cls)
@@ -110,7 +117,8 @@ def apply_extremes(kb: KnowledgeBase, candidates: Candidates, attributes: list[s
             continue
         if word in POSITION_WORDS:
             meant = f"the {word}most" if word in ("left", "right") else f"the {word} one"
-            _pick(candidates, measured, meant, f"not the {word} one")
+            _pick(candidates, measured, meant, f"not the {word} one",
+                  lambda v, best: v >= best - SAME_POSITION)
             continue
         sizes = [abs(v) for v in measured.values()]
         if max(sizes) / min(sizes) <= SAME_SIZE:
@@ -118,7 +126,9 @@ def apply_extremes(kb: KnowledgeBase, candidates: Candidates, attributes: list[s
                 candidates[iri] = (conf, f"{why}; {ALL_SAME_SIZE} ({word}?)", cls)
             continue
         most = SIZE_WORDS[word][2]
-        _pick(candidates, measured, f"the {most}", f"not the {most}")
+        _pick(candidates, measured, f"the {most}", f"not the {most}",
+              lambda v, best: abs(v) * SAME_SIZE >= abs(best) if best > 0
+              else abs(v) <= abs(best) * SAME_SIZE)
 
 
 #: The phrases of "the cup closest to the sofa" and the relation each ranks by.

@@ -32,6 +32,7 @@ from homekb.kb.grounding import (
 )
 from homekb.kb.namespaces import HOMEKB, KNOWROB, local_name, short
 from homekb.kb.request_grammar import (
+    FARTHEST,
     FULL,
     NOT_EMPTY,
     NOT_FULL,
@@ -1225,8 +1226,13 @@ class Goals:
         """"Which is the biggest plate?", "what is the top drawer?": the individuals the
         words mean (a size or position word picks among them, as in any noun phrase:
         :mod:`homekb.kb.extremes`), and where each is."""
-        for g in step.objects:  # a question: all that the words fit as well, not one chosen
-            g.individuals = list(g.candidates)
+        for phrase, g in zip(clause.objects, step.objects, strict=False):
+            if phrase.article or phrase.quant == "any" or FARTHEST & set(phrase.text.split()):
+                self._select(phrase, g, step)  # "which is the nearest cup": to me
+            else:  # a question: all that the words fit as well, not one chosen
+                g.individuals = list(g.candidates)
+            if "colour is not known" in g.reason:
+                step.notes.append("the map records no colour for them")
         if self._missing(step, clause.objects):
             return
         chosen = chosen_objects(step)

@@ -2458,6 +2458,21 @@ requests:
   - text: which drawer is the bottom one
     intent: query
     answer: ["Drawer61 is in the kitchen (Kitchen1)."]
+  # position and size ties are named, not broken silently
+  - text: which is the highest cup
+    intent: query
+    query: {objects: ["http://knowrob.org/kb/knowrob.owl#Cup94", "http://knowrob.org/kb/knowrob.owl#Cup95"]}
+  - text: which is the biggest bin
+    map: recycling
+    intent: query
+    answer: ["BottleBin1 is in the utility room (Utility1); CanBin1 is in the utility room (Utility1)."]
+  - text: bring me the top cup
+    intent: bring
+    goal: bring Cup95
+    answer: ["there are 2 cups: Cup95 in the wall cupboard (Cupboard90) and Cup94 in the wall cupboard (Cupboard90)"]
+  - text: which is the farthest cup
+    intent: query
+    answer: ["Cup67 is in the tall pull-out (Drawer13). (I took Cup67, the farthest of 7 from me)"]
   - text: what is the milk
     intent: query
     answer: ["The milk (CowsMilk-Product101) is on the kitchen table (KitchenTable100)."]
