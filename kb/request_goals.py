@@ -958,7 +958,15 @@ class Goals:
         first, second = (len(g.individuals) for g in step.objects)
         holds = first > second if clause.state == "more" else first < second
         step.query = {"holds": holds, "counts": [first, second]}
-        step.answer = f"{'Yes' if holds else 'No'}: " + step.answer[0].lower() + step.answer[1:]
+        counted = step.answer[0].lower() + step.answer[1:]
+        if clause.which:  # "how many more cups than plates": the difference
+            gap = first - second if clause.state == "more" else second - first
+            step.query["difference"] = gap
+            said = [strip_det(without_quantity(p.text)) for p in clause.objects]
+            step.answer = (f"{gap} {clause.state} {said[0]} than {said[1]}: {counted}"
+                           if gap > 0 else f"None: {counted}")
+            return
+        step.answer = f"{'Yes' if holds else 'No'}: " + counted
 
     def _weigh(self, clause: Clause, step: Step) -> None:
         if self._select_objects(clause, step):
@@ -1215,7 +1223,10 @@ class Goals:
         step.query = {"relation": clause.relation, "objects": rows}
         step.answer = capital("; ".join(said)) + "."
         asked = clause.objects[0].number or 1
-        if asked > 1:  # "which two cups are closest to the sofa": those, nearest first
+        if asked > len(chosen):  # "which 100 cups are closest to the sofa"
+            step.answer = f"There are only {len(chosen)}, {word} first: " + "; ".join(
+                said) + "."
+        elif asked > 1:  # "which two cups are closest to the sofa": those, nearest first
             ties = f" ({len(chosen)}, with a tie)" if len(chosen) > asked else ""
             step.answer = f"The {asked} {word}{ties}: " + "; ".join(said) + "."
         elif len(chosen) > 1:
@@ -1676,7 +1687,8 @@ class Goals:
         if missing:
             said = join_words([strip_det(without_quantity(p.said())) for p in missing], "or")
             instead = self._found_elsewhere(missing) if located is not None else []
-            lacking.append(f"I don't see any {said} {where}" + (
+            lacking.append(("I don't see anything" if all(p.everything for p in missing)
+                            else f"I don't see any {said}") + f" {where}" + (
                 ": " + join_words(instead) if instead else ""))
         for phrase, individuals, ok in zip(clause.objects, found_of, enough, strict=False):
             if individuals and not ok:  # "two cups", one there
@@ -1698,7 +1710,7 @@ class Goals:
         """Where the things the phrases name are when not where they were said to be
         ("CowsMilk-Product101 is on the kitchen table ..."), a few of each."""
         said = []
-        for phrase in phrases:
+        for phrase in (p for p in phrases if not p.everything):
             anywhere = self._ground(replace(phrase, location=None), "thing", [])
             said += [f"{local_name(str(i))} is {self.words.place(i)}"
                      for i in self._nearest(anywhere.candidates)[:3]]

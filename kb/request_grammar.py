@@ -499,7 +499,8 @@ def lex(text: str) -> list[tuple[str, str]]:
             continue  # "is there anything left on the table": anything there now
         if kind == "WORD" and phrase in POSTURES and after == "REL":
             continue  # "what's lying on the sofa": what is on it
-        if kind == "WORD" and phrase in COMPARATIVES and before in ("THERE_BE", "HAVE_Q") \
+        if kind == "WORD" and phrase in COMPARATIVES \
+                and before in ("THERE_BE", "HAVE_Q", "HOW_MANY") \
                 and ("WORD", "than") in itertools.takewhile(
                     lambda t: t[0] not in _SEPARATORS, out[index + 1:]):
             kind = "COMPARE"  # "are there more cups than plates"
@@ -859,7 +860,7 @@ def _nothing_there(found: list[str]) -> list[str]:
             continue
         stop = next((i for i in range(after + 2, len(out)) if out[i] in (",", "and", "then")),
                     len(out))
-        if stop > after + 2:
+        if stop > after + 2 and "or" not in out[after + 2:stop]:
             out[start:stop] = ["is", *out[after + 2:stop], "empty"]
     return out
 
@@ -1493,6 +1494,7 @@ def _clause(tree: Tree) -> Clause:
         clause.form = kind
     elif kind == "compare":
         clause.form, clause.state = kind, COMPARATIVES[_token(tree, "COMPARE") or "more"]
+        clause.which = _token(tree, "HOW_MANY") is not None  # "how many more": by how many
         nps = _children(tree, "np")
         clause.objects = [_np(np) for np in nps]
         _share_place(clause.objects, nps)

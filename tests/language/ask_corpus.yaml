@@ -1069,6 +1069,17 @@ requests:
     intent: query
     query: {holds: false, counts: [2, 7]}
     answer: ["No: there are 2 plates: DinnerPlate102 and DinnerPlate44; there are 7 cups"]
+  - text: how many more cups than plates are there
+    intent: query
+    query: {difference: 5, counts: [7, 2]}
+    answer: ["5 more cups than plates: there are 7 cups"]
+  - text: is there anything in the oven besides the cup
+    intent: query
+    query: {exists: false}
+    answer: ["No, I don't see anything in the oven."]
+  - text: which 100 cups are closest to the sofa
+    intent: query
+    answer: ["There are only 7, nearest first: Cup114 is on the coffee table (CoffeeTable112), 1.23 m"]
   - text: do we have fewer books than cups
     intent: query
     query: {holds: true, counts: [3, 7]}
