@@ -1061,6 +1061,13 @@ def _ground_ranked(kb: KnowledgeBase, ranked: tuple[list[str], str, list[str]],
                              limit=limit)
     if not found or not landmarks:
         return []
+    if before[-1] in GENERIC_HEADS:
+        # "what is closest to the sofa": its neighbours, not what lies in or on it
+        from homekb.kb.computables import IN, ON
+
+        held = {o for lm in landmarks for prop in (IN, ON)
+                for o in kb.derived.subjects(prop, lm)}
+        found = [c for c in found if c.iri not in held] or found
     candidates = {c.iri: (c.confidence, c.reason, c.cls) for c in found}
     apply_distance(kb, candidates, relation, landmarks, count)
     ordered = sorted(candidates.items(), key=lambda kv: (-kv[1][0], str(kv[0])))

@@ -2496,12 +2496,18 @@ requests:
   - text: what is it
     error: true
     answer: ["I don't know what 'it' means here"]
-  # a rank with no noun is of things (not furniture); with a number, that many, nearest
-  # first (distances checked by hand from the boxes)
+  # a rank with no noun is of things (not furniture), not what is in or on the
+  # landmark; with a number, that many, nearest first (distances checked by hand)
   - text: what is closest to the can bin
     map: recycling
     intent: query
     answer: ["Mug1 is on the right table (TableB), 2.53 m from CanBin1."]
+  - text: what is closest to the sofa
+    intent: query
+    answer: ["Cup114 is on the coffee table (CoffeeTable112), 1.23 m from the sofa (Sofa110)."]
+  - text: what is nearest to the fridge
+    intent: query
+    answer: ["Cup67 is in the tall pull-out (Drawer13), 0.15 m from the fridge (Refrigerator20)."]
   - text: what is the closest bottle to the can bin
     map: recycling
     intent: query
