@@ -432,9 +432,9 @@ def lex(text: str) -> list[tuple[str, str]]:
     :data:`LEXICON` at each point, else a WORD (or a NUMBER). A verb that is also a noun
     is a verb only where a clause starts; a comma is an AND unless it stands next to a
     polite phrase, a "then" or an "except", or at either end."""
-    found = _state_said_first(_which_place(_which_one(_have_in_it(_nothing_there(
-        _which_holds(_which_extreme(_what_ranked(_rank_order(_at_least(_and_from(
-            _corrected(words(text)))))))))))))
+    found = words(text)
+    for rewrite in _REWRITES:
+        found = rewrite(found)
     out: list[tuple[str, str]] = []
     i = 0
     while i < len(found):
@@ -1165,6 +1165,13 @@ def _clause_opener(out: list[tuple[str, str]], index: int) -> str | None:
         if kind != "POLITE":
             return kind
     return None
+
+
+#: The word-level rewrites :func:`lex` makes, in order: other ways of saying what the
+#: grammar reads in one way ("which cup is the biggest" as "which is the biggest cup").
+_REWRITES = (_corrected, _and_from, _at_least, _rank_order, _what_ranked, _which_extreme,
+             _which_holds, _nothing_there, _have_in_it, _which_one, _which_place,
+             _state_said_first)
 
 
 class NotUnderstood(ValueError):
