@@ -684,6 +684,19 @@ def _corrected(found: list[str]) -> list[str]:
     return out
 
 
+def _neither(found: list[str]) -> list[str]:
+    """"Is there neither milk nor cheese on the table?": read as "is there no milk or
+    cheese on the table" (none of them)."""
+    if "neither" not in found or "nor" not in found:
+        return found
+    out = list(found)
+    at = out.index("neither")
+    if "nor" in out[at + 2:]:
+        nor = out.index("nor", at + 2)
+        out[at], out[nor] = "no", "or"
+    return out
+
+
 def _and_from(found: list[str]) -> list[str]:
     """"Bring me the cheese from the fridge and the milk (from the table)": two fetches,
     each from its place, read as "... and then the milk from the table" (the verb not
@@ -1169,7 +1182,7 @@ def _clause_opener(out: list[tuple[str, str]], index: int) -> str | None:
 
 #: The word-level rewrites :func:`lex` makes, in order: other ways of saying what the
 #: grammar reads in one way ("which cup is the biggest" as "which is the biggest cup").
-_REWRITES = (_corrected, _and_from, _at_least, _rank_order, _what_ranked, _which_extreme,
+_REWRITES = (_corrected, _neither, _and_from, _at_least, _rank_order, _what_ranked, _which_extreme,
              _which_holds, _nothing_there, _have_in_it, _which_one, _which_place,
              _state_said_first)
 

@@ -1326,6 +1326,14 @@ requests:
     intent: query
     query: {exists: false, none: false}
     answer: ["No: Cheese25 in the fridge (Refrigerator20)."]
+  - text: is there neither milk nor cheese on the table
+    intent: query
+    query: {none: false}
+    answer: ["No: CowsMilk-Product101 on the kitchen table (KitchenTable100)."]
+  - text: is there neither butter nor yogurt on the counter
+    intent: query
+    query: {none: true}
+    answer: ["Yes: I don't see any butter or yogurt on the counter."]
   - text: is there no milk or yogurt on the kitchen table
     intent: query
     query: {none: false}
