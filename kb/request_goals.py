@@ -953,7 +953,7 @@ class Goals:
         """"Are there more cups than plates (in the kitchen)?": both counted (as
         :meth:`_count` counts), then compared."""
         self._count(clause, step)
-        if step.status != OK or step.query is None:
+        if step.status != OK or step.query is None or len(step.objects) != 2:
             return  # a phrase meant nothing
         first, second = (len(g.individuals) for g in step.objects)
         holds = first > second if clause.state == "more" else first < second
@@ -1758,20 +1758,21 @@ class Goals:
                    and any(related(o, p) for p in target.candidates)]
         target.individuals = sorted({p for o in holding for p in target.candidates
                                      if related(o, p)}, key=str)
-        holding += [o for o in objects if o in placed]
         for phrase, g in zip(clause.objects, step.objects, strict=False):
             if phrase.everything:
                 g.individuals = [o for o in g.individuals if o in holding]
         if not target.individuals:
             target.individuals = self._nearest(target.candidates)[:1]
-        if clause.state == NOT_THERE:
+        if placed:  # those said with their own place are checked there, by any relation
+            holding += [o for o in objects if o in placed]
+        elif clause.state == NOT_THERE:
             # "is the milk not in the fridge?": yes when none of what is named is there
             step.query = {"holds": not holding, "objects": [str(o) for o in holding]}
             step.answer = f"{'No' if holding else 'Yes'}: " + join_words(
                 [f"{local_name(str(o))} is {self.words.place(o)}"
                  for o in (holding or objects[:3])]) + "."
             return
-        if relation not in ("in", "on"):
+        elif relation not in ("in", "on"):
             landmark = self.words.name(target.individuals[0])
             how = RELATION_WORDS.get(relation, relation)
             step.query = {"holds": bool(holding), "objects": [str(o) for o in holding]}
@@ -1815,7 +1816,7 @@ class Goals:
                                            for o in holding]) + "."
         else:
             step.answer = "No: " + join_words([f"{local_name(str(o))} is {self.words.place(o)}"
-                                          for o in objects[:3]]) + "."
+                                          for o in (elsewhere or objects[:3])]) + "."
 
     def _own_place_holds(self, phrase: Phrase, grounded: Grounded
                          ) -> tuple[bool, list[URIRef]]:

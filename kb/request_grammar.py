@@ -504,8 +504,10 @@ def lex(text: str) -> list[tuple[str, str]]:
                 and ("WORD", "than") in itertools.takewhile(
                     lambda t: t[0] not in _SEPARATORS, out[index + 1:]):
             kind = "COMPARE"  # "are there more cups than plates"
-        elif (kind, phrase) == ("WORD", "than") and any(k == "COMPARE" for k, _ in tokens):
-            kind = "THAN"
+        elif (kind, phrase) == ("WORD", "than") and any(
+                k == "COMPARE" for k, _ in itertools.takewhile(
+                    lambda t: t[0] not in _SEPARATORS, reversed(tokens))):
+            kind = "THAN"  # of a COMPARE in the same clause
         if kind == "PUT" and phrase in ("take", "taking") and _says_nowhere(out[index + 1:]):
             kind = "PICK"  # "take the cup (on the table) and throw it away": picked up
         elif kind == "PUT" and phrase in ("return", "returning") \
@@ -658,7 +660,7 @@ def _corrected(found: list[str]) -> list[str]:
         while after[:1] == [","]:
             after = after[1:]
         before = out[:n]
-        while before[-1:] == [","]:
+        while before[-1:] in ([","], ["no"], ["sorry"]):  # "no, i mean", "sorry, i mean"
             before = before[:-1]
         if not after or not before:
             continue
@@ -729,6 +731,8 @@ def _at_least(found: list[str]) -> list[str]:
         n = 1 if said == "one" else int(said) if said.isdigit() else None
         if n is None or out[i + 3:i + 4] == [] or (out[i + 3],) in _PHRASES:
             continue
+        if i == 0 or out[i - 1] not in ("there", "have", "has"):
+            continue  # "is there more than one", "do we have at least two": how many
         if out[i:i + 2] == ["more", "than"]:
             out[i:i + 3] = [str(n + 1)]
         elif out[i:i + 2] == ["at", "least"] and n > 1:
@@ -779,10 +783,13 @@ def _which_extreme(found: list[str]) -> list[str]:
         if be is None or be == 0 or len(tail) - be not in (2, 3) \
                 or any((w,) in _PHRASES for w in tail[:be]):
             continue
-        extreme = tail[be + 1:]
-        if extreme[0] == "the":
+        extreme, one = tail[be + 1:], len(tail) < len(out[start + 1:stop])
+        said_the = extreme[0] == "the"
+        if said_the:
             extreme = extreme[1:]
-        if len(extreme) == 1 and (extreme[0] in SIZE_WORDS or extreme[0] in POSITION_WORDS):
+        # "which cups are left" (remaining) is no position: only "the left one" is
+        if len(extreme) == 1 and (extreme[0] in SIZE_WORDS or extreme[0] in POSITION_WORDS
+                                  and (said_the or one)):
             out[start:stop] = ["which", tail[be], "the", extreme[0], *tail[:be]]
     return out
 
@@ -816,8 +823,12 @@ def _which_holds(found: list[str]) -> list[str]:
                 or any((w,) in _PHRASES for w in clause[1:verb] if w not in ("of", "the")):
             continue
         held, relation = clause[verb + 1:], "in"
-        if held[-2:] in (["in", "it"], ["on", "it"], ["in", "them"], ["on", "them"]):
+        ends_in_it = held[-2:] in (["in", "it"], ["on", "it"], ["in", "them"], ["on", "them"])
+        if ends_in_it:
             held, relation = held[:-2], held[-2]
+        if not ends_in_it and held[:1] not in (["the"], ["my"], ["your"], ["our"]) \
+                and held not in (["something"], ["anything"], ["nothing"]):
+            continue  # "which cup has a handle": a part, not what is kept in it
         if held in (["something"], ["anything"]):  # "which drawers have something in them"
             out[start:stop] = ["which", *clause[1:verb], "are", "not", "empty"]
         elif held == ["nothing"]:
@@ -853,7 +864,8 @@ def _have_in_it(found: list[str]) -> list[str]:
             continue
         if {"not", "nothing"} & set(out[begin:stop]):
             continue
-        if held[0] in ("room", "space") or held[:2] in (["any", "room"], ["any", "space"]):
+        if held[0] in ("room", "space") or held[:2] in (
+                ["any", "room"], ["any", "space"], ["no", "room"], ["no", "space"]):
             out[begin:stop] = ["is", *out[begin + 1:have], "full"]  # "have room in it"
         else:
             out[begin:stop] = [*out[begin:have], "contain", *held]
@@ -873,7 +885,8 @@ def _nothing_there(found: list[str]) -> list[str]:
             continue
         stop = next((i for i in range(after + 2, len(out)) if out[i] in (",", "and", "then")),
                     len(out))
-        if stop > after + 2 and "or" not in out[after + 2:stop]:
+        place = out[after + 2:stop]
+        if place and not {"or", "except", "but", "besides", "apart"} & set(place):
             out[start:stop] = ["is", *out[after + 2:stop], "empty"]
     return out
 

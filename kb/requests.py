@@ -315,7 +315,11 @@ class Interpreter(Goals):
             else:
                 run = list(step.objects)
             if named:
-                context = named + [g for g in run if g not in named]
+                # the things of the steps before count for "them" when each was one thing
+                # ("the milk and then the cheese"), not after "... and then the forks"
+                earlier = [g for g in run if all(g is not n for n in named)]
+                singles = all(len(g.individuals or g.candidates) <= 1 for g in run)
+                context = named + (earlier if singles else [])
             steps.append(step)
         return steps
 
@@ -355,9 +359,11 @@ class Interpreter(Goals):
                     # every thing named before (a place they went to cannot be moved)
                     inherited = Grounded(
                         join_words([g.phrase for g in fitting]), fitting[0].cls,
-                        [i for g in fitting for i in g.individuals], fitting[0].confidence,
+                        list(dict.fromkeys(i for g in fitting for i in g.individuals)),
+                        fitting[0].confidence,
                         "named before",
-                        candidates=[i for g in fitting for i in g.individuals or g.candidates])
+                        candidates=list(dict.fromkeys(
+                            i for g in fitting for i in g.individuals or g.candidates)))
                 named = join_words([local_name(str(i)) for i in inherited.individuals])
                 meant = list(inherited.individuals or inherited.candidates)
                 # "it" plays the part the new clause gives it, as a named phrase does:
@@ -735,7 +741,7 @@ class Interpreter(Goals):
             self._one_of(clause, step)
         # "bring me 0 cups", "bring me no cups" (a question may ask about "no cups");
         # "bring me the milk and no cups" brings the milk
-        zeros = [] if clause.form in ("check", "exists") else [
+        zeros = [] if clause.form in ("check", "exists", "compare") else [
             k for k, p in enumerate(clause.objects)
             if p.number == 0 or p.text.split()[:1] == ["no"]]
         if zeros and len(zeros) < len(clause.objects):

@@ -1024,6 +1024,27 @@ requests:
     map: recycling
     intent: query
     answer: ["Mug1 is on the right table (TableB)."]
+  - text: is the butter in the fridge and the milk next to the sofa
+    intent: query
+    query: {holds: false}
+    answer: ["No, not all: CowsMilk-Product101 is on the kitchen table (KitchenTable100)"]
+  - text: is the cheese in the oven and the milk in the fridge
+    intent: query
+    query: {holds: false}
+    answer: ["No: Cheese25 is in the fridge (Refrigerator20) and CowsMilk-Product101 is on the kitchen table (KitchenTable100)."]
+  # "has" of a part is no question of where things are kept; "left" may be "remaining"
+  - text: which cup has a handle
+    error: true
+  - text: which cups are left
+    error: true
+  - text: bring me the milk and then the forks and then put them in the dishwasher
+    intent: bring
+    goal: (then (bring CowsMilk-Product101) (then (bring DinnerFork83) (bring DinnerFork54)) (and (in DinnerFork83 Dishwasher30) (in DinnerFork54 Dishwasher30)))
+  - text: bring me the milk, no i mean put the milk away
+    intent: put-away
+    goal: (in CowsMilk-Product101 Refrigerator20)
+  - text: are there more cups than zero plates
+    intent: query
   # "them" after things fetched or picked in a row, each from its place: all of them
   - text: take the milk from the table and the cheese from the fridge and put them on the counter
     intent: put
