@@ -1847,8 +1847,7 @@ class Goals:
 def _asks_for_none(clause: Clause) -> bool:
     """Whether a question asks about "no X" ("is there no milk in the fridge?", "does the
     fridge contain no cheese?"): yes when none is there."""
-    return bool(clause.objects) and all(p.text.split()[:1] == ["no"] or p.number == 0
-                                        for p in clause.objects)
+    return bool(clause.objects) and all(p.says_none() for p in clause.objects)
 
 
 def conjunction(atoms: list[str]) -> str:

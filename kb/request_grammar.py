@@ -372,6 +372,10 @@ class Phrase:
             return self.pronoun
         return f"{self.article} {self.text}" if self.article else self.text
 
+    def says_none(self) -> bool:
+        """Whether it names none of a thing ("no cups", "0 cups")."""
+        return self.text.split()[:1] == ["no"] or self.number == 0
+
 
 @dataclass
 class Clause:
@@ -431,7 +435,9 @@ def lex(text: str) -> list[tuple[str, str]]:
     """The request as (word class, words) tokens: the longest fixed phrase of
     :data:`LEXICON` at each point, else a WORD (or a NUMBER). A verb that is also a noun
     is a verb only where a clause starts; a comma is an AND unless it stands next to a
-    polite phrase, a "then" or an "except", or at either end."""
+    polite phrase, a "then" or an "except", or at either end. The words are first
+    rewritten by :data:`_REWRITES`; raises :class:`NotUnderstood` when a correction
+    ("..., no wait, ...") takes back nothing clear."""
     found = words(text)
     for rewrite in _REWRITES:
         found = rewrite(found)
@@ -1152,7 +1158,7 @@ def _asks_negatively(out: list[tuple[str, str]], index: int) -> bool:
     """Whether the "not" at ``index`` makes a question about a state a negative question
     ("isn't the fridge open?", "aren't the drawers empty?"), which asks what the positive
     one does: it follows the "is" or "are" that opens the clause, and the clause ends in
-    one state."""
+    one state or checks a place ("isn't the milk in the fridge?")."""
     start = index - 1
     if start < 0 or out[start][0] != "BE" or (start > 0 and out[start - 1][0] not in (
             *_SEPARATORS, "POLITE")):
@@ -1193,8 +1199,9 @@ def _clause_opener(out: list[tuple[str, str]], index: int) -> str | None:
     return None
 
 
-#: The word-level rewrites :func:`lex` makes, in order: other ways of saying what the
-#: grammar reads in one way ("which cup is the biggest" as "which is the biggest cup").
+#: The word-level rewrites :func:`lex` makes, in order: corrections taken back ("...,
+#: no wait, ..."), then other ways of saying what the grammar reads in one way ("which
+#: cup is the biggest" as "which is the biggest cup").
 _REWRITES = (_corrected, _neither, _and_from, _at_least, _rank_order, _what_ranked, _which_extreme,
              _which_holds, _nothing_there, _have_in_it, _which_one, _which_place,
              _state_said_first)
@@ -1406,10 +1413,10 @@ def _share_place(phrases: list[Phrase], items: list[Tree]) -> None:
     last = place_of(items[-1]) if items else None
     if last is None:
         return
-    words = [w for w in _words(last) if w not in LEXICON["THAT_BE"]]
+    place_words = [w for w in _words(last) if w not in LEXICON["THAT_BE"]]
     for phrase, item in zip(phrases[:-1], items[:-1], strict=True):
         if not phrase.everything and not phrase.pronoun and place_of(item) is None:
-            phrase.text = " ".join([phrase.text, *words])
+            phrase.text = " ".join([phrase.text, *place_words])
 
 
 def _objects(tree: Tree | None) -> tuple[list[Phrase], list[Phrase]]:
@@ -1437,8 +1444,9 @@ _INTENTS = {"bring": "bring", "pick": "bring", "find": "find", "put": "put",
 
 
 def contrary_state(form: str, state: str | None) -> str | None:
-    """The state a question with "not" asks about: "not empty" (None: empty) for
-    ``form`` is_empty, else the other of open and closed."""
+    """The state a question with "not" asks about: for ``form`` is_empty "not empty"
+    (None: empty) and "not full" (FULL: full) turned round, else the other of open and
+    closed."""
     if form == "is_empty":
         return {NOT_EMPTY: None, FULL: NOT_FULL, NOT_FULL: FULL}.get(state or "", NOT_EMPTY)
     return "closed" if OPEN_STATES[state or "open"] else "open"
@@ -1453,7 +1461,7 @@ def _clause(tree: Tree) -> Clause:
     clause.objects, excepted = _objects(_child(tree, "objects"))
     holder_of_objects = _child(tree, "objects")
     clause.either = holder_of_objects is not None and _token(holder_of_objects, "OR") is not None
-    if clause.either and clause.objects[0].text.split()[:1] == ["no"]:
+    if clause.either and clause.objects[0].says_none():
         # "is there no milk or cheese": neither of them, not a choice
         clause.either = False
         for phrase in clause.objects[1:]:

@@ -537,8 +537,11 @@ class Interpreter(Goals):
         return iri not in self._movable
 
     def _everything(self, phrase: Phrase) -> Grounded:
+        """"Everything (on the table)": every movable object (there), and which place was
+        taken when the words name several."""
         members = sorted(self._movable, key=str)
         reason = "every movable object of the map"
+        note = ""
         if phrase.location is not None:
             relation, where = phrase.location
             places = self._individuals(where.text)
@@ -551,10 +554,7 @@ class Interpreter(Goals):
                     note = (f"there are {len(best)} {plural(head_noun(strip_det(where.text)))}"
                             f": {join_words([self.words.name(p) for p in best])}; I took "
                             f"{self.words.name(named[0])}")
-                    grounded_note = note + (", the nearest to me" if self.start is not None
-                                            else "")
-                else:
-                    grounded_note = ""
+                    note += ", the nearest to me" if self.start is not None else ""
                 members = [m for m in members if any(self._at(m, relation, place)
                                                      for place in named)]
                 reason = (f"every movable object {relation} "
@@ -564,8 +564,7 @@ class Interpreter(Goals):
                 reason = f"nothing is called '{where.text}' here"
         grounded = Grounded(phrase.said(), HOMEKB.EverydayObject, [], 1.0, reason)
         grounded.candidates = members
-        if phrase.location is not None and places:
-            grounded.note = grounded_note
+        grounded.note = note
         return grounded
 
     def _at(self, obj: URIRef, relation: str, place: URIRef) -> bool:
@@ -742,8 +741,7 @@ class Interpreter(Goals):
         # "bring me 0 cups", "bring me no cups" (a question may ask about "no cups");
         # "bring me the milk and no cups" brings the milk
         zeros = [] if clause.form in ("check", "exists", "compare") else [
-            k for k, p in enumerate(clause.objects)
-            if p.number == 0 or p.text.split()[:1] == ["no"]]
+            k for k, p in enumerate(clause.objects) if p.says_none()]
         if zeros and len(zeros) < len(clause.objects):
             step.notes.append("no " + join_words([strip_det(without_quantity(
                 clause.objects[k].text)) for k in zeros]) + ", as you said")
