@@ -645,6 +645,20 @@ def _rank_order(found: list[str]) -> list[str]:
     return out
 
 
+#: Words between two clauses (as :func:`words` gives them).
+_CLAUSE_BREAKS = frozenset({",", "and", "then"})
+
+
+def _clause_starts(out: list[str], start: int) -> bool:
+    """Whether a clause begins at word ``start``."""
+    return start == 0 or out[start - 1] in _CLAUSE_BREAKS
+
+
+def _clause_end(out: list[str], start: int) -> int:
+    """Where the clause that word ``start`` is in ends (the next break, or the end)."""
+    return next((i for i in range(start, len(out)) if out[i] in _CLAUSE_BREAKS), len(out))
+
+
 #: Words that take back what was just said: "bring me the cheese, no wait, the butter".
 _SELF_CORRECTIONS = (("no", "wait"), ("wait", "no"), ("no", "i", "mean"),
                      ("sorry", "i", "mean"), ("i", "mean"), ("or", "rather"))
@@ -671,7 +685,7 @@ def _corrected(found: list[str]) -> list[str]:
         if not after or not before:
             continue
         start = next((i for i in range(len(before) - 1, -1, -1)
-                      if before[i] in (",", "and", "then")), -1) + 1
+                      if before[i] in _CLAUSE_BREAKS), -1) + 1
         if _begins_request(after[0]) or after[0] in ("please", "could", "can"):
             return before[:start] + after
         places = ("in", "into", "on", "onto", "inside")
@@ -714,10 +728,9 @@ def _and_from(found: list[str]) -> list[str]:
     for i in range(len(out) - 2, 0, -1):
         if out[i] != "and" or out[i + 1] in ("then", "from"):
             continue
-        before = list(itertools.takewhile(lambda w: w not in (",", "and", "then"),
+        before = list(itertools.takewhile(lambda w: w not in _CLAUSE_BREAKS,
                                           reversed(out[:i])))
-        after = list(itertools.takewhile(lambda w: w not in (",", "and", "then"),
-                                         out[i + 1:]))
+        after = out[i + 1:_clause_end(out, i + 1)]
         if "from" not in before:
             continue
         # "... and the milk from the table", or "... and the milk" to the end of the clause
@@ -758,7 +771,7 @@ def _what_ranked(found: list[str]) -> list[str]:
     out = list(found)
     for start in range(len(out) - 3, -1, -1):
         if out[start] not in ("what", "which") or out[start + 1] not in ("is", "are") \
-                or (start and out[start - 1] not in (",", "and", "then")):
+                or not _clause_starts(out, start):
             continue
         begin = start + 2
         if out[start] == "what" and ranks(begin):
@@ -778,10 +791,9 @@ def _which_extreme(found: list[str]) -> list[str]:
     ends in the size or position word (and "one")."""
     out = list(found)
     for start in range(len(out) - 3, -1, -1):
-        if out[start] != "which" or (start and out[start - 1] not in (",", "and", "then")):
+        if out[start] != "which" or not _clause_starts(out, start):
             continue
-        stop = next((i for i in range(start + 1, len(out)) if out[i] in (",", "and", "then")),
-                    len(out))
+        stop = _clause_end(out, start + 1)
         tail = out[start + 1:stop]
         if tail[-1:] in (["one"], ["ones"]):
             tail = tail[:-1]
@@ -810,10 +822,9 @@ def _which_holds(found: list[str]) -> list[str]:
     the clause is only that."""
     out = list(found)
     for start in range(len(out) - 3, -1, -1):
-        if start and out[start - 1] not in (",", "and", "then"):
+        if not _clause_starts(out, start):
             continue
-        stop = next((i for i in range(start + 1, len(out)) if out[i] in (",", "and", "then")),
-                    len(out))
+        stop = _clause_end(out, start + 1)
         clause = out[start:stop]
         if clause[0] in ("in", "on") and clause[1:2] == ["which"]:
             be = next((i for i, w in enumerate(clause) if w in ("is", "are")), None)
@@ -853,7 +864,7 @@ def _have_in_it(found: list[str]) -> list[str]:
     ends = (("in", "it"), ("in", "them"), ("inside", "it"), ("inside", "them"), ("inside",))
     out = list(found)
     for stop in range(len(out), 0, -1):
-        if stop < len(out) and out[stop] not in (",", "and", "then"):
+        if stop < len(out) and out[stop] not in _CLAUSE_BREAKS:
             continue
         end = next((e for e in ends if tuple(out[max(0, stop - len(e)):stop]) == e), None)
         if end is None:
@@ -883,14 +894,13 @@ def _nothing_there(found: list[str]) -> list[str]:
     read as "is the fridge empty" (the place runs to the end of the clause)."""
     out = list(found)
     for start in range(len(out) - 1, -1, -1):
-        if out[start] != "is" or (start and out[start - 1] not in (",", "and", "then")):
+        if out[start] != "is" or not _clause_starts(out, start):
             continue
         after = start + 2 if out[start + 1:start + 2] == ["there"] else start + 1
         if out[after:after + 2] not in (["nothing", "in"], ["nothing", "inside"],
                                          ["nothing", "on"]):
             continue
-        stop = next((i for i in range(after + 2, len(out)) if out[i] in (",", "and", "then")),
-                    len(out))
+        stop = _clause_end(out, after + 2)
         place = out[after + 2:stop]
         if place and not {"or", "except", "but", "besides", "apart"} & set(place):
             out[start:stop] = ["is", *out[after + 2:stop], "empty"]
