@@ -154,6 +154,15 @@ def distances_to(kb: KnowledgeBase, subjects: list[URIRef], landmarks: list[URIR
     return found
 
 
+def by_distance(subjects: list[URIRef], distances: dict[URIRef, tuple[float, URIRef]],
+                relation: str) -> list[URIRef]:
+    """The subjects with a distance (:func:`distances_to`), the one ``relation`` means
+    first (the nearest, or the farthest), ties by name."""
+    sign = DISTANCE_RELATIONS[relation][0]
+    return sorted((i for i in subjects if i in distances),
+                  key=lambda i: (-sign * distances[i][0], str(i)))
+
+
 def apply_distance(kb: KnowledgeBase, candidates: Candidates, relation: str,
                    landmarks: list[URIRef], count: int = 1) -> None:
     """Lower, in place, the confidence of the candidates that are not the ``count``
@@ -166,8 +175,7 @@ def apply_distance(kb: KnowledgeBase, candidates: Candidates, relation: str,
     top = max((conf for conf, _why, _cls in candidates.values()), default=0.0)
     meant = [iri for iri, (conf, _why, _cls) in candidates.items() if conf > NOT_MEANT * top]
     distances = distances_to(kb, list(candidates), landmarks)
-    ranked = sorted((i for i in meant if i in distances),
-                    key=lambda i: (-sign * distances[i][0], str(i)))
+    ranked = by_distance(meant, distances, relation)
     if len(ranked) < 2:
         chosen = set(ranked)
     else:
@@ -185,4 +193,5 @@ def apply_distance(kb: KnowledgeBase, candidates: Candidates, relation: str,
 
 
 __all__ = ["ALL_SAME_SIZE", "DISTANCE_RELATIONS", "POSITION_WORDS", "RANK_PHRASES",
-           "SAME_DISTANCE", "SIZE_WORDS", "apply_distance", "apply_extremes", "distances_to"]
+           "SAME_DISTANCE", "SIZE_WORDS", "apply_distance", "apply_extremes", "by_distance",
+           "distances_to"]

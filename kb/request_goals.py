@@ -1192,7 +1192,7 @@ class Goals:
     def _which_ranked(self, clause: Clause, step: Step) -> None:
         """"Which cup is closest to the sofa?": the one the grounding picked out by its
         distance (:func:`homekb.kb.extremes.apply_distance`), where it is and how far."""
-        from homekb.kb.extremes import DISTANCE_RELATIONS, distances_to
+        from homekb.kb.extremes import DISTANCE_RELATIONS, by_distance, distances_to
 
         for g in step.objects:  # a question: all that are as near, not one chosen
             g.individuals = list(g.candidates)
@@ -1206,8 +1206,8 @@ class Goals:
         chosen = chosen_objects(step)
         distances = distances_to(self.kb, chosen, landmarks)
         sign, word = DISTANCE_RELATIONS[clause.relation or "nearest"]
-        chosen.sort(key=lambda o: (o not in distances, sign * -distances[o][0]
-                                   if o in distances else 0.0, str(o)))
+        chosen = by_distance(chosen, distances, clause.relation or "nearest") + [
+            o for o in chosen if o not in distances]
         said, rows = [], []
         for obj in chosen:
             where = self.words.place(obj, rooms_first=obj not in self._movable)
@@ -1709,12 +1709,16 @@ class Goals:
     def _found_elsewhere(self, phrases: list[Phrase]) -> list[str]:
         """Where the things the phrases name are when not where they were said to be
         ("CowsMilk-Product101 is on the kitchen table ..."), a few of each."""
-        said = []
-        for phrase in (p for p in phrases if not p.everything):
-            anywhere = self._ground(replace(phrase, location=None), "thing", [])
-            said += [f"{local_name(str(i))} is {self.words.place(i)}"
-                     for i in self._nearest(anywhere.candidates)[:3]]
-        return said
+        return [f"{local_name(str(i))} is {self.words.place(i)}"
+                for phrase in phrases if not phrase.everything
+                for i in self._anywhere(phrase)[:3]]
+
+    def _anywhere(self, phrase: Phrase) -> list[URIRef]:
+        """What the phrase names wherever it is (the place it says left out), nearest
+        first."""
+        said = split_relation(phrase.text.split())[0]
+        found = self._ground(replace(phrase, text=" ".join(said), location=None), "thing", [])
+        return self._nearest(found.candidates)
 
     def _check(self, clause: Clause, step: Step) -> None:
         target = step.target
@@ -1824,10 +1828,7 @@ class Goals:
         "and the milk on the table"): whether one is there, else where it is instead."""
         if grounded.individuals:
             return True, []
-        said = split_relation(phrase.text.split())[0]
-        anywhere = self._ground(Phrase(text=" ".join(said), definite=phrase.definite),
-                                "thing", [])
-        return False, self._nearest(anywhere.candidates)[:1]
+        return False, self._anywhere(phrase)[:1]
 
     def _holds_for(self, phrase: Phrase, grounded: Grounded, holding: list[URIRef]
                    ) -> tuple[bool, list[URIRef]]:
