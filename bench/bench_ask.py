@@ -534,6 +534,39 @@ HELD_OUT_12 = [
     ("where is the milk right now", "demo", "find", "find CowsMilk-Product101", False),
 ]
 
+HELD_OUT_13 = [
+    ("would you bring the cheese over", "demo", "bring", "bring Cheese25", False),
+    ("hand me the fork from the cutlery drawer", "demo", "bring", "bring DinnerFork54", False),
+    ("where is the saucer kept", "demo", "query", None, False),
+    ("put the plate from the kitchen table into the cupboard", "demo", "put",
+     "(in DinnerPlate102 Cupboard40)", False),
+    ("stick the butter on the counter", "demo", "put", "(on Butter26 CounterTop80)", False),
+    ("I want the book from the sofa", "demo", "bring", "bring Book111", False),
+    ("find me the yogurt", "demo", "find", "find Yogurt27", False),
+    ("what's inside the wall cupboard", "demo", "query", None, False),
+    ("how many things are in the fridge", "demo", "count", None, False),
+    ("move the cup from the coffee table to the kitchen table", "demo", "put",
+     "(on Cup114 KitchenTable100)", False),
+    ("is the oven empty", "demo", "query", None, False),
+    ("put the milk and the cheese on the counter", "demo", "put",
+     "(and (on CowsMilk-Product101 CounterTop80) (on Cheese25 CounterTop80))", False),
+    ("please don't touch the cheese", "demo", "none", None, False),
+    ("take the remote to the sofa", "demo", "put", "(on RemoteControl113 Sofa110)", False),
+    ("can you locate the remote", "demo", "find", "find RemoteControl113", False),
+    ("what's next to the dishwasher", "demo", "query", None, False),
+    ("get the yogurt out of the fridge and put it on the kitchen table", "demo", "put",
+     "(on Yogurt27 KitchenTable100)", False),
+    ("feed the cat", "demo", None, None, True),
+    ("xyzzy plugh", "demo", None, None, True),
+    ("throw everything on the left table away", "recycling", "dispose",
+     "(and (in Bottle1 BottleBin1) (in Can1 CanBin1))", False),
+    ("count the mugs in the utility room", "recycling", "count", None, False),
+    ("find out how much the pouch weighs", "recycling", "weigh", "(holding Pouch1)", False),
+    ("please recycle the can on the right table", "recycling", "dispose",
+     "(in Can2 CanBin1)", False),
+    ("is the mug on the right table", "recycling", "query", None, False),
+]
+
 #: Each held-out set with its label in the results (its first score in it).
 HELD_OUT_SETS = [
     ("held-out paraphrases", HELD_OUT),

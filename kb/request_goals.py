@@ -1662,6 +1662,9 @@ class Goals:
         located = next((p.location for p in clause.objects if p.location), None)
         if located is not None:
             where = f"{RELATION_WORDS.get(located[0], 'at')} {located[1].text}"
+        if clause.state == NOT_THERE:
+            self._not_there(clause, step, found, where)
+            return
         # "are there two cups on the counter": as many as said
         enough = [bool(f) and len(f) >= (p.number or 1)
                   for p, f in zip(clause.objects, found_of, strict=False)]
@@ -1675,6 +1678,9 @@ class Goals:
             step.answer = (f"Yes: I don't see any {said} {where}." if not found else "No: "
                            + join_words([f"{local_name(str(i))} {self.words.place(i)}"
                                          for i in found]) + ".")
+            return
+        if step.query["exists"] and clause.which:  # "which cups are in the cupboard"
+            step.answer = capital(self.words.where_each(found)) + "."
             return
         if step.query["exists"]:  # each of them, or one for "is there cheese or milk"
             step.answer = "Yes: " + join_words([
@@ -1704,7 +1710,25 @@ class Goals:
                 [f"{local_name(str(i))} is {self.words.place(i)}" for i in there]) + \
                 f", but {'; '.join(lacking)}."
         else:
-            step.answer = f"No, {'; '.join(lacking)}."
+            step.answer = f"{'None' if clause.which else 'No'}, {'; '.join(lacking)}."
+
+    def _not_there(self, clause: Clause, step: Step, there: list[URIRef], where: str
+                   ) -> None:
+        """"Which cups are not in the cupboard?", "are there cups not in the cupboard?":
+        the things the phrases name that are elsewhere, and where each of them is."""
+        elsewhere = list(dict.fromkeys(i for phrase in clause.objects
+                                       for i in self._anywhere(phrase) if i not in there))
+        step.query = {"exists": bool(elsewhere), "objects": [str(i) for i in elsewhere]}
+        if elsewhere:
+            step.answer = ("" if clause.which else "Yes: ") + \
+                capital(self.words.where_each(elsewhere)) + "."
+            return
+        said = join_words([strip_det(without_quantity(p.said())) for p in clause.objects],
+                          "or")
+        step.answer = f"{'None' if clause.which else 'No'}, " + (
+            f"I see no {said} that is not {where}: "
+            + join_words([local_name(str(i)) for i in there]) if there
+            else f"I don't see any {said} here") + "."
 
     def _found_elsewhere(self, phrases: list[Phrase]) -> list[str]:
         """Where the things the phrases name are when not where they were said to be

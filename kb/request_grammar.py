@@ -67,7 +67,7 @@ LEXICON: dict[str, tuple[str, ...]] = {
                "quickly", "i want you to", "i would like you to", "i need you to", "go and",
                "go ahead and", "for me", "if you can",
                "when you can", "if possible", "right now", "now", "soon", "could you please",
-               "tell me", "let me know",
+               "tell me", "let me know", "find out",
                "would you please", "can you please", "be so kind and",
                "would you be so kind as to", "could you be so kind as to",
                "be so kind as to", "would you kindly", "could you kindly", "anymore",
@@ -129,7 +129,7 @@ LEXICON: dict[str, tuple[str, ...]] = {
     "FIND": ("find", "locate", "look for", "search for", "search", "looking for",
              "i can not find", "we can not find", "i lost", "i have lost", "we lost",
              "i misplaced", "show me", "i cannot find", "we cannot find",
-             "go find", "i am looking for", "help me find", "finding"),
+             "go find", "i am looking for", "help me find", "finding", "find me"),
     "WHERE": ("where",),
     # "where are you?" (and "where is the robot?", see lex): the robot itself
     "YOU": ("you",),
@@ -156,7 +156,7 @@ LEXICON: dict[str, tuple[str, ...]] = {
     "KNOW_WHERE": ("do you know where", "tell me where", "can you tell me where",
                    "could you tell me where", "let me know where", "any idea where",
                    "do you have any idea where", "have you any idea where", "show me where",
-                   "can you show me where", "could you show me where"),
+                   "can you show me where", "could you show me where", "find out where"),
     "PUT": ("put", "place", "move", "stick", "take", "carry", "putting", "placing",
             "moving", "taking", "pop", "return", "returning"),
     # "set the cup on the table" puts; "set the table (for two)" lays it (FOR only there)
@@ -199,7 +199,8 @@ LEXICON: dict[str, tuple[str, ...]] = {
     "OUT": ("out",),
     "BACK": ("back",),
     "COUNT": ("count", "counting"),
-    "HOW_MANY": ("how many", "count how many", "tell me how many", "do you know how many"),
+    "HOW_MANY": ("how many", "count how many", "tell me how many", "do you know how many",
+                 "find out how many"),
     # "how many cups there are": the statement's order, after "how many" or "check if"
     "THERE_ARE": ("there are", "there is", "there are still", "there is still"),
     # "check if the milk is in the fridge": a yes-or-no question in a statement's order
@@ -216,7 +217,7 @@ LEXICON: dict[str, tuple[str, ...]] = {
     "SEE": ("do you see", "can you see", "see"),
     "ARE_LEFT": ("are left", "are there left", "remain", "are remaining", "is left",
                  "is there left", "remains"),
-    "WEIGH": ("weigh",),
+    "WEIGH": ("weigh", "weighs"),
     "HOW_HEAVY": ("how heavy",),
     "HOW_MUCH": ("how much",),
     "DO": ("do", "does", "did"),
@@ -492,6 +493,8 @@ def lex(text: str) -> list[tuple[str, str]]:
                 and previous in _CLAUSE_OPENERS:
             out.append(("WHICH", "which"))  # "... and which are closed": a question
             kind, phrase = "BE", phrase.split()[1]
+            if found[i + n:i + n + 1] == ["there"]:  # as _which_place says it
+                kind, phrase, n = "THERE_BE", f"{phrase} there", n + 1
         elif kind == "EXCEPT" and phrase == "do not touch" and opener is None:
             out.append(("NEG", "do not"))  # "don't touch the books and tidy up": a step
             kind, phrase = "TOUCH", "touch"
@@ -535,8 +538,10 @@ def lex(text: str) -> list[tuple[str, str]]:
         if (kind, phrase) == ("EXCEPT", "not") and _negates_state(out, index):
             kind = "NOT"  # "which drawers are not empty", "... and which are not"
         elif (kind, phrase) == ("EXCEPT", "not") and after == "REL" and index > 1 \
-                and _clause_opener(out, index) == "BE" and before in ("WORD", "PRONOUN"):
-            kind = "NOT"  # "is the milk not in the fridge?"
+                and _clause_opener(out, index) in ("BE", "WHICH", "THERE_BE") \
+                and before in ("WORD", "PRONOUN", "EVERYTHING"):
+            # "is the milk not in the fridge?", "which cups are not in the cupboard?"
+            kind = "NOT"
         elif phrase == "empty" and after in _CLAUSE_ENDS \
                 and _clause_opener(out, index) in ("BE", "CHECK_IF", "WHICH"):
             kind = "EMPTY"  # "is the dishwasher empty": the adjective ends the question
@@ -926,6 +931,10 @@ def _which_place(found: list[str]) -> list[str]:
     elif len(found) >= 4 and found[0] == "what" and found[1] in ("is", "are") \
             and found[-1] in ("in", "on") and _PHRASES.get((found[2],)) != "REL":
         return ["where", *found[1:-1]]  # "what is the milk in": where it is
+    if len(found) >= 5 and found[0] == "what" and found[1] in ("is", "are") \
+            and found[2] == "not" and _PHRASES.get((found[3],)) == "REL":
+        # "what is not in the fridge": the things elsewhere, named
+        return ["which", found[1], "there", "everything", *found[2:]]
     if len(found) < 4 or found[0] != "which":
         return found
     has = next((i for i in range(2, len(found) - 2) if found[i] in ("has", "have")), None)
@@ -945,9 +954,12 @@ def _which_place(found: list[str]) -> list[str]:
     asks = next((i for i in range(2, len(found) - 1) if found[i] in _WHICH_ASKS), None)
     if asks is None:
         return found
+    negated = found[asks + 1:asks + 2] == ["not"]
     if found[asks] in ("is", "are") and any(
-            _PHRASES.get(tuple(found[asks + 1:asks + 1 + n])) == "REL" for n in (1, 2, 3)):
-        return [found[asks], "there", *found[1:asks], *found[asks + 1:]]
+            _PHRASES.get(tuple(found[asks + 1 + negated:asks + 1 + negated + n])) == "REL"
+            for n in (1, 2, 3)):
+        # "which cups are (not) in the cupboard": the ones there (or elsewhere), named
+        return ["which", found[asks], "there", *found[1:asks], *found[asks + 1:]]
     if len(found) < 5 or found[-1] not in ("in", "on", "into", "onto"):
         return found
     if found[asks] in ("is", "are") and not any(
@@ -1209,12 +1221,26 @@ def _clause_opener(out: list[tuple[str, str]], index: int) -> str | None:
     return None
 
 
+def _over_here(found: list[str]) -> list[str]:
+    """"Bring the cheese over", "hand it over (please)": an "over" that ends its clause
+    names no place, it says to me ("over here"); "bring it over to me" is "to me"."""
+    out: list[str] = []
+    for i, word in enumerate(found):
+        after = found[i + 1:i + 2]
+        if word == "over" and i and (not after or after[0] in _CLAUSE_BREAKS
+                                     or after == ["please"]):
+            out += ["over", "here"]
+        elif not (word == "over" and i and found[i + 1:i + 3] in (["to", "me"], ["to", "us"])):
+            out.append(word)
+    return out
+
+
 #: The word-level rewrites :func:`lex` makes, in order: corrections taken back ("...,
 #: no wait, ..."), then other ways of saying what the grammar reads in one way ("which
 #: cup is the biggest" as "which is the biggest cup").
-_REWRITES = (_corrected, _neither, _and_from, _at_least, _rank_order, _what_ranked, _which_extreme,
-             _which_holds, _nothing_there, _have_in_it, _which_one, _which_place,
-             _state_said_first)
+_REWRITES = (_corrected, _neither, _and_from, _at_least, _rank_order, _what_ranked,
+             _which_extreme, _which_holds, _nothing_there, _have_in_it, _which_one,
+             _which_place, _state_said_first, _over_here)
 
 
 class NotUnderstood(ValueError):
@@ -1593,6 +1619,9 @@ def _clause(tree: Tree) -> Clause:
         clause.form = "thanks" if _token(tree, "THANKS") is not None else "help"
     elif kind == "exists":
         clause.form = "exists"
+        clause.which = _token(tree, "WHICH") is not None
+        if _token(tree, "NOT") is not None:
+            clause.state = NOT_THERE  # "are there cups not in the cupboard"
     if kind == "put_back":
         clause.form = "found_at"
     if kind == "put_away" and _token(tree, "BACK") is not None:

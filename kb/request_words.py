@@ -67,6 +67,15 @@ class Wording:
             return f"part of {self.name(whole[0])}"
         return "somewhere the map does not say"
 
+    def where_each(self, things: Sequence[URIRef]) -> str:
+        """Where each thing is, those in one place together: 'Cup94 and Cup95 are in the
+        wall cupboard (Cupboard90); Cup81 is on the counter (CounterTop80)'."""
+        by_place: dict[str, list[str]] = {}
+        for thing in things:
+            by_place.setdefault(self.place(thing), []).append(local_name(str(thing)))
+        return "; ".join(f"{join_words(names)} {'are' if len(names) > 1 else 'is'} {place}"
+                         for place, names in by_place.items())
+
 
 #: Nouns that name a collection ("take out the trash", "put the cutlery away"): all of
 #: what they name is meant, as with a plural.

@@ -1528,7 +1528,7 @@ requests:
     error: true
   - text: which of the cups is on the counter
     intent: query
-    answer: ["Yes: Cup81 on the counter (CounterTop80)"]
+    answer: ["Cup81 is on the counter (CounterTop80)."]
   # "which X does Y go in" asks where Y belongs; "which X is on Y" names them
   - text: which bin does the can on the left table go in
     map: recycling
@@ -1541,7 +1541,75 @@ requests:
   - text: which bottle is on the left table
     map: recycling
     intent: query
-    answer: ["Yes: Bottle1 on the left table (TableA)"]
+    answer: ["Bottle1 is on the left table (TableA)."]
+  # "which X is (not) on Y" names them, no yes or no; "what is not in Y", the others
+  - text: which cup is in the dishwasher
+    intent: query
+    answer: ["Cup34 is in the dishwasher (Dishwasher30)."]
+    answer_lacks: ["Yes"]
+  - text: which cup is in the oven
+    intent: query
+    answer: ["None, I don't see any cup in the oven"]
+  - text: which cups are not in the cupboard
+    intent: query
+    query: {exists: true}
+    answer: ["Cup114 is on the coffee table (CoffeeTable112)", "Cup81 is on the counter
+        (CounterTop80)", "Cup95 and Cup94 are in the wall cupboard (Cupboard90)",
+      "Cup34 is in the dishwasher (Dishwasher30)", "Cup67 is in the tall pull-out (Drawer13)"]
+    answer_lacks: [Cup46, "Yes"]
+  - text: are there cups not in the cupboard
+    intent: query
+    answer: ["Yes: ", "Cup81 is on the counter (CounterTop80)"]
+    answer_lacks: [Cup46]
+  - text: which books are not on the shelf
+    intent: query
+    answer: ["Book111 is on the sofa (Sofa110)."]
+    answer_lacks: [Book116, Book117]
+  - text: which plates are not in the cupboard
+    intent: query
+    answer: ["DinnerPlate102 is on the kitchen table (KitchenTable100)."]
+    answer_lacks: [DinnerPlate44]
+  - text: which cups are not in the kitchen
+    intent: query
+    answer: ["Cup114 is on the coffee table (CoffeeTable112)."]
+  - text: what is not in the fridge
+    intent: query
+    answer: ["CowsMilk-Product101 and DinnerPlate102 are on the kitchen table", "Book111 is on
+        the sofa"]
+    answer_lacks: [Cheese25, Butter26, Yogurt27]
+  - text: is there milk not in the fridge
+    intent: query
+    answer: ["Yes: CowsMilk-Product101 is on the kitchen table (KitchenTable100)."]
+  - text: is there cheese not in the fridge
+    intent: query
+    query: {exists: false}
+    answer: ["No, I see no cheese that is not in the fridge: Cheese25."]
+  # "bring X over", "find me X", "find out ..."
+  - text: would you bring the cheese over
+    intent: bring
+    goal: bring Cheese25
+  - text: bring the milk over to me please
+    intent: bring
+    goal: bring CowsMilk-Product101
+  - text: find me the yogurt
+    intent: find
+    goal: find Yogurt27
+  - text: find out how much the pouch weighs
+    map: recycling
+    intent: weigh
+    goal: (holding Pouch1)
+  - text: tell me what the pouch weighs
+    map: recycling
+    intent: weigh
+    goal: (holding Pouch1)
+  - text: find out where the pouch is
+    map: recycling
+    intent: find
+    goal: find Pouch1
+  - text: find out how many cans there are
+    map: recycling
+    intent: count
+    answer: ["There are 2 cans: Can1 and Can2."]
   - text: what should I do with the pouch
     map: recycling
     intent: query

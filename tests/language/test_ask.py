@@ -113,6 +113,8 @@ def check(entry: dict, session: Session, home_files: dict[str, str]) -> None:
         assert data["query"][key] == value
     for words in entry.get("answer", []):
         assert words in data["answer"]
+    for words in entry.get("answer_lacks", []):
+        assert words not in data["answer"]
     if entry.get("search"):
         assert data["search"] and all(s["plan"] for s in data["search"])
     else:
