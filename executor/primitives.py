@@ -136,6 +136,10 @@ BASE_TOP = LIFT_RANGE[1] + 0.1
 INSIDE_WALLS = 0.36
 #: Farther than this from a manipulation pose, a primitive asks to navigate first.
 APPROACH_LIMIT = 3.0
+#: ... unless the pose is that near in a straight line and the way there at most this
+#: long (metres): an opened door and a table beside it box the base in, and the way out
+#: to the door's front goes round the table.
+DETOUR_LIMIT = 8.0
 #: Clearance (metres) from furniture that a navigation goal needs: the folded arm reaches
 #: past the chassis' footprint radius as the base turns in place.
 TURN_CLEARANCE = 0.45
@@ -190,9 +194,12 @@ PULL_STROKE, PULL_STROKES = 0.25, 4
 RIM_DROP = 0.03
 #: ... from a stance at most this far a drive away (metres): the hand must come in from
 #: a narrow range of directions, and the short way there may be blocked.
-RIM_DRIVE_LIMIT = 8.0
+RIM_DRIVE_LIMIT = DETOUR_LIMIT
 #: ... the hand going down to it from this far (metres) over where it lets go.
 RIM_ABOVE = 0.08
+#: A door that opens to less than this high (metres) lies let down in front of its
+#: container; an object comes in this far (metres) over its top.
+LET_DOWN_HEIGHT, SILL_CLEARANCE = 0.15, 0.03
 #: ... into a container level from this far (metres) out in front of it; letting go, it
 #: draws back this far.
 RIM_OUT, RIM_BACK = 0.3, 0.12
@@ -358,7 +365,8 @@ class Primitives:
         if path is None:
             return False, f"no collision-free path to ({x:.2f}, {y:.2f})", 0.0
         length = path_length(path)
-        if length > limit:
+        near = math.hypot(x - robot.x, y - robot.y) <= limit
+        if length > limit and not (near and length <= DETOUR_LIMIT):
             return False, (f"the robot is {length:.1f} m away from ({x:.2f}, {y:.2f}); "
                            f"navigate there first"), length
         if self._ducked and lift is not None and lift > robot.lift:
@@ -1649,8 +1657,9 @@ class Primitives:
         spots = self._spots(info, pose, size, inside, column)
         if not spots:
             return False, f"no free spot {'in' if inside else 'on'} {where}", {}
-        tried = 0
-        for spot, floor in spots:
+        tried, from_front = 0, False
+        while spots:
+            spot, floor = spots.pop(0)
             tried += 1
             if tried > 12:
                 break
@@ -1666,16 +1675,30 @@ class Primitives:
                 down = goal_obj @ np.linalg.inv(held)
                 above = down.copy()
                 above[2, 3] += PLACE_DROP
-                ok, message = self._reach_from_base(above, down, target)
-                if not ok:
-                    continue
-                ok, message = robot.move_hand(above)
+                ok, message, way_out = False, "", []
+                if not from_front:
+                    ok, message = self._reach_from_base(above, down, target)
+                    if ok:
+                        ok, message = robot.move_hand(above)
+                    if not ok and inside and self._front_normal(target) is not None:
+                        # from here on from the front, the spots nearest its middle first
+                        # (the forearm comes in through the opening, not past its side)
+                        robot.carry()
+                        from_front = True
+                        spots.insert(0, (spot, floor))
+                        spots.sort(key=lambda s: self._off_middle(s[0], pose))
+                        continue
+                else:
+                    ok, message, way_out = self._in_from_front(
+                        above, down, target, floor + 0.01 + PLACE_DROP)
                 if not ok:
                     continue
                 ok, message = robot.move_hand_linear(down)
                 robot.release(steps=60)
                 world.settle(max_steps=240)
                 robot.move_hand_linear(above)
+                for pose_out in way_out:
+                    robot.move_hand_linear(pose_out)
                 robot.tuck()
             final = world.object_pose(obj)
             local = (np.linalg.inv(pose) @ np.append(final[:3, 3], 1.0))[:3]
@@ -1689,6 +1712,53 @@ class Primitives:
             return True, f"put {placed} {'in' if inside else 'on'} {where}", {
                 "position": final[:3, 3].tolist()}
         return False, f"no reachable free spot {'in' if inside else 'on'} {where}", {}
+
+    @staticmethod
+    def _off_middle(point: np.ndarray, pose: np.ndarray) -> tuple[float, float]:
+        """How far ``point`` lies from the middle of the front of the box at ``pose``:
+        sideways, then in from the front (its -x face)."""
+        local = (np.linalg.inv(pose) @ np.append(point, 1.0))[:3]
+        return round(abs(float(local[1])), 2), float(local[0])
+
+    def _in_from_front(self, above: np.ndarray, down: np.ndarray, container: URIRef,
+                       bottom: float) -> tuple[bool, str, list[np.ndarray]]:
+        """Bring the held object over its spot in ``container`` from the front: the hand
+        high out in front of the spot, down there, then level in (a dishwasher or an oven
+        under the counter, its door let down: an arm swinging straight down into it from
+        the carrying pose strikes the counter's edge), its bottom (at height ``bottom``
+        with the hand at ``above``) over the let-down door, then down over the spot.
+        Also the way back out, in order."""
+        robot = self.robot
+        front = self._front_normal(container)
+        if front is None:
+            return False, "no front to come in from", []
+        level = above.copy()
+        sill = self._sill(container)
+        if sill is not None:
+            level[2, 3] += max(0.0, sill + SILL_CLEARANCE - bottom)
+        out_low = level.copy()
+        out_low[:3, 3] += front * RIM_OUT
+        out_high = out_low.copy()
+        out_high[2, 3] = max(out_low[2, 3], robot.lift + WORK_HEIGHT)
+        ok, message = self._reach_from_base(above, down, container,
+                                            through=(out_low, out_high, level))
+        if ok:
+            ok, message = robot.move_hand(out_high)
+        for pose in (out_low, level, above):
+            if ok:
+                ok, message = robot.move_hand_linear(pose)
+        if not ok:
+            robot.carry()
+        return ok, message, [level, out_low, out_high]
+
+    def _sill(self, container: URIRef) -> float | None:
+        """The height (metres) of the top of ``container``'s door where it lies let down
+        in front of it (a dishwasher's, an oven's), None when it has no such door."""
+        art = self.world.articulation_of(container)
+        if art is None or art.kind != HINGED:
+            return None
+        low, high = self.world.aabb(LinkRef(art.body, art.joint))
+        return float(high[2]) if high[2] - low[2] < LET_DOWN_HEIGHT else None
 
     def _put_down_by_rim(self, held: np.ndarray, spot: np.ndarray, z: float,
                          front: np.ndarray | None) -> tuple[bool, str]:

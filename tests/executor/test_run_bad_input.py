@@ -98,10 +98,21 @@ def test_a_book_beyond_the_arms_reach_from_every_edge_of_the_sofa_is_not_pulled(
 
 
 def test_a_put_that_fails_the_same_way_twice_with_nothing_moved_is_not_tried_again():
-    # no spot inside the dishwasher is in reach with its door let down (no pull-out rack
-    # is modelled); the put moves the base and the arm before it fails, so it is tried
+    def blocked(kb):  # a heavy 45 cm box fills the front half of the dishwasher
+        box = KNOWROB.Box_blocking_test
+        kb.tell(box, RDF.type, KNOWROB.Toy)
+        for prop, size in ((KNOWROB.depthOfObject, 0.25), (KNOWROB.widthOfObject, 0.50),
+                           (KNOWROB.heightOfObject, 0.45)):
+            kb.tell(box, prop, Literal(size, datatype=XSD.double))
+        kb.tell(box, KNOWROB.massOfObject, Literal(20.0, datatype=XSD.double))
+        pose = np.eye(4)
+        pose[:3, 3] = (1.35, 3.56, 0.26)
+        kb.set_pose(box, pose)
+
+    # the free spots lie behind the box, where the hand coming in from the front cannot
+    # get past it; the put moves the base and the arm before it fails, so it is tried
     # once more, and stops when that try fails as the first did
-    report = run("(in Cup114 Dishwasher30)", at=(5.0, 2.0))
+    report = run("(in Cup114 Dishwasher30)", at=(5.0, 2.0), prepare=blocked)
     assert report.status == "failed"
     assert report.failed_step["label"] == "place-in Cup114 Dishwasher30"
     assert "no reachable free spot in Dishwasher30" in report.reason
