@@ -592,6 +592,8 @@ HELD_OUT_SETS = [
      "first run 26/26 intent and goal)", HELD_OUT_11),
     ("twelfth held-out set (written 2026-12-24, fourth session, before any change in it)",
      HELD_OUT_12),
+    ("thirteenth held-out set (written 2026-12-24, fifth session, before any change in it; "
+     "first run 21/24 intent and goal)", HELD_OUT_13),
 ]
 
 def _maps(tmp: Path) -> dict[str, str]:

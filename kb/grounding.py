@@ -51,7 +51,7 @@ from dataclasses import dataclass, field
 from typing import NamedTuple
 
 import numpy as np
-from rdflib import OWL, RDF, RDFS, Literal, URIRef
+from rdflib import OWL, RDF, RDFS, Graph, Literal, URIRef
 from rdflib.namespace import SKOS
 from rdflib.term import Node
 
@@ -131,6 +131,8 @@ RELATION_WORDS: tuple[tuple[tuple[str, ...], str], ...] = (
     (("below",), "below"), (("beneath",), "below"), (("above",), "above"),
     (("over",), "above"), (("behind",), "behind"), (("beside",), "side"),
     (("by",), "side"), (("near",), "near"), (("at",), "near"),
+    # "the cheese from the fridge" (a request's source, said of the thing): in or on it
+    (("from",), "from"),
 )
 #: "Closest to", "farthest from" ...: which of them, by distance; these bind loosest ("the
 #: cup in the wall cupboard closest to the fridge" is, of the cups in the wall cupboard,
@@ -852,6 +854,26 @@ def _drop_other_kinds(lex: Lexicon,
             del candidates[iri]
 
 
+def placed(kb: KnowledgeBase, graph: Graph, subject: URIRef, relation: str,
+           landmark: URIRef) -> bool:
+    """Whether ``graph``'s in and on relations put ``subject`` "in" ``landmark`` (a room,
+    or a part of it too), "from" it (in or on it), or "on" it: on it or in it ("the books
+    on the shelf"), but only on top of what closes ("on the dishwasher" is not in it)."""
+    from homekb.kb.articulation import openings
+    from homekb.kb.computables import IN, ON
+    from homekb.kb.verify import wholes
+
+    if (subject, HOMEKB.inRoom, landmark) in kb.dataset:
+        return True
+    for prop in (IN,) if relation == "in" else (ON, IN):
+        for place in graph.objects(subject, prop):
+            if (place == landmark or isinstance(place, URIRef)
+                    and landmark in wholes(kb, place)) \
+                    and not (relation == "on" and prop == IN and openings(kb, landmark)):
+                return True
+    return False
+
+
 def relation_holds(kb: KnowledgeBase, relation: str, subject: URIRef, landmark: URIRef,
                    viewpoint: np.ndarray | None = None) -> bool:
     """Whether ``subject`` stands in a phrase's ``relation`` (``split_relation``'s names:
@@ -862,7 +884,7 @@ def relation_holds(kb: KnowledgeBase, relation: str, subject: URIRef, landmark: 
 
 def _holds(kb: KnowledgeBase, relation: str, subject: URIRef, landmark: URIRef,
            viewpoint: np.ndarray | None) -> bool:
-    from homekb.kb.computables import IN, ON
+    from homekb.kb.computables import IN
     from homekb.kb.verify import wholes
 
     if relation == "having":
@@ -874,16 +896,8 @@ def _holds(kb: KnowledgeBase, relation: str, subject: URIRef, landmark: URIRef,
         # "the shelf of the fridge": a part of it, or else in or on it
         return landmark in wholes(kb, subject) or _holds(kb, "on", subject, landmark,
                                                           viewpoint)
-    if relation in ("in", "on"):
-        if (subject, HOMEKB.inRoom, landmark) in kb.dataset:
-            return True
-        props = (IN,) if relation == "in" else (ON, IN)
-        for prop in props:
-            for place in kb.dataset.objects(subject, prop):
-                if place == landmark or (isinstance(place, URIRef)
-                                         and landmark in wholes(kb, place)):
-                    return True
-        return False
+    if relation in ("in", "on", "from"):
+        return placed(kb, kb.dataset, subject, relation, landmark)
     from homekb.kb.directional import pairs
 
     if relation == "side":

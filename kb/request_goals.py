@@ -1595,20 +1595,12 @@ class Goals:
     def _related(self, obj: URIRef, relation: str, place: URIRef) -> bool:
         """Whether ``obj`` is in or on ``place`` (a room: in it), or in another relation
         to it as computed ("next to the milk", "under the table", "left of the oven")."""
-        if relation == "on" and self._at(obj, "in", place) and self._closes(place):
-            return False  # "what is on the dishwasher": on top, not in it on its floor
         if relation in ("in", "on"):
             return self._at(obj, relation, place)
         if self._at(obj, "in", place) or relation not in ("above", "below") \
                 and self._at(obj, "on", place):
             return False  # "what is next to the fridge": not what is in it (or on it)
         return obj != place and relation_holds(self.kb, relation, obj, place)
-
-    def _closes(self, place: URIRef) -> bool:
-        """Whether ``place`` has a door or drawer front (so what is in it is not on it)."""
-        from homekb.kb.articulation import openings
-
-        return self._cached(("closes", place), lambda: bool(openings(self.kb, place)))
 
     def _belongs_at(self, place: URIRef, asked: set[URIRef]) -> bool:
         """Whether a place something belongs is one of those ``asked``, a part of one, or
@@ -1675,7 +1667,9 @@ class Goals:
             step.query["none"] = not found
             said = join_words([strip_det(without_quantity(p.said())).removeprefix("no ")
                                for p in clause.objects], "or")
-            step.answer = (f"Yes: I don't see any {said} {where}." if not found else "No: "
+            nothing = all(p.everything for p in clause.objects)
+            step.answer = (("Yes: I see nothing" if nothing else f"Yes: I don't see any {said}")
+                           + f" {where}." if not found else "No: "
                            + join_words([f"{local_name(str(i))} {self.words.place(i)}"
                                          for i in found]) + ".")
             return

@@ -374,8 +374,9 @@ class Phrase:
         return f"{self.article} {self.text}" if self.article else self.text
 
     def says_none(self) -> bool:
-        """Whether it names none of a thing ("no cups", "0 cups")."""
-        return self.text.split()[:1] == ["no"] or self.number == 0
+        """Whether it names none of a thing ("no cups", "0 cups", "is there nothing")."""
+        return self.text.split()[:1] == ["no"] or self.number == 0 \
+            or self.everything and self.text == "nothing"
 
 
 @dataclass
@@ -504,6 +505,8 @@ def lex(text: str) -> list[tuple[str, str]]:
     for index, (kind, phrase) in enumerate(out):
         after = out[index + 1][0] if index + 1 < len(out) else None
         before = out[index - 1][0] if index > 0 else None
+        if (kind, phrase) == ("WORD", "nothing") and before == "THERE_BE":
+            kind = "EVERYTHING"  # "is there nothing on the fridge": says none (says_none)
         if (kind, phrase) == ("WORD", "left") and before == "EVERYTHING":
             continue  # "is there anything left on the table": anything there now
         if kind == "WORD" and phrase in POSTURES and after == "REL":
@@ -907,7 +910,13 @@ def _nothing_there(found: list[str]) -> list[str]:
             continue
         stop = _clause_end(out, after + 2)
         place = out[after + 2:stop]
-        if place and not {"or", "except", "but", "besides", "apart"} & set(place):
+        if not place or {"or", "except", "but", "besides", "apart"} & set(place):
+            continue
+        if out[after + 1] == "on":
+            # on it, which for a fridge is not what is in it: "is there nothing on X",
+            # whether anything is (Phrase.says_none)
+            out[start:after] = ["is", "there"]
+        else:
             out[start:stop] = ["is", *out[after + 2:stop], "empty"]
     return out
 
@@ -1529,8 +1538,9 @@ def _clause(tree: Tree) -> Clause:
         for phrase in clause.objects:
             phrase.location = where
     if kind in ("clear", "empty"):
+        # what is in or on it ("on" the dishwasher is on top of it only)
         clause.objects = [Phrase(text="everything", everything=True, quant="all",
-                                 location=("on", _np(_child(tree, "np"))))]
+                                 location=("from", _np(_child(tree, "np"))))]
         clause.form = "empty" if kind == "empty" else None
     elif kind in ("contents", "check", "is_empty", "is_open"):
         clause.form = kind
@@ -1690,7 +1700,7 @@ def _body(tree: Tree) -> list[Clause]:
             objects, excepted = _objects(_child(child, "objects"))
             clauses.append(Clause(intent=previous.intent, excepted=excepted, form="empty",
                                   objects=[Phrase(text="everything", everything=True,
-                                                  quant="all", location=("on", objects[0]))],
+                                                  quant="all", location=("from", objects[0]))],
                                   negated=previous.negated, ellipsis=True))
         elif child.data == "ellipsis":
             objects, excepted = _objects(_child(child, "objects") or child)

@@ -45,7 +45,7 @@ from typing import Any
 from rdflib import RDF, RDFS, URIRef
 
 from homekb.kb.colours import COLOURS, colour_of, nearest_colour
-from homekb.kb.computables import IN, ON, relations_of
+from homekb.kb.computables import relations_of
 from homekb.kb.extremes import ALL_SAME_SIZE, POSITION_WORDS, SIZE_WORDS
 from homekb.kb.grounding import (
     ATTRIBUTES,
@@ -57,6 +57,7 @@ from homekb.kb.grounding import (
     ground_individual,
     is_a,
     lexicon,
+    placed,
     split_rank,
     split_relation,
     without_attributes,
@@ -104,7 +105,7 @@ from homekb.kb.request_words import (
 )
 from homekb.kb.scene_graph import scene_graph
 from homekb.kb.store import KnowledgeBase
-from homekb.kb.verify import movable_objects, wholes
+from homekb.kb.verify import movable_objects
 
 
 # ====================================================================== the interpreter
@@ -398,7 +399,7 @@ class Interpreter(Goals):
                             else w for i, w in enumerate(said))
         if phrase.location is not None:
             relation, where = phrase.location
-            said = {"to": "in", "from": "on"}.get(relation) or RELATION_WORDS.get(relation,
+            said = {"to": "in", "from": "from"}.get(relation) or RELATION_WORDS.get(relation,
                                                                              "in")
             text = f"{text} {said} {where.text}"
         if phrase.everything:
@@ -568,14 +569,8 @@ class Interpreter(Goals):
         return grounded
 
     def _at(self, obj: URIRef, relation: str, place: URIRef) -> bool:
-        if (obj, HOMEKB.inRoom, place) in self.kb.dataset:
-            return True
-        for prop in ((IN,) if relation == "in" else (ON, IN)):
-            for where in self.kb.derived.objects(obj, prop):
-                if where == place or (isinstance(where, URIRef)
-                                      and place in wholes(self.kb, where)):
-                    return True
-        return False
+        """Whether the computed relations put ``obj`` in or on ``place`` (:func:`placed`)."""
+        return placed(self.kb, self.kb.derived, obj, relation, place)
 
     # ------------------------------------------------------------------ choosing
     def _distance(self, iri: URIRef, origin: Sequence[float] | None = None) -> float:
@@ -776,10 +771,14 @@ class Interpreter(Goals):
                 emptied.append(g)
         step.score = sum(_score(g) for g in step.objects + step.excepted)
         if emptied and len(emptied) == len(step.objects) and clause.form == "exists":
-            # "is there anything on the sofa besides the book?": no, only the book
+            # "is there anything on the sofa besides the book?": no, only the book ("is
+            # there nothing ... except the book?": yes)
             step.query = {"exists": False, "objects": []}
-            step.answer = "No, only " + join_words(
+            none = all(p.says_none() for p in clause.objects)
+            step.answer = ("Yes, only " if none else "No, only ") + join_words(
                 [local_name(str(i)) for i in dict.fromkeys(removed)]) + "."
+            if none:
+                step.query["none"] = True
             return step
         if emptied and len(emptied) == len(step.objects):
             # "bring me the cup except the cup": nothing named is left, nothing to search

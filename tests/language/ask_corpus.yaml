@@ -1373,8 +1373,8 @@ requests:
     answer: ["Yes, there is nothing in or on Drawer57."]
   - text: is nothing on the sofa
     intent: query
-    query: {empty: false}
-    answer: ["No: on the sofa (Sofa110): Book111."]
+    query: {none: false}
+    answer: ["No: Book111 on the sofa (Sofa110)."]
   - text: is there no butter in the fridge
     intent: query
     query: {exists: true, none: false}
@@ -1584,6 +1584,31 @@ requests:
     intent: query
     query: {exists: false}
     answer: ["No, I see no cheese that is not in the fridge: Cheese25."]
+  # "on" a fridge, a dishwasher: on top of it, not in it
+  - text: is there anything on the fridge
+    intent: query
+    query: {exists: false}
+    answer: ["No, I don't see anything on the fridge."]
+  - text: what is on the fridge
+    intent: query
+    answer: ["There is nothing on the fridge (Refrigerator20)."]
+  - text: is there nothing on the fridge
+    intent: query
+    query: {none: true}
+    answer: ["Yes: I see nothing on the fridge."]
+  - text: is there nothing on the kitchen table
+    intent: query
+    query: {none: false}
+    answer: ["No: CowsMilk-Product101 on the kitchen table (KitchenTable100)"]
+  - text: is there nothing on the sofa except the book
+    intent: query
+    answer: ["Yes, only Book111."]
+  - text: is there nothing on the counter except the fork
+    intent: query
+    answer: ["No: Cup81 on the counter (CounterTop80)."]
+  - text: is there nothing in the fridge
+    intent: query
+    answer: ["No: in the fridge (Refrigerator20): Butter26, Cheese25 and Yogurt27."]
   # "bring X over", "find me X", "find out ..."
   - text: would you bring the cheese over
     intent: bring
