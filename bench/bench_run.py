@@ -1,8 +1,9 @@
 """Benchmark of plan-and-execute (``homekb run``) on the demo home.
 
-1. **Demo tasks, jittered**: the two demo tasks (Cup81 from the counter into
-   Drawer50, which must be opened and closed; the milk from the kitchen table into
-   the refrigerator), each as its own run, over ``--runs`` seeds. Each seed moves
+1. **Demo tasks, jittered**: three tasks (Cup81 from the counter into Drawer50,
+   which must be opened and closed; the milk from the kitchen table into the
+   refrigerator; Cup81 into the dishwasher under the counter, its door let down),
+   each as its own run, over ``--runs`` seeds. Each seed moves
    every object standing on a surface (not inside a container) and the robot's
    start by up to 5 cm in x and y (uniform in the disc), in the map, before the
    world is built. Reported: success (reached and verified on the simulated
@@ -45,7 +46,8 @@ from homekb.kb.verify import movable_objects  # noqa: E402
 from homekb.planning.navigation import default_start  # noqa: E402
 
 TASKS = {"cup into Drawer50": "(in Cup81 Drawer50)",
-         "milk into Refrigerator20": "(in CowsMilk-Product101 Refrigerator20)"}
+         "milk into Refrigerator20": "(in CowsMilk-Product101 Refrigerator20)",
+         "cup into Dishwasher30": "(in Cup81 Dishwasher30)"}
 GRASP_GOAL = "(on Cup81 KitchenTable100)"
 COUNTER_BASE = (2.25, 2.85)
 JITTER = 0.05

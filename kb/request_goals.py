@@ -1724,6 +1724,38 @@ class Goals:
             + join_words([local_name(str(i)) for i in there]) if there
             else f"I don't see any {said} here") + "."
 
+    def _which_of_places(self, clause: Clause, step: Step) -> None:
+        """"Is the yogurt in the fridge or in the cupboard?": which of the places said
+        the things are at, and where they are; none of them: where they are instead."""
+        if self._missing(step, clause.objects, step.objects):
+            return
+        objects = chosen_objects(step)
+        assert step.target is not None and clause.target is not None
+        options = [(clause.relation or "in", clause.target, step.target)] + [
+            (relation, phrase, self._ground(phrase, "target", []))
+            for relation, phrase in clause.or_places]
+        found: list[tuple[str, Phrase, list[URIRef]]] = []
+        for relation, phrase, grounded in options:
+            if not grounded.candidates:
+                step.notes.append(f"I don't know any {strip_det(phrase.said())} here")
+            places = [p for p in grounded.candidates
+                      if any(self._related(o, relation, p) for o in objects)]
+            if places:
+                found.append((relation, phrase, places))
+        step.query = {"holds": bool(found), "objects": [str(o) for o in objects],
+                      "places": [str(p) for _, _, places in found for p in places]}
+        there = [o for o in objects if any(self._related(o, relation, p)
+                                           for relation, _, places in found for p in places)]
+        # those at the places said first, then the others
+        where = capital(self.words.where_each(there + [o for o in objects if o not in there]))
+        where += "."
+        if not found:
+            step.answer = f"{'Neither' if len(options) == 2 else 'None of them'}: {where}"
+            return
+        said = join_words([f"{RELATION_WORDS.get(relation, relation)} {phrase.text}"
+                           for relation, phrase, _ in found])
+        step.answer = f"{capital(said)}: {where}"
+
     def _found_elsewhere(self, phrases: list[Phrase]) -> list[str]:
         """Where the things the phrases name are when not where they were said to be
         ("CowsMilk-Product101 is on the kitchen table ..."), a few of each."""
@@ -1743,6 +1775,9 @@ class Goals:
         assert target is not None and clause.target is not None
         for g in step.objects:
             g.individuals = self._nearest(g.candidates)
+        if clause.or_places:
+            self._which_of_places(clause, step)
+            return
         if all(not g.individuals and not g.misses and g.cls is not None
                and g.confidence >= KNOWN for g in step.objects):
             said = join_words([strip_det(without_quantity(p.said())) for p in clause.objects])

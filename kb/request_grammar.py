@@ -412,6 +412,9 @@ class Clause:
     from_opened: bool = False
     #: The words that began ``excepted`` ("except", "but", "but leave", "without" ...).
     except_words: str | None = None
+    #: Places said after "or", each with its relation: "is the yogurt in the fridge or in
+    #: the cupboard" asks which of them (``target`` is the first).
+    or_places: list[tuple[str, Phrase]] = field(default_factory=list)
 
 
 def words(text: str) -> list[str]:
@@ -1244,12 +1247,27 @@ def _over_here(found: list[str]) -> list[str]:
     return out
 
 
+#: First words of a yes-or-no question.
+_YES_NO_STARTS = frozenset({"is", "are", "was", "were", "does", "do", "did", "has", "have"})
+
+
+def _or_not(found: list[str]) -> list[str]:
+    """"Is the yogurt in the fridge or not?": the question without its "or not"."""
+    out = list(found)
+    for i in range(len(out) - 2, 0, -1):
+        start = next((k for k in range(i, 0, -1) if _clause_starts(out, k)), 0)
+        if out[i:i + 2] == ["or", "not"] and _clause_end(out, i) == i + 2 \
+                and out[start] in _YES_NO_STARTS:
+            del out[i:i + 2]
+    return out
+
+
 #: The word-level rewrites :func:`lex` makes, in order: corrections taken back ("...,
 #: no wait, ..."), then other ways of saying what the grammar reads in one way ("which
 #: cup is the biggest" as "which is the biggest cup").
 _REWRITES = (_corrected, _neither, _and_from, _at_least, _rank_order, _what_ranked,
              _which_extreme, _which_holds, _nothing_there, _have_in_it, _which_one,
-             _which_place, _state_said_first, _over_here)
+             _which_place, _state_said_first, _over_here, _or_not)
 
 
 class NotUnderstood(ValueError):
@@ -1560,6 +1578,10 @@ def _clause(tree: Tree) -> Clause:
             # "is the milk not in the fridge?": the check turned round (NOT_THERE)
             clause.state = NOT_THERE if kind == "check" else contrary_state(kind, clause.state)
         clause.which = _token(tree, "WHICH") is not None
+        for said in _children(tree, "or_place"):
+            rel = _token(said, "REL")
+            clause.or_places.append((RELATIONS[rel] if rel else clause.relation or "in",
+                                     _np(_child(said, "np"))))
     elif kind == "belongs_where" and _token(tree, "DO") == "did" \
             and _token(tree, "BELONG") == "go":
         clause.intent = "find"  # "where did the butter go": where it went, not belongs

@@ -1609,6 +1609,30 @@ requests:
   - text: is there nothing in the fridge
     intent: query
     answer: ["No: in the fridge (Refrigerator20): Butter26, Cheese25 and Yogurt27."]
+  # "or" between places: which of them
+  - text: is the yogurt in the fridge or in the cupboard
+    intent: query
+    query: {holds: true}
+    answer: ["In the fridge: Yogurt27 is in the fridge (Refrigerator20)."]
+  - text: is the milk on the table or in the fridge
+    intent: query
+    answer: ["On the table: CowsMilk-Product101 is on the kitchen table (KitchenTable100)."]
+  - text: is the milk in the fridge or the cupboard
+    intent: query
+    query: {holds: false}
+    answer: ["Neither: CowsMilk-Product101 is on the kitchen table (KitchenTable100)."]
+  - text: are the cups in the cupboard or in the dishwasher
+    intent: query
+    answer: ["In the cupboard and in the dishwasher: Cup46 is in the cupboard (Cupboard40);
+        Cup34 is in the dishwasher (Dishwasher30); "]
+  - text: is the cheese in the fridge or in the garage
+    intent: query
+    answer: ["In the fridge: Cheese25", "I don't know any garage here"]
+  - text: is the yogurt in the fridge or not
+    intent: query
+    answer: ["Yes: Yogurt27 is in the fridge (Refrigerator20)."]
+  - text: bring me the milk or not
+    error: true
   # "bring X over", "find me X", "find out ..."
   - text: would you bring the cheese over
     intent: bring
