@@ -40,6 +40,11 @@ _SIZE_GROUPS = (
 SIZE_WORDS: dict[str, tuple[str, int, str]] = {
     word: (measure, sign, superlative) for measure, sign, superlative, said in _SIZE_GROUPS
     for word in said.split()}
+#: Ordinal words: which one counted from an end ("the second drawer from the top").
+ORDINALS = {"first": 1, "second": 2, "third": 3, "fourth": 4, "fifth": 5, "sixth": 6,
+            "2nd": 2, "3rd": 3, "4th": 4, "5th": 5}
+#: ... and every word that counts from an end.
+ORDINAL_WORDS = frozenset({*ORDINALS, "middle", "last"})
 #: Sizes within this ratio of each other are the same size.
 SAME_SIZE = 1.05
 #: Positions within this many metres of each other are the same position (a tie).
@@ -101,12 +106,89 @@ def _measure(kb: KnowledgeBase, iri: URIRef, word: str, viewpoint: np.ndarray | 
     return None if value is None else value * sign
 
 
+def _footprint(kb: KnowledgeBase, iri: URIRef) -> tuple[np.ndarray, np.ndarray] | None:
+    """The x-y bounds of ``iri``'s box in the map frame."""
+    from homekb.kb.computables import relations_of
+
+    box = relations_of(kb).box(iri)
+    if box is None:
+        return None
+    extents = np.abs(box.rotation) @ box.half
+    return box.center[:2] - extents[:2], box.center[:2] + extents[:2]
+
+
+def _overlap(a: tuple[np.ndarray, np.ndarray], b: tuple[np.ndarray, np.ndarray]) -> bool:
+    """Whether two x-y bounds overlap by more than :data:`SAME_POSITION`."""
+    return bool(np.all(a[0] < b[1] - SAME_POSITION) and np.all(b[0] < a[1] - SAME_POSITION))
+
+
+def _stack(kb: KnowledgeBase, candidates: list[URIRef]) -> list[URIRef]:
+    """The most candidates that stand one over another (footprints overlapping, in a
+    chain): the drawers of one chest, not the tall pull-out beside it; one candidate
+    when no two overlap."""
+    boxes = {i: b for i in candidates if (b := _footprint(kb, i)) is not None}
+    groups: list[set[URIRef]] = []
+    for iri, box in boxes.items():
+        joined = [g for g in groups if any(_overlap(box, boxes[o]) for o in g)]
+        groups = [g for g in groups if g not in joined] + [{iri}.union(*joined)]
+    return sorted(max(groups, key=len, default=set()), key=str)
+
+
+def _apply_ordinal(kb: KnowledgeBase, candidates: Candidates, said: str, end: str | None,
+                   viewpoint: np.ndarray | None) -> None:
+    """Lower, in place, the candidates ``said`` (an :data:`ORDINAL_WORDS` word) does not
+    pick out, counted from ``end`` (a position word; none: from the top, for furniture
+    of which some stand one over another, else not counted). Counted up or down, only
+    the biggest stack counts; those at one height or place (within
+    :data:`SAME_POSITION`) count as one. None is meant past the last one."""
+    stack = _stack(kb, list(candidates))
+    if end is None:
+        from homekb.kb.grounding import lexicon
+        from homekb.kb.namespaces import HOMEKB
+
+        things = lexicon(kb).descendants([HOMEKB.EverydayObject])
+        if len(stack) < 2 or any(cls in things for _conf, _why, cls in candidates.values()):
+            return  # "the second cup": from where is not known (the answer says so)
+        end = "top"
+    pool = stack if POSITION_WORDS[end][0] == "z" and len(stack) > 1 else list(candidates)
+    measured = {i: v for i in pool if (v := _measure(kb, i, end, viewpoint)) is not None}
+    levels: list[list[URIRef]] = []
+    for iri in sorted(measured, key=lambda i: (-measured[i], str(i))):
+        if levels and measured[levels[-1][0]] - measured[iri] <= SAME_POSITION:
+            levels[-1].append(iri)
+        else:
+            levels.append([iri])
+    chosen: list[URIRef] = []
+    if said == "middle" and levels:
+        half = len(levels) // 2
+        chosen = levels[half] if len(levels) % 2 else levels[half - 1] + levels[half]
+    elif said == "last" and levels:
+        chosen = levels[-1]
+    elif said in ORDINALS and ORDINALS[said] <= len(levels):
+        chosen = levels[ORDINALS[said] - 1]
+    meant = f"the {said}" + ("" if said == "middle" else f" from the {end}")
+    for iri, (conf, why, cls) in list(candidates.items()):
+        if not chosen:
+            del candidates[iri]  # "the fifth drawer" of four: none is meant
+        elif iri in chosen:
+            candidates[iri] = (conf, f"{why}; {meant}", cls)
+        else:
+            candidates[iri] = (conf * NOT_MEANT, f"{why}; not {meant}", cls)
+
+
 def apply_extremes(kb: KnowledgeBase, candidates: Candidates, attributes: list[str],
                    viewpoint: np.ndarray | None) -> None:
     """Lower, in place, the confidence of the candidates a position or size word of
     ``attributes`` does not pick out, and give each candidate's reason the word's
     verdict. A word weighs only when at least two candidates have the pose or box it
-    measures; candidates without one then count as not picked out."""
+    measures; candidates without one then count as not picked out. An ordinal ("the
+    second drawer (from the top)", "the middle one", "the last") counts them from one
+    end (:func:`_apply_ordinal`), and the position word is that end."""
+    said = next((w for w in attributes if w in ORDINAL_WORDS), None)
+    if said is not None and len(candidates) > 1:
+        end = next((w for w in attributes if w in POSITION_WORDS and w != said), None)
+        _apply_ordinal(kb, candidates, said, end, viewpoint)
+        attributes = [w for w in attributes if w not in (said, end)]
     for word in attributes:
         if len(candidates) < 2 or word not in POSITION_WORDS and word not in SIZE_WORDS:
             continue
@@ -192,6 +274,7 @@ def apply_distance(kb: KnowledgeBase, candidates: Candidates, relation: str,
             candidates[iri] = (conf * NOT_MEANT, f"{why}; not the {said}, {away}", cls)
 
 
-__all__ = ["ALL_SAME_SIZE", "DISTANCE_RELATIONS", "POSITION_WORDS", "RANK_PHRASES",
+__all__ = ["ALL_SAME_SIZE", "DISTANCE_RELATIONS", "ORDINAL_WORDS", "ORDINALS",
+           "POSITION_WORDS", "RANK_PHRASES",
            "SAME_DISTANCE", "SIZE_WORDS", "apply_distance", "apply_extremes", "by_distance",
            "distances_to"]

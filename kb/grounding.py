@@ -59,6 +59,7 @@ from homekb.kb.colours import COLOURS, colour_of, nearest_colour
 from homekb.kb.errors import InputError, UnknownTermError
 from homekb.kb.extremes import (
     NOT_MEANT,
+    ORDINAL_WORDS,
     POSITION_WORDS,
     RANK_PHRASES,
     SIZE_WORDS,
@@ -98,7 +99,7 @@ silver golden beige turquoise big small large little tiny huge tall short long w
 empty full clean dirty open closed opened new old wet dry broken used hot cold warm fresh
 top bottom upper lower middle left right front back leftmost rightmost topmost highest
 lowest nearest closest farthest furthest far near first second third last other
-favourite favorite""".split(), *SIZE_WORDS, *POSITION_WORDS])
+favourite favorite""".split(), *SIZE_WORDS, *POSITION_WORDS, *ORDINAL_WORDS])
 
 
 def without_attributes(noun: str) -> str:

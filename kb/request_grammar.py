@@ -35,7 +35,7 @@ from dataclasses import dataclass, field
 from lark import Token, Tree
 from lark.exceptions import LarkError
 
-from homekb.kb.extremes import POSITION_WORDS, RANK_PHRASES, SIZE_WORDS
+from homekb.kb.extremes import ORDINAL_WORDS, POSITION_WORDS, RANK_PHRASES, SIZE_WORDS
 from homekb.kb.request_parser import MAX_READINGS, combine, cut, fill, forget_parses, readings
 
 #: Words of one request, at most: Earley parsing grows with the cube of the length, and
@@ -1247,6 +1247,27 @@ def _over_here(found: list[str]) -> list[str]:
     return out
 
 
+def _counted_from(found: list[str]) -> list[str]:
+    """"The second drawer from the top", "the third cup from the left": the end counted
+    from said as a position word after the ordinal ("the second top drawer"), so that
+    "from" is no source ("take the fork out of the second drawer from the top")."""
+    out = list(found)
+    i = 0
+    while i < len(out):
+        counted = next((k for k in range(i - 1, max(-1, i - 5), -1)
+                        if out[k] in ORDINAL_WORDS), None)
+        after = out[i + 3:i + 4]
+        if out[i] == "from" and out[i + 1:i + 2] == ["the"] and counted is not None \
+                and out[i + 2:i + 3] and out[i + 2] in POSITION_WORDS \
+                and (not after or after[0] in _CLAUSE_BREAKS or after[0] == "please"
+                     or _PHRASES.get((after[0],)) == "REL"):
+            end = out[i + 2]
+            del out[i:i + 3]
+            out.insert(counted + 1, end)
+        i += 1
+    return out
+
+
 #: First words of a yes-or-no question.
 _YES_NO_STARTS = frozenset({"is", "are", "was", "were", "does", "do", "did", "has", "have"})
 
@@ -1267,7 +1288,7 @@ def _or_not(found: list[str]) -> list[str]:
 #: cup is the biggest" as "which is the biggest cup").
 _REWRITES = (_corrected, _neither, _and_from, _at_least, _rank_order, _what_ranked,
              _which_extreme, _which_holds, _nothing_there, _have_in_it, _which_one,
-             _which_place, _state_said_first, _over_here, _or_not)
+             _which_place, _state_said_first, _over_here, _or_not, _counted_from)
 
 
 class NotUnderstood(ValueError):

@@ -46,7 +46,7 @@ from rdflib import RDF, RDFS, URIRef
 
 from homekb.kb.colours import COLOURS, colour_of, nearest_colour
 from homekb.kb.computables import relations_of
-from homekb.kb.extremes import ALL_SAME_SIZE, POSITION_WORDS, SIZE_WORDS
+from homekb.kb.extremes import ALL_SAME_SIZE, ORDINAL_WORDS, POSITION_WORDS, SIZE_WORDS
 from homekb.kb.grounding import (
     ATTRIBUTES,
     OBJECTS,
@@ -593,7 +593,10 @@ class Interpreter(Goals):
             candidates = sorted(candidates, key=lambda i: not prefer(i))
         if not candidates:
             return
-        unjudged = _unjudged(phrase)
+        # an ordinal counted from an end is judged ("the second drawer": its reason says
+        # "the second from the top", see extremes.apply_extremes)
+        unjudged = [w for w in _unjudged(phrase)
+                    if not (w in ORDINAL_WORDS and f"; the {w}" in grounded.reason)]
         if unjudged:
             # "a clean cup", "the dirty plates", "a cold drink": the map does not say, and
             # the answer says so

@@ -1633,6 +1633,31 @@ requests:
     answer: ["Yes: Yogurt27 is in the fridge (Refrigerator20)."]
   - text: bring me the milk or not
     error: true
+  # ordinals: counted from an end ("from the top" of a stack of drawers by default)
+  - text: what is in the middle drawer
+    intent: query
+    answer: ["There is nothing in Drawer57."]
+  - text: what is in the second drawer from the top
+    intent: query
+    target: Drawer57
+  - text: what is in the third drawer
+    intent: query
+    answer: ["In Drawer61: Saucer65."]
+  - text: what is in the last drawer
+    intent: query
+    target: Drawer61
+  - text: take the saucer out of the first drawer from the bottom
+    intent: bring
+    goal: (holding Saucer65)
+  - text: put the fork on the counter in the middle drawer
+    intent: put
+    goal: (in DinnerFork83 Drawer57)
+  - text: what is in the fifth drawer
+    error: true
+    answer: ["I don't know any fifth drawer here."]
+  - text: bring me the middle cup
+    intent: bring
+    answer: ["the map does not say which is middle"]
   # "bring X over", "find me X", "find out ..."
   - text: would you bring the cheese over
     intent: bring
