@@ -698,6 +698,11 @@ def _corrected(found: list[str]) -> list[str]:
         start = next((i for i in range(len(before) - 1, -1, -1)
                       if before[i] in _CLAUSE_BREAKS), -1) + 1
         if _begins_request(after[0]) or after[0] in ("please", "could", "can"):
+            # "bring me the milk, no wait, put it in the fridge": "it" is the milk
+            taken_back = _first_noun_phrase(before[start:], dets)
+            if taken_back and "it" in after[:_clause_end(after, 0)]:
+                k = after.index("it")
+                after = after[:k] + taken_back + after[k + 1:]
             return before[:start] + after
         places = ("in", "into", "on", "onto", "inside")
         det = next((i for i in range(len(before) - 1, start - 1, -1)
@@ -715,6 +720,27 @@ def _corrected(found: list[str]) -> list[str]:
         if rel is not None and after[0] in places:  # "in the fridge, no wait, in the ..."
             return before[:rel] + after
     return out
+
+
+def _first_noun_phrase(clause: list[str], dets: tuple[str, ...]) -> list[str]:
+    """The words of the first noun phrase with a determiner in ``clause``, with the place
+    it is at: "bring me the cup on the table" -> "the cup on the table"; after a verb that
+    says where to, up to the last place word ("put the cup on the table in the sink" ->
+    "the cup on the table"). None without a determiner."""
+    start = next((i for i, w in enumerate(clause) if w in dets), None)
+    if start is None:
+        return []
+    stop = next((i for i in range(start + 1, len(clause))
+                 if _PHRASES.get((clause[i],)) in ("FROM", "HERE", "POLITE")
+                 or clause[i] in _CLAUSE_BREAKS), len(clause))
+    if clause and _PHRASES.get((clause[0],)) in _WHERE_TO_VERBS:
+        stop = next((i for i in range(stop - 1, start, -1)
+                     if _PHRASES.get((clause[i],)) == "REL"), stop)
+    return clause[start:stop]
+
+
+#: Verbs whose clause ends in where to: the last place said is not the thing's.
+_WHERE_TO_VERBS = frozenset({"PUT", "SET", "THROW", "DISPOSE", "LOAD"})
 
 
 def _neither(found: list[str]) -> list[str]:

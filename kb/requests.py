@@ -46,7 +46,13 @@ from rdflib import RDF, RDFS, URIRef
 
 from homekb.kb.colours import COLOURS, colour_of, nearest_colour
 from homekb.kb.computables import relations_of
-from homekb.kb.extremes import ALL_SAME_SIZE, ORDINAL_WORDS, POSITION_WORDS, SIZE_WORDS
+from homekb.kb.extremes import (
+    ALL_SAME_SIZE,
+    ORDINAL_WORDS,
+    POSITION_WORDS,
+    RANK_PHRASES,
+    SIZE_WORDS,
+)
 from homekb.kb.grounding import (
     ATTRIBUTES,
     OBJECTS,
@@ -656,6 +662,14 @@ class Interpreter(Goals):
         # known colour or of one size, names 7 cups, not 7 dirty cups
         noun = without_attributes(noun)
         nouns = "things it could be" if phrase.pronoun else plural(noun)
+        tie = next((said for said, relation in RANK_PHRASES.items()
+                    if f"as {relation} as another" in grounded.reason
+                    and f" {said} " in f" {phrase.text} "), None)
+        if tie is not None:
+            # "the bottle closest to the bin", two as close: the tie, then the choice
+            landmark = phrase.text.split(f" {tie} ", 1)[1]
+            nouns += (" as close to " if RANK_PHRASES[tie] == "nearest" else " as far from ") \
+                + f"{landmark} as each other"
         step.notes.append(f"there are {len(candidates)} {nouns}: "
                           f"{join_words(names)}; I took {local_name(str(candidates[0]))}"
                           f"{extra}")

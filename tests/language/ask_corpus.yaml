@@ -1658,6 +1658,23 @@ requests:
   - text: bring me the middle cup
     intent: bring
     answer: ["the map does not say which is middle"]
+  # "it" in a request that takes back the one before is what that one named
+  - text: bring me the milk, no wait, put it in the fridge
+    intent: put
+    goal: (in CowsMilk-Product101 Refrigerator20)
+  - text: put the cup on the coffee table on the counter, no wait, put it in the dishwasher
+    intent: put
+    goal: (in Cup114 Dishwasher30)
+    answer_lacks: ["there are 7 cups"]
+  - text: bring me the cup on the counter, no wait, put it in the dishwasher
+    intent: put
+    goal: (in Cup81 Dishwasher30)
+  # a tie of distance is said as one
+  - text: recycle the bottle closest to the bin
+    map: recycling
+    intent: dispose
+    answer: ["there are 2 bottles as close to the bin as each other: Bottle1 on the left
+        table (TableA) and Bottle2 on the right table (TableB)"]
   # "bring X over", "find me X", "find out ..."
   - text: would you bring the cheese over
     intent: bring
