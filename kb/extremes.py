@@ -185,6 +185,9 @@ def apply_extremes(kb: KnowledgeBase, candidates: Candidates, attributes: list[s
     second drawer (from the top)", "the middle one", "the last") counts them from one
     end (:func:`_apply_ordinal`), and the position word is that end."""
     said = next((w for w in attributes if w in ORDINAL_WORDS), None)
+    if said in ORDINALS and ORDINALS[said] > len(candidates):
+        candidates.clear()  # "the second cup on the coffee table", with one there
+        return
     if said is not None and len(candidates) > 1:
         end = next((w for w in attributes if w in POSITION_WORDS and w != said), None)
         _apply_ordinal(kb, candidates, said, end, viewpoint)

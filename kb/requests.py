@@ -49,6 +49,7 @@ from homekb.kb.computables import relations_of
 from homekb.kb.extremes import (
     ALL_SAME_SIZE,
     ORDINAL_WORDS,
+    ORDINALS,
     POSITION_WORDS,
     RANK_PHRASES,
     SIZE_WORDS,
@@ -478,6 +479,16 @@ class Interpreter(Goals):
         target, relation, landmark = split_relation(words)
         if relation is None:
             return ""
+        counted = next((w for w in target if w in ORDINALS), None)
+        there = self._individuals(" ".join(w for w in words if w != counted)) \
+            if counted is not None else []
+        if there:
+            # "the second cup on the coffee table", one there: no second one
+            noun = singular(self.lexicon, head_noun(" ".join(
+                w for w in target if w != counted and w not in POSITION_WORDS)))
+            return (f"I see only {len(there)} {noun if len(there) == 1 else plural(noun)} "
+                    f"{RELATION_WORDS.get(relation, relation)} the {strip_det(' '.join(landmark))}"
+                    f": {join_words([local_name(str(c.iri)) for c in there])}")
         named = self._individuals(" ".join(target))
         readings = self._classes(" ".join(target), None).groundings
         if readings and readings[0].confidence < KNOWN:

@@ -1658,6 +1658,12 @@ requests:
   - text: bring me the middle cup
     intent: bring
     answer: ["the map does not say which is middle"]
+  - text: bring me the second cup on the coffee table
+    error: true
+    answer: ["I see only 1 cup on the coffee table: Cup114."]
+  - text: bring me the third book on the shelf
+    error: true
+    answer: ["I see only 2 books on the shelf: Book116 and Book117."]
   # "it" in a request that takes back the one before is what that one named
   - text: bring me the milk, no wait, put it in the fridge
     intent: put
