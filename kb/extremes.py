@@ -1,5 +1,6 @@
-"""Which individual a position or size word picks out: "the top drawer", "the leftmost
-cup", "the big plate", "the tallest bottle", "the cup closest to the sofa".
+"""Which individual a position, size or ordinal word picks out: "the top drawer", "the
+leftmost cup", "the big plate", "the tallest bottle", "the second drawer from the top",
+"the middle drawer", "the cup closest to the sofa".
 
 Each word names a measure of an individual (a coordinate of its pose, seen from the
 viewpoint, or an extent of its box) and a direction; of several candidates the word
