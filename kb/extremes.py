@@ -45,7 +45,7 @@ SIZE_WORDS: dict[str, tuple[str, int, str]] = {
 ORDINALS = {"first": 1, "second": 2, "third": 3, "fourth": 4, "fifth": 5, "sixth": 6,
             "2nd": 2, "3rd": 3, "4th": 4, "5th": 5}
 #: ... and every word that counts from an end.
-ORDINAL_WORDS = frozenset({*ORDINALS, "middle", "last"})
+ORDINAL_WORDS = frozenset({*ORDINALS, "middle", "last", "penultimate"})
 #: Sizes within this ratio of each other are the same size.
 SAME_SIZE = 1.05
 #: Positions within this many metres of each other are the same position (a tie).
@@ -160,11 +160,13 @@ def _apply_ordinal(kb: KnowledgeBase, candidates: Candidates, said: str, end: st
         else:
             levels.append([iri])
     chosen: list[URIRef] = []
-    if said == "middle" and levels:
+    if said == "middle" and len(levels) > 2:  # of two, neither is in the middle
         half = len(levels) // 2
         chosen = levels[half] if len(levels) % 2 else levels[half - 1] + levels[half]
     elif said == "last" and levels:
         chosen = levels[-1]
+    elif said == "penultimate" and len(levels) > 1:
+        chosen = levels[-2]
     elif said in ORDINALS and ORDINALS[said] <= len(levels):
         chosen = levels[ORDINALS[said] - 1]
     meant = f"the {said}" + ("" if said == "middle" else f" from the {end}")

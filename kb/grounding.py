@@ -859,18 +859,23 @@ def placed(kb: KnowledgeBase, graph: Graph, subject: URIRef, relation: str,
            landmark: URIRef) -> bool:
     """Whether ``graph``'s in and on relations put ``subject`` "in" ``landmark`` (a room,
     or a part of it too), "from" it (in or on it), or "on" it: on it or in it ("the books
-    on the shelf"), but only on top of what closes ("on the dishwasher" is not in it)."""
+    on the shelf"), but only on top of what closes ("on the dishwasher" is not in it),
+    and not when in something else (the fork in the top drawer, on its floor, is not on
+    the drawer under it)."""
     from homekb.kb.articulation import openings
     from homekb.kb.computables import IN, ON
     from homekb.kb.verify import wholes
 
     if (subject, HOMEKB.inRoom, landmark) in kb.dataset:
         return True
+    # in a drawer, on its floor, it is not on the drawer under it
+    held_in = any(p != landmark for p in graph.objects(subject, IN))
     for prop in (IN,) if relation == "in" else (ON, IN):
         for place in graph.objects(subject, prop):
             if (place == landmark or isinstance(place, URIRef)
                     and landmark in wholes(kb, place)) \
-                    and not (relation == "on" and prop == IN and openings(kb, landmark)):
+                    and not (relation == "on" and prop == IN and openings(kb, landmark)) \
+                    and not (prop == ON and held_in):
                 return True
     return False
 

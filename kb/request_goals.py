@@ -22,6 +22,7 @@ from homekb.kb.computables import IN, ON, relations_of
 from homekb.kb.extremes import ALL_SAME_SIZE
 from homekb.kb.fit import fits, object_size
 from homekb.kb.grounding import (
+    ATTRIBUTES,
     Lexicon,
     is_a,
     landmarks_of,
@@ -1642,6 +1643,7 @@ class Goals:
         """"Is there milk in the fridge?": yes or no, and where it is instead; "is there milk
         and cheese in the fridge?" is yes when each of them is there; "is there no milk in
         the fridge?" when none is."""
+        self._places_either(clause, step)
         found_of: list[list[URIRef]] = []
         for phrase, g in zip(clause.objects, step.objects, strict=False):
             g.individuals = self._nearest(g.candidates)
@@ -1653,7 +1655,9 @@ class Goals:
         where = "here"
         located = next((p.location for p in clause.objects if p.location), None)
         if located is not None:
-            where = f"{RELATION_WORDS.get(located[0], 'at')} {located[1].text}"
+            where = join_words(list(dict.fromkeys(
+                f"{RELATION_WORDS.get(p.location[0], 'at')} {p.location[1].text}"
+                for p in clause.objects if p.location)), "or")
         if clause.state == NOT_THERE:
             self._not_there(clause, step, found, where)
             return
@@ -1706,6 +1710,27 @@ class Goals:
         else:
             step.answer = f"{'None' if clause.which else 'No'}, {'; '.join(lacking)}."
 
+    def _places_either(self, clause: Clause, step: Step) -> None:
+        """"Is there anything on the oven or the dishwasher?": the second of two things
+        joined by "or" is furniture, said with no place, the first with one: it is a
+        second place for the first (the objects and their groundings changed in place)."""
+        if not clause.either or len(clause.objects) != 2:
+            return
+        (first, second), grounded = clause.objects, step.objects[1]
+        said = first.text.split()
+        _, relation, landmark = split_relation(said)
+        if first.location is None and relation is None or second.location is not None \
+                or not grounded.candidates and not grounded.misfits \
+                or any(c in self._movable for c in grounded.candidates):
+            return
+        if first.location is not None:
+            other = replace(first, location=(first.location[0], second))
+        else:  # "a cup on the oven or the dishwasher": "a cup on the dishwasher"
+            other = replace(first, text=" ".join(said[:len(said) - len(landmark)]
+                                                 + second.text.split()))
+        clause.objects = [first, other]
+        step.objects[1] = self._ground(other, "thing", [])
+
     def _not_there(self, clause: Clause, step: Step, there: list[URIRef], where: str
                    ) -> None:
         """"Which cups are not in the cupboard?", "are there cups not in the cupboard?":
@@ -1719,10 +1744,10 @@ class Goals:
             return
         said = join_words([strip_det(without_quantity(p.said())) for p in clause.objects],
                           "or")
-        step.answer = f"{'None' if clause.which else 'No'}, " + (
-            f"I see no {said} that is not {where}: "
-            + join_words([local_name(str(i)) for i in there]) if there
-            else f"I don't see any {said} here") + "."
+        step.answer = (f"{'None' if clause.which else 'No'}: "
+                       + capital(self.words.where_each(there)) if there
+                       else f"{'None' if clause.which else 'No'}, I don't see any {said} "
+                            "here") + "."
 
     def _which_of_places(self, clause: Clause, step: Step) -> None:
         """"Is the yogurt in the fridge or in the cupboard?": which of the places said
@@ -1731,9 +1756,18 @@ class Goals:
             return
         objects = chosen_objects(step)
         assert step.target is not None and clause.target is not None
-        options = [(clause.relation or "in", clause.target, step.target)] + [
+        said = [clause.target] + [phrase for _, phrase in clause.or_places]
+        noun = next((p.text.split()[-1] for p in reversed(said)
+                     if p.text.split()[-1] not in ATTRIBUTES | {"one", "ones"}), None)
+        first, grounded_first = clause.target, step.target
+        if noun is not None and first.text.split()[-1] in ATTRIBUTES:
+            # "is the saucer in the second or the third drawer": the second drawer
+            first = _with_noun(first, noun)
+            grounded_first = self._ground(first, "target", [])
+        options = [(clause.relation or "in", first, grounded_first)] + [
             (relation, phrase, self._ground(phrase, "target", []))
-            for relation, phrase in clause.or_places]
+            for relation, phrase in (
+                (r, _with_noun(p, noun)) for r, p in clause.or_places)]
         found: list[tuple[str, Phrase, list[URIRef]]] = []
         for relation, phrase, grounded in options:
             if not grounded.candidates:
@@ -1907,6 +1941,16 @@ def _asks_for_none(clause: Clause) -> bool:
 def conjunction(atoms: list[str]) -> str:
     """The planner goal that all of ``atoms`` hold: the one atom, or their ``(and ...)``."""
     return atoms[0] if len(atoms) == 1 else "(and " + " ".join(atoms) + ")"
+
+
+def _with_noun(phrase: Phrase, noun: str | None) -> Phrase:
+    """An option said without its noun with the noun of another: "or the bottom one" of
+    "in the middle drawer or the bottom one" is the bottom drawer."""
+    words = phrase.text.split()
+    if noun is None or words[-1] not in ATTRIBUTES | {"one", "ones"}:
+        return phrase
+    return replace(phrase, text=" ".join(words[:-1] + [noun] if words[-1] in ("one", "ones")
+                                         else words + [noun]))
 
 
 def chosen_objects(step: Step) -> list[URIRef]:

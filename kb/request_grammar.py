@@ -510,6 +510,8 @@ def lex(text: str) -> list[tuple[str, str]]:
         before = out[index - 1][0] if index > 0 else None
         if (kind, phrase) == ("WORD", "nothing") and before == "THERE_BE":
             kind = "EVERYTHING"  # "is there nothing on the fridge": says none (says_none)
+        elif (kind, phrase) == ("WORD", "something") and before == "THERE_BE":
+            kind, phrase = "EVERYTHING", "anything"  # "is there something on the sofa"
         if (kind, phrase) == ("WORD", "left") and before == "EVERYTHING":
             continue  # "is there anything left on the table": anything there now
         if kind == "WORD" and phrase in POSTURES and after == "REL":
@@ -928,10 +930,16 @@ def _have_in_it(found: list[str]) -> list[str]:
 
 def _nothing_there(found: list[str]) -> list[str]:
     """"Is there nothing in the fridge?", "is nothing on the table?": whether it is empty,
-    read as "is the fridge empty" (the place runs to the end of the clause)."""
+    read as "is the fridge empty" (the place runs to the end of the clause); "on" it
+    as "is there nothing on the table" (Phrase.says_none); "is anything on the oven" as
+    "is there anything on the oven"."""
     out = list(found)
     for start in range(len(out) - 1, -1, -1):
         if out[start] != "is" or not _clause_starts(out, start):
+            continue
+        if out[start + 1:start + 2] in (["anything"], ["something"]) \
+                and _PHRASES.get(tuple(out[start + 2:start + 3])) == "REL":
+            out.insert(start + 1, "there")
             continue
         after = start + 2 if out[start + 1:start + 2] == ["there"] else start + 1
         if out[after:after + 2] not in (["nothing", "in"], ["nothing", "inside"],
@@ -941,9 +949,7 @@ def _nothing_there(found: list[str]) -> list[str]:
         place = out[after + 2:stop]
         if not place or {"or", "except", "but", "besides", "apart"} & set(place):
             continue
-        if out[after + 1] == "on":
-            # on it, which for a fridge is not what is in it: "is there nothing on X",
-            # whether anything is (Phrase.says_none)
+        if out[after + 1] == "on":  # on it, which for a fridge is not what is in it
             out[start:after] = ["is", "there"]
         else:
             out[start:stop] = ["is", *out[after + 2:stop], "empty"]

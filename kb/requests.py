@@ -885,9 +885,10 @@ class Interpreter(Goals):
             area = self._search_area(phrase) if search and in_area else None
             if area is None and search:
                 area = grounded.area  # "and then bring it": where the find looked
-            searchable = search and grounded.cls is not None and \
-                grounded.confidence >= KNOWN and any(is_a(self.kb, grounded.cls, root)
-                                                     for root in OBJECTS)
+            # "everything on the oven" with nothing there names nothing to search for
+            searchable = search and not phrase.everything and grounded.cls is not None \
+                and grounded.confidence >= KNOWN and any(is_a(self.kb, grounded.cls, root)
+                                                         for root in OBJECTS)
             if grounded.misses and area is not None and searchable:
                 # "find a book in the kitchen": none there that the map shows; look there
                 # (furniture is not searched for: the map says where it stands)
@@ -925,6 +926,16 @@ class Interpreter(Goals):
                 nearest = f" ({grounded.reason})"
             if phrase.pronoun:
                 step.answer = f"I don't know what '{said}' means here: {grounded.reason}."
+            elif phrase.everything and phrase.location is not None \
+                    and grounded.reason.startswith("every movable object") \
+                    and not any(c.iri in self._movable
+                                for c in self._individuals(phrase.location[1].text)[:1]):
+                # "empty the oven", "clear the table" with nothing there: nothing to do
+                step.status = OK
+                relation, where = phrase.location
+                how = "in or on" if relation == "from" else RELATION_WORDS.get(relation,
+                                                                               relation)
+                step.answer = f"There is nothing {how} {where.text}."
             elif phrase.everything:
                 step.answer = f"I don't see anything there: {grounded.reason}."
             else:

@@ -1583,7 +1583,7 @@ requests:
   - text: is there cheese not in the fridge
     intent: query
     query: {exists: false}
-    answer: ["No, I see no cheese that is not in the fridge: Cheese25."]
+    answer: ["No: Cheese25 is in the fridge (Refrigerator20)."]
   # "on" a fridge, a dishwasher: on top of it, not in it
   - text: is there anything on the fridge
     intent: query
@@ -1681,6 +1681,49 @@ requests:
     intent: dispose
     answer: ["there are 2 bottles as close to the bin as each other: Bottle1 on the left
         table (TableA) and Bottle2 on the right table (TableB)"]
+  # what is in a drawer is not on the drawer under it; nothing on a place is nothing to do
+  - text: what is on the middle drawer
+    intent: query
+    answer: ["There is nothing on Drawer57."]
+  - text: is there anything on the middle drawer
+    intent: query
+    query: {exists: false}
+  - text: empty the oven
+    intent: put-away
+    goal: null
+    answer: ["There is nothing in or on the oven."]
+  - text: bring me everything on the fridge
+    intent: bring
+    goal: null
+    answer: ["There is nothing on the fridge."]
+  - text: is anything on the oven
+    intent: query
+    answer: ["No, I don't see anything on the oven."]
+  - text: is something on the sofa
+    intent: query
+    answer: ["Yes: Book111 on the sofa (Sofa110)."]
+  - text: which yogurt is not in the fridge
+    intent: query
+    answer: ["None: Yogurt27 is in the fridge (Refrigerator20)."]
+  # "or" between places, said with one noun
+  - text: is the saucer in the middle drawer or the bottom one
+    intent: query
+    answer: ["In the bottom drawer: Saucer65 is in Drawer61."]
+  - text: is the saucer in the second or the third drawer
+    intent: query
+    answer: ["In the third drawer: Saucer65 is in Drawer61."]
+  - text: is there anything on the oven or the dishwasher
+    intent: query
+    query: {exists: false}
+    answer: ["No, I don't see anything on the oven or on the dishwasher."]
+  - text: is there a cup in the oven or the dishwasher
+    intent: query
+    answer: ["Yes: Cup34 in the dishwasher (Dishwasher30)."]
+  - text: what is in the penultimate drawer
+    intent: query
+    target: Drawer57
+  - text: what is in the middle cupboard
+    error: true
   # "bring X over", "find me X", "find out ..."
   - text: would you bring the cheese over
     intent: bring
@@ -2188,7 +2231,7 @@ requests:
   - text: is anything on the sofa
     intent: query
     objects: [{individual: Book111}]
-    query: {holds: true}
+    query: {exists: true}
   - text: what do we have in the fridge
     intent: query
     target: Refrigerator20
