@@ -116,7 +116,8 @@ LEXICON: dict[str, tuple[str, ...]] = {
                  "i do not need any"),
     "BRING": ("bring", "fetch", "get", "grab", "bringing", "fetching", "getting",
               "go get", "go fetch", "go and get", "bring back"),
-    "GIVE": ("give", "hand", "pass", "giving", "handing", "passing"),
+    "GIVE": ("give", "hand", "pass", "giving", "handing", "passing", "hand over",
+             "pass over"),
     "WANT": ("i need", "i want", "i would like", "i would love", "we need", "we want",
              "i could use", "can i have", "could i have", "may i have", "can i get",
              "could i get", "can we have", "could we have", "i would like to have"),
@@ -674,7 +675,8 @@ def _clause_end(out: list[str], start: int) -> int:
 
 #: Words that take back what was just said: "bring me the cheese, no wait, the butter".
 _SELF_CORRECTIONS = (("no", "wait"), ("wait", "no"), ("no", "i", "mean"),
-                     ("sorry", "i", "mean"), ("i", "mean"), ("or", "rather"))
+                     ("sorry", "i", "mean"), ("i", "mean"), ("or", "rather"),
+                     (",", "actually", ","))
 
 
 def _corrected(found: list[str]) -> list[str]:

@@ -1724,6 +1724,21 @@ requests:
     target: Drawer57
   - text: what is in the middle cupboard
     error: true
+  - text: is the milk in the fridge, on the counter or on the table
+    intent: query
+    answer: ["On the table: CowsMilk-Product101 is on the kitchen table (KitchenTable100)."]
+  - text: is the cereal in the cupboard, the fridge or the oven
+    intent: query
+    answer: ["In the cupboard: BreakfastCereal45 is in the cupboard (Cupboard40)."]
+  - text: hand over the remote
+    intent: bring
+    goal: bring RemoteControl113
+  - text: bring me the remote, actually, put it on the sofa
+    intent: put
+    goal: (on RemoteControl113 Sofa110)
+  - text: bring me the cheese, actually, the butter
+    intent: bring
+    goal: bring Butter26
   # "bring X over", "find me X", "find out ..."
   - text: would you bring the cheese over
     intent: bring
