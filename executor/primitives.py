@@ -138,7 +138,8 @@ INSIDE_WALLS = 0.36
 APPROACH_LIMIT = 3.0
 #: ... unless the pose is that near in a straight line and the way there at most this
 #: long (metres): an opened door and a table beside it box the base in, and the way out
-#: to the door's front goes round the table.
+#: to the door's front goes round the table (:meth:`Primitives._drive_to`; the stances
+#: :meth:`Primitives._stances` chooses still need a way within the limit).
 DETOUR_LIMIT = 8.0
 #: Clearance (metres) from furniture that a navigation goal needs: the folded arm reaches
 #: past the chassis' footprint radius as the base turns in place.
@@ -1680,7 +1681,8 @@ class Primitives:
                     ok, message = self._reach_from_base(above, down, target)
                     if ok:
                         ok, message = robot.move_hand(above)
-                    if not ok and inside and self._front_normal(target) is not None:
+                    if not ok and inside and self._sill(target) is not None \
+                            and self._front_normal(target) is not None:
                         # from here on from the front, the spots nearest its middle first
                         # (the forearm comes in through the opening, not past its side)
                         robot.carry()

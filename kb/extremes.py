@@ -24,8 +24,12 @@ POSITION_WORDS: dict[str, tuple[str, int]] = {
     "top": ("z", 1), "upper": ("z", 1), "topmost": ("z", 1), "highest": ("z", 1),
     "bottom": ("z", -1), "lower": ("z", -1), "lowest": ("z", -1),
     "left": ("y", 1), "leftmost": ("y", 1), "right": ("y", -1), "rightmost": ("y", -1),
-    "front": ("x", 1), "back": ("x", -1),
+    "front": ("x", 1), "frontmost": ("x", 1), "back": ("x", -1),
 }
+#: How an answer says the end an ordinal counts from ("the second from the left").
+_END_SAID = {"leftmost": "left", "rightmost": "right", "frontmost": "front",
+             "topmost": "top", "highest": "top", "upper": "top", "lowest": "bottom",
+             "lower": "bottom"}
 #: Size words: the extent of the box they measure, its direction and how the answer
 #: says it ("the big cup" is the biggest of the cups meant, as "the top drawer" is the
 #: topmost).
@@ -123,7 +127,7 @@ def _overlap(a: tuple[np.ndarray, np.ndarray], b: tuple[np.ndarray, np.ndarray])
     return bool(np.all(a[0] < b[1] - SAME_POSITION) and np.all(b[0] < a[1] - SAME_POSITION))
 
 
-def _stack(kb: KnowledgeBase, candidates: list[URIRef]) -> list[URIRef]:
+def stack(kb: KnowledgeBase, candidates: list[URIRef]) -> list[URIRef]:
     """The most candidates that stand one over another (footprints overlapping, in a
     chain): the drawers of one chest, not the tall pull-out beside it; one candidate
     when no two overlap."""
@@ -142,16 +146,16 @@ def _apply_ordinal(kb: KnowledgeBase, candidates: Candidates, said: str, end: st
     of which some stand one over another, else not counted). Counted up or down, only
     the biggest stack counts; those at one height or place (within
     :data:`SAME_POSITION`) count as one. None is meant past the last one."""
-    stack = _stack(kb, list(candidates))
+    pile = stack(kb, list(candidates))
     if end is None:
         from homekb.kb.grounding import lexicon
         from homekb.kb.namespaces import HOMEKB
 
         things = lexicon(kb).descendants([HOMEKB.EverydayObject])
-        if len(stack) < 2 or any(cls in things for _conf, _why, cls in candidates.values()):
+        if len(pile) < 2 or any(cls in things for _conf, _why, cls in candidates.values()):
             return  # "the second cup": from where is not known (the answer says so)
         end = "top"
-    pool = stack if POSITION_WORDS[end][0] == "z" and len(stack) > 1 else list(candidates)
+    pool = pile if POSITION_WORDS[end][0] == "z" and len(pile) > 1 else list(candidates)
     measured = {i: v for i in pool if (v := _measure(kb, i, end, viewpoint)) is not None}
     levels: list[list[URIRef]] = []
     for iri in sorted(measured, key=lambda i: (-measured[i], str(i))):
@@ -169,7 +173,8 @@ def _apply_ordinal(kb: KnowledgeBase, candidates: Candidates, said: str, end: st
         chosen = levels[-2]
     elif said in ORDINALS and ORDINALS[said] <= len(levels):
         chosen = levels[ORDINALS[said] - 1]
-    meant = f"the {said}" + ("" if said == "middle" else f" from the {end}")
+    meant = f"the {said}" + ("" if said == "middle" else
+                             f" from the {_END_SAID.get(end, end)}")
     for iri, (conf, why, cls) in list(candidates.items()):
         if not chosen:
             del candidates[iri]  # "the fifth drawer" of four: none is meant
@@ -283,4 +288,4 @@ def apply_distance(kb: KnowledgeBase, candidates: Candidates, relation: str,
 __all__ = ["ALL_SAME_SIZE", "DISTANCE_RELATIONS", "ORDINAL_WORDS", "ORDINALS",
            "POSITION_WORDS", "RANK_PHRASES",
            "SAME_DISTANCE", "SIZE_WORDS", "apply_distance", "apply_extremes", "by_distance",
-           "distances_to"]
+           "distances_to", "stack"]

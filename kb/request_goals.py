@@ -1643,7 +1643,7 @@ class Goals:
         """"Is there milk in the fridge?": yes or no, and where it is instead; "is there milk
         and cheese in the fridge?" is yes when each of them is there; "is there no milk in
         the fridge?" when none is."""
-        self._places_either(clause, step)
+        clause = self._places_either(clause, step)
         found_of: list[list[URIRef]] = []
         for phrase, g in zip(clause.objects, step.objects, strict=False):
             g.individuals = self._nearest(g.candidates)
@@ -1659,7 +1659,7 @@ class Goals:
                 f"{RELATION_WORDS.get(p.location[0], 'at')} {p.location[1].text}"
                 for p in clause.objects if p.location)), "or")
         if clause.state == NOT_THERE:
-            self._not_there(clause, step, found, where)
+            self._not_there(clause, step, found)
             return
         # "are there two cups on the counter": as many as said
         enough = [bool(f) and len(f) >= (p.number or 1)
@@ -1710,29 +1710,29 @@ class Goals:
         else:
             step.answer = f"{'None' if clause.which else 'No'}, {'; '.join(lacking)}."
 
-    def _places_either(self, clause: Clause, step: Step) -> None:
+    def _places_either(self, clause: Clause, step: Step) -> Clause:
         """"Is there anything on the oven or the dishwasher?": the second of two things
         joined by "or" is furniture, said with no place, the first with one: it is a
-        second place for the first (the objects and their groundings changed in place)."""
+        second place for the first. The clause read so (the step's second grounding is
+        changed to it), or the clause as it was."""
         if not clause.either or len(clause.objects) != 2:
-            return
+            return clause
         (first, second), grounded = clause.objects, step.objects[1]
         said = first.text.split()
         _, relation, landmark = split_relation(said)
         if first.location is None and relation is None or second.location is not None \
                 or not grounded.candidates and not grounded.misfits \
                 or any(c in self._movable for c in grounded.candidates):
-            return
+            return clause
         if first.location is not None:
             other = replace(first, location=(first.location[0], second))
         else:  # "a cup on the oven or the dishwasher": "a cup on the dishwasher"
             other = replace(first, text=" ".join(said[:len(said) - len(landmark)]
                                                  + second.text.split()))
-        clause.objects = [first, other]
         step.objects[1] = self._ground(other, "thing", [])
+        return replace(clause, objects=[first, other])
 
-    def _not_there(self, clause: Clause, step: Step, there: list[URIRef], where: str
-                   ) -> None:
+    def _not_there(self, clause: Clause, step: Step, there: list[URIRef]) -> None:
         """"Which cups are not in the cupboard?", "are there cups not in the cupboard?":
         the things the phrases name that are elsewhere, and where each of them is."""
         elsewhere = list(dict.fromkeys(i for phrase in clause.objects
@@ -1759,15 +1759,21 @@ class Goals:
         said = [clause.target] + [phrase for _, phrase in clause.or_places]
         noun = next((p.text.split()[-1] for p in reversed(said)
                      if p.text.split()[-1] not in ATTRIBUTES | {"one", "ones"}), None)
-        first, grounded_first = clause.target, step.target
-        if noun is not None and first.text.split()[-1] in ATTRIBUTES:
+        first, grounded_first = _with_noun(clause.target, noun), step.target
+        if first != clause.target:
             # "is the saucer in the second or the third drawer": the second drawer
-            first = _with_noun(first, noun)
             grounded_first = self._ground(first, "target", [])
         options = [(clause.relation or "in", first, grounded_first)] + [
             (relation, phrase, self._ground(phrase, "target", []))
             for relation, phrase in (
                 (r, _with_noun(p, noun)) for r, p in clause.or_places)]
+        things = [phrase for _, phrase, g in options[1:] if not g.candidates and g.misfits]
+        if things and len(things) == len(options) - 1:
+            # "is the milk in the fridge or the cheese": one of two things, one place
+            step.objects += [self._ground(phrase, "object", []) for phrase in things]
+            self._check(replace(clause, objects=[*clause.objects, *things], or_places=[],
+                                either=True), step)
+            return
         found: list[tuple[str, Phrase, list[URIRef]]] = []
         for relation, phrase, grounded in options:
             if not grounded.candidates:
@@ -1788,7 +1794,9 @@ class Goals:
             return
         said = join_words([f"{RELATION_WORDS.get(relation, relation)} {phrase.text}"
                            for relation, phrase, _ in found])
-        step.answer = f"{capital(said)}: {where}"
+        # "are the cups in the cupboard or ...": not all ("the fork": one of them is)
+        some = len(there) < len(objects) and any(self._plural(p) for p in clause.objects)
+        step.answer = f"{capital(said)}{', not all' if some else ''}: {where}"
 
     def _found_elsewhere(self, phrases: list[Phrase]) -> list[str]:
         """Where the things the phrases name are when not where they were said to be

@@ -737,7 +737,9 @@ def _first_noun_phrase(clause: list[str], dets: tuple[str, ...]) -> list[str]:
     stop = next((i for i in range(start + 1, len(clause))
                  if _PHRASES.get((clause[i],)) in ("FROM", "HERE", "POLITE")
                  or clause[i] in _CLAUSE_BREAKS), len(clause))
-    if clause and _PHRASES.get((clause[0],)) in _WHERE_TO_VERBS:
+    verb = next((kind for w in clause[:start] if (kind := _PHRASES.get((w,))) in VERBS
+                 and kind != "POLITE"), None)  # after "could you", "please"
+    if verb in _WHERE_TO_VERBS:
         stop = next((i for i in range(stop - 1, start, -1)
                      if _PHRASES.get((clause[i],)) == "REL"), stop)
     return clause[start:stop]
@@ -978,7 +980,8 @@ def _which_place(found: list[str]) -> list[str]:
             and found[-1] in ("in", "on") and _PHRASES.get((found[2],)) != "REL":
         return ["where", *found[1:-1]]  # "what is the milk in": where it is
     if len(found) >= 5 and found[0] == "what" and found[1] in ("is", "are") \
-            and found[2] == "not" and _PHRASES.get((found[3],)) == "REL":
+            and found[2] == "not" and _PHRASES.get((found[3],)) == "REL" \
+            and not _says_misplaced(found, 2):
         # "what is not in the fridge": the things elsewhere, named
         return ["which", found[1], "there", "everything", *found[2:]]
     if len(found) < 4 or found[0] != "which":
@@ -1001,6 +1004,8 @@ def _which_place(found: list[str]) -> list[str]:
     if asks is None:
         return found
     negated = found[asks + 1:asks + 2] == ["not"]
+    if negated and _says_misplaced(found, asks + 1):
+        return found  # "which cups are not in their place": out of place
     if found[asks] in ("is", "are") and any(
             _PHRASES.get(tuple(found[asks + 1 + negated:asks + 1 + negated + n])) == "REL"
             for n in (1, 2, 3)):
@@ -1012,6 +1017,13 @@ def _which_place(found: list[str]) -> list[str]:
             _PHRASES.get((w,)) in ("KEPT", "BELONG") for w in found[asks + 1:]):
         return found  # "which drawer is the fork in": where it is among the drawers
     return ["where", *found[asks:-1]]
+
+
+def _says_misplaced(found: list[str], start: int) -> bool:
+    """Whether a MISPLACED phrase ("not in its place", "not where it belongs") begins at
+    word ``start``."""
+    return any(_PHRASES.get(tuple(found[start:start + n])) == "MISPLACED"
+               for n in range(2, _LONGEST + 1))
 
 
 def _starts_clause(following: list[str]) -> bool:
@@ -1281,21 +1293,28 @@ def _over_here(found: list[str]) -> list[str]:
     return out
 
 
+#: The end counted from said as a word in front of the noun that is no place word ("the
+#: second leftmost cup": "left" would end the noun phrase, see head_noun).
+_END_WORDS = {"left": "leftmost", "right": "rightmost", "front": "frontmost"}
+
+
 def _counted_from(found: list[str]) -> list[str]:
     """"The second drawer from the top", "the third cup from the left": the end counted
-    from said as a position word after the ordinal ("the second top drawer"), so that
-    "from" is no source ("take the fork out of the second drawer from the top")."""
+    from said as a position word after the ordinal ("the second top drawer"; "left",
+    "right" and "front" as "leftmost" ..., :data:`_END_WORDS`), so that "from" is no
+    source ("take the fork out of the second drawer from the top")."""
     out = list(found)
     i = 0
     while i < len(out):
-        counted = next((k for k in range(i - 1, max(-1, i - 5), -1)
-                        if out[k] in ORDINAL_WORDS), None)
+        counted = next((k for k in range(i - 1, max(0, i - 5), -1)
+                        if out[k] in ORDINAL_WORDS and out[k - 1] in ("the", "a", "my")),
+                       None)  # "the second drawer", not "first take the cheese"
         after = out[i + 3:i + 4]
         if out[i] == "from" and out[i + 1:i + 2] == ["the"] and counted is not None \
                 and out[i + 2:i + 3] and out[i + 2] in POSITION_WORDS \
                 and (not after or after[0] in _CLAUSE_BREAKS or after[0] == "please"
                      or _PHRASES.get((after[0],)) == "REL"):
-            end = out[i + 2]
+            end = _END_WORDS.get(out[i + 2], out[i + 2])
             del out[i:i + 3]
             out.insert(counted + 1, end)
         i += 1

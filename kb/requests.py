@@ -53,6 +53,7 @@ from homekb.kb.extremes import (
     POSITION_WORDS,
     RANK_PHRASES,
     SIZE_WORDS,
+    stack,
 )
 from homekb.kb.grounding import (
     ATTRIBUTES,
@@ -483,12 +484,18 @@ class Interpreter(Goals):
         there = self._individuals(" ".join(w for w in words if w != counted)) \
             if counted is not None else []
         if there:
-            # "the second cup on the coffee table", one there: no second one
+            # "the second cup on the coffee table", one there: no second one; counted in
+            # the stack of them when some stand one over another (extremes.stack)
             noun = singular(self.lexicon, head_noun(" ".join(
                 w for w in target if w != counted and w not in POSITION_WORDS)))
-            return (f"I see only {len(there)} {noun if len(there) == 1 else plural(noun)} "
-                    f"{RELATION_WORDS.get(relation, relation)} the {strip_det(' '.join(landmark))}"
-                    f": {join_words([local_name(str(c.iri)) for c in there])}")
+            pile = stack(self.kb, [c.iri for c in there])
+            counted_in = pile if len(pile) > 1 else [c.iri for c in there]
+            return (f"I see only {len(counted_in)} "
+                    f"{noun if len(counted_in) == 1 else plural(noun)} "
+                    + ("one over another " if len(pile) > 1 else "")
+                    + f"{RELATION_WORDS.get(relation, relation)} the "
+                    f"{strip_det(' '.join(landmark))}: "
+                    + join_words([local_name(str(c)) for c in counted_in]))
         named = self._individuals(" ".join(target))
         readings = self._classes(" ".join(target), None).groundings
         if readings and readings[0].confidence < KNOWN:

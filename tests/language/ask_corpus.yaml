@@ -1623,8 +1623,8 @@ requests:
     answer: ["Neither: CowsMilk-Product101 is on the kitchen table (KitchenTable100)."]
   - text: are the cups in the cupboard or in the dishwasher
     intent: query
-    answer: ["In the cupboard and in the dishwasher: Cup46 is in the cupboard (Cupboard40);
-        Cup34 is in the dishwasher (Dishwasher30); "]
+    answer: ["In the cupboard and in the dishwasher, not all: Cup46 is in the cupboard
+        (Cupboard40); Cup34 is in the dishwasher (Dishwasher30); "]
   - text: is the cheese in the fridge or in the garage
     intent: query
     answer: ["In the fridge: Cheese25", "I don't know any garage here"]
@@ -1633,6 +1633,7 @@ requests:
     answer: ["Yes: Yogurt27 is in the fridge (Refrigerator20)."]
   - text: bring me the milk or not
     error: true
+    answer: ["I could not read a request in 'bring me the milk or not'"]
   # ordinals: counted from an end ("from the top" of a stack of drawers by default)
   - text: what is in the middle drawer
     intent: query
@@ -1724,6 +1725,30 @@ requests:
     target: Drawer57
   - text: what is in the middle cupboard
     error: true
+    answer: ["I don't know any middle cupboard here."]
+  - text: find the fourth drawer in the kitchen
+    error: true
+    answer: ["I see only 3 drawers one over another in the kitchen: Drawer50, Drawer57 and
+        Drawer61."]
+  - text: is the fork in the top one or the bottom drawer
+    intent: query
+    answer: ["In the top drawer: DinnerFork54 is in the cutlery drawer (Drawer50)"]
+  - text: is the milk in the fridge or the cheese
+    intent: query
+    answer: ["Yes: Cheese25 is in the fridge (Refrigerator20)."]
+  - text: could you put the cheese on the counter, no, put it on the kitchen table
+    intent: put
+    goal: (on Cheese25 KitchenTable100)
+  - text: what is not in its place
+    intent: query
+    answer: ["Book111 is on the sofa (Sofa110); it belongs in the bookshelf (Shelf115)."]
+  - text: which cups are not in their place
+    intent: query
+    answer: ["Cup114 is on the coffee table (CoffeeTable112); it belongs in"]
+    answer_lacks: [Cup46]
+  - text: first take the cheese from the top, then put it in the fridge
+    error: true
+    answer: ["there is no top here"]
   - text: is the milk in the fridge, on the counter or on the table
     intent: query
     answer: ["On the table: CowsMilk-Product101 is on the kitchen table (KitchenTable100)."]

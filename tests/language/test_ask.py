@@ -77,6 +77,8 @@ def check(entry: dict, session: Session, home_files: dict[str, str]) -> None:
         assert "\n" not in message and message
         for words in entry.get("answer", []):
             assert words in message
+        for words in entry.get("answer_lacks", []):
+            assert words not in message
         return
     data = session.answer(entry["text"], maps)
     if "intent" in entry:
