@@ -34,6 +34,7 @@ import time
 from pathlib import Path
 
 import yaml
+from lark import LarkError
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "bench"))
@@ -695,8 +696,11 @@ def _stepwise_against_whole(texts: list[str]) -> tuple[list[float], list[float]]
                 if as_whole:
                     readings(kinds, whole=True)
                 else:
-                    for part in cut(lex(text)):
-                        readings(tuple(kind for kind, _ in part))
+                    try:
+                        for part in cut(lex(text)):
+                            readings(tuple(kind for kind, _ in part))
+                    except LarkError:  # as request_grammar.parse does: the whole at once
+                        readings(kinds, whole=True)
                 best[as_whole] = min(best[as_whole], time.perf_counter() - began)
         whole.append(best[True] * 1000)
         stepwise.append(best[False] * 1000)

@@ -46,6 +46,7 @@ from __future__ import annotations
 
 import difflib
 import re
+import weakref
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
 from typing import NamedTuple
@@ -855,6 +856,24 @@ def _drop_other_kinds(lex: Lexicon,
             del candidates[iri]
 
 
+#: Per KB: whether a place closes (has a door or drawer front), by the KB's change count.
+_CLOSES: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
+
+
+def _closes(kb: KnowledgeBase, place: URIRef) -> bool:
+    """Whether ``place`` opens by a joint (a door or drawer front), cached until the KB
+    changes."""
+    from homekb.kb.articulation import openings
+
+    stamp = (kb.changes.generation, len(kb.changes))
+    known = _CLOSES.get(kb)
+    if known is None or known[0] != stamp:
+        known = _CLOSES[kb] = (stamp, {})
+    if place not in known[1]:
+        known[1][place] = bool(openings(kb, place))
+    return known[1][place]
+
+
 def placed(kb: KnowledgeBase, graph: Graph, subject: URIRef, relation: str,
            landmark: URIRef) -> bool:
     """Whether ``graph``'s in and on relations put ``subject`` "in" ``landmark`` (a room,
@@ -862,7 +881,6 @@ def placed(kb: KnowledgeBase, graph: Graph, subject: URIRef, relation: str,
     on the shelf"), but only on top of what closes ("on the dishwasher" is not in it),
     and not when in something else (the fork in the top drawer, on its floor, is not on
     the drawer under it)."""
-    from homekb.kb.articulation import openings
     from homekb.kb.computables import IN, ON
     from homekb.kb.verify import wholes
 
@@ -874,7 +892,7 @@ def placed(kb: KnowledgeBase, graph: Graph, subject: URIRef, relation: str,
         for place in graph.objects(subject, prop):
             if (place == landmark or isinstance(place, URIRef)
                     and landmark in wholes(kb, place)) \
-                    and not (relation == "on" and prop == IN and openings(kb, landmark)) \
+                    and not (relation == "on" and prop == IN and _closes(kb, landmark)) \
                     and not (prop == ON and held_in):
                 return True
     return False
