@@ -1756,9 +1756,9 @@ class Goals:
             return
         objects = chosen_objects(step)
         assert step.target is not None and clause.target is not None
-        said = [clause.target] + [phrase for _, phrase in clause.or_places]
-        noun = next((p.text.split()[-1] for p in reversed(said)
-                     if p.text.split()[-1] not in ATTRIBUTES | {"one", "ones"}), None)
+        places_said = [clause.target] + [phrase for _, phrase in clause.or_places]
+        noun = next((p.text.split()[-1] for p in reversed(places_said)
+                     if p.text.split()[-1] not in _NO_NOUN), None)
         first, grounded_first = _with_noun(clause.target, noun), step.target
         if first != clause.target:
             # "is the saucer in the second or the third drawer": the second drawer
@@ -1951,11 +1951,15 @@ def conjunction(atoms: list[str]) -> str:
     return atoms[0] if len(atoms) == 1 else "(and " + " ".join(atoms) + ")"
 
 
+#: Last words of a place said without its noun ("the bottom one", "the second").
+_NO_NOUN = ATTRIBUTES | {"one", "ones"}
+
+
 def _with_noun(phrase: Phrase, noun: str | None) -> Phrase:
     """An option said without its noun with the noun of another: "or the bottom one" of
     "in the middle drawer or the bottom one" is the bottom drawer."""
     words = phrase.text.split()
-    if noun is None or words[-1] not in ATTRIBUTES | {"one", "ones"}:
+    if noun is None or words[-1] not in _NO_NOUN:
         return phrase
     return replace(phrase, text=" ".join(words[:-1] + [noun] if words[-1] in ("one", "ones")
                                          else words + [noun]))
