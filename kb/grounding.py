@@ -886,15 +886,16 @@ def placed(kb: KnowledgeBase, graph: Graph, subject: URIRef, relation: str,
 
     if (subject, HOMEKB.inRoom, landmark) in kb.dataset:
         return True
-    # in a drawer, on its floor, it is not on the drawer under it
-    held_in = any(p != landmark for p in graph.objects(subject, IN))
     for prop in (IN,) if relation == "in" else (ON, IN):
         for place in graph.objects(subject, prop):
-            if (place == landmark or isinstance(place, URIRef)
-                    and landmark in wholes(kb, place)) \
-                    and not (relation == "on" and prop == IN and _closes(kb, landmark)) \
-                    and not (prop == ON and held_in):
-                return True
+            if not (place == landmark or isinstance(place, URIRef)
+                    and landmark in wholes(kb, place)):
+                continue
+            if prop == ON and any(p != landmark for p in graph.objects(subject, IN)):
+                continue  # in a drawer, on its floor: not on the drawer under it
+            if relation == "on" and prop == IN and _closes(kb, landmark):
+                continue
+            return True
     return False
 
 

@@ -1306,14 +1306,17 @@ def _counted_from(found: list[str]) -> list[str]:
     out = list(found)
     i = 0
     while i < len(out):
+        if out[i:i + 2] != ["from", "the"] or out[i + 2:i + 3] == [] \
+                or out[i + 2] not in POSITION_WORDS:
+            i += 1
+            continue
         counted = next((k for k in range(i - 1, max(0, i - 5), -1)
                         if out[k] in ORDINAL_WORDS and out[k - 1] in ("the", "a", "my")),
                        None)  # "the second drawer", not "first take the cheese"
         after = out[i + 3:i + 4]
-        if out[i] == "from" and out[i + 1:i + 2] == ["the"] and counted is not None \
-                and out[i + 2:i + 3] and out[i + 2] in POSITION_WORDS \
-                and (not after or after[0] in _CLAUSE_BREAKS or after[0] == "please"
-                     or _PHRASES.get((after[0],)) == "REL"):
+        if counted is not None and (not after or after[0] in _CLAUSE_BREAKS
+                                    or after[0] == "please"
+                                    or _PHRASES.get((after[0],)) == "REL"):
             end = _END_WORDS.get(out[i + 2], out[i + 2])
             del out[i:i + 3]
             out.insert(counted + 1, end)
@@ -1329,9 +1332,10 @@ def _or_not(found: list[str]) -> list[str]:
     """"Is the yogurt in the fridge or not?": the question without its "or not"."""
     out = list(found)
     for i in range(len(out) - 2, 0, -1):
+        if out[i:i + 2] != ["or", "not"] or _clause_end(out, i) != i + 2:
+            continue
         start = next((k for k in range(i, 0, -1) if _clause_starts(out, k)), 0)
-        if out[i:i + 2] == ["or", "not"] and _clause_end(out, i) == i + 2 \
-                and out[start] in _YES_NO_STARTS:
+        if out[start] in _YES_NO_STARTS:
             del out[i:i + 2]
     return out
 

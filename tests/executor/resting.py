@@ -1,6 +1,7 @@
 """What the execution tests share: one run of a goal on the demo home (:func:`demo_run`),
-and the check of an object at rest on a piece of furniture's top in the simulation (its
-bottom on the top, its whole footprint inside, upright, still)."""
+the check of an object at rest on a piece of furniture's top in the simulation (its
+bottom on the top, its whole footprint inside, upright, still), and of one upright
+inside a container."""
 
 from __future__ import annotations
 
@@ -40,6 +41,16 @@ def assert_rests_on_top(kb: KnowledgeBase, world: World, obj: URIRef, furniture:
         assert np.all(np.abs(local[:2]) <= box.half[:2]), (x, y)
     speed = np.linalg.norm(p.getBaseVelocity(body, physicsClientId=world.client)[0])
     assert speed < 0.01
+
+
+def assert_upright_inside(kb: KnowledgeBase, world: World, obj: URIRef, container: URIRef
+                          ) -> None:
+    """``obj``'s centre inside ``container``'s box (as the KB has it), its z axis up."""
+    box = relations_of(kb).box(container)
+    pose = world.object_pose(obj)
+    local = box.rotation.T @ (pose[:3, 3] - box.center)
+    assert np.all(np.abs(local) <= box.half), local
+    assert pose[2, 2] > 0.99
 
 
 class DemoRun(NamedTuple):

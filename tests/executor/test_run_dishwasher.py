@@ -14,7 +14,7 @@ from __future__ import annotations
 import numpy as np
 import pybullet as p
 import pytest
-from resting import demo_run
+from resting import assert_upright_inside, demo_run
 
 from homekb.executor.state import read_back
 from homekb.kb.computables import IN, relations_of
@@ -42,14 +42,11 @@ def test_the_run_puts_the_cup_in_and_its_goal_is_verified(dishwasher_run):
 
 def test_the_cup_stands_upright_inside_the_dishwasher(dishwasher_run):
     kb, world = dishwasher_run.kb, dishwasher_run.world
-    box = relations_of(kb).box(DISHWASHER)
-    pose = world.object_pose(CUP)
-    local = box.rotation.T @ (pose[:3, 3] - box.center)
-    assert np.all(np.abs(local) <= box.half), local
+    assert_upright_inside(kb, world, CUP, DISHWASHER)
     # on the floor of the dishwasher, not on the door or in the air
+    box = relations_of(kb).box(DISHWASHER)
     low = p.getAABB(world.objects[CUP].body, physicsClientId=world.client)[0]
     assert low[2] < box.center[2] - box.half[2] + 0.1
-    assert pose[2, 2] > 0.99
     speed = np.linalg.norm(p.getBaseVelocity(world.objects[CUP].body,
                                              physicsClientId=world.client)[0])
     assert speed < 0.01
