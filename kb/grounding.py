@@ -46,7 +46,6 @@ from __future__ import annotations
 
 import difflib
 import re
-import weakref
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
 from typing import NamedTuple
@@ -244,10 +243,28 @@ class Lexicon:
         for key, bucket in self.surface.items():
             for cls, *_ in bucket:
                 self.class_keys.setdefault(cls, []).append(key)
+        self._spellings: dict[tuple[str, int, float], list[str]] = {}
         self._anchors: dict[int, list[tuple[URIRef, float, str, str]]] | None = None
         self._descendants: dict[tuple[URIRef, ...], frozenset[URIRef]] = {}
         self._ancestors: dict[URIRef, frozenset[URIRef]] = {}
         self._ancestor_distances: dict[URIRef, dict[URIRef, int]] = {}
+
+    def close_spellings(self, text: str, n: int = 3, cutoff: float = 0.8) -> list[str]:
+        """The names spelled most like ``text`` (difflib's ratio, at least ``cutoff``), best
+        first; kept per text until :meth:`forget_spellings`."""
+        key = (text, n, cutoff)
+        if key not in self._spellings:
+            # a name this much shorter or longer cannot reach the cutoff (difflib's
+            # real_quick_ratio bound), so the slow comparison skips it
+            low = len(text) * cutoff / (2 - cutoff) - 1e-9
+            high = len(text) * (2 - cutoff) / cutoff + 1e-9
+            near = [k for k in self.keys if low <= len(k) <= high]
+            self._spellings[key] = difflib.get_close_matches(text, near, n=n, cutoff=cutoff)
+        return self._spellings[key]
+
+    def forget_spellings(self) -> None:
+        """Forget the close spellings found so far (the benchmark times them afresh)."""
+        self._spellings.clear()
 
     @staticmethod
     def _add(index: dict, key: str, entry: tuple) -> None:
@@ -715,7 +732,7 @@ def _ground_words(lex: Lexicon, words: list[str], found: _Candidates,
         return
     # a close spelling
     key = " ".join(content)
-    for close in difflib.get_close_matches(key, lex.keys, n=3, cutoff=0.8):
+    for close in lex.close_spellings(key):
         ratio = difflib.SequenceMatcher(None, key, close).ratio()
         for cls, _weight, kind, name in lex.surface[close]:
             found.add(cls, SPELLING * ratio, f"spelled like the {kind} '{name}' of "
@@ -776,26 +793,44 @@ _RELATION_PROPERTIES = {
 
 def _individual_label_matches(kb: KnowledgeBase, lex: Lexicon, words: list[str]
                               ) -> dict[URIRef, tuple[float, str]]:
-    key = " ".join(words)
-    lemma_key = lex.lemma_key(words)
+    exact, inflected = _label_index(kb, lex)
     found: dict[URIRef, tuple[float, str]] = {}
-    for subject, label in kb.map.subject_objects(RDFS.label):
-        if not isinstance(subject, URIRef) or not isinstance(label, Literal):
-            continue
-        tokens = words_of(str(label))
-        if " ".join(tokens) == key:
-            found[subject] = (1.0, f"its label is '{label}'")
-        elif tokens and lex.lemma_key(tokens) == lemma_key:
-            found[subject] = (INFLECTED, f"its label is '{label}'")
+    for subject, label in inflected.get(lex.lemma_key(words), ()):
+        found[subject] = (INFLECTED, f"its label is '{label}'")
+    for subject, label in exact.get(" ".join(words), ()):
+        found[subject] = (1.0, f"its label is '{label}'")
     for subject in _name_index(kb).get("".join(words), ()):
         found[subject] = (1.0, f"its name is {local_name(str(subject))}")
     return found
 
 
+LabelIndex = dict[str, list[tuple[URIRef, Literal]]]
+
+
+def _label_index(kb: KnowledgeBase, lex: Lexicon) -> tuple[LabelIndex, LabelIndex]:
+    """The map's labelled individuals by their label's words and by the words' lemmas
+    (kept until the KB changes; scanning every label took 2 ms a phrase)."""
+    stamp = (kb.stamp(), id(lex))
+    cached = getattr(kb, "_homekb_label_index", None)
+    if cached is not None and cached[0] == stamp:
+        return cached[1]
+    exact: LabelIndex = {}
+    inflected: LabelIndex = {}
+    for subject, label in kb.map.subject_objects(RDFS.label):
+        if not isinstance(subject, URIRef) or not isinstance(label, Literal):
+            continue
+        tokens = words_of(str(label))
+        exact.setdefault(" ".join(tokens), []).append((subject, label))
+        if tokens:
+            inflected.setdefault(lex.lemma_key(tokens), []).append((subject, label))
+    kb._homekb_label_index = (stamp, (exact, inflected))  # type: ignore[attr-defined]
+    return exact, inflected
+
+
 def _name_index(kb: KnowledgeBase) -> dict[str, list[URIRef]]:
     """The map's individuals by their KB name without the characters :func:`words_of`
     drops (CowsMilk-Product101 under "cowsmilkproduct101"), kept until the map changes."""
-    stamp = (kb.changes.generation, len(kb.changes), len(kb.map))
+    stamp = kb.stamp()
     cached = getattr(kb, "_homekb_name_index", None)
     if cached is not None and cached[0] == stamp:
         return cached[1]
@@ -856,22 +891,11 @@ def _drop_other_kinds(lex: Lexicon,
             del candidates[iri]
 
 
-#: Per KB: whether a place closes (has a door or drawer front), by the KB's change count.
-_CLOSES: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
-
-
 def _closes(kb: KnowledgeBase, place: URIRef) -> bool:
-    """Whether ``place`` opens by a joint (a door or drawer front), cached until the KB
-    changes."""
+    """Whether ``place`` opens by a joint (a door or drawer front)."""
     from homekb.kb.articulation import openings
 
-    stamp = (kb.changes.generation, len(kb.changes))
-    known = _CLOSES.get(kb)
-    if known is None or known[0] != stamp:
-        known = _CLOSES[kb] = (stamp, {})
-    if place not in known[1]:
-        known[1][place] = bool(openings(kb, place))
-    return known[1][place]
+    return bool(openings(kb, place))
 
 
 def placed(kb: KnowledgeBase, graph: Graph, subject: URIRef, relation: str,

@@ -359,7 +359,7 @@ def preferred_storage(kb: KnowledgeBase, obj: URIRef) -> PreferredStorage | None
     cls = _object_class(kb, obj)
     if cls is None:
         return None
-    stamp = (kb.changes.generation, len(kb.changes), len(kb.map))  # the map changed: again
+    stamp = kb.stamp()
     if prefs.cache.get("stamp") != stamp:
         prefs.cache = {"stamp": stamp}
     cache = prefs.cache

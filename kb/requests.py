@@ -172,6 +172,7 @@ class Interpreter(Goals):
         what :meth:`warm` built stays."""
         for key in [k for k in self._cache if k[0] in ("ind", "cls", "fit")]:
             del self._cache[key]
+        lexicon(self.kb).forget_spellings()
 
     def _cached(self, key: tuple, compute: Callable[[], Any]) -> Any:
         if key not in self._cache:

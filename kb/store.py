@@ -113,6 +113,7 @@ class KnowledgeBase:
         self._listeners: list[Listener] = []
         self._refreshers: list[Callable[[], None]] = []
         self._clock = 0.0
+        self._poses: tuple[tuple[int, int, int], dict] = ((-1, -1, -1), {})
         self._latest_time: float | None = None  # the latest startTime, kept as told
         self.sources: list[str] = []
         self.warnings: list[str] = []
@@ -150,6 +151,12 @@ class KnowledgeBase:
         for _, _, obj in self.triples((subject, predicate, None), graph):
             return obj
         return None
+
+    def stamp(self) -> tuple[int, int, int]:
+        """A value that changes whenever the KB does: for caches of what is derived from it
+        (the change record's generation and length, and the map's size for triples added
+        to the map graph directly)."""
+        return (self.changes.generation, len(self.changes), len(self.map))
 
     # --------------------------------------------------------------- write API
     def subscribe(self, listener: Listener) -> None:
@@ -233,7 +240,18 @@ class KnowledgeBase:
         ordered by its ``startTime`` time point, as in KnowRob. Ties are broken by
         the event's and then the matrix's IRI, so the answer is deterministic; a
         matrix with a missing or non-numeric entry is skipped (real maps have them).
+        Read once until the KB changes (a pose is 16 lookups); each call gets its own copy.
         """
+        stamp = self.stamp()
+        if self._poses[0] != stamp:
+            self._poses = (stamp, {})
+        known = self._poses[1]
+        if obj not in known:
+            known[obj] = self._latest_pose(obj)
+        found = known[obj]
+        return None if found is None else found.copy()
+
+    def _latest_pose(self, obj: URIRef) -> np.ndarray | None:
         best: tuple[float, str, str] | None = None
         best_values: np.ndarray | None = None
         for event in set(self.dataset.subjects(KNOWROB.objectActedOn, obj)):

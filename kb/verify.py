@@ -13,12 +13,13 @@ storage places for it, with the reason class), and a verdict:
 
 from __future__ import annotations
 
+import weakref
 from dataclasses import dataclass, field
 
 import numpy as np
 from rdflib import RDF, URIRef
 
-from homekb.kb.computables import IN, ON, relations_of, subclasses
+from homekb.kb.computables import IN, ON, SpatialRelations, relations_of, subclasses
 from homekb.kb.fit import fits, object_size
 from homekb.kb.namespaces import HOMEKB, KNOWROB, local_name
 from homekb.kb.preferences import (
@@ -60,12 +61,23 @@ def wholes(kb: KnowledgeBase, part: URIRef) -> list[URIRef]:
     return found
 
 
+#: Per KB: its movable objects, kept until the KB changes (``KnowledgeBase.stamp``).
+_MOVABLE: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
+
+
 def movable_objects(kb: KnowledgeBase) -> list[URIRef]:
     """The objects verification looks at by default: every individual of an everyday
     object class (``homekb:EverydayObject`` and its subclasses) that has a size and a
     pose and is not a part of something."""
     relations = relations_of(kb)
     relations.refresh()
+    known = _MOVABLE.get(kb)
+    if known is None or known[0] != kb.stamp():
+        known = _MOVABLE[kb] = (kb.stamp(), _find_movable(kb, relations))
+    return list(known[1])
+
+
+def _find_movable(kb: KnowledgeBase, relations: SpatialRelations) -> list[URIRef]:
     everyday = subclasses(kb, [HOMEKB.EverydayObject])
     parts = set(kb.dataset.objects(None, KNOWROB.properPhysicalParts))
     return [obj for obj in relations.objects() if obj not in parts
