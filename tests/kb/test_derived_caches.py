@@ -1,0 +1,63 @@
+"""What is read from the KB and cached (poses, openings, movable objects, labels) follows
+every change to it, and a caller cannot change a cached answer by changing its copy."""
+
+import numpy as np
+import pytest
+from rdflib import RDF, RDFS, Literal
+
+from homekb.kb.articulation import container_is_open, openings, set_joint
+from homekb.kb.grounding import ground_individual
+from homekb.kb.maps import open_kb
+from homekb.kb.namespaces import KNOWROB
+from homekb.kb.spatial import translation
+from homekb.kb.verify import movable_objects
+
+
+@pytest.fixture()
+def demo():
+    return open_kb(["demo"])
+
+
+def test_a_pose_read_twice_is_a_copy_and_follows_set_pose(demo):
+    first = demo.pose(KNOWROB.Cup81)
+    first[:3, 3] = 99.0  # a caller changing its own copy
+    again = demo.pose(KNOWROB.Cup81)
+    assert not np.allclose(again[:3, 3], 99.0)
+    demo.set_pose(KNOWROB.Cup81, translation(1.0, 2.0, 0.9))
+    assert np.allclose(demo.pose(KNOWROB.Cup81)[:3, 3], [1.0, 2.0, 0.9])
+
+
+def test_the_stamp_changes_with_a_triple_added_to_the_map_graph_directly(demo):
+    stamp = demo.stamp()
+    demo.map.add((KNOWROB.Cup81, RDFS.comment, Literal("moved by hand")))
+    assert demo.stamp() != stamp
+
+
+def test_openings_and_open_state_follow_the_joint(demo):
+    opening = openings(demo, KNOWROB.Drawer13)[0]
+    assert not container_is_open(demo, KNOWROB.Drawer13)
+    set_joint(demo, opening.joint, opening.limits[1])
+    assert container_is_open(demo, KNOWROB.Drawer13)
+    set_joint(demo, opening.joint, opening.limits[0])
+    assert not container_is_open(demo, KNOWROB.Drawer13)
+
+
+def test_movable_objects_follow_a_new_object_and_are_a_copy(demo):
+    found = movable_objects(demo)
+    assert KNOWROB.Cup81 in found
+    found.clear()
+    assert KNOWROB.Cup81 in movable_objects(demo)
+    with demo.transaction():
+        demo.tell(KNOWROB.Cup999, RDF.type, KNOWROB.Cup)
+        demo.tell(KNOWROB.Cup999, KNOWROB.depthOfObject, Literal(0.08))
+        demo.tell(KNOWROB.Cup999, KNOWROB.widthOfObject, Literal(0.08))
+        demo.tell(KNOWROB.Cup999, KNOWROB.heightOfObject, Literal(0.1))
+    demo.set_pose(KNOWROB.Cup999, translation(1.0, 1.0, 0.9))
+    assert KNOWROB.Cup999 in movable_objects(demo)
+
+
+def test_a_label_told_later_grounds_the_individual(demo):
+    assert not [c for c in ground_individual(demo, "grandma's teapot") if c.confidence >= 1.0]
+    demo.tell(KNOWROB.Cup81, RDFS.label, Literal("grandma's teapot"))
+    found = ground_individual(demo, "grandma's teapot")
+    assert found and found[0].iri == KNOWROB.Cup81 and found[0].confidence == 1.0
