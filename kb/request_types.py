@@ -34,6 +34,9 @@ class Grounded:
     confidence: float = 0.0
     reason: str = ""
     candidates: list[URIRef] = field(default_factory=list)
+    #: Why each candidate fits (``reason`` is the first's): the JSON gives each
+    #: individual meant its own.
+    reasons: dict[URIRef, str] = field(default_factory=dict)
     alternatives: list[tuple[URIRef, float]] = field(default_factory=list)
     #: Why a phrase with a stated place meant nothing: "I see 7 cups, but none next to ..."
     misses: str = ""
@@ -57,7 +60,8 @@ class Grounded:
                                   for c, v in self.alternatives]}
         if not self.individuals:
             return [{**base, "individual": None}]
-        return [{**base, "individual": str(i)} for i in self.individuals]
+        return [{**base, "reason": self.reasons.get(i, self.reason), "individual": str(i)}
+                for i in self.individuals]
 
 
 @dataclass

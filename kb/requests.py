@@ -459,6 +459,7 @@ class Interpreter(Goals):
                                                                       KNOWROB.Drink)]
                 kept = eaten or kept
             grounded.candidates = [c.iri for c in kept]
+            grounded.reasons = {c.iri: c.reason for c in kept}
             grounded.confidence = top
             if not classes or not any(is_a(self.kb, c.cls, grounded.cls) for c in kept
                                       if c.cls is not None):

@@ -301,6 +301,17 @@ def test_polite_and_indirect_forms_mean_the_same(session):
                                                                       "bring knowrob:Water")
 
 
+def test_each_individual_meant_has_its_own_reason(session):
+    one = session.answer("bring me a thing from the fridge")["objects"]
+    assert len(one) == 1
+    kind = {"Yogurt27": "a yogurt", "Butter26": "a butter", "Cheese25": "a cheese"}[
+        local_name(one[0]["individual"])]
+    assert one[0]["reason"].startswith(kind + " (")
+    cups = session.answer("bring me the cups from the wall cupboard")["objects"]
+    assert sorted(_names(cups)) == ["Cup94", "Cup95"]
+    assert all(c["reason"].startswith("a cup (knowrob:Cup)") for c in cups)
+
+
 def test_a_stated_place_picks_the_reading(session):
     data = session.answer("put the cup on the counter in the drawer")
     assert data["readings"] == 2
