@@ -568,6 +568,39 @@ HELD_OUT_13 = [
     ("is the mug on the right table", "recycling", "query", None, False),
 ]
 
+HELD_OUT_14 = [
+    ("could you grab the yogurt for me", "demo", "bring", "bring Yogurt27", False),
+    ("where have I put the butter", "demo", "find", "find Butter26", False),
+    ("put the book that is on the sofa on the shelf", "demo", "put", "(in Book111 Shelf115)",
+     False),
+    ("bring the milk to me please", "demo", "bring", "bring CowsMilk-Product101", False),
+    ("take the plate off the kitchen table and put it in the dishwasher", "demo", "put",
+     "(in DinnerPlate102 Dishwasher30)", False),
+    ("is there any cheese in the fridge", "demo", "query", None, False),
+    ("how many books are on the shelf", "demo", "count", None, False),
+    ("put the milk back in the fridge", "demo", "put", "(in CowsMilk-Product101 Refrigerator20)",
+     False),
+    ("which drawer is the saucer in", "demo", "query", None, False),
+    ("tell me where the cereal is", "demo", "find", "find BreakfastCereal45", False),
+    ("I need the remote", "demo", "bring", "bring RemoteControl113", False),
+    ("leave the cheese where it is", "demo", "none", None, False),
+    ("what's on the counter", "demo", "query", None, False),
+    ("move the yogurt to the counter", "demo", "put", "(on Yogurt27 CounterTop80)", False),
+    ("is the dishwasher open", "demo", "query", None, False),
+    ("what's in the top drawer", "demo", "query", None, False),
+    ("can you put the butter on the kitchen table", "demo", "put",
+     "(on Butter26 KitchenTable100)", False),
+    ("sing me a song", "demo", None, None, True),
+    ("bring me the the", "demo", None, None, True),
+    ("bring me what is in the bottom drawer", "demo", "bring", "bring Saucer65", False),
+    ("recycle both bottles", "recycling", "dispose",
+     "(and (in Bottle1 BottleBin1) (in Bottle2 BottleBin1))", False),
+    ("how heavy is the pouch", "recycling", "weigh", "(holding Pouch1)", False),
+    ("don't throw away the pouch", "recycling", "none", None, False),
+    ("throw away the can on the left table", "recycling", "dispose", "(in Can1 CanBin1)", False),
+    ("how many cans are there", "recycling", "count", None, False),
+]
+
 #: Each held-out set with its label in the results (its first score in it).
 HELD_OUT_SETS = [
     ("held-out paraphrases", HELD_OUT),
@@ -595,6 +628,8 @@ HELD_OUT_SETS = [
      HELD_OUT_12),
     ("thirteenth held-out set (written 2026-12-24, fifth session, before any change in it; "
      "first run 21/24 intent and goal)", HELD_OUT_13),
+    ("fourteenth held-out set (written 2026-12-24, sixth session, before any change in it; "
+     "first run 23/25 intent and goal)", HELD_OUT_14),
 ]
 
 def _maps(tmp: Path) -> dict[str, str]:

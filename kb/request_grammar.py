@@ -135,8 +135,10 @@ LEXICON: dict[str, tuple[str, ...]] = {
     # "where are you?" (and "where is the robot?", see lex): the robot itself
     "YOU": ("you",),
     "BE": ("is", "are", "was", "were"),
-    "WHERE_PUT": ("where did i put", "where did i leave", "where have i left",
-                  "where did you put", "where did we put", "where have you put",
+    # "where did I put", "where have we left", "where did you keep" ...
+    "WHERE_PUT": (*(f"where {said}" for who in ("i", "we", "you") for said in (
+                      *(f"did {who} {verb}" for verb in ("put", "leave", "keep", "place")),
+                      *(f"have {who} {verb}" for verb in ("put", "left", "kept", "placed")))),
                   "have you seen", "did you see", "where did i last see",
                   "where can i find", "where could i find", "where do i find",
                   "where would i find"),
@@ -298,6 +300,12 @@ VERBS = frozenset({"NEG", "NEG_WANT", "BRING", "GIVE", "WANT", "NEED", "FIND", "
                    "EMPTY", "MAKE", "TIDY", "LOAD", "SET", "OPEN",
                    "THROW", "DISPOSE", "COUNT", "HOW_MANY", "WEIGH", "HOW_HEAVY", "LEAVE",
                    "POLITE"})
+#: The verbs after which "what is in the drawer" names the things there ("bring me what
+#: is in the drawer", "throw away whatever is on the table").
+_TAKES_THINGS = frozenset({"BRING", "GIVE", "WANT", "PUT", "PICK", "STORE", "THROW",
+                           "DISPOSE", "AWAY", "COUNT", "EMPTY"})
+#: The words after which "anything" means any one thing ("bring me anything").
+_GIVES_ONE = frozenset({"ME", "BRING", "GIVE", "WANT"})
 _CLAUSE_OPENERS = frozenset({None, "POLITE", "NEG", "THEN", "AND", "AFTER", "BEFORE"})
 #: Word classes that separate clauses (a comma too).
 _SEPARATORS = frozenset({"AND", "THEN", ",", "AFTER", "BEFORE"})
@@ -506,13 +514,26 @@ def lex(text: str) -> list[tuple[str, str]]:
         out.append((kind, phrase))
         i += n
     tokens: list[tuple[str, str]] = []
+    what_is = _things_there(out)
     for index, (kind, phrase) in enumerate(out):
         after = out[index + 1][0] if index + 1 < len(out) else None
         before = out[index - 1][0] if index > 0 else None
+        if index in what_is:
+            if what_is[index] is not None:
+                tokens.append(what_is[index])  # type: ignore[arg-type]
+            continue
         if (kind, phrase) == ("WORD", "nothing") and before == "THERE_BE":
             kind = "EVERYTHING"  # "is there nothing on the fridge": says none (says_none)
         elif (kind, phrase) == ("WORD", "something") and before == "THERE_BE":
             kind, phrase = "EVERYTHING", "anything"  # "is there something on the sofa"
+        elif (phrase in ("something", "anything") and before in _GIVES_ONE or (
+                phrase == "something" and before in VERBS)) \
+                and _clause_opener(out, index) not in ("NEG", "NEG_WANT"):
+            # "bring me something from the fridge", "get me anything from it": any one
+            # thing; "throw away anything on the table" is all of it, and "don't bring
+            # me anything" nothing at all
+            tokens += [("QUANT", "a"), ("WORD", "thing")]
+            continue
         if (kind, phrase) == ("WORD", "left") and before == "EVERYTHING":
             continue  # "is there anything left on the table": anything there now
         if kind == "WORD" and phrase in POSTURES and after == "REL":
@@ -932,6 +953,25 @@ def _have_in_it(found: list[str]) -> list[str]:
     return out
 
 
+def _things_there(out: list[tuple[str, str]]) -> dict[int, tuple[str, str] | None]:
+    """"Bring me what is in the drawer", "throw away whatever is on the table": the
+    things there, said as "everything in the drawer"; "show me what is in the fridge"
+    asks what is in it. Each token to replace by its index, None to drop."""
+    changes: dict[int, tuple[str, str] | None] = {}
+    for index in range(1, len(out) - 2):
+        kind, phrase = out[index]
+        if phrase not in ("what", "whatever") or out[index + 1][0] != "BE" \
+                or out[index + 2][0] != "REL":
+            continue
+        verb = index - 2 if out[index - 1][0] == "ME" and index > 1 else index - 1
+        if out[verb][0] in _TAKES_THINGS and (verb == index - 1 or out[verb][0] in (
+                "BRING", "GIVE")):
+            changes[index], changes[index + 1] = ("EVERYTHING", "everything"), None
+        elif out[index - 1] == ("FIND", "show me"):
+            changes[index - 1] = None
+    return changes
+
+
 def _nothing_there(found: list[str]) -> list[str]:
     """"Is there nothing in the fridge?", "is nothing on the table?": whether it is empty,
     read as "is the fridge empty" (the place runs to the end of the clause); "on" it
@@ -1017,6 +1057,36 @@ def _which_place(found: list[str]) -> list[str]:
             _PHRASES.get((w,)) in ("KEPT", "BELONG") for w in found[asks + 1:]):
         return found  # "which drawer is the fork in": where it is among the drawers
     return ["where", *found[asks:-1]]
+
+
+def _either_relation(found: list[str]) -> list[str]:
+    """"Is the cheese in or on the fridge?": each relation with the place, "in the
+    fridge or on the fridge"; "are there cups in the dishwasher or in the cupboard": one
+    relation of places said with "or" ("in the dishwasher or the cupboard"), as the
+    grammar reads a question of what is there."""
+    out = list(found)
+    for i in range(len(out) - 3, 0, -1):
+        if out[i + 1] != "or" or _PHRASES.get((out[i],)) != "REL" \
+                or _PHRASES.get((out[i + 2],)) != "REL":
+            continue
+        stop = _clause_end(out, i + 3)
+        place = out[i + 3:stop]
+        if place and "or" not in place and _PHRASES.get((place[0],)) != "REL":
+            out[i:i + 1] = [out[i], *place]
+    start = next((k for k in range(len(out)) if _clause_starts(out, k)
+                  and out[k + 1:k + 2] == ["there"] and out[k] in ("is", "are", "which")
+                  or out[k:k + 3] in (["which", "are", "there"], ["which", "is", "there"])),
+                 None)
+    if start is None:
+        return out
+    for i in range(len(out) - 2, start, -1):
+        if out[i] != "or" or _PHRASES.get((out[i + 1],)) != "REL":
+            continue
+        said = next((k for k in range(i - 1, start, -1)
+                     if _PHRASES.get((out[k],)) == "REL"), None)
+        if said is not None and out[said] == out[i + 1]:
+            del out[i + 1]  # "in the dishwasher or (in) the cupboard"
+    return out
 
 
 def _says_misplaced(found: list[str], start: int) -> bool:
@@ -1279,6 +1349,32 @@ def _clause_opener(out: list[tuple[str, str]], index: int) -> str | None:
     return None
 
 
+#: Words that ask a "which" question of someone ("tell me which cup is clean").
+_ASKING = (["tell", "me"], ["can", "you", "tell", "me"], ["could", "you", "tell", "me"],
+           ["show", "me"], ["do", "you", "know"], ["let", "me", "know"])
+
+
+def _asked_which(found: list[str]) -> list[str]:
+    """"Tell me which cups are clean": the question itself; said in the order of an
+    indirect question ("tell me which drawer the fork is in"), in a question's order
+    ("which drawer is the fork in")."""
+    out = list(found)
+    for start in range(len(out) - 1, -1, -1):
+        said = next((a for a in _ASKING if out[start:start + len(a)] == a
+                     and out[start + len(a):start + len(a) + 1] == ["which"]), None)
+        if said is None or not _clause_starts(out, start):
+            continue
+        del out[start:start + len(said)]
+        stop = _clause_end(out, start + 1)
+        article = next((k for k in range(start + 2, stop) if out[k] in ("the", "my", "your")),
+                       None)
+        verb = next((k for k in range(stop - 1, start, -1) if out[k] in ("is", "are")), None)
+        if article is not None and verb is not None and article < verb \
+                and stop - verb == 2 and _PHRASES.get((out[verb + 1],)) == "REL":
+            out.insert(article, out.pop(verb))  # "which drawer is the fork in"
+    return out
+
+
 def _over_here(found: list[str]) -> list[str]:
     """"Bring the cheese over", "hand it over (please)": an "over" that ends its clause
     names no place, it says to me ("over here"); "bring it over to me" is "to me"."""
@@ -1343,9 +1439,9 @@ def _or_not(found: list[str]) -> list[str]:
 #: The word-level rewrites :func:`lex` makes, in order: corrections taken back ("...,
 #: no wait, ..."), then other ways of saying what the grammar reads in one way ("which
 #: cup is the biggest" as "which is the biggest cup").
-_REWRITES = (_corrected, _neither, _and_from, _at_least, _rank_order, _what_ranked,
+_REWRITES = (_corrected, _asked_which, _neither, _and_from, _at_least, _rank_order, _what_ranked,
              _which_extreme, _which_holds, _nothing_there, _have_in_it, _which_one,
-             _which_place, _state_said_first, _over_here, _or_not, _counted_from)
+             _which_place, _either_relation, _state_said_first, _over_here, _or_not, _counted_from)
 
 
 class NotUnderstood(ValueError):

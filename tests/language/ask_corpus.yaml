@@ -2965,6 +2965,74 @@ requests:
   - text: bring me the cup except the cup
     error: true
     answer: [nothing is left]
+  # --------------------------------------- any one thing, the things there, where did I
+  - text: where have I put the butter
+    intent: find
+    goal: find Butter26
+  - text: where did you keep the yogurt?
+    intent: find
+    goal: find Yogurt27
+  - text: bring me something from the fridge
+    intent: bring
+    goal_one_of: [bring Yogurt27, bring Butter26, bring Cheese25]
+    answer_lacks: [and]
+  - text: get me anything from the fridge
+    intent: bring
+    goal_one_of: [bring Yogurt27, bring Butter26, bring Cheese25]
+  - text: put something from the fridge on the counter
+    intent: put
+    goal_one_of: [(on Yogurt27 CounterTop80), (on Butter26 CounterTop80),
+                  (on Cheese25 CounterTop80)]
+  - text: throw away anything on the left table
+    map: recycling
+    intent: dispose
+    goal: (and (in Bottle1 BottleBin1) (in Can1 CanBin1))
+  - text: bring me what is in the bottom drawer
+    intent: bring
+    goal: bring Saucer65
+  - text: give me what's on the sofa
+    intent: bring
+    goal: bring Book111
+  - text: put what is on the counter in the dishwasher
+    intent: put
+    goal: (and (in DinnerFork83 Dishwasher30) (in Cup81 Dishwasher30))
+  - text: throw away whatever is on the left table
+    map: recycling
+    intent: dispose
+    goal: (and (in Bottle1 BottleBin1) (in Can1 CanBin1))
+  - text: count what is in the fridge
+    intent: count
+    answer: [3 things, Yogurt27, Butter26, Cheese25]
+  - text: show me what is in the fridge
+    intent: query
+    goal: null
+    answer: [Butter26, Cheese25, Yogurt27]
+  - text: what is in the fridge
+    intent: query
+    answer: [Butter26, Cheese25, Yogurt27]
+  - text: tell me which cups are in the dishwasher
+    intent: query
+    goal: null
+    answer: [Cup34 is in the dishwasher]
+    answer_lacks: [Cup81]
+  - text: can you tell me which drawer the saucer is in?
+    intent: query
+    answer: [Saucer65 is in Drawer61]
+  - text: is the cheese in or on the fridge
+    intent: query
+    answer: [In the fridge, Cheese25 is in the fridge]
+  - text: is the milk on or in the fridge
+    intent: query
+    answer: [Neither, on the kitchen table]
+  - text: which cups are in the dishwasher or in the cupboard
+    intent: query
+    answer: [Cup34 is in the dishwasher, Cup46 is in the cupboard]
+    answer_lacks: [Cup81]
+  - text: is there a cup on the counter or on the coffee table
+    intent: query
+    answer: ["Yes:", Cup81 on the counter, Cup114 on the coffee table]
+  - text: put the cup in or on the cupboard
+    error: true
   # ------------------------------------------------------------------ a real KnowRob map
   - text: put the buttermilk away
     map: ccrl2
