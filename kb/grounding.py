@@ -1068,9 +1068,12 @@ def ground_individual(kb: KnowledgeBase, phrase: str, viewpoint: np.ndarray | No
     # a stated relation must hold
     if relation is not None:
         head = split_relation(landmark_words)[0][-1:]
+        # "in the cupboards", "in a cupboard", "on any table": the labelled one and the
+        # others of its kind
+        any_of_kind = landmark_words[:1] in (["a"], ["an"], ["any"]) or (
+            bool(head) and lex.lemma(head[0]) != head[0])
         landmarks = ground_individual(kb, " ".join(landmark_words), viewpoint,
-                                      wordnet=wordnet, limit=limit,
-                                      others=bool(head) and lex.lemma(head[0]) != head[0])
+                                      wordnet=wordnet, limit=limit, others=any_of_kind)
         if landmarks:
             # within half of the best, but not those a position, size or distance word
             # set aside ("from the top drawer" is from that one, not from any drawer)

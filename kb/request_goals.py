@@ -61,6 +61,7 @@ from homekb.kb.request_words import (
     join_words,
     plural,
     singular,
+    spoken_back,
     strip_det,
     without_quantity,
 )
@@ -114,7 +115,7 @@ class Goals:
         elif clause.intent in ("put", "dispose") and clause.target is not None:
             verb = "put" if clause.intent == "put" else "throw"
             said = f"{verb} {what} {clause.relation_words} {clause.target.said()}"
-        step.answer = f"All right, I won't {said}."
+        step.answer = f"All right, I won't {spoken_back(said)}."
         target = step.target
         if clause.intent == "dispose" and target is not None and target.candidates \
                 and not set(target.candidates) & set(self._bins()):
@@ -1065,6 +1066,10 @@ class Goals:
             return
         holding = {p: sorted({o for o in self._movable if self._related(o, relation, p)},
                              key=str) for p in places}
+        if relation in ("side", "near"):
+            # "what is next to the fridge": the furniture beside it too, after the things
+            for p in places:
+                holding[p] += [f for f in self._furniture() if self._beside(f, relation, p)]
         said_relation = relation
         relation = RELATION_WORDS[relation]
         inside = sorted({o for p in places for o in holding[p]}, key=str)
@@ -1076,18 +1081,23 @@ class Goals:
         elif clause.target is not None and clause.target.definite:
             self._looked_at_nearest(step, place, target.candidates)
         if len(places) > 1:
-            said = [f"{relation} {self.words.name(p)}: "
-                    f"{join_words([local_name(str(o)) for o in holding[p]])}"
+            said = [f"{relation} {self.words.name(p)}: {self._listed(holding[p])}"
                     for p in places if holding[p]]
             bare = [self.words.name(p) for p in places if not holding[p]]
             if bare:
                 said.append(f"nothing {relation} {join_words(bare)}")
             step.answer = capital("; ".join(said)) + "."
         elif inside:
-            step.answer = (f"{capital(relation)} {self.words.name(place)}: "
-                           f"{join_words([local_name(str(o)) for o in inside])}.")
+            step.answer = f"{capital(relation)} {self.words.name(place)}: {self._listed(inside)}."
         else:
             step.answer = f"There is nothing {relation} {self.words.name(place)}."
+
+    def _listed(self, found: list[URIRef]) -> str:
+        """Things by their names, then furniture as the answer names it ("Cup81 and the
+        counter (CounterTop80)")."""
+        things = [local_name(str(o)) for o in found if o in self._movable]
+        return join_words(things + [self.words.name(o) for o in found
+                                    if o not in self._movable])
 
     def _robot_place(self, clause: Clause, step: Step) -> None:
         """"Where are you?": where the robot stands (where requests are planned from)."""
@@ -1593,6 +1603,18 @@ class Goals:
             return f"none of {target.pronoun}"
         return f"no {singular(self.lexicon, head_noun(target.text))}"
 
+    def _beside(self, furniture: URIRef, relation: str, place: URIRef) -> bool:
+        """Whether a piece of furniture stands next to or near ``place``: neither a part of
+        it nor it a part of the furniture (the fridge's door is not beside the fridge), nor
+        what ``place`` is in or on (the cupboard that holds the cup); nothing outside the
+        box a thing is in is next to it."""
+        if any(self.kb.derived.objects(place, IN)):
+            return False
+        return furniture != place and place not in wholes(self.kb, furniture) \
+            and furniture not in wholes(self.kb, place) \
+            and not self._at(place, "on", furniture) \
+            and relation_holds(self.kb, relation, furniture, place)
+
     def _related(self, obj: URIRef, relation: str, place: URIRef) -> bool:
         """Whether ``obj`` is in or on ``place`` (a room: in it), or in another relation
         to it as computed ("next to the milk", "under the table", "left of the oven")."""
@@ -1601,6 +1623,11 @@ class Goals:
         if self._at(obj, "in", place) or relation not in ("above", "below") \
                 and self._at(obj, "on", place):
             return False  # "what is next to the fridge": not what is in it (or on it)
+        if relation not in ("above", "below") and any(
+                not self._at(place, "in", box) for box in self.kb.derived.objects(obj, IN)):
+            # nor the cup in the drawer beside it; the cups in one cupboard are next to
+            # each other
+            return False
         return obj != place and relation_holds(self.kb, relation, obj, place)
 
     def _belongs_at(self, place: URIRef, asked: set[URIRef]) -> bool:

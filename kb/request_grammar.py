@@ -534,6 +534,14 @@ def lex(text: str) -> list[tuple[str, str]]:
             # me anything" nothing at all
             tokens += [("QUANT", "a"), ("WORD", "thing")]
             continue
+        if kind == "EVERYTHING" and phrase in ("things", "stuff") and before == "DET" \
+                and after in ("REL", "THAT_BE", "FROM"):
+            tokens.pop()  # "the things in the fridge": everything in it
+            if tokens and tokens[-1] in (("QUANT", "one of"), ("QUANT", "any of")):
+                tokens[-1:] = [("QUANT", "a"), ("WORD", "thing")]  # "one of the things"
+                continue
+            if [k for k, _ in tokens[-2:]] == ["WHAT", "BE"] and after == "REL":
+                continue  # "what are the things on the sofa": what is on it
         if (kind, phrase) == ("WORD", "left") and before == "EVERYTHING":
             continue  # "is there anything left on the table": anything there now
         if kind == "WORD" and phrase in POSTURES and after == "REL":
@@ -604,8 +612,12 @@ def lex(text: str) -> list[tuple[str, str]]:
         if kind != ",":
             tokens.append((kind, phrase))
             continue
-        if before in (None, "POLITE", ",") or after in (None, "POLITE", "THEN", "EXCEPT",
-                                                         "AND", ","):
+        # "don't touch the books, just tidy up": a comma before polite words and a verb
+        # still parts two steps
+        verb_next = after == "POLITE" and next(
+            (k for k, _ in out[index + 1:] if k != "POLITE"), None) in VERBS
+        if before in (None, "POLITE", ",") or (after in (None, "POLITE", "THEN", "EXCEPT",
+                                                          "AND", ",") and not verb_next):
             continue
         tokens.append(("AND", ","))
     tokens = _in_order(_said_before(_declared_puts(_for_compounds(tokens))))
@@ -1599,8 +1611,11 @@ def _item(tree: Tree) -> Phrase:
     everything = _token(tree, "EVERYTHING")
     if everything is not None:
         phrase = Phrase(text=everything, everything=True, quant="all")
+        source = _child(tree, "source")
         if location is not None:
             phrase.location = _location(location)
+        elif source is not None:
+            phrase.location = ("from", _place(source))
         return phrase
     phrase = _np(_child(tree, "np"))
     said = _token(tree, "QUANT")
@@ -1636,7 +1651,19 @@ def _target(tree: Tree) -> Phrase:
 
 
 def _location(tree: Tree) -> tuple[str, Phrase]:
-    return RELATIONS[_token(tree, "REL") or "in"], _np(_child(tree, "np"))
+    """Where a thing is: the relation and the place."""
+    return RELATIONS[_token(tree, "REL") or "in"], _place(tree)
+
+
+def _place(tree: Tree) -> Phrase:
+    """The place of a location or a source ("in a cupboard", "from any drawer": any of
+    them)."""
+    place = _np(_child(tree, "np"))
+    said = _token(tree, "QUANT")
+    if said is not None:
+        place.definite = False
+        place.text = f"{said} {place.text}"
+    return place
 
 
 def _share_place(phrases: list[Phrase], items: list[Tree]) -> None:
@@ -1720,7 +1747,7 @@ def _clause(tree: Tree) -> Clause:
         clause.target = _target(target)
     source = _child(tree, "source")
     if source is not None:
-        clause.source = _np(_child(source, "np"))
+        clause.source = _place(source)
     area = _child(tree, "area")
     if area is not None:
         clause.area = _np(_child(area, "np"))
@@ -1907,7 +1934,7 @@ def _body(tree: Tree) -> list[Clause]:
                                   relation_words=previous.relation_words,
                                   target=previous.target, negated=previous.negated,
                                   form=previous.form, ellipsis=True,
-                                  source=None if source is None else _np(_child(source, "np"))))
+                                  source=None if source is None else _place(source)))
         else:
             clauses.append(_clause(child))
     return clauses

@@ -111,6 +111,15 @@ def strip_det(text: str) -> str:
     return " ".join(words)
 
 
+#: The possessives a reply turns round ("where is my cup" -> "your cup").
+_SPOKEN_BACK = {"my": "your", "our": "your", "your": "my", "mine": "yours"}
+
+
+def spoken_back(text: str) -> str:
+    """Words of the person's repeated in a reply: 'my books' -> 'your books'."""
+    return " ".join(_SPOKEN_BACK.get(w, w) for w in text.split(" "))
+
+
 def head_noun(text: str) -> str:
     """The noun a phrase is about, without what it says of the place: 'all the cups on
     the table' -> 'cups'."""

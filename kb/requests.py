@@ -573,11 +573,12 @@ class Interpreter(Goals):
             relation, where = phrase.location
             places = self._individuals(where.text)
             if places:
-                # "on the tables": on any of them; "on the table": the best named, the
-                # nearest of those named as well (and the answer says which)
+                # "on the tables", "on a table": on any of them; "on the table": the best
+                # named, the nearest of those named as well (and the answer says which)
                 best = [c.iri for c in places if c.confidence >= TIE * places[0].confidence]
-                named = best if self._plural(where) else self._nearest(best)[:1]
-                if len(best) > 1 and not self._plural(where):
+                any_of = self._plural(where) or not where.definite
+                named = best if any_of else self._nearest(best)[:1]
+                if len(best) > 1 and not any_of:
                     note = (f"there are {len(best)} {plural(head_noun(strip_det(where.text)))}"
                             f": {join_words([self.words.name(p) for p in best])}; I took "
                             f"{self.words.name(named[0])}")

@@ -28,6 +28,7 @@ from typing import Any
 
 from homekb.cli_common import add_json, add_map_options, emit
 from homekb.kb.errors import HomekbError, InputError
+from homekb.kb.request_words import spoken_back
 
 EXAMPLES = """\
 examples:
@@ -209,7 +210,7 @@ class Session:
                 same = sum(e["phrase"] == entry["phrase"] for e in searches) > 1
                 said = local_name(entry["individual"]) if same and entry.get("individual") \
                     else entry["phrase"]
-                sentences.append(f"To find {said} I'll {', then '.join(shown)}"
+                sentences.append(f"To find {spoken_back(said)} I'll {', then '.join(shown)}"
                                  f"{more} (expected {entry['expected_cost']:.0f} s).")
         if len(sentences) > SHOWN_SEARCHES:
             # "where are the cups": seven plans; --json has them all

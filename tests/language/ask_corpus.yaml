@@ -2851,9 +2851,17 @@ requests:
   # (what lies on the sofa is not behind it, nor next to it)
   - text: what is behind the sofa
     query: {objects: [http://knowrob.org/kb/knowrob.owl#RemoteControl113]}
+  # the furniture beside it too; not the cup inside the tall pull-out beside it
   - text: what is next to the fridge
-    query: {objects: [http://knowrob.org/kb/knowrob.owl#Cup67]}
-    answer: ["Next to the fridge (Refrigerator20): Cup67."]
+    query: {objects: [http://knowrob.org/kb/knowrob.owl#CounterTop80, http://knowrob.org/kb/knowrob.owl#Cupboard90, http://knowrob.org/kb/knowrob.owl#Dishwasher30, http://knowrob.org/kb/knowrob.owl#Drawer13]}
+    answer: [the tall pull-out (Drawer13)]
+    answer_lacks: [Cup67]
+  - text: what is beside the dishwasher
+    answer: ["Next to the dishwasher (Dishwasher30): Cup81, the counter (CounterTop80)"]
+    answer_lacks: [Cup46, Cup67, BreakfastCereal45, DinnerPlate44]
+  # the cups in one cupboard are next to each other, and not to the cupboard holding them
+  - text: what is next to Cup94
+    answer: ["Next to Cup94: Cup95."]
   - text: what is on top of the dishwasher
     query: {objects: []}
     answer: ["There is nothing on the dishwasher (Dishwasher30)."]
@@ -3033,6 +3041,58 @@ requests:
     answer: ["Yes:", Cup81 on the counter, Cup114 on the coffee table]
   - text: put the cup in or on the cupboard
     error: true
+  # a place said with "a" or "any": any of that kind
+  - text: which cups are in a cupboard
+    intent: query
+    answer: [Cup46 is in the cupboard, Cup95 and Cup94 are in the wall cupboard]
+    answer_lacks: [Cup81, Cup34]
+  - text: which cups are not in any cupboard
+    intent: query
+    answer: [Cup114, Cup81, Cup34, Cup67]
+    answer_lacks: [Cup46, Cup94, Cup95]
+  - text: how many cups are in a cupboard
+    intent: count
+    answer: [3 cups in a cupboard]
+  - text: is there anything on a table
+    intent: query
+    answer: [RemoteControl113, CowsMilk-Product101, Cup114, DinnerPlate102]
+    answer_lacks: [I took]
+  - text: bring me the cup in a drawer
+    intent: bring
+    goal: bring Cup67
+  - text: bring me a cup from a cupboard
+    intent: bring
+    goal_one_of: [bring Cup46, bring Cup94, bring Cup95]
+  - text: bring me the things in the fridge
+    intent: bring
+    goal: (then (bring Yogurt27) (bring Butter26) (bring Cheese25))
+  - text: bring me one of the things in the fridge
+    intent: bring
+    goal_one_of: [bring Yogurt27, bring Butter26, bring Cheese25]
+  - text: what are the things on the sofa
+    intent: query
+    answer: [On the sofa, Book111]
+  # a comma before polite words and a verb parts two steps
+  - text: don't touch the books, just tidy up the living room
+    steps: [none, tidy]
+    answer: [won't touch the books, leaving out Book111]
+  - text: bring me the milk, please put the cup on the counter in the dishwasher
+    steps: [bring, put]
+    goal: (then (bring CowsMilk-Product101) (in Cup81 Dishwasher30))
+  - text: put away everything from the counter except the fork
+    intent: put-away
+    answer: [Cup81 where it belongs]
+    answer_lacks: [DinnerFork83 where]
+  - text: put everything from the counter in the dishwasher
+    intent: put
+    goal: (and (in DinnerFork83 Dishwasher30) (in Cup81 Dishwasher30))
+  # the person's "my" is "your" in the reply
+  - text: don't touch my books
+    intent: none
+    answer: [won't touch your books]
+  - text: where's my cereal
+    intent: find
+    answer: [To find your cereal]
   # ------------------------------------------------------------------ a real KnowRob map
   - text: put the buttermilk away
     map: ccrl2
