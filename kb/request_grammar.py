@@ -620,7 +620,7 @@ def lex(text: str) -> list[tuple[str, str]]:
                                                           "AND", ",") and not verb_next):
             continue
         tokens.append(("AND", ","))
-    tokens = _in_order(_said_before(_declared_puts(_for_compounds(tokens))))
+    tokens = _in_order(_said_before(_declared_puts(_own_sources(_for_compounds(tokens)))))
     while tokens and tokens[-1][0] in ("AND", "THEN"):
         tokens.pop()  # "... and thank you": the polite words went, the "and" goes too
     while tokens and tokens[0][0] in ("AND", "THEN"):
@@ -811,6 +811,10 @@ def _and_from(found: list[str]) -> list[str]:
             continue
         # "... and the milk from the table", or "... and the milk" to the end of the clause
         said = after[:after.index("from")] if "from" in after[1:] else after
+        if "from" in after[1:] and any(_PHRASES.get((w,)) in ("REL", "AWAY")
+                                       for w in after[after.index("from"):]):
+            continue  # "put the cup from the table and the plate from the counter in the
+            # sink": one put, each thing from its place (see _own_sources)
         if said and all(_PHRASES.get((w,)) not in VERBS and _PHRASES.get((w,)) != "REL"
                         for w in said):
             out.insert(i + 1, "then")
@@ -982,6 +986,32 @@ def _things_there(out: list[tuple[str, str]]) -> dict[int, tuple[str, str] | Non
         elif out[index - 1] == ("FIND", "show me"):
             changes[index - 1] = None
     return changes
+
+
+def _own_sources(tokens: list[tuple[str, str]]) -> list[tuple[str, str]]:
+    """"Put the cup from the table and the plate from the counter in the sink": each
+    "from" place is said of its own thing (a "from" relation of the noun phrase: in or on
+    it), not of the put, when things joined by "and" come before the one place they go;
+    in a throw ("throw away the can from the left table") always."""
+    out = list(tokens)
+    start = 0
+    while start < len(out):
+        stop = next((k for k in range(start, len(out)) if out[k][0] in ("THEN", ",")),
+                    len(out))
+        verb = next((k for k, _ in out[start:stop] if k != "POLITE"), None)
+        froms = [k for k in range(start, stop) if out[k][0] == "FROM"]
+        # where they go: the first place (or "away") after the first "from"
+        goes = next((k for k in range(froms[0], stop) if out[k][0] in ("REL", "AWAY")),
+                    None) if froms else None
+        if verb in ("THROW", "DISPOSE"):
+            goes = stop  # a throw has no place it is from: each is its thing's
+        if verb in ("THROW", "DISPOSE") or verb == "PUT" and goes is not None \
+                and any(kind == "AND" for kind, _ in out[froms[0]:goes]):
+            for k in froms:
+                if k < goes and out[k - 1][0] != "EVERYTHING":  # type: ignore[operator]
+                    out[k] = ("OF_PLACE", "from")  # ("everything from it": its own rule)
+        start = stop + 1
+    return out
 
 
 def _nothing_there(found: list[str]) -> list[str]:

@@ -3093,6 +3093,25 @@ requests:
   - text: where's my cereal
     intent: find
     answer: [To find your cereal]
+  # each thing from its own place, all to one place
+  - text: put the cup from the coffee table and the cup from the counter in the dishwasher
+    intent: put
+    goal: (and (in Cup114 Dishwasher30) (in Cup81 Dishwasher30))
+  - text: put the milk from the table and the cheese in the fridge
+    intent: put
+    goal: (and (in CowsMilk-Product101 Refrigerator20) (in Cheese25 Refrigerator20))
+  - text: throw the can from the left table and the bottle from the right table away
+    map: recycling
+    intent: dispose
+    goal: (and (in Can1 CanBin1) (in Bottle2 BottleBin1))
+  - text: throw away the can from the left table
+    map: recycling
+    intent: dispose
+    goal: (in Can1 CanBin1)
+  - text: recycle the can from the left table
+    map: recycling
+    intent: dispose
+    goal: (in Can1 CanBin1)
   # ------------------------------------------------------------------ a real KnowRob map
   - text: put the buttermilk away
     map: ccrl2
