@@ -1691,7 +1691,7 @@ def _place(tree: Tree) -> Phrase:
     place = _np(_child(tree, "np"))
     said = _token(tree, "QUANT")
     if said is not None:
-        place.definite = False
+        place.definite, place.quant = False, "any"
         place.text = f"{said} {place.text}"
     return place
 

@@ -576,7 +576,7 @@ class Interpreter(Goals):
                 # "on the tables", "on a table": on any of them; "on the table": the best
                 # named, the nearest of those named as well (and the answer says which)
                 best = [c.iri for c in places if c.confidence >= TIE * places[0].confidence]
-                any_of = self._plural(where) or not where.definite
+                any_of = self._plural(where) or where.quant == "any"
                 named = best if any_of else self._nearest(best)[:1]
                 if len(best) > 1 and not any_of:
                     note = (f"there are {len(best)} {plural(head_noun(strip_det(where.text)))}"

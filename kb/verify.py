@@ -48,8 +48,21 @@ class Verdict:
     preference: str | None = None
 
 
+#: Per KB: what each part is a part of, kept until the KB changes.
+_WHOLES: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
+
+
 def wholes(kb: KnowledgeBase, part: URIRef) -> list[URIRef]:
     """What ``part`` is a part of, transitively (a drawer's cupboard)."""
+    known = _WHOLES.get(kb)
+    if known is None or known[0] != kb.stamp():
+        known = _WHOLES[kb] = (kb.stamp(), {})
+    if part not in known[1]:
+        known[1][part] = _find_wholes(kb, part)
+    return list(known[1][part])
+
+
+def _find_wholes(kb: KnowledgeBase, part: URIRef) -> list[URIRef]:
     found: list[URIRef] = []
     frontier = [part]
     while frontier:

@@ -10,7 +10,7 @@ from homekb.kb.grounding import ground_individual
 from homekb.kb.maps import open_kb
 from homekb.kb.namespaces import KNOWROB
 from homekb.kb.spatial import translation
-from homekb.kb.verify import movable_objects
+from homekb.kb.verify import movable_objects, wholes
 
 
 @pytest.fixture()
@@ -61,3 +61,11 @@ def test_a_label_told_later_grounds_the_individual(demo):
     demo.tell(KNOWROB.Cup81, RDFS.label, Literal("grandma's teapot"))
     found = ground_individual(demo, "grandma's teapot")
     assert found and found[0].iri == KNOWROB.Cup81 and found[0].confidence == 1.0
+
+
+def test_wholes_follow_a_part_told_later_and_are_a_copy(demo):
+    assert wholes(demo, KNOWROB.Cup81) == []
+    wholes(demo, KNOWROB.Cup81).append(KNOWROB.Sofa110)  # a caller changing its copy
+    assert wholes(demo, KNOWROB.Cup81) == []
+    demo.tell(KNOWROB.CounterTop80, KNOWROB.properPhysicalParts, KNOWROB.Cup81)
+    assert wholes(demo, KNOWROB.Cup81) == [KNOWROB.CounterTop80]
