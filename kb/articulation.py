@@ -16,7 +16,6 @@ pose, and nothing inside moves.
 
 from __future__ import annotations
 
-import weakref
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -113,23 +112,16 @@ def _vector(kb: KnowledgeBase, node: URIRef) -> np.ndarray | None:
     return vector / norm if norm > 0 else None
 
 
-#: Per KB: each container's openings, kept until the KB changes (``KnowledgeBase.stamp``).
-_OPENINGS: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
-
-
 def openings(kb: KnowledgeBase, container: URIRef) -> list[Opening]:
     """The ways ``container`` opens (usually one), found through its joints.
 
     Cached until the KB changes: grounding "the open drawer" asks it of every drawer
-    (4 ms each on the demo home). The list is shared; callers filter it, never change it.
+    (4 ms each on the demo home). Each call gets its own list.
     """
-    stamp = kb.stamp()
-    known = _OPENINGS.get(kb)
-    if known is None or known[0] != stamp:
-        known = _OPENINGS[kb] = (stamp, {})
-    if container not in known[1]:
-        known[1][container] = _find_openings(kb, container)
-    return known[1][container]
+    known = kb.derived_cache("openings")
+    if container not in known:
+        known[container] = _find_openings(kb, container)
+    return list(known[container])
 
 
 def _find_openings(kb: KnowledgeBase, container: URIRef) -> list[Opening]:

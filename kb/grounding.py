@@ -45,6 +45,7 @@ returned without its reason.
 from __future__ import annotations
 
 import difflib
+import math
 import re
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
@@ -257,7 +258,7 @@ class Lexicon:
             # a name this much shorter or longer cannot reach the cutoff (difflib's
             # real_quick_ratio bound), so the slow comparison skips it
             low = len(text) * cutoff / (2 - cutoff) - 1e-9
-            high = len(text) * (2 - cutoff) / cutoff + 1e-9
+            high = len(text) * (2 - cutoff) / cutoff + 1e-9 if cutoff > 0 else math.inf
             near = [k for k in self.keys if low <= len(k) <= high]
             self._spellings[key] = difflib.get_close_matches(text, near, n=n, cutoff=cutoff)
         return self._spellings[key]
@@ -810,10 +811,9 @@ LabelIndex = dict[str, list[tuple[URIRef, Literal]]]
 def _label_index(kb: KnowledgeBase, lex: Lexicon) -> tuple[LabelIndex, LabelIndex]:
     """The map's labelled individuals by their label's words and by the words' lemmas
     (kept until the KB changes; scanning every label took 2 ms a phrase)."""
-    stamp = (kb.stamp(), id(lex))
-    cached = getattr(kb, "_homekb_label_index", None)
-    if cached is not None and cached[0] == stamp:
-        return cached[1]
+    known = kb.derived_cache("labels")
+    if id(lex) in known:
+        return known[id(lex)]
     exact: LabelIndex = {}
     inflected: LabelIndex = {}
     for subject, label in kb.map.subject_objects(RDFS.label):
@@ -823,23 +823,22 @@ def _label_index(kb: KnowledgeBase, lex: Lexicon) -> tuple[LabelIndex, LabelInde
         exact.setdefault(" ".join(tokens), []).append((subject, label))
         if tokens:
             inflected.setdefault(lex.lemma_key(tokens), []).append((subject, label))
-    kb._homekb_label_index = (stamp, (exact, inflected))  # type: ignore[attr-defined]
+    known[id(lex)] = (exact, inflected)
     return exact, inflected
 
 
 def _name_index(kb: KnowledgeBase) -> dict[str, list[URIRef]]:
     """The map's individuals by their KB name without the characters :func:`words_of`
     drops (CowsMilk-Product101 under "cowsmilkproduct101"), kept until the map changes."""
-    stamp = kb.stamp()
-    cached = getattr(kb, "_homekb_name_index", None)
-    if cached is not None and cached[0] == stamp:
-        return cached[1]
+    known = kb.derived_cache("names")
+    if "index" in known:
+        return known["index"]
     index: dict[str, list[URIRef]] = {}
     for subject in set(kb.map.subjects(RDF.type, None)):
         if isinstance(subject, URIRef):
             key = _NOT_WORD.sub("", local_name(str(subject)).lower())
             index.setdefault(key, []).append(subject)
-    kb._homekb_name_index = (stamp, index)  # type: ignore[attr-defined]
+    known["index"] = index
     return index
 
 

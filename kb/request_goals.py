@@ -1623,7 +1623,7 @@ class Goals:
         if self._at(obj, "in", place) or relation not in ("above", "below") \
                 and self._at(obj, "on", place):
             return False  # "what is next to the fridge": not what is in it (or on it)
-        if relation not in ("above", "below") and any(
+        if relation in ("side", "near") and any(
                 not self._at(place, "in", box) for box in self.kb.derived.objects(obj, IN)):
             # nor the cup in the drawer beside it; the cups in one cupboard are next to
             # each other

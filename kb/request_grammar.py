@@ -300,10 +300,14 @@ VERBS = frozenset({"NEG", "NEG_WANT", "BRING", "GIVE", "WANT", "NEED", "FIND", "
                    "EMPTY", "MAKE", "TIDY", "LOAD", "SET", "OPEN",
                    "THROW", "DISPOSE", "COUNT", "HOW_MANY", "WEIGH", "HOW_HEAVY", "LEAVE",
                    "POLITE"})
-#: The verbs after which "what is in the drawer" names the things there ("bring me what
-#: is in the drawer", "throw away whatever is on the table").
+#: The words (verbs, and the "away" of "throw away") after which "what is in the drawer"
+#: names the things there ("bring me what is in the drawer", "throw away whatever is on
+#: the table").
 _TAKES_THINGS = frozenset({"BRING", "GIVE", "WANT", "PUT", "PICK", "STORE", "THROW",
-                           "DISPOSE", "AWAY", "COUNT", "EMPTY"})
+                           "DISPOSE", "AWAY", "COUNT"})
+#: The verbs whose "from" places are each said of its own thing when several things are
+#: put in one place, and always in a throw (see _own_sources).
+_OWN_SOURCES = frozenset({"PUT", "THROW", "DISPOSE"})
 #: The words after which "anything" means any one thing ("bring me anything").
 _GIVES_ONE = frozenset({"ME", "BRING", "GIVE", "WANT"})
 _CLAUSE_OPENERS = frozenset({None, "POLITE", "NEG", "THEN", "AND", "AFTER", "BEFORE"})
@@ -535,11 +539,14 @@ def lex(text: str) -> list[tuple[str, str]]:
             tokens += [("QUANT", "a"), ("WORD", "thing")]
             continue
         if kind == "EVERYTHING" and phrase in ("things", "stuff") and before == "DET" \
+                and tokens[-1:] and tokens[-1][0] == "DET" \
                 and after in ("REL", "THAT_BE", "FROM"):
             tokens.pop()  # "the things in the fridge": everything in it
             if tokens and tokens[-1] in (("QUANT", "one of"), ("QUANT", "any of")):
                 tokens[-1:] = [("QUANT", "a"), ("WORD", "thing")]  # "one of the things"
                 continue
+            if tokens and tokens[-1] in (("QUANT", "all of"), ("QUANT", "all")):
+                tokens.pop()  # "all (of) the things in the fridge": everything in it
             if [k for k, _ in tokens[-2:]] == ["WHAT", "BE"] and after == "REL":
                 continue  # "what are the things on the sofa": what is on it
         if (kind, phrase) == ("WORD", "left") and before == "EVERYTHING":
@@ -811,8 +818,10 @@ def _and_from(found: list[str]) -> list[str]:
             continue
         # "... and the milk from the table", or "... and the milk" to the end of the clause
         said = after[:after.index("from")] if "from" in after[1:] else after
-        if "from" in after[1:] and any(_PHRASES.get((w,)) in ("REL", "AWAY")
-                                       for w in after[after.index("from"):]):
+        verb = next((_PHRASES.get((w,)) for w in reversed(before)
+                     if _PHRASES.get((w,)) != "POLITE"), None)
+        if verb in _OWN_SOURCES and "from" in after[1:] and any(
+                _PHRASES.get((w,)) in ("REL", "AWAY") for w in after[after.index("from"):]):
             continue  # "put the cup from the table and the plate from the counter in the
             # sink": one put, each thing from its place (see _own_sources)
         if said and all(_PHRASES.get((w,)) not in VERBS and _PHRASES.get((w,)) != "REL"
@@ -996,8 +1005,9 @@ def _own_sources(tokens: list[tuple[str, str]]) -> list[tuple[str, str]]:
     out = list(tokens)
     start = 0
     while start < len(out):
-        stop = next((k for k in range(start, len(out)) if out[k][0] in ("THEN", ",")),
-                    len(out))
+        stop = next((k for k in range(start + 1, len(out)) if out[k][0] == "THEN" or (
+            out[k][0] == "AND" and k + 1 < len(out) and out[k + 1][0] in VERBS
+            and out[k + 1][0] != "POLITE")), len(out))
         verb = next((k for k, _ in out[start:stop] if k != "POLITE"), None)
         froms = [k for k in range(start, stop) if out[k][0] == "FROM"]
         # where they go: the first place (or "away") after the first "from"
@@ -1005,10 +1015,10 @@ def _own_sources(tokens: list[tuple[str, str]]) -> list[tuple[str, str]]:
                     None) if froms else None
         if verb in ("THROW", "DISPOSE"):
             goes = stop  # a throw has no place it is from: each is its thing's
-        if verb in ("THROW", "DISPOSE") or verb == "PUT" and goes is not None \
-                and any(kind == "AND" for kind, _ in out[froms[0]:goes]):
+        if verb in _OWN_SOURCES and froms and goes is not None \
+                and (verb != "PUT" or any(kind == "AND" for kind, _ in out[froms[0]:goes])):
             for k in froms:
-                if k < goes and out[k - 1][0] != "EVERYTHING":  # type: ignore[operator]
+                if k < goes and out[k - 1][0] != "EVERYTHING":
                     out[k] = ("OF_PLACE", "from")  # ("everything from it": its own rule)
         start = stop + 1
     return out
@@ -1106,10 +1116,13 @@ def _either_relation(found: list[str]) -> list[str]:
     fridge or on the fridge"; "are there cups in the dishwasher or in the cupboard": one
     relation of places said with "or" ("in the dishwasher or the cupboard"), as the
     grammar reads a question of what is there."""
+    def one_word_relation(k: int) -> bool:  # "in", not the "in" of "in front of"
+        return _PHRASES.get((out[k],)) == "REL" and not any(
+            _PHRASES.get(tuple(out[k:k + n])) == "REL" for n in range(2, _LONGEST + 1))
+
     out = list(found)
     for i in range(len(out) - 3, 0, -1):
-        if out[i + 1] != "or" or _PHRASES.get((out[i],)) != "REL" \
-                or _PHRASES.get((out[i + 2],)) != "REL":
+        if out[i + 1] != "or" or not one_word_relation(i) or not one_word_relation(i + 2):
             continue
         stop = _clause_end(out, i + 3)
         place = out[i + 3:stop]
@@ -1126,7 +1139,8 @@ def _either_relation(found: list[str]) -> list[str]:
             continue
         said = next((k for k in range(i - 1, start, -1)
                      if _PHRASES.get((out[k],)) == "REL"), None)
-        if said is not None and out[said] == out[i + 1]:
+        if said is not None and out[said] == out[i + 1] and one_word_relation(said) \
+                and one_word_relation(i + 1):
             del out[i + 1]  # "in the dishwasher or (in) the cupboard"
     return out
 
@@ -1404,13 +1418,17 @@ def _asked_which(found: list[str]) -> list[str]:
     for start in range(len(out) - 1, -1, -1):
         said = next((a for a in _ASKING if out[start:start + len(a)] == a
                      and out[start + len(a):start + len(a) + 1] == ["which"]), None)
-        if said is None or not _clause_starts(out, start):
+        if said is None or not (_clause_starts(out, start)
+                                or out[start - 1] == "please" and _clause_starts(out, start - 1)):
             continue
         del out[start:start + len(said)]
         stop = _clause_end(out, start + 1)
-        article = next((k for k in range(start + 2, stop) if out[k] in ("the", "my", "your")),
-                       None)
+        if out[stop - 1] == "please" and stop - 1 > start:
+            del out[stop - 1]  # "tell me which drawer the fork is in, please"
+            stop -= 1
         verb = next((k for k in range(stop - 1, start, -1) if out[k] in ("is", "are")), None)
+        article = None if verb is None else next(
+            (k for k in range(verb - 1, start + 1, -1) if out[k] in ("the", "my", "your")), None)
         if article is not None and verb is not None and article < verb \
                 and stop - verb == 2 and _PHRASES.get((out[verb + 1],)) == "REL":
             out.insert(article, out.pop(verb))  # "which drawer is the fork in"
@@ -1686,8 +1704,8 @@ def _location(tree: Tree) -> tuple[str, Phrase]:
 
 
 def _place(tree: Tree) -> Phrase:
-    """The place of a location or a source ("in a cupboard", "from any drawer": any of
-    them)."""
+    """The place of a location or a source; with a quantifier ("in a cupboard", "from
+    any drawer", "on all the tables") any of them."""
     place = _np(_child(tree, "np"))
     said = _token(tree, "QUANT")
     if said is not None:

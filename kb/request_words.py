@@ -112,7 +112,7 @@ def strip_det(text: str) -> str:
 
 
 #: The possessives a reply turns round ("where is my cup" -> "your cup").
-_SPOKEN_BACK = {"my": "your", "our": "your", "your": "my", "mine": "yours"}
+_SPOKEN_BACK = {"my": "your", "our": "your", "your": "my", "mine": "yours", "yours": "mine"}
 
 
 def spoken_back(text: str) -> str:

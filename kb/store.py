@@ -113,7 +113,8 @@ class KnowledgeBase:
         self._listeners: list[Listener] = []
         self._refreshers: list[Callable[[], None]] = []
         self._clock = 0.0
-        self._poses: tuple[tuple[int, int, int], dict] = ((-1, -1, -1), {})
+        self._derived_caches: tuple[tuple[int, int, int], dict[str, dict]] = (
+            (-1, -1, -1), {})
         self._latest_time: float | None = None  # the latest startTime, kept as told
         self.sources: list[str] = []
         self.warnings: list[str] = []
@@ -153,10 +154,20 @@ class KnowledgeBase:
         return None
 
     def stamp(self) -> tuple[int, int, int]:
-        """A value that changes whenever the KB does: for caches of what is derived from it
-        (the change record's generation and length, and the map's size for triples added
-        to the map graph directly)."""
+        """A value that changes whenever the KB is written through :meth:`tell`,
+        :meth:`forget` and what uses them (a transaction undone too), or the map graph
+        grows or shrinks: for caches of what is derived from it (the change record's
+        generation and length, and the map's size). Other direct writes to the graphs go
+        unseen."""
         return (self.changes.generation, len(self.changes), len(self.map))
+
+    def derived_cache(self, name: str) -> dict:
+        """A dict named ``name`` for values derived from the KB (poses, openings, ...),
+        emptied whenever :meth:`stamp` changes."""
+        stamp = self.stamp()
+        if self._derived_caches[0] != stamp:
+            self._derived_caches = (stamp, {})
+        return self._derived_caches[1].setdefault(name, {})
 
     # --------------------------------------------------------------- write API
     def subscribe(self, listener: Listener) -> None:
@@ -242,10 +253,7 @@ class KnowledgeBase:
         matrix with a missing or non-numeric entry is skipped (real maps have them).
         Read once until the KB changes (a pose is 16 lookups); each call gets its own copy.
         """
-        stamp = self.stamp()
-        if self._poses[0] != stamp:
-            self._poses = (stamp, {})
-        known = self._poses[1]
+        known = self.derived_cache("poses")
         if obj not in known:
             known[obj] = self._latest_pose(obj)
         found = known[obj]

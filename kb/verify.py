@@ -13,7 +13,6 @@ storage places for it, with the reason class), and a verdict:
 
 from __future__ import annotations
 
-import weakref
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -48,18 +47,12 @@ class Verdict:
     preference: str | None = None
 
 
-#: Per KB: what each part is a part of, kept until the KB changes.
-_WHOLES: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
-
-
 def wholes(kb: KnowledgeBase, part: URIRef) -> list[URIRef]:
     """What ``part`` is a part of, transitively (a drawer's cupboard)."""
-    known = _WHOLES.get(kb)
-    if known is None or known[0] != kb.stamp():
-        known = _WHOLES[kb] = (kb.stamp(), {})
-    if part not in known[1]:
-        known[1][part] = _find_wholes(kb, part)
-    return list(known[1][part])
+    known = kb.derived_cache("wholes")  # kept until the KB changes
+    if part not in known:
+        known[part] = _find_wholes(kb, part)
+    return list(known[part])
 
 
 def _find_wholes(kb: KnowledgeBase, part: URIRef) -> list[URIRef]:
@@ -74,20 +67,16 @@ def _find_wholes(kb: KnowledgeBase, part: URIRef) -> list[URIRef]:
     return found
 
 
-#: Per KB: its movable objects, kept until the KB changes (``KnowledgeBase.stamp``).
-_MOVABLE: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
-
-
 def movable_objects(kb: KnowledgeBase) -> list[URIRef]:
     """The objects verification looks at by default: every individual of an everyday
     object class (``homekb:EverydayObject`` and its subclasses) that has a size and a
     pose and is not a part of something."""
     relations = relations_of(kb)
     relations.refresh()
-    known = _MOVABLE.get(kb)
-    if known is None or known[0] != kb.stamp():
-        known = _MOVABLE[kb] = (kb.stamp(), _find_movable(kb, relations))
-    return list(known[1])
+    known = kb.derived_cache("movable objects")
+    if "all" not in known:  # kept until the KB changes
+        known["all"] = _find_movable(kb, relations)
+    return list(known["all"])
 
 
 def _find_movable(kb: KnowledgeBase, relations: SpatialRelations) -> list[URIRef]:

@@ -1,12 +1,15 @@
 """What is read from the KB and cached (poses, openings, movable objects, labels) follows
 every change to it, and a caller cannot change a cached answer by changing its copy."""
 
+import difflib
+import random
+
 import numpy as np
 import pytest
 from rdflib import RDF, RDFS, Literal
 
 from homekb.kb.articulation import container_is_open, openings, set_joint
-from homekb.kb.grounding import ground_individual
+from homekb.kb.grounding import ground_individual, lexicon
 from homekb.kb.maps import open_kb
 from homekb.kb.namespaces import KNOWROB
 from homekb.kb.spatial import translation
@@ -33,13 +36,43 @@ def test_the_stamp_changes_with_a_triple_added_to_the_map_graph_directly(demo):
     assert demo.stamp() != stamp
 
 
-def test_openings_and_open_state_follow_the_joint(demo):
+def test_openings_follow_a_joint_told_later_and_open_state_follows_the_joint(demo):
+    assert openings(demo, KNOWROB.Shelf115) == []
+    with demo.transaction():
+        demo.tell(KNOWROB.ShelfJoint1, RDF.type, KNOWROB.PrismaticJoint)
+        demo.tell(KNOWROB.ShelfJoint1, KNOWROB["connectedTo-Rigidly"], KNOWROB.Shelf115)
+    assert [o.joint for o in openings(demo, KNOWROB.Shelf115)] == [KNOWROB.ShelfJoint1]
     opening = openings(demo, KNOWROB.Drawer13)[0]
     assert not container_is_open(demo, KNOWROB.Drawer13)
     set_joint(demo, opening.joint, opening.limits[1])
     assert container_is_open(demo, KNOWROB.Drawer13)
-    set_joint(demo, opening.joint, opening.limits[0])
-    assert not container_is_open(demo, KNOWROB.Drawer13)
+
+
+def test_a_pose_comes_back_when_its_transaction_is_undone(demo):
+    before = demo.pose(KNOWROB.Cup81)
+    with pytest.raises(RuntimeError), demo.transaction():
+        demo.set_pose(KNOWROB.Cup81, translation(1.0, 2.0, 0.9))
+        assert np.allclose(demo.pose(KNOWROB.Cup81)[:3, 3], [1.0, 2.0, 0.9])
+        raise RuntimeError("undo")
+    assert np.allclose(demo.pose(KNOWROB.Cup81), before)
+
+
+def test_close_spellings_are_difflibs_over_all_names(demo):
+    lex = lexicon(demo)
+    rng = random.Random(7)
+    for _ in range(400):
+        word = list(rng.choice(lex.keys))
+        for _ in range(rng.randint(0, 3)):  # letters put in, taken out or changed
+            at = rng.randrange(len(word) + 1)
+            change = rng.randint(0, 2)
+            if change == 0:
+                word.insert(at, rng.choice("aeiost"))
+            elif at < len(word):
+                word[at:at + 1] = [] if change == 1 else [rng.choice("bdnrst")]
+        text = "".join(word)
+        for cutoff in (0.6, 0.8):
+            assert lex.close_spellings(text, 3, cutoff) == difflib.get_close_matches(
+                text, lex.keys, n=3, cutoff=cutoff), text
 
 
 def test_movable_objects_follow_a_new_object_and_are_a_copy(demo):

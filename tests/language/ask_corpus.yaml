@@ -3041,6 +3041,7 @@ requests:
     answer: ["Yes:", Cup81 on the counter, Cup114 on the coffee table]
   - text: put the cup in or on the cupboard
     error: true
+    answer: [I could not read a request in 'put the cup in or on the cupboard']
   # a place said with "a" or "any": any of that kind
   - text: which cups are in a cupboard
     intent: query
@@ -3112,6 +3113,26 @@ requests:
     map: recycling
     intent: dispose
     goal: (in Can1 CanBin1)
+  # found by a second reader of the rewrites
+  - text: bring me the cheese from the fridge and the book from the shelf in the living room
+    steps: [bring, bring]
+    answer: [Cheese25, Book11]
+  - text: move the cup from the coffee table and put it in the dishwasher
+    intent: put
+    goal: (in Cup114 Dishwasher30)
+  - text: bring me the pouch and throw away the can from the left table
+    map: recycling
+    steps: [bring, dispose]
+    answer: [Pouch1, Can1 into CanBin1]
+  - text: tell me which of the drawers the fork is in
+    intent: query
+    answer: [DinnerFork54 is in the cutlery drawer]
+  - text: please tell me which drawer the saucer is in, please
+    intent: query
+    answer: [Saucer65 is in Drawer61]
+  - text: bring me all the things in the fridge
+    intent: bring
+    goal: (then (bring Yogurt27) (bring Butter26) (bring Cheese25))
   # ------------------------------------------------------------------ a real KnowRob map
   - text: put the buttermilk away
     map: ccrl2

@@ -307,9 +307,13 @@ def test_each_individual_meant_has_its_own_reason(session):
     kind = {"Yogurt27": "a yogurt", "Butter26": "a butter", "Cheese25": "a cheese"}[
         local_name(one[0]["individual"])]
     assert one[0]["reason"].startswith(kind + " (")
-    cups = session.answer("bring me the cups from the wall cupboard")["objects"]
-    assert sorted(_names(cups)) == ["Cup94", "Cup95"]
-    assert all(c["reason"].startswith("a cup (knowrob:Cup)") for c in cups)
+    things = session.answer("bring me all the food in the fridge")["steps"]
+    reasons = {local_name(o["individual"]): o["reason"] for step in things
+               for o in step["objects"]}
+    assert sorted(reasons) == ["Butter26", "Cheese25", "Yogurt27"]
+    assert reasons["Butter26"].startswith("a butter (")
+    assert reasons["Cheese25"].startswith("a cheese (")
+    assert reasons["Yogurt27"].startswith("a yogurt (")
 
 
 def test_a_stated_place_picks_the_reading(session):
