@@ -890,13 +890,6 @@ def _drop_other_kinds(lex: Lexicon,
             del candidates[iri]
 
 
-def _closes(kb: KnowledgeBase, place: URIRef) -> bool:
-    """Whether ``place`` opens by a joint (a door or drawer front)."""
-    from homekb.kb.articulation import openings
-
-    return bool(openings(kb, place))
-
-
 def placed(kb: KnowledgeBase, graph: Graph, subject: URIRef, relation: str,
            landmark: URIRef) -> bool:
     """Whether ``graph``'s in and on relations put ``subject`` "in" ``landmark`` (a room,
@@ -904,6 +897,7 @@ def placed(kb: KnowledgeBase, graph: Graph, subject: URIRef, relation: str,
     on the shelf"), but only on top of what closes ("on the dishwasher" is not in it),
     and not when in something else (the fork in the top drawer, on its floor, is not on
     the drawer under it)."""
+    from homekb.kb.articulation import openings
     from homekb.kb.computables import IN, ON
     from homekb.kb.verify import wholes
 
@@ -916,8 +910,8 @@ def placed(kb: KnowledgeBase, graph: Graph, subject: URIRef, relation: str,
                 continue
             if prop == ON and any(p != landmark for p in graph.objects(subject, IN)):
                 continue  # in a drawer, on its floor: not on the drawer under it
-            if relation == "on" and prop == IN and _closes(kb, landmark):
-                continue
+            if relation == "on" and prop == IN and openings(kb, landmark):
+                continue  # it closes (a door or drawer front): "on" it is on top
             return True
     return False
 
