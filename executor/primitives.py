@@ -644,15 +644,24 @@ class Primitives:
     def _stance(self, art: Articulation, front: np.ndarray, handle: np.ndarray,
                 pre: np.ndarray, points: list[np.ndarray], values: list[float], q0: float,
                 rotation: np.ndarray) -> tuple[float, float, float] | None:
-        """A lateral offset, free backing distance and reach from which the whole pull
-        (or push) is in reach.
+        """A lateral offset, free backing distance and reach from which the pull (or
+        push) is in reach.
 
-        Straight in front first; then to either side, where the arm reaches
+        Spots: straight in front first; then to either side, where the arm reaches
         diagonally (a drawer opening towards a nearby table, a tray behind an
         open dishwasher door, reached from beside the door); then the same closer in
         (an open drawer whose front stands near a table leaves little floor in front
-        of it to close it from), then a little farther out.
-        Checked by IK at the approach and along the path.
+        of it to close it from), then a little farther out. Each is checked by IK at the
+        approach and along the path, and must be one the base drives to within
+        ``APPROACH_LIMIT`` (behind an oven door let down next to the table, a stance
+        round the table failed on every attempt). In this order of preference:
+
+        1. the whole path on one branch of the arm;
+        2. the path on one branch as far as the joint counts as there
+           (:meth:`_there`): the dishwasher's door opens to 1.34 of 1.49 rad from any
+           stance, and the search went on through every spot (6 s) and then pulled from
+           straight in front, the first of these;
+        3. as before there was the one-branch check, each of four points in reach.
         """
         grid = self.grid()
         # closing, the base follows the front in: the floor the front stands on now is
@@ -663,12 +672,14 @@ class Primitives:
         grasp = pre.copy()
         grasp[:3, 3] = handle
         spots = [(r, side) for r in STANCE_REACHES for side in STANCE_LATERALS]
-        # first a stance from which the arm gets through approach and pull on one branch;
-        # else (as before there was that check) one where each of four points is in reach
+        goal = values[-1] if values else q0
+        there = next((k for k, v in enumerate(values) if self._there(art, q0, goal, v)),
+                     len(values) - 1)
+        enough: tuple[float, float, float] | None = None
         for continuous in (True, False):
-            checks = (list(range(0, len(points), CHECK_EVERY)) + [len(points) - 1]
+            checks = (sorted({*range(0, len(points), CHECK_EVERY), there, len(points) - 1})
                       if continuous else
-                      [0, len(points) // 3, (2 * len(points)) // 3, len(points) - 1])
+                      sorted({0, len(points) // 3, (2 * len(points)) // 3, len(points) - 1}))
             for reach, lateral in spots:
                 x, y, yaw, lift = self._base_for(handle, front, lateral, reach)
                 if grid.clearance_at(x, y) < need:
@@ -683,12 +694,11 @@ class Primitives:
                     q = joints[1]
                 elif self.robot.ik(pre, arm_base=arm) is None:
                     continue
-                feasible = True
-                for k in sorted(set(checks)) if points else []:
+                passed = -1  # the last waypoint checked in reach
+                for k in checks if points else []:
                     bx, by, byaw, blift = self._tracking_base(points[k], front, lateral, start,
                                                               backup, reach)
                     if track_grid.clearance_at(bx, by) < need - grid.resolution:
-                        feasible = False
                         break
                     target = np.eye(4)
                     target[:3, :3] = self._hand_rotation(art, values[k], q0, rotation)
@@ -698,12 +708,27 @@ class Primitives:
                         arm_base=self.robot.arm_base_pose(bx, by, byaw, blift),
                         max_jump=FOLLOW_JUMP * CHECK_EVERY if continuous else None)
                     if solution is None:
-                        feasible = False
                         break
-                    q = solution
-                if feasible and self._within_drive(grid, x, y):
-                    return lateral, backup, reach
+                    q, passed = solution, k
+                whole = not points or passed == len(points) - 1
+                if not whole and (not continuous or enough is not None or passed < there):
+                    continue
+                if self._within_drive(grid, x, y):
+                    if whole:
+                        return lateral, backup, reach
+                    enough = lateral, backup, reach
+            if enough is not None:
+                return enough
         return None
+
+    @staticmethod
+    def _there(art: Articulation, q0: float, goal: float, q: float) -> bool:
+        """Whether a joint moved from ``q0`` towards ``goal`` counts as there at ``q``:
+        opening, within a tenth of its range of the goal; closing, within a twentieth
+        of its lower limit."""
+        low, high = art.limits
+        return abs(q - goal) <= 0.1 * (high - low) if goal > q0 else \
+            q <= low + 0.05 * (high - low)
 
     def _within_drive(self, grid: Grid, x: float, y: float,
                       limit: float = APPROACH_LIMIT) -> bool:
@@ -888,8 +913,7 @@ class Primitives:
                 reached, stalled = pushed
                 used += ", then pushed shut"
         self._back_inside()
-        ok = abs(reached - goal) <= max(tolerance, 0.1 * span) if goal > q0 else \
-            reached <= low + 0.05 * span
+        ok = self._there(art, q0, goal, reached)
         why = {0: "", -1: "; the base would touch furniture", -2: "; the arm ran out of reach"}
         message = (f"{name}: joint {q0:.3f} -> {reached:.3f} (goal {goal:.3f}, limits "
                    f"{low:.2f}..{high:.2f}) along the {used}{why.get(stalled, '; stuck')}")
