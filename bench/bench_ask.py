@@ -601,6 +601,43 @@ HELD_OUT_14 = [
     ("how many cans are there", "recycling", "count", None, False),
 ]
 
+HELD_OUT_15 = [
+    ("get me the remote control from the coffee table", "demo", "bring",
+     "bring RemoteControl113", False),
+    ("could you please put the yogurt on the counter", "demo", "put",
+     "(on Yogurt27 CounterTop80)", False),
+    ("where's the saucer", "demo", "find", "find Saucer65", False),
+    ("put the fork from the counter in the top drawer", "demo", "put",
+     "(in DinnerFork83 Drawer50)", False),
+    ("how many cups are in the wall cupboard", "demo", "count", None, False),
+    ("is the fridge closed", "demo", "query", None, False),
+    ("I'd love some cereal", "demo", "bring", "bring BreakfastCereal45", False),
+    ("take the butter out of the fridge and put it on the kitchen table", "demo", "put",
+     "(on Butter26 KitchenTable100)", False),
+    ("what is in the oven", "demo", "query", None, False),
+    ("is there a fork in the top drawer", "demo", "query", None, False),
+    ("place the milk in the refrigerator", "demo", "put",
+     "(in CowsMilk-Product101 Refrigerator20)", False),
+    ("don't move the books", "demo", "none", None, False),
+    ("count the plates", "demo", "count", None, False),
+    ("move the remote to the sofa", "demo", "put", "(on RemoteControl113 Sofa110)", False),
+    ("put the cup from the tall drawer on the counter", "demo", "put",
+     "(on Cup67 CounterTop80)", False),
+    ("please hand me the yogurt", "demo", "bring", "bring Yogurt27", False),
+    ("what do you see on the coffee table", "demo", "query", None, False),
+    ("would you mind fetching the cheese", "demo", "bring", "bring Cheese25", False),
+    ("put the book from the sofa on the coffee table", "demo", "put",
+     "(on Book111 CoffeeTable112)", False),
+    ("asdf qwerty", "demo", None, None, True),
+    ("recycle the bottles", "recycling", "dispose",
+     "(and (in Bottle1 BottleBin1) (in Bottle2 BottleBin1))", False),
+    ("how much does the pouch weigh", "recycling", "weigh", "(holding Pouch1)", False),
+    ("throw away the can on the right table", "recycling", "dispose", "(in Can2 CanBin1)",
+     False),
+    ("where is the mug", "recycling", "find", "find Mug1", False),
+    ("keep the mug where it is", "recycling", "none", None, False),
+]
+
 #: Each held-out set with its label in the results (its first score in it).
 HELD_OUT_SETS = [
     ("held-out paraphrases", HELD_OUT),
@@ -630,6 +667,8 @@ HELD_OUT_SETS = [
      "first run 21/24 intent and goal)", HELD_OUT_13),
     ("fourteenth held-out set (written 2026-12-24, sixth session, before any change in it; "
      "first run 23/25 intent and goal)", HELD_OUT_14),
+    ("fifteenth held-out set (written 2026-12-25, seventh session, before any change in it; "
+     "first run 23/25 intent and goal)", HELD_OUT_15),
 ]
 
 def _maps(tmp: Path) -> dict[str, str]:

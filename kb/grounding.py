@@ -469,7 +469,9 @@ def split_relation(words: Sequence[str]) -> tuple[list[str], str | None, list[st
     for i in range(1, len(words)):
         for pattern, relation in RELATION_WORDS:
             if tuple(words[i:i + len(pattern)]) == pattern and len(words) > i + len(pattern):
-                return list(words[:i]), relation, list(words[i + len(pattern):])
+                # "the books not on the shelf": the target without the "not"
+                said_not = i > 1 and words[i - 1] == "not"
+                return list(words[:i - said_not]), relation, list(words[i + len(pattern):])
         if words[i] == "for":
             return list(words[:i]), None, []  # "the food for the cat": what it is for
         if words[i] == "with" and i + 1 < len(words):
@@ -1017,6 +1019,8 @@ def ground_individual(kb: KnowledgeBase, phrase: str, viewpoint: np.ndarray | No
         return _ground_ranked(kb, ranked, viewpoint, wordnet=wordnet, limit=limit,
                               others=others, by_modifiers=by_modifiers)
     target, relation, landmark_words = split_relation(words)
+    # "the books not on the shelf": those for which the relation holds of no landmark
+    negated = relation is not None and words[len(target):len(target) + 1] == ["not"]
     labelled = _individual_label_matches(kb, lex, target)
     candidates: dict[URIRef, tuple[float, str, URIRef | None]] = {
         iri: (conf, why, (_types(kb, iri) or [None])[0]) for iri, (conf, why) in labelled.items()}
@@ -1076,7 +1080,15 @@ def ground_individual(kb: KnowledgeBase, phrase: str, viewpoint: np.ndarray | No
             # "a book of poems", "the remote of the tv": of what the home has no such
             # thing, "of" says what it is about or for, no place
             relation = None
-    if relation is not None:
+    if relation is not None and negated:
+        # (of a place the home lacks, none: it is said as missing, not as every book)
+        candidates = {iri: (conf, why + f"; not {relation} "
+                                        + " or ".join(short(str(lm.iri)) for lm in landmarks),
+                            cls)
+                      for iri, (conf, why, cls) in candidates.items()
+                      if landmarks and not any(lm.iri == iri or _holds(
+                          kb, relation, iri, lm.iri, viewpoint) for lm in landmarks)}
+    elif relation is not None:
         kept: dict[URIRef, tuple[float, str, URIRef | None]] = {}
         for iri, (conf, why, cls) in candidates.items():
             for lm in landmarks:

@@ -1035,8 +1035,9 @@ class Goals:
     def _places_looked_at(self, clause: Clause, step: Step, indefinite_all: bool = False
                           ) -> tuple[list[URIRef], bool] | None:
         """The places a question about a place looks at, and whether it is each of them:
-        "what is in the drawers" looks into each, "... the drawer" into the nearest; with
-        ``indefinite_all`` (a yes-or-no question) "is a drawer empty" looks at all too.
+        "what is in the drawers" looks into each, "... the drawer" into the nearest, "what
+        is in a drawer" or "is any drawer open" into each; with ``indefinite_all`` (a
+        yes-or-no question) "is a drawer empty" looks at all too.
         None when the place is none (the step ended)."""
         step.objects = []
         target = step.target
@@ -1044,7 +1045,8 @@ class Goals:
         if self._no_place(step, target):
             return None
         said = clause.target
-        every = said is not None and (self._plural(said) or indefinite_all and not said.definite)
+        every = said is not None and (self._plural(said) or said.quant in ("any", "all")
+                                      or indefinite_all and not said.definite)
         places = sorted(target.candidates, key=str) if every \
             else self._nearest(target.candidates)[:1]
         target.individuals = places

@@ -210,9 +210,10 @@ LEXICON: dict[str, tuple[str, ...]] = {
     "CHECK_IF": ("check if", "check whether", "see if", "see whether", "find out if",
                  "find out whether", "tell me if", "tell me whether", "let me know if",
                  "let me know whether", "look if", "look whether"),
-    # "don't touch the milk", "leave the milk alone": nothing to do, acknowledged
+    # "don't touch the milk", "leave the milk alone", "keep the mug where it is": nothing
+    # to do, acknowledged
     "TOUCH": ("touch", "touching"),
-    "LEAVE": ("leave",),
+    "LEAVE": ("leave", "keep"),
     "ALONE": ("alone", "where it is", "where they are", "as it is", "as they are"),
     "THERE_BE": ("is there", "are there", "are there still", "is there still"),
     "HAVE_Q": ("do we have", "do i have", "do you have", "have we got", "do we still have",
@@ -377,6 +378,10 @@ class Phrase:
     odd: bool = False
     #: "a" or "an" as said ("bring me a cup"): kept for the answer, not for grounding.
     article: str | None = None
+    #: Of a phrase that names a place of its thing ("the cups from the coffee table"):
+    #: its words without the place ("the cups") and the relation said ("from").
+    head_text: str | None = None
+    place_relation: str | None = None
 
     def said(self) -> str:
         """The phrase as a person would repeat it."""
@@ -425,6 +430,9 @@ class Clause:
     from_opened: bool = False
     #: The words that began ``excepted`` ("except", "but", "but leave", "without" ...).
     except_words: str | None = None
+    #: "I'd like a cup": a want said, which the request after it may say again ("...,
+    #: can you get me a cup?").
+    wanted: bool = False
     #: Places said after "or", each with its relation: "is the yogurt in the fridge or in
     #: the cupboard" asks which of them (``target`` is the first).
     or_places: list[tuple[str, Phrase]] = field(default_factory=list)
@@ -587,6 +595,9 @@ def lex(text: str) -> list[tuple[str, str]]:
                 and before in ("WORD", "PRONOUN", "EVERYTHING"):
             # "is the milk not in the fridge?", "which cups are not in the cupboard?"
             kind = "NOT"
+        elif (kind, phrase) == ("EXCEPT", "not") and after == "REL" \
+                and before in ("THAT_BE", "WORD"):
+            kind = "NOT_AT"  # "the books (that are) not on the shelf": where they are not
         elif phrase == "empty" and after in _CLAUSE_ENDS \
                 and _clause_opener(out, index) in ("BE", "CHECK_IF", "WHICH"):
             kind = "EMPTY"  # "is the dishwasher empty": the adjective ends the question
@@ -1643,12 +1654,17 @@ def _np(tree: Tree) -> Phrase:
     parts += nouns
     pp = _child(tree, "pp")
     odd = False
+    head_text = relation = None
     if pp is not None:
         said = _token(pp, "REL") or _token(pp, "RANK") or ""
         odd = said in DIRECTIONS
+        # (not of a place it is not at: "the cups not on the table and the counter")
+        relation = None if _token(pp, "NOT_AT") else _token(pp, "REL") or _token(pp, "OF_PLACE")
+        head_text = " ".join(parts)
         parts += [w for w in _words(pp) if w not in LEXICON["THAT_BE"]]
     phrase = Phrase(text=" ".join(parts), definite=det is not None,
-                    number=int(number) if number else None, odd=odd)
+                    number=int(number) if number else None, odd=odd, head_text=head_text,
+                    place_relation=relation)
     if nearest:
         phrase.quant, phrase.article = "any", nearest
     return phrase
@@ -1914,6 +1930,7 @@ def _clause(tree: Tree) -> Clause:
         clause.form = "fetch"  # "grab the milk (and put it away)": not said to be for me
     if kind == "untouched" and _token(tree, "PUT") is None:
         clause.form = "touch"  # "don't move the milk" keeps its verb
+    clause.wanted = kind == "bring" and _token(tree, "WANT") is not None
     if kind == "count" and _token(tree, "HOW_MUCH") is not None:
         clause.form = "amount"
     need = _token(tree, "NEED")

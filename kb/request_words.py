@@ -122,10 +122,17 @@ def spoken_back(text: str) -> str:
 
 def head_noun(text: str) -> str:
     """The noun a phrase is about, without what it says of the place: 'all the cups on
-    the table' -> 'cups'."""
+    the table' -> 'cups', 'the books not on the shelf' -> 'books'."""
     words = strip_det(without_quantity(text)).split()
-    cut = next((k for k, w in enumerate(words) if w in PLACE_WORDS and k > 0), len(words))
-    return " ".join(words[:cut]) or text
+    return " ".join(words[:place_cut(words)]) or text
+
+
+def place_cut(words: Sequence[str]) -> int:
+    """Where the place said in a phrase's words begins (after the first word): at a
+    place word, or at the "not" before one ("cups not on the table"); the length when
+    it says none."""
+    return next((k for k, w in enumerate(words) if k > 0 and (w in PLACE_WORDS or (
+        w == "not" and k + 1 < len(words) and words[k + 1] in PLACE_WORDS))), len(words))
 
 
 def article(phrase: str) -> str:

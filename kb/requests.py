@@ -102,10 +102,10 @@ from homekb.kb.request_types import (
 )
 from homekb.kb.request_words import (
     COLLECTIVE,
-    PLACE_WORDS,
     Wording,
     head_noun,
     join_words,
+    place_cut,
     plural,
     singular,
     strip_det,
@@ -255,6 +255,11 @@ class Interpreter(Goals):
         return self._combine(text, best, len(readings))
 
     def _combine(self, text: str, steps: list[Step], readings: int) -> Interpretation:
+        # "I'd like a cup of something, can you get me a cup?": a move said again right
+        # after itself is done once
+        steps = [s for k, s in enumerate(steps) if not (
+            k and s.goal and s.intent in ("bring", "put", "put-away", "dispose")
+            and (s.intent, s.goal) == (steps[k - 1].intent, steps[k - 1].goal))]
         order = (NOT_UNDERSTOOD, UNKNOWN, IMPOSSIBLE, AMBIGUOUS, SEARCH, NEGATED, OK)
         status = min((s.status for s in steps), key=order.index)
         goals = [s.goal for s in steps if s.goal]
@@ -309,7 +314,10 @@ class Interpreter(Goals):
                 held = step.goal.removeprefix("(holding ").removesuffix(")")
                 self._picked_up.update(o for o in chosen_objects(step)
                                        if local_name(str(o)) == held)
-            if step.goal and step.intent in ("bring", "put", "put-away", "dispose"):
+            if step.goal and step.intent in ("bring", "put", "put-away", "dispose") \
+                    and not clause.wanted:
+                # (what is only wanted may be asked for again: "I'd like a cup of
+                # something, can you get me a cup?" is one cup, said twice)
                 self._moved.update(chosen_objects(step))
             # "it" may be the thing or the place named before: "what is in the fridge and
             # then put the milk in it"
@@ -659,7 +667,10 @@ class Interpreter(Goals):
             return
         unseen = "colour is not known" in grounded.reason
         if len(candidates) == 1 or phrase.quant == "any" or not phrase.definite:
-            grounded.individuals = candidates[:1]
+            # "recycle a bottle and then a bottle": one that no step before moves
+            fresh = [c for c in candidates if c not in self._moved] \
+                if phrase.quant == "any" or not phrase.definite else []
+            grounded.individuals = (fresh or candidates)[:1]
             if unseen:
                 # "the green mug": none is known to be green, this one may be
                 step.notes.append(f"none is known to be {self._colour_said(phrase)}; the map "
@@ -741,7 +752,7 @@ class Interpreter(Goals):
         if any(w in COLLECTIVE for w in content):
             return True
         # the head noun is the last word before any place ("cups on the table")
-        cut = next((k for k, w in enumerate(content) if w in PLACE_WORDS), len(content))
+        cut = place_cut(content)
         head = content[cut - 1] if cut else content[-1]
         return self.lexicon.lemma(head) != head
 
@@ -764,6 +775,8 @@ class Interpreter(Goals):
                 # the place is said of the last of them
                 phrase.location = None
                 grounded = self._ground(phrase, role, context, head)
+            if index and grounded.misfits and not grounded.candidates:
+                grounded = self._another_place(clause, index, role, context, head) or grounded
             step.objects.append(grounded)
             if grounded.note:
                 step.notes.append(grounded.note)
@@ -844,6 +857,24 @@ class Interpreter(Goals):
         if step.notes and step.status in (OK, AMBIGUOUS, SEARCH):
             step.answer = (step.answer + " (" + "; ".join(step.notes) + ")").strip()
         return step
+
+    def _another_place(self, clause: Clause, index: int, role: str,
+                       context: list[Grounded], head: str | None) -> Grounded | None:
+        """"Put the cups from the coffee table and the counter in the dishwasher": a
+        piece of furniture joined to a thing said with its place is another place of that
+        thing ("the cups from the counter"), when the thing is found there. The phrase
+        is replaced in the clause; None (nothing changed) otherwise."""
+        phrase, before = clause.objects[index], clause.objects[index - 1]
+        if before.head_text is None or before.place_relation is None or phrase.everything \
+                or phrase.pronoun or phrase.place_relation is not None or phrase.quant:
+            return None
+        there = replace(before, text=f"{before.head_text} {before.place_relation} "
+                                     f"{phrase.text}", location=None)
+        grounded = self._ground(there, role, context, head)
+        if not grounded.candidates:
+            return None
+        clause.objects[index] = there
+        return grounded
 
     def _except_phrase(self, phrase: Phrase, context: list[Grounded],
                        heads: list[str | None]) -> Grounded:

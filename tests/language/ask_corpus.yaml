@@ -3133,6 +3133,81 @@ requests:
   - text: bring me all the things in the fridge
     intent: bring
     goal: (then (bring Yogurt27) (bring Butter26) (bring Cheese25))
+  # ------------------------------------- seventh session: what the fifteenth held-out set
+  # and the last stop's note found ("what do you see", "keep", a "from" of two places,
+  # "not" in a relative clause, "a table" in a question, a move said twice)
+  - text: what do you see on the coffee table
+    intent: query
+    answer: ["On the coffee table (CoffeeTable112): Cup114 and RemoteControl113."]
+  - text: what can you see in the fridge
+    intent: query
+    answer: ["In the fridge (Refrigerator20): Butter26, Cheese25 and Yogurt27."]
+  - text: keep the cheese where it is
+    intent: none
+    status: negated
+    answer: ["I won't touch the cheese"]
+  - text: keep the milk in the fridge
+    intent: put
+    goal: (in CowsMilk-Product101 Refrigerator20)
+  - text: put the cups from the coffee table and the counter in the dishwasher
+    intent: put
+    goal: (and (in Cup114 Dishwasher30) (in Cup81 Dishwasher30))
+  - text: put the cups on the coffee table and the counter in the dishwasher
+    intent: put
+    goal: (and (in Cup114 Dishwasher30) (in Cup81 Dishwasher30))
+  - text: put the cups on the coffee table or the counter in the dishwasher
+    intent: put
+    goal: (in Cup114 Dishwasher30)
+  - text: put the cup on the counter and the milk in the fridge
+    steps: [put, put]
+    goal: (then (on Cup114 CounterTop80) (in CowsMilk-Product101 Refrigerator20))
+  - text: bring me the books that are not on the shelf
+    intent: bring
+    goal: bring Book111
+  - text: bring me the books not on the shelf
+    intent: bring
+    goal: bring Book111
+  - text: put the cups that aren't in the cupboard in the dishwasher
+    intent: put
+    goal: (and (in Cup114 Dishwasher30) (in Cup81 Dishwasher30) (in Cup95 Dishwasher30) (in Cup94 Dishwasher30) (in Cup67 Dishwasher30) (in Cup34 Dishwasher30))
+  - text: put the cup that is not on the counter in the dishwasher
+    intent: put
+    goal: (in Cup114 Dishwasher30)
+  - text: count the cups not in the wall cupboard
+    intent: count
+    answer: ["There are 5 cups not in the wall cupboard: Cup114, Cup46, Cup81, Cup34 and Cup67."]
+  - text: bring me the book not on the unicorn
+    error: true
+    answer: ["I see 3 books, but there is no unicorn here."]
+  - text: is there milk not in the fridge
+    intent: query
+    answer: ["Yes: CowsMilk-Product101 is on the kitchen table (KitchenTable100)."]
+  - text: throw away the bottle not on the left table
+    map: recycling
+    intent: dispose
+    goal: (in Bottle2 BottleBin1)
+  - text: what is on a table
+    intent: query
+    answer: ["On the coffee table (CoffeeTable112): Cup114 and RemoteControl113; on the kitchen table (KitchenTable100): CowsMilk-Product101 and DinnerPlate102."]
+  - text: what is in a drawer
+    intent: query
+    answer: ["nothing in Drawer57"]
+  - text: is any drawer open
+    intent: query
+    answer: ["No: the tall pull-out (Drawer13), the cutlery drawer (Drawer50), Drawer57 and Drawer61 are closed."]
+  - text: what is in the drawer
+    intent: query
+    answer: ["In the cutlery drawer (Drawer50): DinnerFork54."]
+  - text: I'd like a cup of something, can you get me a cup?
+    steps: [bring]
+    goal: bring Cup114
+  - text: bring me the milk and bring me the milk
+    steps: [bring]
+    goal: bring CowsMilk-Product101
+  - text: recycle a bottle and then a bottle
+    map: recycling
+    steps: [dispose, dispose]
+    goal: (then (in Bottle1 BottleBin1) (in Bottle2 BottleBin1))
   # ------------------------------------------------------------------ a real KnowRob map
   - text: put the buttermilk away
     map: ccrl2
