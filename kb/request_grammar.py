@@ -240,7 +240,7 @@ LEXICON: dict[str, tuple[str, ...]] = {
                    "whatever"),
     "QUANT": ("all", "all of", "every", "each", "both", "both of", "any", "some", "a", "an",
               "a random", "random", "one of", "any of", "some of", "a few", "several",
-              "a couple of"),
+              "a couple of", "another"),
     "DET": ("the", "my", "your", "our", "his", "her", "their", "its", "this", "that",
             "these", "those"),
     "PRONOUN": ("it", "them", "they"),
@@ -598,6 +598,9 @@ def lex(text: str) -> list[tuple[str, str]]:
         elif (kind, phrase) == ("EXCEPT", "not") and after == "REL" \
                 and before in ("THAT_BE", "WORD"):
             kind = "NOT_AT"  # "the books (that are) not on the shelf": where they are not
+        elif (kind, phrase) == ("QUANT", "another") and after in _CLAUSE_ENDS:
+            tokens += [("QUANT", "another"), ("WORD", "one")]  # "... and then another"
+            continue
         elif phrase == "empty" and after in _CLAUSE_ENDS \
                 and _clause_opener(out, index) in ("BE", "CHECK_IF", "WHICH"):
             kind = "EMPTY"  # "is the dishwasher empty": the adjective ends the question

@@ -84,7 +84,8 @@ cutlery silverware crockery tableware dishware groceries""".split())
 
 #: Quantifiers a phrase may start with, longest first where one starts another.
 QUANTITY = ("all of", "both of", "one of", "any of", "some of", "a couple of", "a few", "all",
-            "every", "each", "both", "any", "some", "several", "a random", "random", "no")
+            "every", "each", "both", "any", "some", "several", "a random", "random", "another",
+            "no")
 #: Words that start the place a noun phrase states ("cups on the table").
 PLACE_WORDS = frozenset("""in into inside on onto under underneath below beneath above over
 behind beside next near by at from of with left right front closest nearest farthest

@@ -137,6 +137,9 @@ class Interpreter(Goals):
         self.lexicon = lexicon(kb)
         self._ground_seconds = 0.0
         self._picked_up: set[URIRef] = set()
+        #: The noun of the things the last step named ("recycle a bottle and then another
+        #: one": a bottle).
+        self._last_head: str | None = None
         #: What an earlier step of the request carries somewhere ("... and then put it back
         #: where you found it" is not where it is then).
         self._moved: set[URIRef] = set()
@@ -290,6 +293,7 @@ class Interpreter(Goals):
         spared = [p for c in clauses if c.negated and c.intent in ("put", "put-away", "dispose")
                   for p in c.objects if not (p.everything or p.pronoun)]
         self._picked_up.clear()
+        self._last_head = None
         self._moved.clear()
         for clause in _fold_picks(_excepted_done(list(clauses))):
             if spared and not clause.negated and (
@@ -762,6 +766,10 @@ class Interpreter(Goals):
         head = None
         if clause.objects and not clause.objects[0].everything:
             head = head_noun(clause.objects[0].text)
+        if head in ("one", "ones") and self._last_head:
+            head = self._last_head  # "... and then another one": of the noun said before
+        elif head is not None and not clause.objects[0].pronoun:
+            self._last_head = head
         # finding, counting and asking may be about furniture too ("where is the top drawer")
         role = "thing" if clause.intent in ("find", "count", "query") else "object"
         for index, phrase in enumerate(clause.objects):

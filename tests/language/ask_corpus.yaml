@@ -3208,6 +3208,21 @@ requests:
     map: recycling
     steps: [dispose, dispose]
     goal: (then (in Bottle1 BottleBin1) (in Bottle2 BottleBin1))
+  - text: recycle a bottle and then another one
+    map: recycling
+    steps: [dispose, dispose]
+    goal: (then (in Bottle1 BottleBin1) (in Bottle2 BottleBin1))
+  - text: throw away a bottle and then another
+    map: recycling
+    steps: [dispose, dispose]
+    goal: (then (in Bottle1 BottleBin1) (in Bottle2 BottleBin1))
+  - text: recycle a can, then another
+    map: recycling
+    steps: [dispose, dispose]
+    goal: (then (in Can1 CanBin1) (in Can2 CanBin1))
+  - text: bring me a cup and then another one
+    steps: [bring, bring]
+    goal: (then (bring Cup114) (bring Cup46))
   # ------------------------------------------------------------------ a real KnowRob map
   - text: put the buttermilk away
     map: ccrl2
