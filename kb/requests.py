@@ -295,7 +295,9 @@ class Interpreter(Goals):
         self._picked_up.clear()
         self._last_head = None
         self._moved.clear()
+        said_before: Clause | None = None
         for clause in _fold_picks(_excepted_done(list(clauses))):
+            clause, said_before = self._another_source(clause, said_before, context), clause
             if spared and not clause.negated and (
                     clause.intent == "tidy" or clause.form in ("load", "setting")
                     or any(p.everything or p.quant == "all" for p in clause.objects)):
@@ -865,6 +867,26 @@ class Interpreter(Goals):
         if step.notes and step.status in (OK, AMBIGUOUS, SEARCH):
             step.answer = (step.answer + " (" + "; ".join(step.notes) + ")").strip()
         return step
+
+    def _another_source(self, clause: Clause, before: Clause | None,
+                        context: list[Grounded]) -> Clause:
+        """"Bring me the cups from the coffee table and the counter": a step said as
+        only a piece of furniture after one that said where its things are from is those
+        things from there (the clause before, from that place); the clause as it is
+        otherwise."""
+        if not clause.ellipsis or before is None or before.source is None \
+                or clause.source is not None or len(clause.objects) != 1:
+            return clause
+        place = clause.objects[0]
+        if place.everything or place.pronoun or place.quant or place.place_relation:
+            return clause
+        grounded = self._ground(place, "object", context, None)
+        if grounded.candidates or not grounded.misfits:
+            return clause
+        # (the step before said its source of each of its things: not of these)
+        things = [replace(p, location=None) if p.location == ("from", before.source) else p
+                  for p in before.objects]
+        return replace(before, objects=things, source=place, ellipsis=True)
 
     def _another_place(self, clause: Clause, index: int, role: str,
                        context: list[Grounded], head: str | None) -> Grounded | None:

@@ -3223,6 +3223,12 @@ requests:
   - text: bring me a cup and then another one
     steps: [bring, bring]
     goal: (then (bring Cup114) (bring Cup46))
+  - text: bring me the cups from the coffee table and the counter
+    steps: [bring, bring]
+    goal: (then (bring Cup114) (bring Cup81))
+  - text: bring me the cheese from the fridge and the cup
+    steps: [bring, bring]
+    goal: (then (bring Cheese25) (bring Cup114))
   # ------------------------------------------------------------------ a real KnowRob map
   - text: put the buttermilk away
     map: ccrl2
