@@ -766,6 +766,16 @@ def _corrected(found: list[str]) -> list[str]:
         det = next((i for i in range(len(before) - 1, start - 1, -1)
                     if before[i] in dets or before[i].isdigit()), None)
         if det is not None and (after[0] in dets or after[0].isdigit()):
+            first = next((i for i in range(start, len(before)) if before[i] in dets), det)
+            verb = next((kind for w in before[start:first]
+                         if (kind := _PHRASES.get((w,))) in VERBS and kind != "POLITE"), None)
+            if after[1:2] == ["one"] and first < det and verb not in _WHERE_TO_VERBS:
+                # "bring me the plate from the table, no wait, the one in the cupboard":
+                # the thing, said again with its place (in a put, the one or where to?)
+                noun = before[first + 1:next(
+                    (i for i in range(first + 1, len(before))
+                     if _PHRASES.get((before[i],)) in ("REL", "FROM")), len(before))]
+                return before[:first] + after[:1] + noun + after[2:]
             if any(w in places or w == "from" for w in before[start:]):
                 # "put the cup in the dishwasher, no wait, the plate": the cup or the place?
                 raise NotUnderstood(
@@ -1463,6 +1473,122 @@ def _over_here(found: list[str]) -> list[str]:
     return out
 
 
+#: Words for the whole home, and what may stand between a place word and them.
+_HOMES = frozenset({"house", "home", "apartment", "flat"})
+_HOME_WORDS = frozenset({"the", "this", "my", "our", "your", "whole", "entire"})
+
+
+def _whole_home(found: list[str]) -> list[str]:
+    """"How many cups are there in the house", "is there any milk at home", "where in
+    the house is the milk": the whole home is no place within it, and said as one the
+    place goes ("in my home office" stays: a noun follows)."""
+    out: list[str] = []
+    i = 0
+    while i < len(found):
+        k = i + 1
+        while k < len(found) and found[k] in _HOME_WORDS:
+            k += 1
+        after = found[k + 1:k + 2]
+        if found[i] in ("in", "at", "around", "inside", "throughout") and k < len(found) \
+                and found[k] in _HOMES and (not after or after[0] in _CLAUSE_BREAKS
+                                            or after[0] in ("is", "are", "please")):
+            i = k + 1
+            continue
+        out.append(found[i])
+        i += 1
+    return out
+
+
+#: The verbs whose things may be said with two places: "bring me the cups on the coffee
+#: table and on the counter".
+_PLACED_THINGS = frozenset({"BRING", "GIVE", "WANT", "FIND", "COUNT", "THROW", "DISPOSE",
+                            "PUT"})
+
+
+def _same_place_again(found: list[str]) -> list[str]:
+    """"Bring me the cups on the coffee table and on the counter": a relation of the
+    things said again after "and" is said once ("the cups on the coffee table and the
+    counter": each place is one of them, see ``Interpreter._another_place``). In a put,
+    only before where they go ("put the cups on the table and on the counter in the
+    dishwasher")."""
+    out = list(found)
+    start = 0
+    for i in range(1, len(out) - 2):
+        if out[i] in (",", "then"):
+            start = i + 1
+        if out[i] != "and" or not _one_word_relation(out, i + 1):
+            continue
+        verb = next((kind for w in out[start:i] if (kind := _PHRASES.get((w,))) in VERBS
+                     and kind != "POLITE"), None)
+        said = next((k for k in range(i - 1, start, -1) if _one_word_relation(out, k)), None)
+        if verb not in _PLACED_THINGS or said is None or out[said] != out[i + 1] \
+                or said < i - 1 and _PHRASES.get((out[said - 1],)) in VERBS:
+            continue
+        end = next((k for k in range(i + 2, len(out)) if out[k] in (",", "then")), len(out))
+        if verb == "PUT" and not any(_one_word_relation(out, k) for k in range(i + 3, end)):
+            continue
+        out[i + 1] = ""
+    return [w for w in out if w]
+
+
+def _one_word_relation(out: list[str], k: int) -> bool:
+    """Whether word ``k`` is a relation of one word ("in", not the "in" of "in front
+    of")."""
+    return _PHRASES.get((out[k],)) == "REL" and not any(
+        _PHRASES.get(tuple(out[k:k + n])) == "REL" for n in range(2, _LONGEST + 1))
+
+
+def _put_there(found: list[str]) -> list[str]:
+    """"Put the cup in the wall cupboard, then put the fork there (too)": "there" ending
+    a put is the place named before, said as "in it" (whose relation follows the place:
+    on a counter, on it); a "too" or "as well" after it says nothing more."""
+    out = list(found)
+    start = 0
+    for i, word in enumerate(found):
+        if word in (",", "then", "and"):
+            start = i + 1
+        if word != "there" or i == start or found[i - 1] in ("is", "are", "over", "out", "in"):
+            continue
+        verb = next((kind for w in found[start:i] if (kind := _PHRASES.get((w,))) in VERBS
+                     and kind != "POLITE"), None)
+        rest = found[i + 1:]
+        extra = 2 if rest[:2] == ["as", "well"] else 1 if rest[:1] in (["too"], ["also"]) \
+            else 0
+        after = rest[extra:extra + 1]
+        if verb in _WHERE_TO_VERBS and (not after or after[0] in _CLAUSE_BREAKS
+                                        or after == ["please"]):
+            out[i] = "in it"
+            for k in range(i + 1, i + 1 + extra):
+                out[k] = ""
+    return [w for part in out for w in part.split()]
+
+
+def _each_place_asked(found: list[str]) -> list[str]:
+    """"What is on the coffee table and the kitchen table": what is on each, asked one
+    after the other ("what is on the table and bring it to me" stays: a verb follows)."""
+    out = list(found)
+    start = 0
+    while start < len(out) - 3:
+        if out[start] != "what" or not _clause_starts(out, start) \
+                or out[start + 1] not in ("is", "are") \
+                or _PHRASES.get((out[start + 2],)) != "REL" \
+                or any(_PHRASES.get(tuple(out[start + 2:start + 2 + n])) == "REL"
+                       for n in range(2, _LONGEST + 1)):
+            start += 1
+            continue
+        asked = out[start:start + 3]
+        k = start + 3
+        while k < len(out) - 1 and out[k] not in (",", "then") \
+                and _PHRASES.get((out[k],)) not in VERBS:
+            if out[k] == "and" and _PHRASES.get((out[k + 1],)) in (None, "DET", "QUANT") \
+                    and out[k + 1] not in ("what", "where", "which", "how"):
+                out[k + 1:k + 1] = asked
+                k += len(asked)
+            k += 1
+        start = k
+    return out
+
+
 #: The end counted from said as a word in front of the noun that is no place word ("the
 #: second leftmost cup": "left" would end the noun phrase, see head_noun).
 _END_WORDS = {"left": "leftmost", "right": "rightmost", "front": "frontmost"}
@@ -1513,9 +1639,10 @@ def _or_not(found: list[str]) -> list[str]:
 #: The word-level rewrites :func:`lex` makes, in order: corrections taken back ("...,
 #: no wait, ..."), then other ways of saying what the grammar reads in one way ("which
 #: cup is the biggest" as "which is the biggest cup").
-_REWRITES = (_corrected, _asked_which, _neither, _and_from, _at_least, _rank_order, _what_ranked,
-             _which_extreme, _which_holds, _nothing_there, _have_in_it, _which_one,
-             _which_place, _either_relation, _state_said_first, _over_here, _or_not, _counted_from)
+_REWRITES = (_corrected, _whole_home, _put_there, _each_place_asked, _same_place_again,
+             _asked_which, _neither, _and_from, _at_least, _rank_order, _what_ranked,
+             _which_extreme, _which_holds, _nothing_there, _have_in_it, _which_one, _which_place,
+             _either_relation, _state_said_first, _over_here, _or_not, _counted_from)
 
 
 class NotUnderstood(ValueError):

@@ -37,6 +37,7 @@ from __future__ import annotations
 
 import math
 import random
+import re
 import time
 from collections.abc import Callable, Sequence
 from dataclasses import replace
@@ -785,7 +786,10 @@ class Interpreter(Goals):
                 # the place is said of the last of them
                 phrase.location = None
                 grounded = self._ground(phrase, role, context, head)
-            if index and grounded.misfits and not grounded.candidates:
+            furniture = grounded.misfits and not grounded.candidates or role != "object" \
+                and grounded.candidates and not any(self._fits_role(c, "object")
+                                                    for c in grounded.candidates)
+            if index and furniture:
                 grounded = self._another_place(clause, index, role, context, head) or grounded
             step.objects.append(grounded)
             if grounded.note:
@@ -995,8 +999,13 @@ class Interpreter(Goals):
                            f"{grounded.confidence:.2f}: {grounded.reason})")
             elif grounded.reason:
                 nearest = f" ({grounded.reason})"
+            spelled = re.search(r"spelled like the [a-z ]+ '([^']+)'", grounded.reason)
             if phrase.pronoun:
                 step.answer = f"I don't know what '{said}' means here: {grounded.reason}."
+            elif spelled and grounded.cls is not None:
+                # "the cerael": a guess by its spelling only, asked back, not acted on
+                step.answer = (f"I don't know the word '{head_noun(said)}'; did you mean "
+                               f"{spelled.group(1)}?{nearest}")
             elif phrase.everything and phrase.location is not None \
                     and grounded.reason.startswith("every movable object") \
                     and not any(c.iri in self._movable

@@ -3229,6 +3229,44 @@ requests:
   - text: bring me the cheese from the fridge and the cup
     steps: [bring, bring]
     goal: (then (bring Cheese25) (bring Cup114))
+  # a probing helper's findings (seventh session)
+  - text: how many cups are there in the house?
+    intent: count
+    answer: ["There are 7 cups"]
+  - text: is there milk at home
+    intent: query
+    answer: ["Yes: CowsMilk-Product101 on the kitchen table (KitchenTable100)."]
+  - text: where in the house is the milk
+    intent: find
+    goal: find CowsMilk-Product101
+  - text: what's on the coffee table and the kitchen table?
+    steps: [query, query]
+    answer: ["1. On the coffee table (CoffeeTable112): Cup114 and RemoteControl113. 2. On the kitchen table (KitchenTable100): CowsMilk-Product101 and DinnerPlate102."]
+  - text: what is on the counter and bring it to me
+    steps: [query, bring]
+  - text: bring me the cups on the coffee table and on the counter
+    goal: (then (bring Cup114) (bring Cup81))
+  - text: put the cups on the coffee table and on the counter in the dishwasher
+    intent: put
+    goal: (and (in Cup114 Dishwasher30) (in Cup81 Dishwasher30))
+  - text: count the cups in the cupboard and in the dishwasher
+    intent: count
+    answer: ["There is 1 cup: Cup46; there is 1 cup: Cup34."]
+  - text: could you fetch me the cerael from the cupboard
+    error: true
+    answer: ["I don't know the word 'cerael'; did you mean cereal?"]
+  - text: bring me the plate from the kitchen table. no wait, the one in the cupboard
+    intent: bring
+    goal: bring DinnerPlate44
+  - text: put the cup on the counter in the dishwasher, no wait, the one on the coffee table
+    error: true
+    answer: ["I could not tell what 'no wait' takes back"]
+  - text: put the cup on the counter into the wall cupboard, then put the fork there too
+    steps: [put, put]
+    goal: (then (in Cup81 Cupboard90) (in DinnerFork83 Cupboard90))
+  - text: put the milk in the fridge and put the cheese there as well
+    steps: [put, put]
+    goal: (then (in CowsMilk-Product101 Refrigerator20) (in Cheese25 Refrigerator20))
   # ------------------------------------------------------------------ a real KnowRob map
   - text: put the buttermilk away
     map: ccrl2
