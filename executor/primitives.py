@@ -643,9 +643,11 @@ class Primitives:
 
     def _stance(self, art: Articulation, front: np.ndarray, handle: np.ndarray,
                 pre: np.ndarray, points: list[np.ndarray], values: list[float], q0: float,
-                rotation: np.ndarray) -> tuple[float, float, float] | None:
+                rotation: np.ndarray, far: list[tuple[float, float, float]] | None = None
+                ) -> tuple[float, float, float] | None:
         """A lateral offset, free backing distance and reach from which the pull (or
-        push) is in reach.
+        push) is in reach. Stances that pass the one-branch check but not the drive go
+        into ``far`` when given (the caller may drive closer and ask again).
 
         Spots: straight in front first; then to either side, where the arm reaches
         diagonally (a drawer opening towards a nearby table, a tray behind an
@@ -717,6 +719,8 @@ class Primitives:
                     if whole:
                         return lateral, backup, reach
                     enough = lateral, backup, reach
+                elif far is not None and whole:
+                    far.append((lateral, backup, reach))
             if enough is not None:
                 return enough
         return None
@@ -871,9 +875,20 @@ class Primitives:
             if edge is not None:
                 used = "hinge arc, holding the door's edge"
         points, values = path
-        stance = self._stance(art, front, handle, pre, points, values, q0, rotation)
+        far: list[tuple[float, float, float]] = []
+        stance = self._stance(art, front, handle, pre, points, values, q0, rotation, far)
+        x, y, yaw, lift = self._base_for(handle, front)
+        was = (robot.x, robot.y)
+        if stance is None and far and math.hypot(x - robot.x, y - robot.y) > 0.05:
+            # checked stances the base reaches only the long way round from here may be
+            # near from straight in front: beside the dishwasher's door let down, the
+            # counter's side of it was cut off from the other by the kitchen table, and
+            # the close from straight in front failed and was tried again (and the oven's,
+            # from as near it as the base got beside the table)
+            self._drive_to(x, y, yaw, lift)
+            if math.hypot(robot.x - was[0], robot.y - was[1]) > 0.05:
+                stance = self._stance(art, front, handle, pre, points, values, q0, rotation)
         if stance is None:  # no checked stance: straight in front, and see how far it gets
-            x, y, _, _ = self._base_for(handle, front)
             stance = (0.0, self._free_backup(np.array([x, y]), front), REACH)
         lateral, backup, reach = stance
         x, y, yaw, lift = self._base_for(handle, front, lateral, reach)

@@ -4,12 +4,15 @@ The dishwasher's door, let down, opens to about 1.34 of the 1.49 rad aimed for f
 stance: no stance reaches the whole path, and the search used to go through every spot
 and then pull from straight in front, unchecked. Now the first stance from which the
 path is in reach as far as the joint counts as there (:meth:`Primitives._there`) is
-chosen, and the door opens from it.
+chosen, and the door opens from it. And after a put into the dishwasher, the stances to
+close it from may all be reached only the long way round from where the base stands: it
+goes in front of the door first.
 """
 
 from __future__ import annotations
 
 import pytest
+from resting import demo_run
 
 from homekb.executor.primitives import Primitives
 from homekb.executor.robot import Robot
@@ -57,3 +60,21 @@ def test_the_dishwasher_opens_from_a_checked_stance(scene, monkeypatch):
     assert result.success, result.message
     assert chosen and chosen[0] is not None  # checked, not the unchecked fallback
     assert prims._there(door, low, low + 0.95 * (high - low), world.joint_value(door))
+
+
+@pytest.fixture(scope="module")
+def counter_cup_run():
+    yield from demo_run("(in Cup81 Dishwasher30)")
+
+
+def test_the_dishwasher_is_closed_after_the_put_without_a_replan(counter_cup_run):
+    # after the put of the cup from the counter, the stances to close the door let down
+    # from were all on its far side, round the kitchen table; the base now goes in front
+    # of the door first and asks again (Primitives._actuate), where the close failed from
+    # straight in front and was tried again
+    report = counter_cup_run.report
+    assert report.status == "success", report.reason
+    assert report.verified
+    assert report.replans == 0, [(s.action, s.outcome, s.message) for s in report.steps]
+    closes = [s for s in report.steps if s.action == "close"]
+    assert len(closes) == 1 and closes[0].outcome == "succeeded"
