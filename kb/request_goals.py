@@ -992,9 +992,12 @@ class Goals:
                            f"pick it up to weigh it.")
 
     def _none(self, clause: Clause, step: Step) -> None:
-        """"Thank you", "what can you do?": a word back, nothing to do."""
+        """"Thank you", "never mind", "what can you do?": a word back, nothing to do."""
         if clause.form == "thanks":
             step.answer = "You're welcome."
+            return
+        if clause.form == "cancel":
+            step.answer = "All right, I won't do anything."
             return
         if clause.form in ("open", "close"):
             # the planner opens and closes what a fetch or a put away needs (and closes
@@ -1356,8 +1359,8 @@ class Goals:
                 f"{found.relation} {shown}.")
 
     def _belonging(self, obj: URIRef) -> Belonging:
-        """Where ``obj`` (an individual or a class) belongs, its places in the map nearest
-        first, and why."""
+        """Where ``obj`` (an individual or a class) belongs, its places in the map (best
+        first by the placement priors, then nearest first), and why."""
         from homekb.kb.preferences import (
             preferred_or_storage_classes,
             preferred_or_storage_places,
@@ -1365,9 +1368,10 @@ class Goals:
         )
 
         individual = obj in self._movable
-        places = sorted(self._specific_storage(obj) if individual else
-                        {p for p, _ in preferred_or_storage_places(self.kb, obj)},
-                        key=lambda p: (self._distance(p, self._xy(obj)), str(p)))
+        places = self._by_judgement(obj, sorted(
+            self._specific_storage(obj) if individual else
+            {p for p, _ in preferred_or_storage_places(self.kb, obj)},
+            key=lambda p: (self._distance(p, self._xy(obj)), str(p))))
         preferred = preferred_storage(self.kb, obj)
         row: dict = {"object": str(obj), "places": [str(p) for p in places],
                      "by": "preference" if preferred else "storage rule", "rule": None}
@@ -1424,14 +1428,36 @@ class Goals:
             return capital(name), True
         return capital(article(name)), False
 
+    def _class_of(self, obj: URIRef) -> URIRef | None:
+        """``obj`` itself when it is a class, else its first asserted class."""
+        return obj if obj not in self._movable else next(
+            (t for t in sorted(self.kb.map.objects(obj, RDF.type), key=str)
+             if isinstance(t, URIRef) and t != OWL.NamedIndividual), None)
+
+    def _by_judgement(self, obj: URIRef, places: list[URIRef]) -> list[URIRef]:
+        """``places`` best first by the placement priors' score for ``obj``'s class, in
+        the order given among equals: a cup on the coffee table "belongs in the cupboard,
+        the wall cupboard or the dishwasher" before the drawers nearer it that its storage
+        rule allows too."""
+        from homekb.kb.placement_priors import judge, place_candidate
+
+        cls = self._class_of(obj)
+        if cls is None or len(places) < 2:
+            return places
+        texts = {place: place_candidate(self.kb, place) for place in places}
+        key = (cls, tuple(sorted(set(texts.values()))))
+        scores = self.kb.derived_cache("place_judgements")
+        if key not in scores:
+            scores[key] = {j.candidate: j.score
+                           for j in judge(self.kb, self.lexicon.name(cls), list(key[1]))}
+        return sorted(places, key=lambda place: -scores[key][texts[place]])
+
     def _judged_places(self, obj: URIRef) -> list[tuple[Any, URIRef]]:
         """No rule covers ``obj``: the home's furniture, best first by the placement
         priors (:func:`homekb.kb.placement_priors.judge` over "room|furniture")."""
         from homekb.kb.placement_priors import judge, place_candidate
 
-        cls = obj if obj not in self._movable else next(
-            (t for t in sorted(self.kb.map.objects(obj, RDF.type), key=str)
-             if isinstance(t, URIRef) and t != OWL.NamedIndividual), None)
+        cls = self._class_of(obj)
         furniture = sorted({f for f in self.kb.dataset.subjects(HOMEKB.inRoom, None)
                             if isinstance(f, URIRef) and f not in self._movable
                             and f not in self._rooms}, key=str)

@@ -63,7 +63,8 @@ _SETTING_FOR = {"one": 1, "myself": 1, "breakfast": 1, "lunch": 1, "dinner": 1,
 LEXICON: dict[str, tuple[str, ...]] = {
     "POLITE": ("please", "could you", "can you", "would you", "will you", "would you mind",
                "do you mind", "kindly", "robot", "hey", "ok", "okay", "hi", "hello", "just",
-               "only", "actually", "um", "uh", "hmm", "oh",
+               "only", "actually", "um", "uh", "hmm", "oh", "so", "well", "alright",
+               "all right", "er", "erm",
                "quickly", "i want you to", "i would like you to", "i need you to", "go and",
                "go ahead and", "for me", "if you can",
                "when you can", "if possible", "right now", "now", "soon", "could you please",
@@ -167,6 +168,9 @@ LEXICON: dict[str, tuple[str, ...]] = {
     "FOR": ("for",),
     "PICK": ("pick", "pick up", "lift", "grasp", "picking", "lift up"),
     # alone, a question about homekb itself; before a request, polite ("help me tidy up")
+    # "never mind", "forget it": nothing to do, acknowledged
+    "CANCEL": ("never mind", "nevermind", "forget it", "forget that", "cancel that",
+               "cancel", "forget about it"),
     "HELP": ("what can you do", "what do you do", "what can i ask", "what can i ask you",
              "what can you help with", "how can you help", "help", "help me", "help please",
              "what are you able to do"),
@@ -595,6 +599,9 @@ def lex(text: str) -> list[tuple[str, str]]:
                 and before in ("WORD", "PRONOUN", "EVERYTHING"):
             # "is the milk not in the fridge?", "which cups are not in the cupboard?"
             kind = "NOT"
+        elif (kind, phrase) == ("EXCEPT", "not") and after == "REL" and before == "BE" \
+                and _clause_opener(out, index) == "HOW_MANY":
+            kind = "NOT"  # "how many cups are not in the dishwasher"
         elif (kind, phrase) == ("EXCEPT", "not") and after == "REL" \
                 and before in ("THAT_BE", "WORD"):
             kind = "NOT_AT"  # "the books (that are) not on the shelf": where they are not
@@ -1946,7 +1953,12 @@ def _clause(tree: Tree) -> Clause:
     if area is not None:
         clause.area = _np(_child(area, "np"))
     location = _child(tree, "location")
-    if location is not None:
+    if location is not None and kind == "count" and _token(tree, "NOT") is not None:
+        # "how many cups are not in the dishwasher": the cups not in it
+        said = [w for w in _words(location) if w not in LEXICON["THAT_BE"]]
+        for phrase in clause.objects:
+            phrase.text = " ".join([phrase.text, "not", *said])
+    elif location is not None:
         where = _location(location)
         for phrase in clause.objects:
             phrase.location = where
@@ -2043,7 +2055,8 @@ def _clause(tree: Tree) -> Clause:
         clause.form = "open" if str(_token(tree, "OPEN")).startswith("open") else "close"
         clause.target = _np(_child(tree, "np"))
     elif kind == "help":
-        clause.form = "thanks" if _token(tree, "THANKS") is not None else "help"
+        clause.form = "thanks" if _token(tree, "THANKS") is not None else \
+            "cancel" if _token(tree, "CANCEL") is not None else "help"
     elif kind == "exists":
         clause.form = "exists"
         clause.which = _token(tree, "WHICH") is not None

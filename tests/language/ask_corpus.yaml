@@ -3267,6 +3267,33 @@ requests:
   - text: put the milk in the fridge and put the cheese there as well
     steps: [put, put]
     goal: (then (in CowsMilk-Product101 Refrigerator20) (in Cheese25 Refrigerator20))
+  # a cup's places said best first by the placement priors, not nearest first (the
+  # cutlery drawer was named first)
+  - text: what's out of place?
+    intent: query
+    answer: ["Cup114 is on the coffee table (CoffeeTable112); it belongs in the cupboard (Cupboard40), the wall cupboard (Cupboard90)"]
+  - text: where do you keep the cups
+    intent: query
+    answer: ["belong in the cupboard (Cupboard40), the wall cupboard (Cupboard90)"]
+  # a second probing helper's findings (seventh session)
+  - text: so, where's the remote?
+    intent: find
+    goal: find RemoteControl113
+  - text: well, bring me the milk
+    intent: bring
+    goal: bring CowsMilk-Product101
+  - text: actually, forget it
+    intent: none
+    answer: ["All right, I won't do anything."]
+  - text: never mind
+    intent: none
+    answer: ["All right, I won't do anything."]
+  - text: how many cups are not in the dishwasher?
+    intent: count
+    answer: ["There are 6 cups not in the dishwasher: Cup114, Cup46, Cup81, Cup95, Cup94 and Cup67."]
+  - text: how many cups aren't in a cupboard
+    intent: count
+    answer: ["There are 4 cups not in a cupboard: Cup114, Cup81, Cup34 and Cup67."]
   # ------------------------------------------------------------------ a real KnowRob map
   - text: put the buttermilk away
     map: ccrl2
