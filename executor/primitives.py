@@ -646,8 +646,9 @@ class Primitives:
                 rotation: np.ndarray, far: list[tuple[float, float, float]] | None = None
                 ) -> tuple[float, float, float] | None:
         """A lateral offset, free backing distance and reach from which the pull (or
-        push) is in reach. Stances that pass the one-branch check but not the drive go
-        into ``far`` when given (the caller may drive closer and ask again).
+        push) is in reach. Stances from which the whole path is in reach but that the
+        base drives to only the long way round go into ``far`` when given (the caller
+        may drive closer and ask again).
 
         Spots: straight in front first; then to either side, where the arm reaches
         diagonally (a drawer opening towards a nearby table, a tray behind an
@@ -660,9 +661,10 @@ class Primitives:
 
         1. the whole path on one branch of the arm;
         2. the path on one branch as far as the joint counts as there
-           (:meth:`_there`): the dishwasher's door opens to 1.34 of 1.49 rad from any
-           stance, and the search went on through every spot (6 s) and then pulled from
-           straight in front, the first of these;
+           (:meth:`_there`), opening all the way (``OPEN_FRACTION``) or closing: the
+           dishwasher's door opens to 1.34 of 1.49 rad from any stance, and the search
+           went on through every spot (6 s) and then pulled from straight in front, the
+           first of these;
         3. as before there was the one-branch check, each of four points in reach.
         """
         grid = self.grid()
@@ -675,8 +677,11 @@ class Primitives:
         grasp[:3, 3] = handle
         spots = [(r, side) for r in STANCE_REACHES for side in STANCE_LATERALS]
         goal = values[-1] if values else q0
-        there = next((k for k, v in enumerate(values) if self._there(art, q0, goal, v)),
-                     len(values) - 1)
+        low, high = art.limits
+        # (a drawer opened only as far as a put needs must get there: no tier 2)
+        partial = not closing and goal < low + OPEN_FRACTION * (high - low) - 1e-6
+        there = len(values) - 1 if partial else next(
+            (k for k, v in enumerate(values) if self._there(art, q0, goal, v)), len(values) - 1)
         enough: tuple[float, float, float] | None = None
         for continuous in (True, False):
             checks = (sorted({*range(0, len(points), CHECK_EVERY), there, len(points) - 1})

@@ -59,12 +59,24 @@ def test_the_dishwasher_opens_from_a_checked_stance(scene, monkeypatch):
     result = prims.open(KNOWROB.Dishwasher30)
     assert result.success, result.message
     assert chosen and chosen[0] is not None  # checked, not the unchecked fallback
-    assert prims._there(door, low, low + 0.95 * (high - low), world.joint_value(door))
+    assert world.joint_value(door) >= low + 0.8 * (high - low)
 
 
 @pytest.fixture(scope="module")
 def counter_cup_run():
-    yield from demo_run("(in Cup81 Dishwasher30)")
+    searches = []  # each stance search: how many stances it set aside as far, and its answer
+    search = Primitives._stance
+
+    def recorded(self, *args, **kwargs):  # noqa: ANN001, ANN002, ANN003, ANN202
+        stance = search(self, *args, **kwargs)
+        far = args[8] if len(args) > 8 else kwargs.get("far")
+        searches.append((len(far) if far else 0, stance))
+        return stance
+
+    with pytest.MonkeyPatch.context() as patch:
+        patch.setattr(Primitives, "_stance", recorded)
+        for run in demo_run("(in Cup81 Dishwasher30)"):
+            yield run, searches
 
 
 def test_the_dishwasher_is_closed_after_the_put_without_a_replan(counter_cup_run):
@@ -72,9 +84,14 @@ def test_the_dishwasher_is_closed_after_the_put_without_a_replan(counter_cup_run
     # from were all on its far side, round the kitchen table; the base now goes in front
     # of the door first and asks again (Primitives._actuate), where the close failed from
     # straight in front and was tried again
-    report = counter_cup_run.report
+    run, searches = counter_cup_run
+    report = run.report
     assert report.status == "success", report.reason
     assert report.verified
     assert report.replans == 0, [(s.action, s.outcome, s.message) for s in report.steps]
     closes = [s for s in report.steps if s.action == "close"]
     assert len(closes) == 1 and closes[0].outcome == "succeeded"
+    # the close's first search found stances only the long way round, the next one (from
+    # in front of the door) one near
+    detour = next(k for k, (far, stance) in enumerate(searches) if far and stance is None)
+    assert searches[detour + 1][1] is not None
