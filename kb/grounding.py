@@ -484,6 +484,12 @@ def split_relation(words: Sequence[str]) -> tuple[list[str], str | None, list[st
     return list(words), None, []
 
 
+def said_not(words: Sequence[str], target: Sequence[str]) -> bool:
+    """Whether the relation after ``target`` (as :func:`split_relation` split ``words``)
+    was said with "not": "the books not on the shelf"."""
+    return list(words[len(target):len(target) + 1]) == ["not"]
+
+
 class _Candidates:
     """Classes found so far, each with its best confidence and reason."""
 
@@ -1020,7 +1026,7 @@ def ground_individual(kb: KnowledgeBase, phrase: str, viewpoint: np.ndarray | No
                               others=others, by_modifiers=by_modifiers)
     target, relation, landmark_words = split_relation(words)
     # "the books not on the shelf": those for which the relation holds of no landmark
-    negated = relation is not None and words[len(target):len(target) + 1] == ["not"]
+    negated = relation is not None and said_not(words, target)
     labelled = _individual_label_matches(kb, lex, target)
     candidates: dict[URIRef, tuple[float, str, URIRef | None]] = {
         iri: (conf, why, (_types(kb, iri) or [None])[0]) for iri, (conf, why) in labelled.items()}
@@ -1069,8 +1075,10 @@ def ground_individual(kb: KnowledgeBase, phrase: str, viewpoint: np.ndarray | No
         # others of its kind
         any_of_kind = landmark_words[:1] in (["a"], ["an"], ["any"]) or (
             bool(head) and lex.lemma(head[0]) != head[0])
+        # (all of them when none may hold: "the cups not in a drawer", of 9 drawers)
         landmarks = ground_individual(kb, " ".join(landmark_words), viewpoint,
-                                      wordnet=wordnet, limit=limit, others=any_of_kind)
+                                      wordnet=wordnet, limit=max(limit, 1000) if negated
+                                      else limit, others=any_of_kind)
         if landmarks:
             # within half of the best, but not those a position, size or distance word
             # set aside ("from the top drawer" is from that one, not from any drawer)

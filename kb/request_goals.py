@@ -19,6 +19,7 @@ from typing import Any
 from rdflib import OWL, RDF, URIRef
 
 from homekb.kb.computables import IN, ON, relations_of
+from homekb.kb.errors import InputError
 from homekb.kb.extremes import ALL_SAME_SIZE
 from homekb.kb.fit import fits, object_size
 from homekb.kb.grounding import (
@@ -35,6 +36,7 @@ from homekb.kb.namespaces import HOMEKB, KNOWROB, local_name, short
 from homekb.kb.request_grammar import (
     FARTHEST,
     FULL,
+    NEAREST,
     NOT_EMPTY,
     NOT_FULL,
     NOT_THERE,
@@ -1048,8 +1050,11 @@ class Goals:
         if self._no_place(step, target):
             return None
         said = clause.target
+        # ("the nearest drawer" is any drawer, the nearest: one)
+        nearest = said is not None and bool(said.article) and any(
+            w in NEAREST or w in FARTHEST for w in said.article.split())
         every = said is not None and (self._plural(said) or said.quant in ("any", "all")
-                                      or indefinite_all and not said.definite)
+                                      and not nearest or indefinite_all and not said.definite)
         places = sorted(target.candidates, key=str) if every \
             else self._nearest(target.candidates)[:1]
         target.individuals = places
@@ -1437,8 +1442,8 @@ class Goals:
     def _by_judgement(self, obj: URIRef, places: list[URIRef]) -> list[URIRef]:
         """``places`` best first by the placement priors' score for ``obj``'s class, in
         the order given among equals: a cup on the coffee table "belongs in the cupboard,
-        the wall cupboard or the dishwasher" before the drawers nearer it that its storage
-        rule allows too."""
+        the wall cupboard or the cutlery drawer", not in the three drawers nearest it that
+        its storage rule allows too."""
         from homekb.kb.placement_priors import judge, place_candidate
 
         cls = self._class_of(obj)
@@ -1448,9 +1453,12 @@ class Goals:
         key = (cls, tuple(sorted(set(texts.values()))))
         scores = self.kb.derived_cache("place_judgements")
         if key not in scores:
-            scores[key] = {j.candidate: j.score
-                           for j in judge(self.kb, self.lexicon.name(cls), list(key[1]))}
-        return sorted(places, key=lambda place: -scores[key][texts[place]])
+            try:
+                scores[key] = {j.candidate: j.score
+                               for j in judge(self.kb, self.lexicon.name(cls), list(key[1]))}
+            except InputError:  # no priors, or a place they cannot read: as given
+                scores[key] = {}
+        return sorted(places, key=lambda place: -scores[key].get(texts[place], 0.0))
 
     def _judged_places(self, obj: URIRef) -> list[tuple[Any, URIRef]]:
         """No rule covers ``obj``: the home's furniture, best first by the placement

@@ -774,8 +774,7 @@ def _corrected(found: list[str]) -> list[str]:
                     if before[i] in dets or before[i].isdigit()), None)
         if det is not None and (after[0] in dets or after[0].isdigit()):
             first = next((i for i in range(start, len(before)) if before[i] in dets), det)
-            verb = next((kind for w in before[start:first]
-                         if (kind := _PHRASES.get((w,))) in VERBS and kind != "POLITE"), None)
+            verb = _clause_verb(before[start:first])
             if after[1:2] == ["one"] and first < det and verb not in _WHERE_TO_VERBS:
                 # "bring me the plate from the table, no wait, the one in the cupboard":
                 # the thing, said again with its place (in a put, the one or where to?)
@@ -1509,7 +1508,7 @@ def _whole_home(found: list[str]) -> list[str]:
 #: The verbs whose things may be said with two places: "bring me the cups on the coffee
 #: table and on the counter".
 _PLACED_THINGS = frozenset({"BRING", "GIVE", "WANT", "FIND", "COUNT", "THROW", "DISPOSE",
-                            "PUT"})
+                            "PUT", "PICK"})
 
 
 def _same_place_again(found: list[str]) -> list[str]:
@@ -1525,8 +1524,7 @@ def _same_place_again(found: list[str]) -> list[str]:
             start = i + 1
         if out[i] != "and" or not _one_word_relation(out, i + 1):
             continue
-        verb = next((kind for w in out[start:i] if (kind := _PHRASES.get((w,))) in VERBS
-                     and kind != "POLITE"), None)
+        verb = _clause_verb(out[start:i])
         said = next((k for k in range(i - 1, start, -1) if _one_word_relation(out, k)), None)
         if verb not in _PLACED_THINGS or said is None or out[said] != out[i + 1] \
                 or said < i - 1 and _PHRASES.get((out[said - 1],)) in VERBS:
@@ -1536,6 +1534,19 @@ def _same_place_again(found: list[str]) -> list[str]:
             continue
         out[i + 1] = ""
     return [w for w in out if w]
+
+
+def _clause_verb(words: list[str]) -> str | None:
+    """The word class of the first verb in ``words`` (after any polite words), each
+    phrase read by its longest match ("could you", "throw away"), or None."""
+    i = 0
+    while i < len(words):
+        kind, n = next(((k, n) for n in range(_LONGEST, 0, -1)
+                        if (k := _PHRASES.get(tuple(words[i:i + n]))) is not None), (None, 1))
+        if kind in VERBS and kind != "POLITE":
+            return kind
+        i += n
+    return None
 
 
 def _one_word_relation(out: list[str], k: int) -> bool:
@@ -1554,10 +1565,10 @@ def _put_there(found: list[str]) -> list[str]:
     for i, word in enumerate(found):
         if word in (",", "then", "and"):
             start = i + 1
-        if word != "there" or i == start or found[i - 1] in ("is", "are", "over", "out", "in"):
+        if word != "there" or i == start or found[i - 1] in (
+                "is", "are", "over", "out", "in", "from", "to", "down", "up", "right"):
             continue
-        verb = next((kind for w in found[start:i] if (kind := _PHRASES.get((w,))) in VERBS
-                     and kind != "POLITE"), None)
+        verb = _clause_verb(found[start:i])
         rest = found[i + 1:]
         extra = 2 if rest[:2] == ["as", "well"] else 1 if rest[:1] in (["too"], ["also"]) \
             else 0
@@ -1577,18 +1588,17 @@ def _each_place_asked(found: list[str]) -> list[str]:
     start = 0
     while start < len(out) - 3:
         if out[start] != "what" or not _clause_starts(out, start) \
-                or out[start + 1] not in ("is", "are") \
-                or _PHRASES.get((out[start + 2],)) != "REL" \
-                or any(_PHRASES.get(tuple(out[start + 2:start + 2 + n])) == "REL"
-                       for n in range(2, _LONGEST + 1)):
+                or out[start + 1] not in ("is", "are") or not _one_word_relation(out, start + 2):
             start += 1
             continue
         asked = out[start:start + 3]
         k = start + 3
         while k < len(out) - 1 and out[k] not in (",", "then") \
                 and _PHRASES.get((out[k],)) not in VERBS:
-            if out[k] == "and" and _PHRASES.get((out[k + 1],)) in (None, "DET", "QUANT") \
-                    and out[k + 1] not in ("what", "where", "which", "how"):
+            # a noun phrase after "and" (not "can you ...", "tell me ...", "what ...")
+            said = {_PHRASES.get(tuple(out[k + 1:k + 1 + n])) for n in range(1, _LONGEST + 1)}
+            if out[k] == "and" and said <= {None, "DET", "QUANT"} \
+                    and out[k + 1] not in ("what", "where", "which", "how", "who", "i", "we"):
                 out[k + 1:k + 1] = asked
                 k += len(asked)
             k += 1

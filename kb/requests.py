@@ -67,6 +67,7 @@ from homekb.kb.grounding import (
     is_a,
     lexicon,
     placed,
+    said_not,
     split_rank,
     split_relation,
     without_attributes,
@@ -283,6 +284,11 @@ class Interpreter(Goals):
         return Interpretation(text, steps, status, answer, goal, readings)
 
     def _reading(self, clauses: list[Clause]) -> list[Step]:
+        cancelled = [k for k, c in enumerate(clauses) if c.form == "cancel"]
+        if cancelled:
+            # "bring me the milk, never mind": nothing before it stands (what comes after
+            # it is asked instead)
+            clauses = clauses[cancelled[-1] + 1:] or clauses[cancelled[-1]:]
         steps: list[Step] = []
         context: list[Grounded] = []
         # the things of the steps of one verb in a row ("take the milk from the table and
@@ -298,7 +304,12 @@ class Interpreter(Goals):
         self._moved.clear()
         said_before: Clause | None = None
         for clause in _fold_picks(_excepted_done(list(clauses))):
-            clause, said_before = self._another_source(clause, said_before, context), clause
+            clause = self._another_source(clause, said_before, context)
+            if steps and said_before is not None and _restates(said_before, clause):
+                # "I'd like a cup of something, can you get me a cup?": one cup, wanted
+                # and then asked for ("... and then another one" is a second)
+                self._moved.difference_update(chosen_objects(steps[-1]))
+            said_before = clause
             if spared and not clause.negated and (
                     clause.intent == "tidy" or clause.form in ("load", "setting")
                     or any(p.everything or p.quant == "all" for p in clause.objects)):
@@ -321,10 +332,7 @@ class Interpreter(Goals):
                 held = step.goal.removeprefix("(holding ").removesuffix(")")
                 self._picked_up.update(o for o in chosen_objects(step)
                                        if local_name(str(o)) == held)
-            if step.goal and step.intent in ("bring", "put", "put-away", "dispose") \
-                    and not clause.wanted:
-                # (what is only wanted may be asked for again: "I'd like a cup of
-                # something, can you get me a cup?" is one cup, said twice)
+            if step.goal and step.intent in ("bring", "put", "put-away", "dispose"):
                 self._moved.update(chosen_objects(step))
             # "it" may be the thing or the place named before: "what is in the fridge and
             # then put the milk in it"
@@ -530,6 +538,10 @@ class Interpreter(Goals):
         if not self._individuals(where) and not self._individuals(head_noun(where)):
             return f"I see {said}, but there is no {head_noun(where)} here"
         landmark_said = strip_det(where) and "the " + strip_det(where)
+        if said_not(words, target):
+            # "the cheese not in the fridge", every cheese in it
+            return (f"I see {said}, but {'it is' if len(others) == 1 else 'all are'} "
+                    f"{RELATION_WORDS.get(relation, relation)} {landmark_said}")
         if relation == "having":
             return (f"I see {said}, but {'it does not have' if len(others) == 1 else 'none has'}"
                     f" {landmark_said}")
@@ -546,8 +558,11 @@ class Interpreter(Goals):
         if phrase.location is not None:
             relation, where = phrase.location[0], phrase.location[1].text
         else:
-            _, relation, landmark = split_relation(words_of(without_quantity(phrase.text)))
+            words = words_of(without_quantity(phrase.text))
+            target, relation, landmark = split_relation(words)
             where = " ".join(landmark)
+            if said_not(words, target):
+                return None, []  # "a cup not in the dishwasher": anywhere else
         if relation not in ("in", "on", "from") or not where:
             return None, []
         found = [c for c in self._individuals(where) if c.iri not in self._movable]
@@ -771,8 +786,10 @@ class Interpreter(Goals):
             head = head_noun(clause.objects[0].text)
         if head in ("one", "ones") and self._last_head:
             head = self._last_head  # "... and then another one": of the noun said before
-        elif head is not None and not clause.objects[0].pronoun:
-            self._last_head = head
+        elif head is not None and not clause.objects[-1].pronoun \
+                and not clause.objects[-1].everything:
+            # (the last said: "a cup and a plate and then another one" is a plate)
+            self._last_head = head_noun(clause.objects[-1].text)
         # finding, counting and asking may be about furniture too ("where is the top drawer")
         role = "thing" if clause.intent in ("find", "count", "query") else "object"
         for index, phrase in enumerate(clause.objects):
@@ -888,8 +905,8 @@ class Interpreter(Goals):
         if grounded.candidates or not grounded.misfits:
             return clause
         # (the step before said its source of each of its things: not of these)
-        things = [replace(p, location=None) if p.location == ("from", before.source) else p
-                  for p in before.objects]
+        things = [replace(p, location=None if p.location == ("from", before.source)
+                          else p.location) for p in before.objects]
         return replace(before, objects=things, source=place, ellipsis=True)
 
     def _another_place(self, clause: Clause, index: int, role: str,
@@ -1023,6 +1040,18 @@ class Interpreter(Goals):
                 step.answer = f"I don't see any {noun} here{nearest}."
             return True
         return False
+
+
+def _restates(wanted: Clause, clause: Clause) -> bool:
+    """Whether ``clause`` asks for what the want before it said ("I'd like a cup of
+    something, can you get me a cup?"): a bring of the same noun, not "another"."""
+    if not wanted.wanted or clause.wanted or clause.intent != "bring" \
+            or not wanted.objects or not clause.objects:
+        return False
+    heads = [[head_noun(p.text) for p in c.objects if not p.everything and not p.pronoun]
+             for c in (wanted, clause)]
+    return bool(heads[0]) and heads[0] == heads[1] and not any(
+        "another" in p.text.split() or p.quant == "another" for p in clause.objects)
 
 
 def _unjudged(phrase: Phrase) -> list[str]:

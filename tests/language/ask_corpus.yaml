@@ -3294,6 +3294,32 @@ requests:
   - text: how many cups aren't in a cupboard
     intent: count
     answer: ["There are 4 cups not in a cupboard: Cup114, Cup81, Cup34 and Cup67."]
+  # a second reader's findings (seventh session)
+  - text: bring me the cheese not in the fridge
+    error: true
+    answer: ["I see Cheese25, but it is in the fridge."]
+  - text: find the cheese not in the fridge
+    error: true
+    answer: ["I see Cheese25, but it is in the fridge."]
+  - text: what is in the nearest drawer
+    intent: query
+    answer: ["In the cutlery drawer (Drawer50): DinnerFork54."]
+    answer_lacks: ["Drawer13"]
+  - text: what is in the fridge and can you bring me the milk
+    steps: [query, bring]
+    goal: bring CowsMilk-Product101
+  - text: bring me the milk, never mind
+    intent: none
+    goal: null
+    answer: ["All right, I won't do anything."]
+  - text: bring me the milk, never mind, bring me the cheese
+    intent: bring
+    goal: bring Cheese25
+  - text: I'd like a cup and then another one
+    steps: [bring, bring]
+    goal: (then (bring Cup114) (bring Cup46))
+  - text: bring me a cup and a plate and then another one
+    goal: (then (then (bring Cup114) (bring DinnerPlate102)) (bring DinnerPlate44))
   # ------------------------------------------------------------------ a real KnowRob map
   - text: put the buttermilk away
     map: ccrl2
