@@ -1147,8 +1147,7 @@ def _either_relation(found: list[str]) -> list[str]:
     relation of places said with "or" ("in the dishwasher or the cupboard"), as the
     grammar reads a question of what is there."""
     def one_word_relation(k: int) -> bool:  # "in", not the "in" of "in front of"
-        return _PHRASES.get((out[k],)) == "REL" and not any(
-            _PHRASES.get(tuple(out[k:k + n])) == "REL" for n in range(2, _LONGEST + 1))
+        return _one_word_relation(out, k)
 
     out = list(found)
     for i in range(len(out) - 3, 0, -1):

@@ -806,8 +806,12 @@ class Interpreter(Goals):
             furniture = grounded.misfits and not grounded.candidates or role != "object" \
                 and grounded.candidates and not any(self._fits_role(c, "object")
                                                     for c in grounded.candidates)
-            if index and furniture:
-                grounded = self._another_place(clause, index, role, context, head) or grounded
+            another = self._another_place(clause, index, role, context, head) \
+                if index and furniture else None
+            if another is not None:
+                phrase, grounded = another
+                clause = replace(clause, objects=[*clause.objects[:index], phrase,
+                                                  *clause.objects[index + 1:]])
             step.objects.append(grounded)
             if grounded.note:
                 step.notes.append(grounded.note)
@@ -910,11 +914,12 @@ class Interpreter(Goals):
         return replace(before, objects=things, source=place, ellipsis=True)
 
     def _another_place(self, clause: Clause, index: int, role: str,
-                       context: list[Grounded], head: str | None) -> Grounded | None:
+                       context: list[Grounded], head: str | None
+                       ) -> tuple[Phrase, Grounded] | None:
         """"Put the cups from the coffee table and the counter in the dishwasher": a
         piece of furniture joined to a thing said with its place is another place of that
-        thing ("the cups from the counter"), when the thing is found there. The phrase
-        is replaced in the clause; None (nothing changed) otherwise."""
+        thing ("the cups from the counter"), when the thing is found there: that phrase
+        and its grounding; None otherwise."""
         phrase, before = clause.objects[index], clause.objects[index - 1]
         if before.head_text is None or before.place_relation is None or phrase.everything \
                 or phrase.pronoun or phrase.place_relation is not None or phrase.quant:
@@ -922,10 +927,7 @@ class Interpreter(Goals):
         there = replace(before, text=f"{before.head_text} {before.place_relation} "
                                      f"{phrase.text}", location=None)
         grounded = self._ground(there, role, context, head)
-        if not grounded.candidates:
-            return None
-        clause.objects[index] = there
-        return grounded
+        return (there, grounded) if grounded.candidates else None
 
     def _except_phrase(self, phrase: Phrase, context: list[Grounded],
                        heads: list[str | None]) -> Grounded:
