@@ -1444,37 +1444,39 @@ class Goals:
         the order given among equals: a cup on the coffee table "belongs in the cupboard,
         the wall cupboard or the cutlery drawer", not in the three drawers nearest it that
         its storage rule allows too."""
-        from homekb.kb.placement_priors import judge, place_candidate
-
         cls = self._class_of(obj)
         if cls is None or len(places) < 2:
             return places
+        try:
+            judged = self._judge_places(cls, places)
+        except InputError:  # no priors, or a place they cannot read: as given
+            return places
+        return sorted(places, key=lambda place: -judged[place].score)
+
+    def _judge_places(self, cls: URIRef, places: list[URIRef]) -> dict[URIRef, Any]:
+        """Each place's placement judgement for ``cls`` (:func:`homekb.kb.placement_priors.
+        judge` over its "room|furniture"), kept until the KB changes."""
+        from homekb.kb.placement_priors import judge, place_candidate
+
         texts = {place: place_candidate(self.kb, place) for place in places}
         key = (cls, tuple(sorted(set(texts.values()))))
-        scores = self.kb.derived_cache("place_judgements")
-        if key not in scores:
-            try:
-                scores[key] = {j.candidate: j.score
-                               for j in judge(self.kb, self.lexicon.name(cls), list(key[1]))}
-            except InputError:  # no priors, or a place they cannot read: as given
-                scores[key] = {}
-        return sorted(places, key=lambda place: -scores[key].get(texts[place], 0.0))
+        known = self.kb.derived_cache("place_judgements")
+        if key not in known:
+            known[key] = {j.candidate: j for j in judge(self.kb, self.lexicon.name(cls),
+                                                        list(key[1]))}
+        return {place: known[key][text] for place, text in texts.items()}
 
     def _judged_places(self, obj: URIRef) -> list[tuple[Any, URIRef]]:
         """No rule covers ``obj``: the home's furniture, best first by the placement
         priors (:func:`homekb.kb.placement_priors.judge` over "room|furniture")."""
-        from homekb.kb.placement_priors import judge, place_candidate
-
         cls = self._class_of(obj)
         furniture = sorted({f for f in self.kb.dataset.subjects(HOMEKB.inRoom, None)
                             if isinstance(f, URIRef) and f not in self._movable
                             and f not in self._rooms}, key=str)
         if cls is None or not furniture:
             return []
-        candidates = {place: place_candidate(self.kb, place) for place in furniture}
-        judged = {j.candidate: j for j in judge(self.kb, self.lexicon.name(cls),
-                                                 list(dict.fromkeys(candidates.values())))}
-        return sorted(((judged[text], place) for place, text in candidates.items()),
+        judged = self._judge_places(cls, furniture)
+        return sorted(((judged[place], place) for place in furniture),
                       key=lambda jp: (-jp[0].score, str(jp[1])))
 
     def _places_asked(self, clause: Clause, step: Step) -> tuple[list[URIRef], bool] | None:
