@@ -946,6 +946,8 @@ class Goals:
                 count = len(g.individuals)
                 word = strip_det(noun) if count != 1 else head_noun(strip_det(noun))
                 word = word if count != 1 else singular(self.lexicon, word)
+                if count == 1 and not where:
+                    word += _own_place(phrase)
                 lines.append(f"there {'is' if count == 1 else 'are'} {count} {word}{where}: "
                              + join_words([local_name(str(i)) for i in g.individuals]))
         step.query = {"count": total}
@@ -2033,3 +2035,12 @@ def _with_noun(phrase: Phrase, noun: str | None) -> Phrase:
 def chosen_objects(step: Step) -> list[URIRef]:
     """The individuals the step's phrases chose, each once ("the milk and the milk")."""
     return list(dict.fromkeys(i for g in step.objects for i in g.individuals))
+
+
+def _own_place(phrase: Phrase) -> str:
+    """The place a phrase names of its thing, as said (" in the cupboard" of "the cups in
+    the cupboard"), or "": what a count of one keeps when it says the noun alone."""
+    if phrase.place_relation is None or phrase.head_text is None \
+            or not phrase.text.startswith(phrase.head_text + " "):
+        return ""
+    return phrase.text[len(phrase.head_text):]

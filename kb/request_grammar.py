@@ -30,6 +30,7 @@ from __future__ import annotations
 import itertools
 import re
 import unicodedata
+from collections.abc import Callable
 from dataclasses import dataclass, field
 
 from lark import Token, Tree
@@ -437,6 +438,10 @@ class Clause:
     #: "I'd like a cup": a want said, which the request after it may say again ("...,
     #: can you get me a cup?").
     wanted: bool = False
+    #: Of a reading of a correction that may take back either of two phrases (see
+    #: :class:`EitherCorrection`): which of its requests this is (0: the thing taken
+    #: back, 1: the place), the words said instead, and what to say when it is unclear.
+    correction: tuple[int, str, str] | None = None
     #: Places said after "or", each with its relation: "is the yogurt in the fridge or in
     #: the cupboard" asks which of them (``target`` is the first).
     or_places: list[tuple[str, Phrase]] = field(default_factory=list)
@@ -468,7 +473,11 @@ def lex(text: str) -> list[tuple[str, str]]:
     polite phrase, a "then" or an "except", or at either end. The words are first
     rewritten by :data:`_REWRITES`; raises :class:`NotUnderstood` when a correction
     ("..., no wait, ...") takes back nothing clear."""
-    found = words(text)
+    return _lex_words(words(text))
+
+
+def _lex_words(found: list[str]) -> list[tuple[str, str]]:
+    """The tokens of a request's words (see :func:`lex`)."""
     for rewrite in _REWRITES:
         found = rewrite(found)
     out: list[tuple[str, str]] = []
@@ -782,18 +791,42 @@ def _corrected(found: list[str]) -> list[str]:
                     (i for i in range(first + 1, len(before))
                      if _PHRASES.get((before[i],)) in ("REL", "FROM")), len(before))]
                 return before[:first] + after[:1] + noun + after[2:]
-            if any(w in places or w == "from" for w in before[start:]):
+            if first < det and any(w in places or w == "from" for w in before[start:]):
                 # "put the cup in the dishwasher, no wait, the plate": the cup or the place?
-                raise NotUnderstood(
+                # Both are read; the reading that grounds better is taken
+                raise EitherCorrection(
                     f"I could not tell what '{' '.join(mark)}' takes back in "
                     f"'{' '.join(found).replace(' ,', ',')}': say the request again "
-                    f"as it should be")
+                    f"as it should be", _either_corrected(before, first, det, after, verb),
+                    [] if after[1:2] == ["one"] else after)
             return before[:det] + after
         rel = next((i for i in range(len(before) - 1, start, -1) if before[i] in places),
                    None)
         if rel is not None and after[0] in places:  # "in the fridge, no wait, in the ..."
             return before[:rel] + after
     return out
+
+
+def _either_corrected(before: list[str], first: int, det: int, after: list[str],
+                      verb: str | None) -> list[tuple[int, list[str]]]:
+    """The requests that ``before`` corrected by ``after`` may mean, each with 0 when
+    ``after`` takes back the thing (the phrase from word ``first``) and 1 when it takes
+    back the place (from word ``det``): "put the cup on the counter in the dishwasher" +
+    "the plate" -> (0, "put the plate in the dishwasher"), (1, "put the cup on the counter
+    in the plate"). The thing's own place goes with it, or stays when the clause's
+    relation is its ("is the milk in the fridge" + "the cheese"); "the one on the coffee
+    table" says the noun of the phrase it takes back."""
+    places = [i for i in range(first + 1, len(before))
+              if _PHRASES.get((before[i],)) in ("REL", "FROM")]
+    thing_end = places[0] if places else len(before)
+    thing, place = after, after
+    if after[1:2] == ["one"]:
+        thing = after[:1] + before[first + 1:thing_end] + after[2:]
+        place = after[:1] + before[det + 1:] + after[2:]
+    ends = [places[-1]] if verb in _WHERE_TO_VERBS and places else \
+        [len(before)] + places[-1:]
+    return [(0, before[:first] + thing + before[end:]) for end in dict.fromkeys(ends)] \
+        + [(1, before[:det] + place)]
 
 
 def _first_noun_phrase(clause: list[str], dets: tuple[str, ...]) -> list[str]:
@@ -1478,6 +1511,47 @@ def _over_here(found: list[str]) -> list[str]:
     return out
 
 
+#: Sides a thing is said to be at after its noun ("the drawer on the left"), and the
+#: position word said before it instead ("the left drawer").
+_SIDES = {("on", "the", "left"): "left", ("on", "the", "right"): "right",
+          ("at", "the", "top"): "top", ("at", "the", "bottom"): "bottom",
+          ("at", "the", "front"): "front", ("at", "the", "back"): "back"}
+_SIDE_DETS = frozenset({"the", "a", "an", "my", "this", "that", "these", "those"})
+
+
+def _side_first(found: list[str]) -> list[str]:
+    """"The drawer on the left", "the cup at the back": the side said as a position word
+    before the noun ("the left drawer", "the back cup"). Not "on the left of the sink" (a
+    relation) or "on the left table", nor where to in a put ("put the cup on the left": a
+    place, not the cup's)."""
+    out = list(found)
+    i = 1
+    while i < len(out) - 2:
+        side = _SIDES.get(tuple(out[i:i + 3]))
+        det = next((k for k in range(i - 1, -1, -1) if out[k] in _SIDE_DETS
+                    or _PHRASES.get((out[k],)) is not None or out[k] in _CLAUSE_BREAKS), None)
+        said = 4 if out[i + 3:i + 4] == ["side"] else 3  # "on the left side"
+        after = out[i + said:i + said + 1]
+        if side is None or det is None or out[det] not in _SIDE_DETS or det == i - 1 \
+                or after and (after == ["of"] or after[0] not in _CLAUSE_BREAKS
+                              and _PHRASES.get((after[0],)) is None):
+            # (a noun after the side word is its own: "on the left table"; "on the left
+            # of the sink" is a relation)
+            i += 1
+            continue
+        start = next((k for k in range(det, -1, -1) if out[k] in _CLAUSE_BREAKS), -1) + 1
+        end = _clause_end(out, i + said)
+        placed = any(_PHRASES.get((w,)) == "REL" for w in out[start:det]) \
+            or any(_PHRASES.get((w,)) == "REL" for w in out[i + said:end])
+        if _clause_verb(out[start:det]) in _WHERE_TO_VERBS and not placed:
+            i += 1
+            continue
+        out[i:i + said] = []
+        out.insert(det + 1, side)
+        i += 1
+    return out
+
+
 #: Words for the whole home, and what may stand between a place word and them.
 _HOMES = frozenset({"house", "home", "apartment", "flat"})
 _HOME_WORDS = frozenset({"the", "this", "my", "our", "your", "whole", "entire"})
@@ -1513,26 +1587,35 @@ _PLACED_THINGS = frozenset({"BRING", "GIVE", "WANT", "FIND", "COUNT", "THROW", "
 def _same_place_again(found: list[str]) -> list[str]:
     """"Bring me the cups on the coffee table and on the counter": a relation of the
     things said again after "and" is said once ("the cups on the coffee table and the
-    counter": each place is one of them, see ``Interpreter._another_place``). In a put,
-    only before where they go ("put the cups on the table and on the counter in the
-    dishwasher")."""
+    counter": each place is one of them, see ``Interpreter._another_place``); another
+    relation, or "those" before one, is of "the ones" ("... and in the dishwasher", "...
+    and those in the dishwasher"), but not in a put. In a put, only before where they go
+    ("put the cups on the table and on the counter in the dishwasher")."""
     out = list(found)
     start = 0
     for i in range(1, len(out) - 2):
         if out[i] in (",", "then"):
             start = i + 1
-        if out[i] != "and" or not _one_word_relation(out, i + 1):
+        those = out[i + 1] in ("those", "these")
+        if out[i] != "and" or not _one_word_relation(out, i + 1 + those):
             continue
         verb = _clause_verb(out[start:i])
         said = next((k for k in range(i - 1, start, -1) if _one_word_relation(out, k)), None)
-        if verb not in _PLACED_THINGS or said is None or out[said] != out[i + 1] \
+        if verb not in _PLACED_THINGS or said is None \
                 or said < i - 1 and _PHRASES.get((out[said - 1],)) in VERBS:
             continue
         end = next((k for k in range(i + 2, len(out)) if out[k] in (",", "then")), len(out))
-        if verb == "PUT" and not any(_one_word_relation(out, k) for k in range(i + 3, end)):
+        if verb == "PUT" and not any(_one_word_relation(out, k) for k in range(i + 3 + those,
+                                                                             end)):
             continue
-        out[i + 1] = ""
-    return [w for w in out if w]
+        if out[said] == out[i + 1]:
+            out[i + 1] = ""
+        elif verb != "PUT":
+            # (not in a put: "put the cups on the table and the ones in the sink in the
+            # drawer" is chosen as two puts, every cup onto the table first, since two
+            # clauses ground more phrases than one)
+            out[i + 1:i + 1 + those] = ["the ones"]
+    return [w for part in out for w in part.split()]
 
 
 def _clause_verb(words: list[str]) -> str | None:
@@ -1581,28 +1664,52 @@ def _put_there(found: list[str]) -> list[str]:
 
 
 def _each_place_asked(found: list[str]) -> list[str]:
-    """"What is on the coffee table and the kitchen table": what is on each, asked one
-    after the other ("what is on the table and bring it to me" stays: a verb follows)."""
+    """"What is on the coffee table and (on) the kitchen table", "how many cups are (there)
+    in the cupboard and (in) the dishwasher": the question asked of each place, one after
+    the other ("what is on the table and bring it to me" stays: a verb follows)."""
     out = list(found)
     start = 0
     while start < len(out) - 3:
-        if out[start] != "what" or not _clause_starts(out, start) \
-                or out[start + 1] not in ("is", "are") or not _one_word_relation(out, start + 2):
+        asked = _place_question(out, start) if _clause_starts(out, start) else None
+        if asked is None:
             start += 1
             continue
-        asked = out[start:start + 3]
-        k = start + 3
-        while k < len(out) - 1 and out[k] not in (",", "then") \
-                and _PHRASES.get((out[k],)) not in VERBS:
-            # a noun phrase after "and" (not "can you ...", "tell me ...", "what ...")
-            said = {_PHRASES.get(tuple(out[k + 1:k + 1 + n])) for n in range(1, _LONGEST + 1)}
-            if out[k] == "and" and said <= {None, "DET", "QUANT"} \
-                    and out[k + 1] not in ("what", "where", "which", "how", "who", "i", "we"):
-                out[k + 1:k + 1] = asked
+        k = start + len(asked)
+        while k < len(out) - 1 and out[k] != "then" and _PHRASES.get((out[k],)) not in VERBS:
+            # a noun phrase after "and" or a comma (not "can you ...", "tell me ...", "what
+            # ...", "please")
+            again = k + 1 + (out[k + 1] == asked[-1] and _one_word_relation(out, k + 1))
+            said = {_PHRASES.get(tuple(out[again:again + n])) for n in range(1, _LONGEST + 1)}
+            joined = out[k] in ("and", ",") and said <= {None, "DET", "QUANT"} \
+                and out[again] not in ("what", "where", "which", "how", "who", "i", "we")
+            if joined:
+                out[k + 1:again] = asked
                 k += len(asked)
+            elif out[k] == "," and out[k + 1] != "and":
+                break
             k += 1
         start = k
     return out
+
+
+def _place_question(out: list[str], start: int) -> list[str] | None:
+    """The words that ask of a place, up to its relation, when a clause at ``start`` begins
+    with them: "what is on", "how many cups are (there) in"; else None."""
+    if out[start] == "what":
+        end = start + 2
+    elif out[start:start + 2] == ["how", "many"]:
+        be = next((k for k in range(start + 2, min(start + 2 + _LONGEST, len(out)))
+                   if out[k] in ("is", "are")), None)
+        if be is None:
+            return None
+        end = be + 1 + (out[be + 1:be + 2] == ["there"])
+    else:
+        return None
+    if out[start + 1:start + 2] == ["is"] or out[start + 1:start + 2] == ["are"] \
+            or out[start] == "how":
+        if end < len(out) and _one_word_relation(out, end):
+            return out[start:end + 1]
+    return None
 
 
 #: The end counted from said as a word in front of the noun that is no place word ("the
@@ -1658,11 +1765,25 @@ def _or_not(found: list[str]) -> list[str]:
 _REWRITES = (_corrected, _whole_home, _put_there, _each_place_asked, _same_place_again,
              _asked_which, _neither, _and_from, _at_least, _rank_order, _what_ranked,
              _which_extreme, _which_holds, _nothing_there, _have_in_it, _which_one, _which_place,
-             _either_relation, _state_said_first, _over_here, _or_not, _counted_from)
+             _either_relation, _state_said_first, _over_here, _or_not, _counted_from,
+             _side_first)
 
 
 class NotUnderstood(ValueError):
     """No reading of the request."""
+
+
+class EitherCorrection(NotUnderstood):
+    """A correction that may take back either of two phrases ("put the cup in the
+    dishwasher, no wait, the plate": the cup or the place?): ``variants`` are the words of
+    each request it may mean, each with what it takes back (0: the thing, 1: the place);
+    ``said`` the words said instead ("the plate"; none for "the one on ...")."""
+
+    def __init__(self, message: str, variants: list[tuple[int, list[str]]],
+                 said: list[str]) -> None:
+        super().__init__(message)
+        self.variants = variants
+        self.said = said
 
 
 def parse(text: str) -> list[list[Clause]]:
@@ -1672,14 +1793,44 @@ def parse(text: str) -> list[list[Clause]]:
     The request is cut before each step that must begin where it does, and each part is
     parsed from the rules it can begin with, its readings kept by its word classes
     (:mod:`homekb.kb.request_parser`); if a part does not parse, the whole request is
-    parsed at once, which also says where it was lost."""
-    tokens = lex(text)
-    if not tokens:
-        raise NotUnderstood(f"I could not read a request in {text.strip()!r}"
-                            if words(text) else "There are no words in the request")
+    parsed at once, which also says where it was lost. A correction that may take back
+    either of two phrases ("put the milk in the cupboard, sorry, I mean the fridge") gives
+    the readings of both requests it may mean; grounding chooses."""
     if len(words(text)) > MAX_WORDS:
         raise NotUnderstood(f"The request has more than {MAX_WORDS} words; please say it in "
                             "shorter parts")
+    try:
+        return _parse_tokens(text, lex(text))
+    except EitherCorrection as either:
+        return corrected_readings(either, lambda tokens: _parse_tokens(text, tokens))
+
+
+def corrected_readings(either: EitherCorrection,
+                       parse_tokens: Callable[[list[tuple[str, str]]], list[list[Clause]]]
+                       ) -> list[list[Clause]]:
+    """The readings of each request a correction may mean (:class:`EitherCorrection`),
+    each parsed by ``parse_tokens``, their clauses marked with which it is
+    (``Clause.correction``). Raises :class:`NotUnderstood` when none parses."""
+    found: list[list[Clause]] = []
+    for index, variant in either.variants:
+        try:
+            variant_readings = parse_tokens(_lex_words(variant))
+        except NotUnderstood:
+            continue
+        for reading in variant_readings:
+            for clause in reading:
+                clause.correction = (index, " ".join(either.said), str(either))
+        found += variant_readings
+    if not found:
+        raise NotUnderstood(str(either)) from None
+    return found[:MAX_READINGS]
+
+
+def _parse_tokens(text: str, tokens: list[tuple[str, str]]) -> list[list[Clause]]:
+    """The readings of the request ``text``, lexed as ``tokens`` (see :func:`parse`)."""
+    if not tokens:
+        raise NotUnderstood(f"I could not read a request in {text.strip()!r}"
+                            if words(text) else "There are no words in the request")
     parts = cut(tokens)
     try:
         shapes = [readings(_kinds(part)) for part in parts]

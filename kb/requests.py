@@ -167,6 +167,7 @@ class Interpreter(Goals):
             self._stamp = stamp
             relations_of(self.kb).refresh()
             self._movable = set(movable_objects(self.kb))
+            self._physical = set(relations_of(self.kb).objects())
             self._rooms = {s for s in self.kb.map.subjects(RDF.type, None)
                            if isinstance(s, URIRef) and any(
                                is_a(self.kb, t, KNOWROB.RoomInAConstruction)
@@ -246,18 +247,50 @@ class Interpreter(Goals):
         best_score = -math.inf
         # readings are compared without asking; only the chosen one asks which is meant
         choose, self.choose = self.choose, None
+        readings = self._corrected(readings)
+        doable: dict[int, str] = {}  # of a correction's two requests, those that work
         try:
             for reading in readings:
                 steps = self._reading(reading)
                 score = sum(s.score for s in steps)
                 if score > best_score + 1e-9:
                     best, best_reading, best_score = steps, reading, score
+                said = next((c.correction for c in reading if c.correction), None)
+                if said is not None and all(s.status not in _FAILED for s in steps):
+                    doable[said[0]] = said[2]
         finally:
             self.choose = choose
         assert best is not None and best_reading is not None
+        if len(doable) > 1:
+            # "put the cup on the table, no wait, the plate": the plate on the table or
+            # the cup on the plate could both be done; not guessed
+            answer = next(iter(doable.values())) + "."
+            return Interpretation(text, [Step("none", status=NOT_UNDERSTOOD, answer=answer)],
+                                  NOT_UNDERSTOOD, answer, None, len(readings))
         if choose is not None:
             best = self._reading(best_reading)
         return self._combine(text, best, len(readings))
+
+    def _corrected(self, readings: list[list[Clause]]) -> list[list[Clause]]:
+        """Of the readings of a correction that may take back the thing or the place ("put
+        the milk in the cupboard, sorry, I mean the fridge"), those in which what is said
+        instead takes back a phrase of its own kind: a thing that moves replaces the thing,
+        furniture the place. All of them when the words name neither for sure (then the
+        reading that works is taken, and if both work, neither is)."""
+        said = next((c.correction for r in readings for c in r if c.correction), None)
+        if said is None or not said[1]:
+            return readings
+        found = self._individuals(said[1])
+        best = [c.iri for c in found if found and c.confidence >= TIE * found[0].confidence]
+        if not best or found[0].confidence < KNOWN:
+            return readings
+        moves = {i in self._movable for i in best}
+        if len(moves) > 1:
+            return readings
+        kind = 0 if moves.pop() else 1
+        kept = [r for r in readings
+                if next((c.correction[0] for c in r if c.correction), kind) == kind]
+        return kept or readings
 
     def _combine(self, text: str, steps: list[Step], readings: int) -> Interpretation:
         # "I'd like a cup of something, can you get me a cup?": a move said again right
@@ -449,7 +482,9 @@ class Interpreter(Goals):
             # of it; one named by its label still counts
             named = [c for c in named if c.confidence >= KNOWN]
         found = [c for c in named if self._fits_role(c.iri, role)]
-        misfits = [c for c in named if not self._fits_role(c.iri, role)]
+        # (what has no body, a point of a recorded trajectory, plays no part at all)
+        misfits = [c for c in named if not self._fits_role(c.iri, role)
+                   and c.iri in self._physical]
         if classes and found:
             # individuals of a weaker reading ("a drink of water": the milk is a drink, but
             # water was asked for) are not meant
@@ -585,13 +620,14 @@ class Interpreter(Goals):
         return areas[0] if len(areas) == 1 else None
 
     def _fits_role(self, iri: URIRef, role: str) -> bool:
+        """Whether an individual can play the part: a thing to move is movable; a place
+        (where to, from where, an area) is furniture or a room, with a pose and a size
+        (not a point of a recorded trajectory)."""
         if role == "object":
             return iri in self._movable
-        if role == "target":
-            return iri not in self._movable
         if role == "thing":
             return True
-        return iri not in self._movable
+        return iri not in self._movable and iri in self._physical
 
     def _everything(self, phrase: Phrase) -> Grounded:
         """"Everything (on the table)": every movable object (there), and which place was
@@ -900,18 +936,23 @@ class Interpreter(Goals):
         things from there (the clause before, from that place); the clause as it is
         otherwise."""
         if not clause.ellipsis or before is None or before.source is None \
-                or clause.source is not None or len(clause.objects) != 1:
+                or clause.source is not None or not clause.objects:
             return clause
-        place = clause.objects[0]
-        if place.everything or place.pronoun or place.quant or place.place_relation:
-            return clause
-        grounded = self._ground(place, "object", context, None)
-        if grounded.candidates or not grounded.misfits:
-            return clause
+        for place in clause.objects:
+            if place.everything or place.pronoun or place.quant or place.place_relation:
+                return clause
+            grounded = self._ground(place, "object", context, None)
+            if grounded.candidates or not grounded.misfits:
+                return clause
         # (the step before said its source of each of its things: not of these)
         things = [replace(p, location=None if p.location == ("from", before.source)
                           else p.location) for p in before.objects]
-        return replace(before, objects=things, source=place, ellipsis=True)
+        if len(clause.objects) == 1:
+            return replace(before, objects=things, source=clause.objects[0], ellipsis=True)
+        # "... and the counter and the dishwasher": those things from each of them
+        return replace(before, objects=[replace(p, location=("from", place))
+                                        for place in clause.objects for p in things],
+                       source=None, ellipsis=True)
 
     def _another_place(self, clause: Clause, index: int, role: str,
                        context: list[Grounded], head: str | None
@@ -924,10 +965,14 @@ class Interpreter(Goals):
         if before.head_text is None or before.place_relation is None or phrase.everything \
                 or phrase.pronoun or phrase.place_relation is not None or phrase.quant:
             return None
-        there = replace(before, text=f"{before.head_text} {before.place_relation} "
-                                     f"{phrase.text}", location=None)
-        grounded = self._ground(there, role, context, head)
-        return (there, grounded) if grounded.candidates else None
+        for relation in dict.fromkeys([before.place_relation, "from"]):
+            # "the cups on the coffee table and the dishwasher": those in it, too
+            there = replace(before, text=f"{before.head_text} {relation} {phrase.text}",
+                            location=None, place_relation=relation)
+            grounded = self._ground(there, role, context, head)
+            if grounded.candidates:
+                return there, grounded
+        return None
 
     def _except_phrase(self, phrase: Phrase, context: list[Grounded],
                        heads: list[str | None]) -> Grounded:
@@ -1128,6 +1173,8 @@ def _fold_picks(clauses: list[Clause]) -> list[Clause]:
 RECEPTACLE_RELATIONS = (None, "in", "on", "to", "from")
 #: Pronouns that stand for all of what was named before ("count the cups and bring them").
 PLURAL_PRONOUNS = ("them", "they", "those", "these")
+#: Statuses of a step that cannot be done as read.
+_FAILED = (UNKNOWN, IMPOSSIBLE, NOT_UNDERSTOOD)
 _ROLE_WORDS = {"area": "a room or a piece of furniture to tidy"}
 
 

@@ -1142,10 +1142,54 @@ requests:
   - text: bring me two cups, no wait, three cups
     intent: bring
     goal: (then (bring Cup114) (bring Cup46) (bring Cup81))
-  # the cup or the dishwasher? not guessed
+  # the cup or the dishwasher? a plate is a thing (no place to put things in): the cup
   - text: put the cup in the dishwasher, no wait, the plate
+    intent: put
+    goal: (in DinnerPlate102 Dishwasher30)
+  # the fridge is furniture: the place
+  - text: put the milk in the cupboard, sorry, I mean the fridge
+    intent: put
+    goal: (in CowsMilk-Product101 Refrigerator20)
+  - text: where is the cup on the table, no wait, the counter
+    intent: find
+    goal: find Cup81 within CounterTop80
+  - text: is the milk in the fridge, no wait, the cheese
+    intent: query
+    answer: ["Yes: Cheese25 is in the fridge"]
+  - text: how many cups are in the cupboard, sorry, I mean the dishwasher
+    intent: count
+    answer: ["There is 1 cup in the dishwasher: Cup34."]
+  # the cup on the left or the drawer on the left: both can be done, not guessed
+  - text: put the cup in the drawer, no wait, the one on the left
     error: true
     answer: ["I could not tell what 'no wait' takes back"]
+  # a side said after the noun is a position word before it
+  - text: put the cup in the drawer on the left
+    intent: put
+    goal: (in Cup114 Drawer13)
+  - text: what is in the drawer on the left
+    intent: query
+    answer: ["In the tall pull-out (Drawer13): Cup67."]
+  - text: bring me the book on the right
+    intent: bring
+    goal: bring Book116
+  # a third place of the same things, or one with another relation
+  - text: bring me the cups from the coffee table and the counter and the dishwasher
+    goal: (then (bring Cup114) (then (bring Cup81) (bring Cup34)))
+  - text: bring me the cups on the coffee table, the counter and the dishwasher
+    goal: (then (bring Cup114) (bring Cup81) (bring Cup34))
+  - text: bring me the cups on the coffee table and in the dishwasher
+    goal: (then (bring Cup114) (bring Cup34))
+  - text: bring me the cups on the coffee table and those in the dishwasher
+    goal: (then (bring Cup114) (bring Cup34))
+  - text: put the cups from the coffee table, the counter and the dishwasher in the wall cupboard
+    goal: (and (in Cup114 Cupboard90) (in Cup81 Cupboard90) (in Cup34 Cupboard90))
+  - text: put the cup in the drawer on the left side
+    goal: (in Cup114 Drawer13)
+  # a point of a recorded trajectory is no place to put things
+  - text: put the cup on the point
+    error: true
+    answer: ["There is no point here"]
   - text: bring me the milk and no cups
     intent: bring
     goal: bring CowsMilk-Product101
@@ -3251,16 +3295,34 @@ requests:
     goal: (and (in Cup114 Dishwasher30) (in Cup81 Dishwasher30))
   - text: count the cups in the cupboard and in the dishwasher
     intent: count
-    answer: ["There is 1 cup: Cup46; there is 1 cup: Cup34."]
+    answer: ["There is 1 cup in the cupboard: Cup46; there is 1 cup in the dishwasher: Cup34."]
+  - text: count the cup on the counter and the plates in the cupboard
+    intent: count
+    answer: ["There is 1 cup on the counter: Cup81; there is 1 plate in the cupboard: DinnerPlate44."]
+  - text: how many cups are in the cupboard and the dishwasher
+    steps: [count, count]
+    answer: ["1. There is 1 cup in the cupboard: Cup46. 2. There is 1 cup in the dishwasher: Cup34."]
+  - text: how many cups are there in the cupboard, the dishwasher and the fridge?
+    steps: [count, count, count]
+    answer: ["1. There is 1 cup in the cupboard: Cup46. 2. There is 1 cup in the dishwasher: Cup34. 3. I see no cups in the fridge"]
+  - text: what is in the cupboard and in the dishwasher
+    steps: [query, query]
+    answer: ["1. In the cupboard (Cupboard40): BreakfastCereal45, Cup46 and DinnerPlate44. 2. In the dishwasher (Dishwasher30): Cup34."]
+  - text: what's in the fridge, and the dishwasher?
+    steps: [query, query]
+    answer: ["1. In the fridge (Refrigerator20): Butter26, Cheese25 and Yogurt27. 2. In the dishwasher (Dishwasher30): Cup34."]
+  - text: how many cups are in the cupboard, then bring me one
+    steps: [count, bring]
   - text: could you fetch me the cerael from the cupboard
     error: true
     answer: ["I don't know the word 'cerael'; did you mean cereal?"]
   - text: bring me the plate from the kitchen table. no wait, the one in the cupboard
     intent: bring
     goal: bring DinnerPlate44
+  # the one is the cup: the dishwasher on the coffee table is no place
   - text: put the cup on the counter in the dishwasher, no wait, the one on the coffee table
-    error: true
-    answer: ["I could not tell what 'no wait' takes back"]
+    intent: put
+    goal: (in Cup114 Dishwasher30)
   - text: put the cup on the counter into the wall cupboard, then put the fork there too
     steps: [put, put]
     goal: (then (in Cup81 Cupboard90) (in DinnerFork83 Cupboard90))

@@ -10,7 +10,16 @@ import pytest
 import yaml
 
 from homekb.kb import request_grammar as grammar
-from homekb.kb.request_grammar import MAX_WORDS, NotUnderstood, forget_parses, lex, parse, words
+from homekb.kb.request_grammar import (
+    MAX_WORDS,
+    EitherCorrection,
+    NotUnderstood,
+    corrected_readings,
+    forget_parses,
+    lex,
+    parse,
+    words,
+)
 from homekb.kb.request_parser import (
     MAX_READINGS,
     _parsed,
@@ -32,21 +41,32 @@ def as_text(found: list[list]) -> list[list[str]]:
 
 
 def whole(text: str) -> list[list[str]] | str:
-    """The readings of the request parsed whole from ``start``, not cut into steps."""
+    """The readings of the request parsed whole from ``start``, not cut into steps (of
+    each request a correction may mean, "put the cup in the sink, no wait, the plate")."""
     try:
         tokens = lex(text)
+    except EitherCorrection as either:
+        try:
+            return as_text(corrected_readings(either, _whole_readings))
+        except NotUnderstood as exc:
+            return f"none: {exc}"
     except NotUnderstood as exc:  # "..., no wait, ..." that takes back nothing clear
         return f"none: {exc}"
     try:
+        return as_text(_whole_readings(tokens))
+    except NotUnderstood as exc:
+        return f"none: {exc}"
+
+
+def _whole_readings(tokens: list[tuple[str, str]]) -> list[list]:
+    try:
         trees = readings(tuple(kind for kind, _ in tokens), whole=True)
     except Exception as exc:  # noqa: BLE001 - lark's error: no reading
-        return f"none: {type(exc).__name__}"
+        raise NotUnderstood(type(exc).__name__) from None
     phrases = [phrase for _, phrase in tokens]
-    try:
-        return as_text([grammar.resolve_between(reading) for reading in combine(
-            [[grammar._body(fill(tree, phrases)) for tree in trees]])])
-    except NotUnderstood as exc:  # "... and which are not" after no state question
-        return f"none: {exc}"
+    # (raises NotUnderstood on "... and which are not" after no state question)
+    return [grammar.resolve_between(reading) for reading in combine(
+        [[grammar._body(fill(tree, phrases)) for tree in trees]])]
 
 
 def stepwise(text: str) -> list[list[str]] | str:
