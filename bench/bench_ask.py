@@ -638,6 +638,41 @@ HELD_OUT_15 = [
     ("keep the mug where it is", "recycling", "none", None, False),
 ]
 
+HELD_OUT_16 = [
+    ("could you grab me the butter", "demo", "bring", "bring Butter26", False),
+    ("put the saucer in the cupboard", "demo", "put", "(in Saucer65 Cupboard40)", False),
+    ("where did I leave the remote", "demo", "find", "find RemoteControl113", False),
+    ("fetch the fork from the drawer", "demo", "bring", "bring DinnerFork54", False),
+    ("how many books are on the shelf", "demo", "count", None, False),
+    ("is the dishwasher open", "demo", "query", None, False),
+    ("put the plate from the table into the dishwasher", "demo", "put",
+     "(in DinnerPlate102 Dishwasher30)", False),
+    ("I want the cheese", "demo", "bring", "bring Cheese25", False),
+    ("can you put the milk back in the fridge", "demo", "put",
+     "(in CowsMilk-Product101 Refrigerator20)", False),
+    ("what's in the top drawer", "demo", "query", None, False),
+    ("don't touch the cereal", "demo", "none", None, False),
+    ("count the forks", "demo", "count", None, False),
+    ("please throw the can from the left table away", "recycling", "dispose",
+     "(in Can1 CanBin1)", False),
+    ("how heavy is the mug", "recycling", "weigh", "(holding Mug1)", False),
+    ("get rid of the bottle on the left table", "recycling", "dispose",
+     "(in Bottle1 BottleBin1)", False),
+    ("where does the cheese belong", "demo", "query", None, False),
+    ("put the remote control on the sofa", "demo", "put", "(on RemoteControl113 Sofa110)",
+     False),
+    ("is the yogurt in the fridge", "demo", "query", None, False),
+    ("qwop zxcv", "demo", None, None, True),
+    ("bring the milk to me", "demo", "bring", "bring CowsMilk-Product101", False),
+    ("move the cereal to the kitchen table", "demo", "put",
+     "(on BreakfastCereal45 KitchenTable100)", False),
+    ("what is on the sofa", "demo", "query", None, False),
+    ("dispose of the pouch", "recycling", "dispose", "(in Pouch1 CanBin1)", False),
+    ("put the fork in the cutlery drawer", "demo", "put", "(in DinnerFork83 Drawer50)",
+     False),
+    ("leave the cheese in the fridge", "demo", "put", "(in Cheese25 Refrigerator20)", False),
+]
+
 #: Each held-out set with its label in the results (its first score in it).
 HELD_OUT_SETS = [
     ("held-out paraphrases", HELD_OUT),
@@ -669,6 +704,8 @@ HELD_OUT_SETS = [
      "first run 23/25 intent and goal)", HELD_OUT_14),
     ("fifteenth held-out set (written 2026-12-25, seventh session, before any change in it; "
      "first run 23/25 intent and goal)", HELD_OUT_15),
+    ("sixteenth held-out set (written 2026-12-25, eighth session, before its first run; "
+     "first run 25/25 intent and goal)", HELD_OUT_16),
 ]
 
 def _maps(tmp: Path) -> dict[str, str]:

@@ -1648,19 +1648,28 @@ def _put_there(found: list[str]) -> list[str]:
         if word in (",", "then", "and"):
             start = i + 1
         if word != "there" or i == start or found[i - 1] in (
-                "is", "are", "over", "out", "in", "from", "to", "down", "up", "right"):
+                "is", "are", "over", "out", "in", "to", "down", "up", "right"):
             continue
-        verb = _clause_verb(found[start:i])
+        named = any(_PHRASES.get((w,)) in ("REL", "FROM") for w in found[:i - 1])
         rest = found[i + 1:]
         extra = 2 if rest[:2] == ["as", "well"] else 1 if rest[:1] in (["too"], ["also"]) \
             else 0
         after = rest[extra:extra + 1]
-        if verb in _WHERE_TO_VERBS and (not after or after[0] in _CLAUSE_BREAKS
-                                        or after == ["please"]):
+        ends = not after or after[0] in _CLAUSE_BREAKS or after == ["please"]
+        if found[i - 1] == "from":  # "take the cup from there": from the place named
+            if not named:
+                raise NotUnderstood(_NO_THERE + " ('take the cup from the counter')")
+            out[i] = "it"
+        elif _clause_verb(found[start:i]) in _WHERE_TO_VERBS and ends:
+            if not named:
+                raise NotUnderstood(_NO_THERE + " ('put the fork in the cutlery drawer')")
             out[i] = "in it"
             for k in range(i + 1, i + 1 + extra):
                 out[k] = ""
     return [w for part in out for w in part.split()]
+
+
+_NO_THERE = "I don't know where 'there' is: no place was named before it; say the place"
 
 
 def _each_place_asked(found: list[str]) -> list[str]:

@@ -370,6 +370,9 @@ class Interpreter(Goals):
             # "it" may be the thing or the place named before: "what is in the fridge and
             # then put the milk in it"
             named = [*step.objects, *([step.target] if step.target is not None else [])]
+            if clause.source is not None and not clause.source.pronoun:
+                # "bring me the cup from the counter and put the fork there": the counter
+                named.append(self._ground(clause.source, "target", context, None))
             found = [URIRef(o) for o in (step.query or {}).get("objects", [])]
             if found and not step.objects:
                 # "what is on the counter and then bring them": the things found there
@@ -828,6 +831,12 @@ class Interpreter(Goals):
             self._last_head = head_noun(clause.objects[-1].text)
         # finding, counting and asking may be about furniture too ("where is the top drawer")
         role = "thing" if clause.intent in ("find", "count", "query") else "object"
+        if clause.source is not None and clause.source.pronoun and context:
+            # "put the cup on the counter, then take the fork from it": the place named
+            source = self._ground(clause.source, "target", context, None)
+            if len(source.individuals) == 1:
+                clause = replace(clause, source=Phrase(
+                    text=self._said_as(source.individuals[0]), definite=True))
         for index, phrase in enumerate(clause.objects):
             sourced = clause.source is not None and phrase.location is None
             if sourced:

@@ -1186,6 +1186,21 @@ requests:
     goal: (and (in Cup114 Cupboard90) (in Cup81 Cupboard90) (in Cup34 Cupboard90))
   - text: put the cup in the drawer on the left side
     goal: (in Cup114 Drawer13)
+  # "there" with no place named before it: said so, nothing guessed
+  - text: put the fork there
+    error: true
+    answer: ["I don't know where 'there' is: no place was named before it"]
+  - text: take the cup from there
+    error: true
+    answer: ["I don't know where 'there' is: no place was named before it"]
+  # the place a thing was brought from is a place named before
+  - text: bring me the cup from the counter and put the fork there
+    goal: (then (bring Cup81) (on DinnerFork54 CounterTop80))
+  - text: put the cup on the counter, then take the fork from there
+    goal: (then (on Cup114 CounterTop80) (holding DinnerFork83))
+  - text: what is in the fridge and bring me the cheese from it
+    steps: [query, bring]
+    goal: bring Cheese25
   # a point of a recorded trajectory is no place to put things
   - text: put the cup on the point
     error: true
