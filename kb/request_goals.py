@@ -101,6 +101,9 @@ class Goals:
     #: What an earlier step of the request being read picks up (its goal holds it).
     _picked_up: set[URIRef]
     _moved: set[URIRef]
+    #: Of an "open" followed by a take-out: the places it may mean that hold what is
+    #: taken out.
+    _opened_holding: set[URIRef]
 
     def _negated(self, clause: Clause, step: Step) -> Step:
         step.negated, step.intent, step.status = clause.intent, "none", NEGATED
@@ -1022,6 +1025,8 @@ class Goals:
                 step.answer = (f"I don't {clause.form} things on request, and I see no "
                                f"{strip_det(said)} here.")
                 return
+            # ("open the drawer and take out the fork": the one the fork is in)
+            meant = sorted(meant, key=lambda p: p not in self._opened_holding)
             target.individuals = meant[:1]  # type: ignore[union-attr]
             step.answer = (f"I don't {clause.form} things on request: I open "
                            f"{self.words.name(meant[0])} myself when I take something out "
@@ -1718,7 +1723,8 @@ class Goals:
                 self._missing(step, [phrase], [g])
                 return
             found_of.append(g.individuals)
-        found = [i for individuals in found_of for i in individuals]
+        # ("a cup on the table or one in front of the sofa" may find the same cup twice)
+        found = list(dict.fromkeys(i for individuals in found_of for i in individuals))
         where = "here"
         located = next((p.location for p in clause.objects if p.location), None)
         if located is not None:

@@ -65,7 +65,8 @@ LEXICON: dict[str, tuple[str, ...]] = {
     "POLITE": ("please", "could you", "can you", "would you", "will you", "would you mind",
                "do you mind", "kindly", "robot", "hey", "ok", "okay", "hi", "hello", "just",
                "only", "actually", "um", "uh", "hmm", "oh", "so", "well", "alright",
-               "all right", "er", "erm",
+               "all right", "er", "erm", "maybe", "perhaps", "altogether", "all together",
+               "in total", "sorry", "excuse me",
                "quickly", "i want you to", "i would like you to", "i need you to", "go and",
                "go ahead and", "for me", "if you can",
                "when you can", "if possible", "right now", "now", "soon", "could you please",
@@ -463,7 +464,11 @@ def words(text: str) -> list[str]:
     text = re.sub(r"'ve\b", " have", text)
     text = re.sub(r"'s\b", "", text)
     found = re.findall(r"[a-z0-9][a-z0-9\-]*|,", text.replace("_", " ").replace("'", ""))
-    return [_NUMBERS.get(w, w) for w in found]
+    return [_NUMBERS.get(w, _SHORT.get(w, w)) for w in found]
+
+
+#: Words written short in a hurry.
+_SHORT = {"pls": "please", "plz": "please", "plez": "please", "thx": "thanks", "ty": "thanks"}
 
 
 def lex(text: str) -> list[tuple[str, str]]:
@@ -505,8 +510,12 @@ def _lex_words(found: list[str]) -> list[tuple[str, str]]:
             kind, n = "BELONG", 1  # "where does the milk go and then ...": not "go and"
         phrase = " ".join(found[i:i + n])
         previous = next((k for k, _ in reversed(out) if k != ","), None)
+        # ("don't throw the mug away, but bin the pouch": after "but", a verb when a
+        # determiner follows; "everything but bin bags" is a noun)
+        after_but = previous == "EXCEPT" and out[-1][1] == "but" \
+            and _PHRASES.get(tuple(found[i + n:i + n + 1])) == "DET"
         if (n == 1 and phrase in NOUN_VERBS or kind == "WHICH") \
-                and previous not in _CLAUSE_OPENERS:
+                and previous not in _CLAUSE_OPENERS and not after_but:
             kind = "WORD"
         elif kind in ("AFTER", "BEFORE") and not _starts_clause(found[i + n:i + n + 1]):
             kind, n, phrase = "WORD", 1, found[i]  # "after dinner", "once more"
@@ -746,7 +755,8 @@ def _clause_end(out: list[str], start: int) -> int:
 #: Words that take back what was just said: "bring me the cheese, no wait, the butter".
 _SELF_CORRECTIONS = (("no", "wait"), ("wait", "no"), ("no", "i", "mean"),
                      ("sorry", "i", "mean"), ("i", "mean"), ("or", "rather"),
-                     (",", "actually", ","))
+                     ("no", "sorry"), ("actually", "no"), ("no", "actually"),
+                     (",", "actually", ","), (",", "sorry", ","))
 
 
 def _corrected(found: list[str]) -> list[str]:
@@ -1178,7 +1188,8 @@ def _either_relation(found: list[str]) -> list[str]:
     """"Is the cheese in or on the fridge?": each relation with the place, "in the
     fridge or on the fridge"; "are there cups in the dishwasher or in the cupboard": one
     relation of places said with "or" ("in the dishwasher or the cupboard"), as the
-    grammar reads a question of what is there."""
+    grammar reads a question of what is there; another relation is of "one" ("is there a
+    cup on the table or (one) in the dishwasher")."""
     def one_word_relation(k: int) -> bool:  # "in", not the "in" of "in front of"
         return _one_word_relation(out, k)
 
@@ -1201,10 +1212,13 @@ def _either_relation(found: list[str]) -> list[str]:
             continue
         said = next((k for k in range(i - 1, start, -1)
                      if _PHRASES.get((out[k],)) == "REL"), None)
-        if said is not None and out[said] == out[i + 1] and one_word_relation(said) \
-                and one_word_relation(i + 1):
+        if said is None:
+            continue
+        if out[said] == out[i + 1] and one_word_relation(said) and one_word_relation(i + 1):
             del out[i + 1]  # "in the dishwasher or (in) the cupboard"
-    return out
+        else:  # "a cup on the table or in the dishwasher": or one in it
+            out.insert(i + 1, "the ones" if out[start] == "are" else "one")
+    return [w for part in out for w in part.split()]
 
 
 def _says_misplaced(found: list[str], start: int) -> bool:
@@ -1511,6 +1525,41 @@ def _over_here(found: list[str]) -> list[str]:
     return out
 
 
+def _like_said(found: list[str]) -> list[str]:
+    """"Um, so, like, could you find the saucer", "find the saucer, like, now": a "like"
+    between commas (or first, before one) is a filler and goes, with a comma beside it
+    ("I'd like", "like the last time" stay)."""
+    out = list(found)
+    i = 0
+    while i < len(out):
+        if out[i] == "like" and out[i + 1:i + 2] == [","] and (i == 0 or out[i - 1] == ","):
+            del out[i:i + 2]
+            continue
+        i += 1
+    return out
+
+
+def _place_one(found: list[str]) -> list[str]:
+    """"Recycle the can on the left table and then the bottle on the right one": "one"
+    after the relation and determiner of a place is the noun of the place said before it
+    ("the right table"), not the thing's."""
+    out = list(found)
+    for i in range(3, len(out)):
+        if out[i] != "one" or not any(_PHRASES.get((out[k],)) == "REL" for k in (i - 2, i - 3)):
+            continue
+        rel = i - 2 if _PHRASES.get((out[i - 2],)) == "REL" else i - 3
+        if _PHRASES.get((out[rel + 1],)) != "DET":
+            continue
+        noun = next((out[k + 2:next((m for m in range(k + 2, rel) if _PHRASES.get((out[m],))
+                                     is not None or out[m] == ","), rel)][-1:]
+                     for k in range(rel - 1, -1, -1)
+                     if _PHRASES.get((out[k],)) == "REL" and _PHRASES.get((out[k + 1],)) == "DET"),
+                    [])
+        if noun and noun != ["one"]:
+            out[i] = noun[0]
+    return out
+
+
 #: Sides a thing is said to be at after its noun ("the drawer on the left"), and the
 #: position word said before it instead ("the left drawer").
 _SIDES = {("on", "the", "left"): "left", ("on", "the", "right"): "right",
@@ -1775,7 +1824,7 @@ _REWRITES = (_corrected, _whole_home, _put_there, _each_place_asked, _same_place
              _asked_which, _neither, _and_from, _at_least, _rank_order, _what_ranked,
              _which_extreme, _which_holds, _nothing_there, _have_in_it, _which_one, _which_place,
              _either_relation, _state_said_first, _over_here, _or_not, _counted_from,
-             _side_first)
+             _side_first, _like_said, _place_one)
 
 
 class NotUnderstood(ValueError):

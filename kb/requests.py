@@ -145,6 +145,7 @@ class Interpreter(Goals):
         #: What an earlier step of the request carries somewhere ("... and then put it back
         #: where you found it" is not where it is then).
         self._moved: set[URIRef] = set()
+        self._opened_holding: set[URIRef] = set()
         self._fresh()
 
     def warm(self) -> None:
@@ -352,6 +353,7 @@ class Interpreter(Goals):
                 opened = steps[-1].target.individuals[0]
                 clause = replace(clause, source=Phrase(text=self._said_as(opened),
                                                        definite=True))
+            self._opened_holding = self._holding_taken(clause, clauses)
             step = self._step(clause, context)
             if clause.form in ("open", "close") and step.status == IMPOSSIBLE \
                     and step.target is not None and step.target.individuals \
@@ -391,6 +393,18 @@ class Interpreter(Goals):
                 context = named + (earlier if singles else [])
             steps.append(step)
         return steps
+
+    def _holding_taken(self, clause: Clause, clauses: list[Clause]) -> set[URIRef]:
+        """Of "open the drawer" followed by "and take out the fork": the drawers the fork
+        is in, which the open then takes ("the drawer" alone would be the nearest)."""
+        index = next((k for k, c in enumerate(clauses) if c is clause), None)
+        if clause.form != "open" or clause.target is None or index is None \
+                or index + 1 >= len(clauses) or not clauses[index + 1].from_opened:
+            return set()
+        places = self._ground(clause.target, "target", [], None).candidates
+        taken = [i for p in clauses[index + 1].objects
+                 for i in self._ground(replace(p, location=None), "object", [], None).candidates]
+        return {p for p in places if any(self._at(o, "in", p) for o in taken)}
 
     def _said_as(self, iri: URIRef) -> str:
         """Words that ground to ``iri`` first: its label when that names it, else its

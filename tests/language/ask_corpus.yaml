@@ -1201,6 +1201,57 @@ requests:
   - text: what is in the fridge and bring me the cheese from it
     steps: [query, bring]
     goal: bring Cheese25
+  # places of one thing with two relations, joined by "or"
+  - text: is there a cup in front of the sofa or in the dishwasher
+    intent: query
+    query: {exists: true}
+    answer: ["Yes: Cup114 on the coffee table (CoffeeTable112) and Cup34 in the dishwasher (Dishwasher30)."]
+  - text: is there a cup on the coffee table or in front of the sofa
+    intent: query
+    answer: ["Yes: Cup114 on the coffee table (CoffeeTable112)."]
+  - text: is there any milk in the fridge or on the table
+    intent: query
+    answer: ["Yes: CowsMilk-Product101 on the kitchen table (KitchenTable100)."]
+  # "the drawer" opened to take out the fork: the drawer the fork is in, and the fork
+  # taken from the drawer opened (not any drawer with a fork: "open the top drawer and
+  # take out the cup" finds none)
+  - text: open the drawer and take out the fork
+    steps: [none, bring]
+    goal: (holding DinnerFork54)
+  # corrections said as "no sorry", "sorry", "actually no"
+  - text: get me the cheese, no sorry, the yogurt
+    goal: bring Yogurt27
+  - text: get me the cheese, sorry, the yogurt
+    goal: bring Yogurt27
+  - text: put the plate in the fridge, actually no, in the cupboard
+    goal: (in DinnerPlate102 Cupboard40)
+  # fillers and words written short
+  - text: how many cups do we have altogether?
+    intent: count
+    answer: ["There are 7 cups: "]
+  - text: how many cups are there in total?
+    intent: count
+    answer: ["There are 7 cups: "]
+  - text: pls bring me the butter
+    goal: bring Butter26
+  - text: um, so, like, could you maybe find the saucer?
+    intent: find
+    goal: find Saucer65
+  - text: sorry, could you bring me the milk
+    goal: bring CowsMilk-Product101
+  - text: I'd like the cheese
+    goal: bring Cheese25
+  # a verb after "but"
+  - text: don't throw the mug away, but bin the pouch
+    map: recycling
+    steps: [none, dispose]
+    goal: (in Pouch1 CanBin1)
+  # "one" of a place: the place's noun said before
+  - text: recycle the can on the left table and then the bottle on the right one
+    map: recycling
+    goal: (then (in Can1 CanBin1) (in Bottle2 BottleBin1))
+  - text: put the cup in the drawer and the fork in the top one
+    goal: (then (in Cup114 Drawer50) (in DinnerFork83 Drawer50))
   # a point of a recorded trajectory is no place to put things
   - text: put the cup on the point
     error: true
@@ -2137,10 +2188,6 @@ requests:
   - text: open the top drawer and take out the cup
     error: true
     answer: ["I see 7 cups, but none is in or on the cutlery drawer."]
-  # the drawer the open chose, not any drawer with a fork
-  - text: open the drawer and take out the fork
-    error: true
-    answer: ["I open the tall pull-out (Drawer13)", "I see 2 forks, but none is in or on the tall pull out."]
   - text: open the fridge and take out everything
     steps: [none, bring]
     goal: (holding Yogurt27)
