@@ -443,6 +443,8 @@ class Clause:
     #: :class:`EitherCorrection`): which of its requests this is (0: the thing taken
     #: back, 1: the place), the words said instead, and what to say when it is unclear.
     correction: tuple[int, str, str] | None = None
+    #: Words said before the request that read as none ("my hands are full, ...").
+    unread: str | None = None
     #: Places said after "or", each with its relation: "is the yogurt in the fridge or in
     #: the cupboard" asks which of them (``target`` is the first).
     or_places: list[tuple[str, Phrase]] = field(default_factory=list)
@@ -1897,6 +1899,9 @@ def _parse_tokens(text: str, tokens: list[tuple[str, str]]) -> list[list[Clause]
         try:
             shapes = [readings(_kinds(tokens), whole=True)]
         except LarkError as exc:
+            after = after_preamble(tokens, lambda rest: _parse_tokens(text, rest))
+            if after is not None:
+                return after
             token = getattr(exc, "token", None)
             where = ""
             if token is not None and str(token).isdigit():  # not the end of the input
@@ -1906,6 +1911,34 @@ def _parse_tokens(text: str, tokens: list[tuple[str, str]]) -> list[list[Clause]
     return [resolve_between(reading) for reading in combine(
         [[_body(fill(tree, [phrase for _, phrase in part])) for tree in trees]
          for part, trees in zip(parts, shapes, strict=True)])]
+
+
+#: Words that make what is said a statement.
+_STATED = frozenset({"is", "are", "am", "was", "were", "have", "has", "had"})
+
+
+def after_preamble(tokens: list[tuple[str, str]],
+                   parse_tokens: Callable[[list[tuple[str, str]]], list[list[Clause]]]
+                   ) -> list[list[Clause]] | None:
+    """"My hands are full, can you put the milk in the fridge": when the words before a
+    comma are a statement (they say "is", "are", "have" ...) that reads as no request and
+    a request begins after it (a verb or a polite word), the readings of that request (by
+    ``parse_tokens``), its first clause saying what went unread; else None ("feed the cat,
+    then bring me the milk" is not done in part)."""
+    for k in range(1, len(tokens) - 1):
+        if tokens[k][1] != "," or tokens[k + 1][0] not in VERBS:
+            continue
+        if not _STATED & {w for _, phrase in tokens[:k] for w in phrase.split()}:
+            return None
+        try:
+            found = parse_tokens(tokens[k + 1:])
+        except NotUnderstood:
+            return None
+        unread = " ".join(phrase for _, phrase in tokens[:k])
+        for reading in found:
+            reading[0].unread = unread
+        return found
+    return None
 
 
 def _contraries(clauses: list[Clause]) -> list[Clause]:

@@ -834,6 +834,8 @@ class Interpreter(Goals):
     # ------------------------------------------------------------------ one clause
     def _step(self, clause: Clause, context: list[Grounded]) -> Step:
         step = Step(clause.intent)
+        if clause.unread:
+            step.notes.append(f"I took '{clause.unread}' as said to me, not as a request")
         head = None
         if clause.objects and not clause.objects[0].everything:
             head = head_noun(clause.objects[0].text)

@@ -1252,6 +1252,16 @@ requests:
     goal: (then (in Can1 CanBin1) (in Bottle2 BottleBin1))
   - text: put the cup in the drawer and the fork in the top one
     goal: (then (in Cup114 Drawer50) (in DinnerFork83 Drawer50))
+  # a statement before the request: said back, not acted on
+  - text: my hands are full, can you put the milk in the fridge
+    goal: (in CowsMilk-Product101 Refrigerator20)
+    answer: ["(I took 'my hands are full' as said to me, not as a request)"]
+  - text: it is late, bring me the milk and then put the cup in the dishwasher
+    goal: (then (bring CowsMilk-Product101) (in Cup114 Dishwasher30))
+  # a first part that is no statement is not dropped
+  - text: feed the cat, then bring me the milk
+    error: true
+    answer: ["I could not read a request in 'feed the cat, then bring me the milk' (lost at 'feed')"]
   # a point of a recorded trajectory is no place to put things
   - text: put the cup on the point
     error: true
@@ -1631,11 +1641,13 @@ requests:
   - text: the milk is on the kitchen table. please put it in the fridge
     intent: put
     goal: (in CowsMilk-Product101 Refrigerator20)
+  # a statement the request does not refer to is said back as not acted on
   - text: the milk is on the table, bring me the cheese
-    error: true
+    goal: bring Cheese25
+    answer: ["(I took 'the milk is on the table' as said to me, not as a request)"]
   # an "it" after a noun of the request is not the statement's
   - text: the fridge is full, put the milk on the table and bring it to me
-    error: true
+    goal: (then (on CowsMilk-Product101 KitchenTable100) (bring CowsMilk-Product101))
   - text: which of the cups is on the counter
     intent: query
     answer: ["Cup81 is on the counter (CounterTop80)."]

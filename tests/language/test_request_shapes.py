@@ -62,7 +62,11 @@ def _whole_readings(tokens: list[tuple[str, str]]) -> list[list]:
     try:
         trees = readings(tuple(kind for kind, _ in tokens), whole=True)
     except Exception as exc:  # noqa: BLE001 - lark's error: no reading
-        raise NotUnderstood(type(exc).__name__) from None
+        # ("my hands are full, can you ...": the request after a statement)
+        after = grammar.after_preamble(tokens, _whole_readings)
+        if after is None:
+            raise NotUnderstood(type(exc).__name__) from None
+        return after
     phrases = [phrase for _, phrase in tokens]
     # (raises NotUnderstood on "... and which are not" after no state question)
     return [grammar.resolve_between(reading) for reading in combine(
