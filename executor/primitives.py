@@ -70,6 +70,7 @@ from homekb.executor.robot import (
     FOOTPRINT_RADIUS,
     GRASP_OPENING,
     LIFT_RANGE,
+    LINE_JUMP,
     TUCKED,
     Robot,
 )
@@ -198,6 +199,18 @@ RIM_DROP = 0.03
 RIM_DRIVE_LIMIT = DETOUR_LIMIT
 #: ... the hand going down to it from this far (metres) over where it lets go.
 RIM_ABOVE = 0.08
+#: ... into a container with a front, tilted this far (radians) about the horizontal across
+#: the hand's approach, its far rim down and let go of as high as it would be level, where
+#: it does not fit level (the hand pitched down at its near rim, low over the floor, struck
+#: the let-down door of a dishwasher or the walls beside it); let go, it falls flat.
+RIM_TILTS = (0.0, math.radians(20), math.radians(40))
+#: ... its way in checked before the base drives: the arm and what it holds this far
+#: (metres) from furniture and other objects, the hand's line motions in steps of this
+#: (metres), from at most this many stances for each way of putting it down.
+RIM_CLEARANCE, RIM_LINE_STEP, RIM_STANCES = 0.005, 0.04, 6
+#: ... at spots at least this far apart (metres): each spot is a search of stances for every
+#: way of putting it down, and spots a few centimetres apart fail alike.
+RIM_SPOT_SPACING = 0.1
 #: A door that opens to less than this high (metres) lies let down in front of its
 #: container; an object comes in this far (metres) over its top.
 LET_DOWN_HEIGHT, SILL_CLEARANCE = 0.15, 0.03
@@ -1702,6 +1715,8 @@ class Primitives:
         spots = self._spots(info, pose, size, inside, column)
         if not spots:
             return False, f"no free spot {'in' if inside else 'on'} {where}", {}
+        if rim and inside:
+            spots = _spread(spots, RIM_SPOT_SPACING)
         tried, from_front = 0, False
         while spots:
             spot, floor = spots.pop(0)
@@ -1709,9 +1724,13 @@ class Primitives:
             if tried > 12:
                 break
             if rim:
-                ok, message = self._put_down_by_rim(
-                    held, spot, floor + obj_half_h + RIM_DROP,
-                    self._front_normal(target) if inside else None)
+                front = self._front_normal(target) if inside else None
+                z = floor + obj_half_h + RIM_DROP
+                if front is None:
+                    ok, message = self._put_down_by_rim(held, spot, z, None)
+                else:
+                    ok, message = self._put_down_by_rim_into(
+                        held, info, spot, z, front, self._sill(target))
                 if not ok:
                     continue
             else:
@@ -1872,6 +1891,127 @@ class Primitives:
             if ok:
                 return True, message, down, away
         return False, message, down, away
+
+    def _put_down_by_rim_into(self, held: np.ndarray, info, spot: np.ndarray,  # noqa: ANN001
+                              z: float, front: np.ndarray, sill: float | None
+                              ) -> tuple[bool, str]:
+        """Put an object held by its rim (``held``: its pose in the hand's frame) down into
+        a container whose front has the outward normal ``front``, its centre at ``spot``
+        and, held level, at height ``z``: the first way of putting it down
+        (:meth:`_rim_releases`) with a stance from which the whole way in is in reach and
+        clear (:meth:`_clear_way`), checked before the base drives; along that way, let
+        go, then the hand back from under the rim and out the way it came."""
+        robot, world = self.robot, self.world
+        message = "no stance puts it down"
+        for down, away in self._rim_releases(held, info, spot, z, front):
+            way = self._rim_way_in(down, held, info, front, sill)
+            stances = self._stances(way[-2], down, None, RIM_STANCES, through=way[:-2],
+                                    limit=RIM_DRIVE_LIMIT)
+            for x, y, yaw in stances:
+                lift = float(np.clip(down[2, 3] - 0.05, *LIFT_RANGE))
+                path = self._clear_way(way, robot.arm_base_pose(x, y, yaw, lift))
+                if path is None:
+                    message = "no stance has the way in clear"
+                    continue
+                robot.carry()
+                ok, message, _ = self._drive_to(x, y, yaw, lift, RIM_DRIVE_LIMIT)
+                if not ok:
+                    continue
+                robot.follow_joints(path)
+                error = float(np.linalg.norm(robot.hand_pose()[:3, 3] - down[:3, 3]))
+                if error > 0.03:
+                    self._rim_way_out(way, away, robot.hand_pose())
+                    return False, f"hand stopped {error:.3f} m from where it lets go"
+                robot.release(steps=60)
+                world.settle(max_steps=240)
+                self._rim_way_out(way, away, down)
+                return True, ""
+        return False, message
+
+    def _rim_releases(self, held: np.ndarray, info, spot: np.ndarray, z: float,  # noqa: ANN001
+                      front: np.ndarray) -> Iterator[tuple[np.ndarray, np.ndarray]]:
+        """The hand's poses letting go of an object held by its rim over ``spot`` in a
+        container, with the horizontal direction from the spot to the hand: level first
+        (its centre at height ``z``), then tilted by each of ``RIM_TILTS``; the hand on
+        the side of the container's ``front`` and turned round the spot by up to 90
+        degrees either way."""
+        facing = math.atan2(front[1], front[0])
+        half = max(info.size[0], info.size[1]) / 2
+        for tilt in RIM_TILTS:
+            for turn in (0, 30, -30, 60, -60, 90, -90):
+                angle = facing + math.radians(turn)
+                away = np.array([math.cos(angle), math.sin(angle), 0.0])
+                down = np.eye(4)
+                down[:3, :3] = rotation_about(np.cross((0.0, 0.0, 1.0), away), -tilt) \
+                    @ rim_rotation(away)
+                centre = np.array([spot[0], spot[1], z + half * math.sin(tilt)])
+                down[:3, 3] = centre - down[:3, :3] @ held[:3, 3]
+                yield down, away
+
+    def _rim_way_in(self, down: np.ndarray, held: np.ndarray, info, front: np.ndarray,  # noqa: ANN001
+                    sill: float | None) -> list[np.ndarray]:
+        """The hand's poses putting an object held by its rim down at ``down`` in a
+        container: high out in front of it, down there, level in over the let-down door
+        (``sill``: its top) with the object's lowest corner clear of it, down over the
+        spot and onto it."""
+        above = down.copy()
+        above[2, 3] += RIM_ABOVE
+        level = above.copy()
+        if sill is not None:
+            level[2, 3] += max(0.0, sill + SILL_CLEARANCE - _lowest(above @ held, info.size))
+        out_low = level.copy()
+        out_low[:3, 3] += front * RIM_OUT
+        out_high = out_low.copy()
+        lift = float(np.clip(down[2, 3] - 0.05, *LIFT_RANGE))
+        out_high[2, 3] = max(out_low[2, 3], lift + WORK_HEIGHT)
+        return [out_high, out_low, level, above, down]
+
+    def _clear_way(self, way: Sequence[np.ndarray], arm_base: np.ndarray
+                   ) -> list[list[float]] | None:
+        """Joints bringing the hand from the carrying pose to ``way[0]`` and then in straight
+        lines through the rest of ``way``, the arm's base at ``arm_base``, on one branch of
+        the arm, with the arm and what it holds ``RIM_CLEARANCE`` clear of furniture and of
+        other objects all the way (the swing from the carrying pose sampled as the motors
+        turn); None when there are none."""
+        robot = self.robot
+        carrying = list(TUCKED)
+        carrying[6] = robot.joint_positions()[6]
+        q = robot.ik(way[0], seed=carrying, arm_base=arm_base)
+        if q is None:
+            return None
+        swing = robot.swing(q, carrying)
+        path = [q]
+        for start, end in zip(way, way[1:], strict=False):
+            n = max(1, math.ceil(float(np.linalg.norm(end[:3, 3] - start[:3, 3])) / RIM_LINE_STEP))
+            for k in range(1, n + 1):
+                target = end.copy()
+                target[:3, 3] = start[:3, 3] + (end[:3, 3] - start[:3, 3]) * k / n
+                q = robot.ik(target, seed=path[-1], arm_base=arm_base, max_jump=LINE_JUMP)
+                if q is None:
+                    return None
+                path.append(q)
+        held = robot.held_body()
+        bodies = list(self.world.furniture) + [o.body for o in self.world.objects.values()
+                                               if o.body != held]
+        if robot.path_touches(swing + path, bodies, arm_base, RIM_CLEARANCE):
+            return None
+        return path
+
+    def _rim_way_out(self, way: Sequence[np.ndarray], away: np.ndarray, hand: np.ndarray
+                     ) -> None:
+        """Take the hand, let go of what it held by its rim or stopped on the ``way`` in,
+        back from under the rim (along ``away``), up to where it came in level and out
+        the way it came; then fold the arm."""
+        robot = self.robot
+        back = hand.copy()
+        back[:3, 3] += away * RIM_BACK + (0.0, 0.0, 0.02)
+        robot.move_hand_linear(back)
+        up = back.copy()
+        up[2, 3] = max(back[2, 3], way[2][2, 3])
+        robot.move_hand_linear(up)
+        for pose in (way[1], way[0]):
+            robot.move_hand_linear(pose)
+        robot.tuck()
 
     def _front_normal(self, container: URIRef) -> np.ndarray | None:
         """The horizontal outward normal of ``container``'s front (its box's -x), or None
@@ -2272,6 +2412,23 @@ class Primitives:
             return pose[:3, 3].copy()
         info = self.world.objects.get(obj)
         return None if info is None else self.world.object_pose(obj)[:3, 3]
+
+
+def _spread(spots: list[tuple[np.ndarray, float]], spacing: float
+            ) -> list[tuple[np.ndarray, float]]:
+    """``spots`` in their order, leaving out each within ``spacing`` (metres,
+    horizontally) of one kept before it."""
+    kept: list[tuple[np.ndarray, float]] = []
+    for spot in spots:
+        if all(np.linalg.norm(spot[0][:2] - other[0][:2]) >= spacing for other in kept):
+            kept.append(spot)
+    return kept
+
+
+def _lowest(pose: np.ndarray, size: Sequence[float]) -> float:
+    """The height of the lowest corner of a box of ``size`` at ``pose``."""
+    corners = np.array([[sx, sy, sz] for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)])
+    return float(np.min((pose[:3, :3] @ (corners * np.asarray(size) / 2).T)[2]) + pose[2, 3])
 
 
 def rim_rotation(outward: np.ndarray) -> np.ndarray:

@@ -505,6 +505,53 @@ class Robot:
             p.resetJointState(self.arm, j, a, physicsClientId=c)
         return touched
 
+    def swing(self, q: Sequence[float], start: Sequence[float] | None = None,
+              samples: int = 12) -> list[list[float]]:
+        """Joints along the motors' way from ``start`` (default: the current joints) to
+        ``q``, every joint at one speed as :meth:`drive_joints` turns them, ``q`` last."""
+        now = self.joint_positions() if start is None else list(start)
+        turn = max(abs(a - b) for a, b in zip(q, now, strict=True))
+        return [[a + float(np.clip(b - a, -turn * k / samples, turn * k / samples))
+                 for a, b in zip(now, q, strict=True)] for k in range(1, samples + 1)]
+
+    def path_touches(self, path: Sequence[Sequence[float]], bodies: Sequence[int],
+                     arm_base: np.ndarray | None = None, margin: float = 0.0) -> bool:
+        """Whether the arm, or what the hand holds (carried along as it is held), comes
+        within ``margin`` of one of ``bodies`` at any joints of ``path``, the arm's base at
+        ``arm_base`` (default: where it is); checked kinematically, everything put back
+        where it was after."""
+        c = self.client
+        now = self.joint_positions()
+        arm_at = p.getBasePositionAndOrientation(self.arm, physicsClientId=c)
+        held = self.grasp.body if self.grasp is not None else None
+        if held is not None:
+            held_at = p.getBasePositionAndOrientation(held, physicsClientId=c)
+            held_speed = p.getBaseVelocity(held, physicsClientId=c)
+            in_hand = np.linalg.inv(self.hand_pose()) @ from_pos_quat(*held_at)
+        try:
+            if arm_base is not None:
+                p.resetBasePositionAndOrientation(self.arm, *to_pos_quat(arm_base),
+                                                  physicsClientId=c)
+            for q in path:
+                for j, v in zip(ARM_JOINTS, q, strict=True):
+                    p.resetJointState(self.arm, j, v, physicsClientId=c)
+                parts = [self.arm]
+                if held is not None:
+                    p.resetBasePositionAndOrientation(
+                        held, *to_pos_quat(self.hand_pose() @ in_hand), physicsClientId=c)
+                    parts.append(held)
+                if any(p.getClosestPoints(part, body, margin, physicsClientId=c)
+                       for part in parts for body in bodies if body != held):
+                    return True
+            return False
+        finally:
+            p.resetBasePositionAndOrientation(self.arm, *arm_at, physicsClientId=c)
+            for j, v in zip(ARM_JOINTS, now, strict=True):
+                p.resetJointState(self.arm, j, v, physicsClientId=c)
+            if held is not None:
+                p.resetBasePositionAndOrientation(held, *held_at, physicsClientId=c)
+                p.resetBaseVelocity(held, *held_speed, physicsClientId=c)
+
     def tuck(self) -> bool:
         """Fold the arm above the chassis (for driving)."""
         return self.drive_joints(TUCKED, max_steps=720, tolerance=0.03)
