@@ -30,7 +30,9 @@ primitive always returns.
   furniture on the way in, and comes out the same way with it. A flat object wider than
   the hand opens but thin (a plate) is pulled over the nearest edge of what it lies on
   and taken by the rim that overhangs, the fingers across its thickness, the hand
-  pitched down from outside the edge; it is put down level by its rim.
+  pitched down from outside the edge; it is put down level by its rim, into a container
+  (a dishwasher, its door let down) tilted, its far rim down, where level does not fit,
+  the whole way in checked clear before the base drives.
 * ``place_in`` / ``place_on``: a free spot on the container's floor (open to
   the hand from above) or on the surface, put down, release, settle.
 * ``detect``: a camera on the robot's mast looks at where the object should be;

@@ -8,10 +8,7 @@ its thickness, the hand pitched down from outside the edge
 (:meth:`Primitives._put_down_by_rim`). One world and one run of
 ``(on DinnerPlate102 CounterTop80)``; checked on the simulated poses after it.
 
-Not tested here: the plate into Dishwasher30. With the dishwasher's door open (it lies
-0.74 m out in front of it, 6 cm over the floor) no base pose brings the hand over the
-dishwasher's floor with the arm clear of the dishwasher and its neighbours, for the plate
-as for a cup.
+The plate into Dishwasher30 (tilted, its far rim down): test_run_plate_dishwasher.py.
 """
 
 from __future__ import annotations
