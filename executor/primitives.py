@@ -191,8 +191,14 @@ RIM_OVERHANG, RIM_PITCH, RIM_INSET = 0.09, math.radians(60), 0.035
 #: Pulling it, the fingertips go down this far (metres) beyond its far rim, the grasp point
 #: this high over the surface.
 PULL_GAP, PULL_HEIGHT = 0.03, 0.018
-#: ... in strokes of at most this long (metres), at most this many.
-PULL_STROKE, PULL_STROKES = 0.25, 4
+#: ... in strokes of at most this long (metres), at most this many; a stroke that moved it
+#: less than this (metres) made no headway (the fingers slid over it).
+PULL_STROKE, PULL_STROKES, PULL_HEADWAY = 0.25, 4, 0.02
+#: ... and where no stance at ``PICK_REACHES`` within ``APPROACH_LIMIT`` has the start of a
+#: stroke in reach (its far rim deep in on a seat, the base kept off by the seat's front),
+#: from one farther (the arm near its full stretch, palm down) and at most
+#: ``RIM_DRIVE_LIMIT`` a drive away (behind or at the end of the seat).
+PULL_REACHES = (*PICK_REACHES, REACH + 0.25, REACH + 0.3)
 #: Put down by its rim, its bottom is let go of this high (metres) over the floor (the
 #: lower finger is under it).
 RIM_DROP = 0.03
@@ -1260,13 +1266,19 @@ class Primitives:
         """Pull ``obj`` along ``outward`` until ``RIM_OVERHANG`` of it overhangs the edge
         ``gap`` metres beyond its rim: the open fingers, palm down, go down on the surface
         just beyond its far rim and draw it towards the edge, in strokes of at most
-        ``PULL_STROKE`` from a stance that reaches the whole stroke. Also whether a
-        stance reached the first stroke."""
+        ``PULL_STROKE`` from a stance that reaches the whole stroke; after the first, each
+        stroke is longer by what the thing fell short of the hand in the one before. Also
+        whether a stance reached the first stroke (not when the edge is farther than the
+        strokes pull)."""
         world = self.world
         travel = gap + RIM_OVERHANG
         if travel < 0.01:
             return True, "it overhangs already", True
+        if travel - 0.03 > PULL_STROKES * PULL_STROKE:
+            return False, (f"it lies {gap:.2f} m in from that edge, farther than "
+                           f"{PULL_STROKES} strokes pull"), False
         origin = world.object_pose(obj)[:3, 3]
+        shortfall = 0.0
         for stroke in range(PULL_STROKES):
             done = float((world.object_pose(obj)[:3, 3] - origin) @ outward)
             left = travel - done
@@ -1274,11 +1286,16 @@ class Primitives:
                 said = f"pulled {done:.2f} m in {stroke} stroke{'s' * (stroke > 1)}" \
                     if stroke else "it overhangs enough already"
                 return True, said, True
-            ok, message, stance = self._pull_stroke(obj, outward, min(left, PULL_STROKE))
+            # the fingers go down a gap beyond its far rim, and a thing lying askew
+            # slides in between them and turns: it comes less than the hand
+            length = min(left + shortfall, PULL_STROKE)
+            ok, message, stance = self._pull_stroke(obj, outward, length)
             if not ok:
                 said = f"the pull stopped: {message}" if stroke == 0 else (
                     f"the pull stopped after {done:.2f} m of {travel:.2f} m: {message}")
                 return False, said, stance or stroke > 0
+            moved = float((world.object_pose(obj)[:3, 3] - origin) @ outward) - done
+            shortfall = max(0.0, length - moved)
         moved = float((world.object_pose(obj)[:3, 3] - origin) @ outward)
         if moved < travel - 0.03:
             return False, f"it came {moved:.2f} m of {travel:.2f} m", True
@@ -1286,8 +1303,10 @@ class Primitives:
 
     def _pull_stroke(self, obj: URIRef, outward: np.ndarray, length: float
                      ) -> tuple[bool, str, bool]:
-        """One stroke of :meth:`_pull_over_edge`: ``length`` metres along ``outward``; also
-        whether a stance reached it."""
+        """One stroke of :meth:`_pull_over_edge`: the hand ``length`` metres along
+        ``outward``, from a stance at the usual reaches or, where none has it in reach,
+        farther (``PULL_REACHES``); it fails when the thing came less than
+        ``PULL_HEADWAY``. Also whether a stance reached it."""
         robot, world = self.robot, self.world
         info = world.objects[obj]
         centre = world.object_pose(obj)[:3, 3]
@@ -1302,6 +1321,10 @@ class Primitives:
         end = start.copy()
         end[:3, 3] += outward * length
         ok, message = self._reach_from_base(pre, start, obj, toward=outward, through=[end])
+        if not ok and message == NO_STANCE:
+            ok, message = self._reach_from_base(pre, start, obj, toward=outward,
+                                                through=[end], limit=RIM_DRIVE_LIMIT,
+                                                reaches=PULL_REACHES)
         if not ok:
             return False, f"no stance to pull it from: {message}", False
         robot.set_fingers(2 * FINGER_TRAVEL, steps=30)
@@ -1316,7 +1339,8 @@ class Primitives:
         if not ok:
             return False, message, True
         moved = float((world.object_pose(obj)[:3, 3] - centre) @ outward)
-        if moved < length - 0.03:
+        # any headway counts: the next stroke pulls the rest (:meth:`_pull_over_edge`)
+        if moved < PULL_HEADWAY:
             return False, f"it came {moved:.2f} m of {length:.2f} m", True
         robot.tuck()
         return True, f"pulled {moved:.2f} m", True
@@ -1574,12 +1598,13 @@ class Primitives:
                          toward: np.ndarray | None = None,
                          directions: list[np.ndarray] | None = None,
                          limit: float = APPROACH_LIMIT,
-                         through: Sequence[np.ndarray] = ()) -> tuple[bool, str]:
+                         through: Sequence[np.ndarray] = (),
+                         reaches: Sequence[float] | None = None) -> tuple[bool, str]:
         """Drive to a base pose from which both hand poses are within reach (the first
         one :meth:`_stances` finds, or with ``skip`` the one after ``skip`` others)."""
         robot = self.robot
         candidates = self._stances(pre, grasp, about, skip + 1, under, toward, directions,
-                                   limit, through)
+                                   limit, through, reaches)
         if len(candidates) <= skip:
             return False, (NO_STANCE if not candidates else
                            f"no other free base pose within reach (tried {len(candidates)})")
@@ -1595,13 +1620,15 @@ class Primitives:
     def _stances(self, pre: np.ndarray, grasp: np.ndarray, about: URIRef | None = None,
                  count: int = 1, under: bool = False, toward: np.ndarray | None = None,
                  directions: list[np.ndarray] | None = None, limit: float = APPROACH_LIMIT,
-                 through: Sequence[np.ndarray] = ()) -> list[tuple[float, float, float]]:
+                 through: Sequence[np.ndarray] = (), reaches: Sequence[float] | None = None
+                 ) -> list[tuple[float, float, float]]:
         """Up to ``count`` free base poses (x, y, yaw), best first, from which both hand
         poses are within reach and which the base can drive to within ``limit``;
         ``under``: from which the hand also gets level in to ``pre`` under the furniture
         over it (:meth:`_way_in`); ``toward``: the direction from the target to try
         first; ``directions``: the only ones to try; ``through``: more hand poses that
-        must be within reach from there (a pull's end)."""
+        must be within reach from there (a pull's end); ``reaches``: the distances to
+        the target to try (default ``PICK_REACHES``, or ``UNDER_REACHES``)."""
         robot = self.robot
         grid = self.grid()
         target = grasp[:3, 3]
@@ -1612,7 +1639,7 @@ class Primitives:
             fronts.insert(0, toward)
         candidates: list[tuple[float, float, float]] = []
         for direction in fronts:
-            for distance in UNDER_REACHES if under else PICK_REACHES:
+            for distance in reaches or (UNDER_REACHES if under else PICK_REACHES):
                 d = distance + ARM_FORWARD
                 x, y = target[0] + d * direction[0], target[1] + d * direction[1]
                 if grid.clearance_at(x, y) < FOOTPRINT_RADIUS + grid.resolution:
