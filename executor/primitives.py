@@ -199,6 +199,8 @@ PULL_STROKE, PULL_STROKES, PULL_HEADWAY = 0.25, 4, 0.02
 #: from one farther (the arm near its full stretch, palm down) and at most
 #: ``RIM_DRIVE_LIMIT`` a drive away (behind or at the end of the seat).
 PULL_REACHES = (*PICK_REACHES, REACH + 0.25, REACH + 0.3)
+#: Grasped by its rim, the base backs off this far (metres) on free floor as it lifts it.
+RIM_BACK_OFF = 0.3
 #: Put down by its rim, its bottom is let go of this high (metres) over the floor (the
 #: lower finger is under it).
 RIM_DROP = 0.03
@@ -1348,7 +1350,8 @@ class Primitives:
     def _grasp_rim(self, obj: URIRef, outward: np.ndarray) -> tuple[bool, str]:
         """Grasp the rim of ``obj`` that overhangs along ``outward`` (the hand pitched down
         from outside, :func:`rim_rotation`), attach on both fingers' contact, lift it and
-        back the base off (the arm folding with it swept it into the edge)."""
+        back the base off, as far as the floor is free (the arm folding with it swept it
+        into the edge)."""
         robot, world = self.robot, self.world
         info = world.objects[obj]
         pose = world.object_pose(obj)
@@ -1381,7 +1384,10 @@ class Primitives:
         if risen < 0.04:
             robot.release()
             return False, f"it did not come up with the hand ({risen:.3f} m)"
-        robot.shift(outward * 0.3)
+        # on free floor only: backed off farther, beside a low table, the base had no
+        # room to turn and drive away
+        base = np.array([robot.x, robot.y])
+        robot.shift(outward * self._free_backup(base, outward, RIM_BACK_OFF))
         return True, f"pitched {math.degrees(RIM_PITCH):.0f} deg"
 
     def _approach_over(self, pre: np.ndarray) -> tuple[bool, str]:
