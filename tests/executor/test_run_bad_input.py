@@ -86,8 +86,21 @@ def test_a_flat_object_too_wide_for_the_hand_in_a_drawer_stops_at_its_pick_untri
 
 
 def test_a_book_beyond_the_arms_reach_from_every_edge_of_the_sofa_is_not_pulled():
-    # no stance reaches past it: found before anything moves, so it is not tried again
-    report = run("(in Book111 Shelf115)", at=(7.5, 2.0))
+    def amid_a_deep_seat(kb):  # the sofa 1.5 m deep (its front kept), the book amid it
+        sofa, book = KNOWROB.Sofa110, KNOWROB.Book111
+        pose = kb.pose(sofa).copy()
+        pose[:3, 3] += pose[:3, 0] * (1.5 - 0.9) / 2  # local x: from the front to the back
+        kb.forget(sofa, KNOWROB.depthOfObject)
+        kb.tell(sofa, KNOWROB.depthOfObject, Literal(1.5, datatype=XSD.double))
+        kb.set_pose(sofa, pose)
+        on_it = kb.pose(book).copy()
+        on_it[:2, 3] = pose[:2, 3]
+        kb.set_pose(book, on_it)
+
+    # no stance reaches past it, from in front, from behind or from the ends, the arm
+    # stretched or not: found before anything moves, so it is not tried again (on the
+    # sofa as the map has it, the book is pulled from behind it: test_run_book.py)
+    report = run("(in Book111 Shelf115)", at=(7.5, 2.0), prepare=amid_a_deep_seat)
     assert report.status == "failed"
     assert report.failed_step["label"] == "pick-up Book111 Sofa110"
     assert "in from every edge of Sofa110" in report.reason
