@@ -194,6 +194,8 @@ PULL_GAP, PULL_HEIGHT = 0.03, 0.018
 #: ... in strokes of at most this long (metres), at most this many; a stroke that moved it
 #: less than this (metres) made no headway (the fingers slid over it).
 PULL_STROKE, PULL_STROKES, PULL_HEADWAY = 0.25, 4, 0.02
+#: ... nor one that would bring its centre within this far (metres) of the edge.
+PULL_TIP_MARGIN = 0.02
 #: ... and where no stance at ``PICK_REACHES`` within ``APPROACH_LIMIT`` has the start of a
 #: stroke in reach (its far rim deep in on a seat, the base kept off by the seat's front),
 #: from one farther (the arm near its full stretch, palm down) and at most
@@ -1269,9 +1271,10 @@ class Primitives:
         ``gap`` metres beyond its rim: the open fingers, palm down, go down on the surface
         just beyond its far rim and draw it towards the edge, in strokes of at most
         ``PULL_STROKE`` from a stance that reaches the whole stroke; after the first, each
-        stroke is longer by what the thing fell short of the hand in the one before. Also
-        whether a stance reached the first stroke (not when the edge is farther than the
-        strokes pull)."""
+        stroke is longer by what the thing fell short of the hand in the one before, but
+        never so long that, coming the whole stroke, its centre would get within
+        ``PULL_TIP_MARGIN`` of the edge. Also whether a stance reached the first stroke
+        (not when the edge is farther than the strokes pull)."""
         world = self.world
         travel = gap + RIM_OVERHANG
         if travel < 0.01:
@@ -1280,28 +1283,41 @@ class Primitives:
             return False, (f"it lies {gap:.2f} m in from that edge, farther than "
                            f"{PULL_STROKES} strokes pull"), False
         origin = world.object_pose(obj)[:3, 3]
+        edge = float(origin @ outward) + self._half_along(obj, outward) + gap
         shortfall = 0.0
         for stroke in range(PULL_STROKES):
-            done = float((world.object_pose(obj)[:3, 3] - origin) @ outward)
-            left = travel - done
-            if left < 0.03:
+            centre = world.object_pose(obj)[:3, 3]
+            done = float((centre - origin) @ outward)
+            # from its rim as it lies now: a thing lying askew turns as it comes
+            half = self._half_along(obj, outward)
+            overhang = float(centre @ outward) + half - edge
+            left = RIM_OVERHANG - overhang
+            room = half - PULL_TIP_MARGIN - overhang
+            if left < 0.03 or (stroke and room < 0.03):
                 said = f"pulled {done:.2f} m in {stroke} stroke{'s' * (stroke > 1)}" \
                     if stroke else "it overhangs enough already"
                 return True, said, True
             # the fingers go down a gap beyond its far rim, and a thing lying askew
             # slides in between them and turns: it comes less than the hand
-            length = min(left + shortfall, PULL_STROKE)
+            length = min(left + shortfall, room, PULL_STROKE)
             ok, message, stance = self._pull_stroke(obj, outward, length)
             if not ok:
                 said = f"the pull stopped: {message}" if stroke == 0 else (
                     f"the pull stopped after {done:.2f} m of {travel:.2f} m: {message}")
                 return False, said, stance or stroke > 0
-            moved = float((world.object_pose(obj)[:3, 3] - origin) @ outward) - done
+            moved = float((world.object_pose(obj)[:3, 3] - centre) @ outward)
             shortfall = max(0.0, length - moved)
-        moved = float((world.object_pose(obj)[:3, 3] - origin) @ outward)
-        if moved < travel - 0.03:
-            return False, f"it came {moved:.2f} m of {travel:.2f} m", True
-        return True, f"pulled {moved:.2f} m in {PULL_STROKES} strokes", True
+        centre = world.object_pose(obj)[:3, 3]
+        overhang = float(centre @ outward) + self._half_along(obj, outward) - edge
+        if overhang < RIM_OVERHANG - 0.03:
+            return False, f"it overhangs {overhang:.2f} m of {RIM_OVERHANG:.2f} m", True
+        return True, f"pulled {float((centre - origin) @ outward):.2f} m in " \
+            f"{PULL_STROKES} strokes", True
+
+    def _half_along(self, obj: URIRef, direction: np.ndarray) -> float:
+        """Half ``obj``'s width along the horizontal ``direction``, as it lies now."""
+        info = self.world.objects[obj]
+        return self._width_along(info, math.atan2(direction[1], direction[0])) / 2
 
     def _pull_stroke(self, obj: URIRef, outward: np.ndarray, length: float
                      ) -> tuple[bool, str, bool]:
