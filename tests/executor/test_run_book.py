@@ -4,10 +4,13 @@ home (what ``homekb ask "bring me the book from the sofa" --run`` carries out).
 The book (0.22 x 0.15 x 0.03 m) is too wide for the hand, so it is picked by its rim
 (:meth:`Primitives._rim_pick`). It lies 0.22 m in from the sofa's back edge and farther
 from the others: in front, the base (kept 0.37 m off the seat by its footprint) leaves
-the book's far rim beyond the arm. The pull starts from behind the sofa, the arm nearly
-stretched (``PULL_REACHES``), a drive round the sofa's end away; the book, lying askew,
-turns against the fingers and comes less far than the hand, and the next stroke pulls
-what is left. One world and one run; checked on the simulated poses after it.
+the book's far rim beyond the arm. Its first pull starts from behind the sofa, the arm
+nearly stretched (``PULL_REACHES``), a drive round the sofa's end away; the book, lying
+askew, turns against the open fingers and comes less far than the hand, and later
+strokes pull what is left, each capped so that it cannot tip over the edge (on this run
+the pull over the back edge stalls short and the book ends up pulled over the sofa's
+end). Which edge it leaves by is not checked here; that it is held and brought is. One
+world and one run; checked on the simulated poses after it.
 """
 
 from __future__ import annotations
