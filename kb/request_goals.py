@@ -925,9 +925,15 @@ class Goals:
     def _count(self, clause: Clause, step: Step) -> None:
         lines = []
         total = 0
+        heads = [h for p in clause.objects if (h := head_noun(p.text)) not in ("one", "ones")]
         for phrase, g in zip(clause.objects, step.objects, strict=False):
             g.individuals = self._nearest(g.candidates)
             total += len(g.individuals)
+            if heads and head_noun(phrase.text) in ("one", "ones"):
+                # "the cups on the table and the ones in the cupboard": cups, too
+                one = singular(self.lexicon, heads[0])
+                phrase = replace(phrase, text=_one_said_as(phrase.text, one) or "",
+                                 head_text=_one_said_as(phrase.head_text, one))
             noun = without_quantity(phrase.said())
             noun = noun if self._plural(phrase) else plural(head_noun(noun))
             if phrase.everything:
@@ -2050,3 +2056,11 @@ def _own_place(phrase: Phrase) -> str:
             or not phrase.text.startswith(phrase.head_text + " "):
         return ""
     return phrase.text[len(phrase.head_text):]
+
+
+def _one_said_as(words: str | None, noun: str) -> str | None:
+    """``words`` with "one" said as ``noun`` and "ones" as its plural."""
+    if words is None:
+        return None
+    return " ".join(plural(noun) if w == "ones" else noun if w == "one" else w
+                    for w in words.split())

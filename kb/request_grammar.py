@@ -32,6 +32,7 @@ import re
 import unicodedata
 from collections.abc import Callable
 from dataclasses import dataclass, field
+from typing import NamedTuple
 
 from lark import Token, Tree
 from lark.exceptions import LarkError
@@ -66,7 +67,7 @@ LEXICON: dict[str, tuple[str, ...]] = {
                "do you mind", "kindly", "robot", "hey", "ok", "okay", "hi", "hello", "just",
                "only", "actually", "um", "uh", "hmm", "oh", "so", "well", "alright",
                "all right", "er", "erm", "maybe", "perhaps", "altogether", "all together",
-               "in total", "sorry", "excuse me",
+               "in total", "sorry", "excuse me", "one by one", "one at a time",
                "quickly", "i want you to", "i would like you to", "i need you to", "go and",
                "go ahead and", "for me", "if you can",
                "when you can", "if possible", "right now", "now", "soon", "could you please",
@@ -403,6 +404,17 @@ class Phrase:
             or self.everything and self.text == "nothing"
 
 
+class Correction(NamedTuple):
+    """Which request a reading of a correction is (:class:`EitherCorrection`)."""
+
+    #: 0: the thing taken back, 1: the place.
+    takes: int
+    #: The words said instead ("the fridge"; none for "the one on the left").
+    words: str
+    #: What to say when it is unclear which was taken back.
+    message: str
+
+
 @dataclass
 class Clause:
     """One request: its intent, the objects, what is excepted, where to (relation and
@@ -440,9 +452,8 @@ class Clause:
     #: can you get me a cup?").
     wanted: bool = False
     #: Of a reading of a correction that may take back either of two phrases (see
-    #: :class:`EitherCorrection`): which of its requests this is (0: the thing taken
-    #: back, 1: the place), the words said instead, and what to say when it is unclear.
-    correction: tuple[int, str, str] | None = None
+    #: :class:`EitherCorrection`): which of its requests this is.
+    correction: Correction | None = None
     #: Words said before the request that read as none ("my hands are full, ...").
     unread: str | None = None
     #: Places said after "or", each with its relation: "is the yogurt in the fridge or in
@@ -479,7 +490,8 @@ def lex(text: str) -> list[tuple[str, str]]:
     is a verb only where a clause starts; a comma is an AND unless it stands next to a
     polite phrase, a "then" or an "except", or at either end. The words are first
     rewritten by :data:`_REWRITES`; raises :class:`NotUnderstood` when a correction
-    ("..., no wait, ...") takes back nothing clear."""
+    ("..., no wait, ...") takes back nothing clear, and :class:`EitherCorrection` when it
+    may take back the thing or the place (:func:`parse` reads both)."""
     return _lex_words(words(text))
 
 
@@ -764,7 +776,9 @@ _SELF_CORRECTIONS = (("no", "wait"), ("wait", "no"), ("no", "i", "mean"),
 def _corrected(found: list[str]) -> list[str]:
     """"Bring me the cheese, no wait, the butter": the noun phrase before the correction
     replaced by the one after it ("bring me the butter"); a whole request after it
-    ("... no wait, put the milk away") replaces the clause."""
+    ("... no wait, put the milk away") replaces the clause. When the clause names a place
+    too ("put the milk in the cupboard, sorry, I mean the fridge"), either may be taken
+    back: :class:`EitherCorrection` says the requests it may mean."""
     out = list(found)
     dets = ("the", "a", "an", "my", "some", "your")
     for n in range(len(out) - 1, 0, -1):
@@ -779,8 +793,9 @@ def _corrected(found: list[str]) -> list[str]:
         before = out[:n]
         while before[-1:] in ([","], ["no"], ["sorry"]):  # "no, i mean", "sorry, i mean"
             before = before[:-1]
-        if not after or not before:
-            continue
+        if not after or not before \
+                or all(kind == "POLITE" for kind, _ in _word_classes(after)):
+            continue  # ("bring me the milk, sorry, please": nothing said instead)
         start = next((i for i in range(len(before) - 1, -1, -1)
                       if before[i] in _CLAUSE_BREAKS), -1) + 1
         if _begins_request(after[0]) or after[0] in ("please", "could", "can"):
@@ -794,7 +809,11 @@ def _corrected(found: list[str]) -> list[str]:
         det = next((i for i in range(len(before) - 1, start - 1, -1)
                     if before[i] in dets or before[i].isdigit()), None)
         if det is not None and (after[0] in dets or after[0].isdigit()):
+            # (the thing begins after the verb, with or without a determiner: "put milk in
+            # the fridge", "put everything on the table in the sink")
             first = next((i for i in range(start, len(before)) if before[i] in dets), det)
+            begins = _object_start(before, start)
+            first = begins if begins is not None and begins < first else first
             verb = _clause_verb(before[start:first])
             if after[1:2] == ["one"] and first < det and verb not in _WHERE_TO_VERBS:
                 # "bring me the plate from the table, no wait, the one in the cupboard":
@@ -819,14 +838,26 @@ def _corrected(found: list[str]) -> list[str]:
     return out
 
 
+def _object_start(words: list[str], start: int) -> int | None:
+    """Where the first verb's object begins in ``words`` from ``start`` (after the verb
+    and any "me", "us" or "is"), or None when no verb is said."""
+    end = next((end for kind, end in _word_classes(words[start:])
+                if kind in VERBS and kind != "POLITE"), None)
+    if end is None:
+        return None
+    i = start + end
+    while i < len(words) and words[i] in ("me", "us", "up", "is", "are"):
+        i += 1
+    return i
+
+
 def _either_corrected(before: list[str], first: int, det: int, after: list[str],
                       verb: str | None) -> list[tuple[int, list[str]]]:
     """The requests that ``before`` corrected by ``after`` may mean, each with 0 when
     ``after`` takes back the thing (the phrase from word ``first``) and 1 when it takes
     back the place (from word ``det``): "put the cup on the counter in the dishwasher" +
     "the plate" -> (0, "put the plate in the dishwasher"), (1, "put the cup on the counter
-    in the plate"). The thing's own place goes with it, or stays when the clause's
-    relation is its ("is the milk in the fridge" + "the cheese"); "the one on the coffee
+    in the plate"). The thing's own place stays, or goes with it; "the one on the coffee
     table" says the noun of the phrase it takes back."""
     places = [i for i in range(first + 1, len(before))
               if _PHRASES.get((before[i],)) in ("REL", "FROM")]
@@ -835,8 +866,10 @@ def _either_corrected(before: list[str], first: int, det: int, after: list[str],
     if after[1:2] == ["one"]:
         thing = after[:1] + before[first + 1:thing_end] + after[2:]
         place = after[:1] + before[det + 1:] + after[2:]
-    ends = [places[-1]] if verb in _WHERE_TO_VERBS and places else \
-        [len(before)] + places[-1:]
+    # the thing's own place kept first ("put everything on the table in the sink" + "the
+    # cups": the cups on the table), then gone ("the plate" is not on the table)
+    ends = [thing_end, places[-1]] if verb in _WHERE_TO_VERBS and places else \
+        places[-1:] + [len(before)]
     return [(0, before[:first] + thing + before[end:]) for end in dict.fromkeys(ends)] \
         + [(1, before[:det] + place)]
 
@@ -1543,23 +1576,33 @@ def _like_said(found: list[str]) -> list[str]:
 
 def _place_one(found: list[str]) -> list[str]:
     """"Recycle the can on the left table and then the bottle on the right one": "one"
-    after the relation and determiner of a place is the noun of the place said before it
-    ("the right table"), not the thing's."""
+    after a relation, a determiner and a position or size word is the place said before
+    it ("the right table"), not the thing's ("in the dishwasher one by one" stays)."""
     out = list(found)
     for i in range(3, len(out)):
-        if out[i] != "one" or not any(_PHRASES.get((out[k],)) == "REL" for k in (i - 2, i - 3)):
+        rel = i - 3
+        if out[i] != "one" or _PHRASES.get((out[rel],)) != "REL" \
+                or _PHRASES.get((out[rel + 1],)) != "DET" \
+                or out[i - 1] not in POSITION_WORDS and out[i - 1] not in SIZE_WORDS:
             continue
-        rel = i - 2 if _PHRASES.get((out[i - 2],)) == "REL" else i - 3
-        if _PHRASES.get((out[rel + 1],)) != "DET":
-            continue
-        noun = next((out[k + 2:next((m for m in range(k + 2, rel) if _PHRASES.get((out[m],))
-                                     is not None or out[m] == ","), rel)][-1:]
-                     for k in range(rel - 1, -1, -1)
-                     if _PHRASES.get((out[k],)) == "REL" and _PHRASES.get((out[k + 1],)) == "DET"),
-                    [])
-        if noun and noun != ["one"]:
-            out[i] = noun[0]
+        noun = _last_place_noun(out[:rel])
+        if noun is not None:
+            out[i] = noun
     return out
+
+
+def _last_place_noun(words: list[str]) -> str | None:
+    """The noun of the last place said in ``words`` (a relation and a determiner, then
+    words up to the next fixed phrase or comma): "... on the left table and then" ->
+    "table"."""
+    for k in range(len(words) - 2, -1, -1):
+        if _PHRASES.get((words[k],)) != "REL" or _PHRASES.get((words[k + 1],)) != "DET":
+            continue
+        end = next((m for m in range(k + 2, len(words))
+                    if _PHRASES.get((words[m],)) is not None or words[m] == ","), len(words))
+        if end > k + 2 and words[end - 1] != "one":
+            return words[end - 1]
+    return None
 
 
 #: Sides a thing is said to be at after its noun ("the drawer on the left"), and the
@@ -1573,8 +1616,9 @@ _SIDE_DETS = frozenset({"the", "a", "an", "my", "this", "that", "these", "those"
 def _side_first(found: list[str]) -> list[str]:
     """"The drawer on the left", "the cup at the back": the side said as a position word
     before the noun ("the left drawer", "the back cup"). Not "on the left of the sink" (a
-    relation) or "on the left table", nor where to in a put ("put the cup on the left": a
-    place, not the cup's)."""
+    relation), "on the left table" or "the one on the left" (a correction reads it), nor
+    where to in a put or set ("put the cup on the left", "put the cup in the sink and the
+    plate on the right": a place, not the thing's)."""
     out = list(found)
     i = 1
     while i < len(out) - 2:
@@ -1584,6 +1628,7 @@ def _side_first(found: list[str]) -> list[str]:
         said = 4 if out[i + 3:i + 4] == ["side"] else 3  # "on the left side"
         after = out[i + said:i + said + 1]
         if side is None or det is None or out[det] not in _SIDE_DETS or det == i - 1 \
+                or out[det + 1:i] in (["one"], ["ones"]) \
                 or after and (after == ["of"] or after[0] not in _CLAUSE_BREAKS
                               and _PHRASES.get((after[0],)) is None):
             # (a noun after the side word is its own: "on the left table"; "on the left
@@ -1594,13 +1639,24 @@ def _side_first(found: list[str]) -> list[str]:
         end = _clause_end(out, i + said)
         placed = any(_PHRASES.get((w,)) == "REL" for w in out[start:det]) \
             or any(_PHRASES.get((w,)) == "REL" for w in out[i + said:end])
-        if _clause_verb(out[start:det]) in _WHERE_TO_VERBS and not placed:
+        # (a clause with no verb of its own has the one before: "... and the plate")
+        verb = _clause_verb(out[start:det]) or _verb_before(out[:start])
+        if verb in ("PUT", "SET") and not placed:
             i += 1
             continue
         out[i:i + said] = []
         out.insert(det + 1, side)
         i += 1
     return out
+
+
+def _verb_before(words: list[str]) -> str | None:
+    """The word class of the last verb in ``words`` (polite words aside), or None."""
+    for k in range(len(words) - 1, -1, -1):
+        kind = _clause_verb(words[k:])
+        if kind is not None and _clause_verb(words[k:k + _LONGEST]) == kind:
+            return kind
+    return None
 
 
 #: Words for the whole home, and what may stand between a place word and them.
@@ -1669,17 +1725,24 @@ def _same_place_again(found: list[str]) -> list[str]:
     return [w for part in out for w in part.split()]
 
 
-def _clause_verb(words: list[str]) -> str | None:
-    """The word class of the first verb in ``words`` (after any polite words), each
-    phrase read by its longest match ("could you", "throw away"), or None."""
+def _word_classes(words: list[str]) -> list[tuple[str | None, int]]:
+    """Each phrase of ``words`` read by its longest match: its word class (None for a
+    word of no fixed phrase) and where it ends."""
+    kinds: list[tuple[str | None, int]] = []
     i = 0
     while i < len(words):
         kind, n = next(((k, n) for n in range(_LONGEST, 0, -1)
                         if (k := _PHRASES.get(tuple(words[i:i + n]))) is not None), (None, 1))
-        if kind in VERBS and kind != "POLITE":
-            return kind
         i += n
-    return None
+        kinds.append((kind, i))
+    return kinds
+
+
+def _clause_verb(words: list[str]) -> str | None:
+    """The word class of the first verb in ``words`` (after any polite words), each
+    phrase read by its longest match ("could you", "throw away"), or None."""
+    return next((kind for kind, _ in _word_classes(words)
+                 if kind in VERBS and kind != "POLITE"), None)
 
 
 def _one_word_relation(out: list[str], k: int) -> bool:
@@ -1701,19 +1764,21 @@ def _put_there(found: list[str]) -> list[str]:
         if word != "there" or i == start or found[i - 1] in (
                 "is", "are", "over", "out", "in", "to", "down", "up", "right"):
             continue
-        named = any(_PHRASES.get((w,)) in ("REL", "FROM") for w in found[:i - 1])
+        # (a place of a clause before: not "to" of "i want you to", nor the thing's own)
+        named = any(kind in ("REL", "FROM") for kind, _ in _word_classes(found[:start]))
         rest = found[i + 1:]
         extra = 2 if rest[:2] == ["as", "well"] else 1 if rest[:1] in (["too"], ["also"]) \
             else 0
         after = rest[extra:extra + 1]
         ends = not after or after[0] in _CLAUSE_BREAKS or after == ["please"]
+        said = " ".join(w for w in found[start:i] if w != ",")
         if found[i - 1] == "from":  # "take the cup from there": from the place named
             if not named:
-                raise NotUnderstood(_NO_THERE + " ('take the cup from the counter')")
+                raise NotUnderstood(f"{_NO_THERE} ('{said} ...')")
             out[i] = "it"
         elif _clause_verb(found[start:i]) in _WHERE_TO_VERBS and ends:
             if not named:
-                raise NotUnderstood(_NO_THERE + " ('put the fork in the cutlery drawer')")
+                raise NotUnderstood(f"{_NO_THERE} ('{said} in ...')")
             out[i] = "in it"
             for k in range(i + 1, i + 1 + extra):
                 out[k] = ""
@@ -1738,18 +1803,33 @@ def _each_place_asked(found: list[str]) -> list[str]:
         while k < len(out) - 1 and out[k] != "then" and _PHRASES.get((out[k],)) not in VERBS:
             # a noun phrase after "and" or a comma (not "can you ...", "tell me ...", "what
             # ...", "please")
-            again = k + 1 + (out[k + 1] == asked[-1] and _one_word_relation(out, k + 1))
+            # (its own relation said again, or another: "... and in the fridge")
+            relation = _one_word_relation(out, k + 1) and k + 2 < len(out)
+            again = k + 1 + relation
             said = {_PHRASES.get(tuple(out[again:again + n])) for n in range(1, _LONGEST + 1)}
             joined = out[k] in ("and", ",") and said <= {None, "DET", "QUANT"} \
-                and out[again] not in ("what", "where", "which", "how", "who", "i", "we")
+                and out[again] not in ("what", "where", "which", "how", "who", "i", "we") \
+                and not (asked[0] == "how" and _counted_after(out, again))
             if joined:
-                out[k + 1:again] = asked
-                k += len(asked)
+                here = asked[:-1] + [out[k + 1]] if relation else asked
+                out[k + 1:again] = here
+                k += len(here)
             elif out[k] == "," and out[k + 1] != "and":
                 break
             k += 1
         start = k
     return out
+
+
+def _counted_after(out: list[str], k: int) -> bool:
+    """Whether the noun phrase at word ``k`` looks like more things counted, not another
+    place ("how many cups are in the cupboard and the plates"): its last word is said as a
+    plural. Without the lexicon this is a guess, so such a request is not read at all
+    rather than read as "how many cups are in the plates"."""
+    end = next((m for m in range(k, len(out)) if _PHRASES.get((out[m],)) in ("REL", "AND")
+                or out[m] in _CLAUSE_BREAKS), len(out))
+    last = out[end - 1] if end > k else ""
+    return last.endswith("s") and not last.endswith("ss")
 
 
 def _place_question(out: list[str], start: int) -> list[str] | None:
@@ -1822,11 +1902,11 @@ def _or_not(found: list[str]) -> list[str]:
 #: The word-level rewrites :func:`lex` makes, in order: corrections taken back ("...,
 #: no wait, ..."), then other ways of saying what the grammar reads in one way ("which
 #: cup is the biggest" as "which is the biggest cup").
-_REWRITES = (_corrected, _whole_home, _put_there, _each_place_asked, _same_place_again,
+_REWRITES = (_side_first, _corrected, _whole_home, _put_there, _each_place_asked, _same_place_again,
              _asked_which, _neither, _and_from, _at_least, _rank_order, _what_ranked,
              _which_extreme, _which_holds, _nothing_there, _have_in_it, _which_one, _which_place,
              _either_relation, _state_said_first, _over_here, _or_not, _counted_from,
-             _side_first, _like_said, _place_one)
+             _like_said, _place_one)
 
 
 class NotUnderstood(ValueError):
@@ -1879,7 +1959,7 @@ def corrected_readings(either: EitherCorrection,
             continue
         for reading in variant_readings:
             for clause in reading:
-                clause.correction = (index, " ".join(either.said), str(either))
+                clause.correction = Correction(index, " ".join(either.said), str(either))
         found += variant_readings
     if not found:
         raise NotUnderstood(str(either)) from None

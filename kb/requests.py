@@ -248,7 +248,7 @@ class Interpreter(Goals):
         best_score = -math.inf
         # readings are compared without asking; only the chosen one asks which is meant
         choose, self.choose = self.choose, None
-        readings = self._corrected(readings)
+        readings = self._of_corrected_kind(readings)
         doable: dict[int, str] = {}  # of a correction's two requests, those that work
         try:
             for reading in readings:
@@ -258,13 +258,13 @@ class Interpreter(Goals):
                     best, best_reading, best_score = steps, reading, score
                 said = next((c.correction for c in reading if c.correction), None)
                 if said is not None and all(s.status not in _FAILED for s in steps):
-                    doable[said[0]] = said[2]
+                    doable[said.takes] = said.message
         finally:
             self.choose = choose
         assert best is not None and best_reading is not None
         if len(doable) > 1:
-            # "put the cup on the table, no wait, the plate": the plate on the table or
-            # the cup on the plate could both be done; not guessed
+            # "put the cup in the drawer, no wait, the one on the left": the left cup or
+            # the left drawer could both be done; not guessed
             answer = next(iter(doable.values())) + "."
             return Interpretation(text, [Step("none", status=NOT_UNDERSTOOD, answer=answer)],
                                   NOT_UNDERSTOOD, answer, None, len(readings))
@@ -272,25 +272,25 @@ class Interpreter(Goals):
             best = self._reading(best_reading)
         return self._combine(text, best, len(readings))
 
-    def _corrected(self, readings: list[list[Clause]]) -> list[list[Clause]]:
+    def _of_corrected_kind(self, readings: list[list[Clause]]) -> list[list[Clause]]:
         """Of the readings of a correction that may take back the thing or the place ("put
         the milk in the cupboard, sorry, I mean the fridge"), those in which what is said
         instead takes back a phrase of its own kind: a thing that moves replaces the thing,
         furniture the place. All of them when the words name neither for sure (then the
         reading that works is taken, and if both work, neither is)."""
         said = next((c.correction for r in readings for c in r if c.correction), None)
-        if said is None or not said[1]:
+        if said is None or not said.words:
             return readings
-        found = self._individuals(said[1])
-        best = [c.iri for c in found if found and c.confidence >= TIE * found[0].confidence]
-        if not best or found[0].confidence < KNOWN:
+        found = self._individuals(said.words)
+        if not found or found[0].confidence < KNOWN:
             return readings
+        best = [c.iri for c in found if c.confidence >= TIE * found[0].confidence]
         moves = {i in self._movable for i in best}
         if len(moves) > 1:
             return readings
         kind = 0 if moves.pop() else 1
         kept = [r for r in readings
-                if next((c.correction[0] for c in r if c.correction), kind) == kind]
+                if next((c.correction.takes for c in r if c.correction), kind) == kind]
         return kept or readings
 
     def _combine(self, text: str, steps: list[Step], readings: int) -> Interpretation:

@@ -1262,6 +1262,46 @@ requests:
   - text: feed the cat, then bring me the milk
     error: true
     answer: ["I could not read a request in 'feed the cat, then bring me the milk' (lost at 'feed')"]
+  # where a put's thing goes, said as a side, stays where it goes (refused, not the
+  # left plate put in the dishwasher)
+  - text: put the cup in the dishwasher and the plate on the left
+    error: true
+    answer: ["I see 2 plates, but none is on the left."]
+  - text: put the cup on the left
+    error: true
+  # a thing said without a determiner is taken back as well
+  - text: put milk in the fridge, no wait, the cheese
+    goal: (in Cheese25 Refrigerator20)
+  # the thing's own place stays with what is said instead, when it is there
+  - text: put everything on the table in the dishwasher, no wait, the cups
+    goal: (in Cup114 Dishwasher30)
+  - text: where is the cup on the table, no wait, the plate
+    goal: find DinnerPlate102 within KitchenTable100
+  - text: put the cup in the drawer on the left, no wait, the fork
+    goal: (in DinnerFork83 Drawer13)
+  # more things counted are no other place (not read rather than misread)
+  - text: how many cups are in the cupboard and the plates
+    error: true
+    answer: ["I could not read a request"]
+  - text: i want you to put the fork there
+    error: true
+    answer: ["I don't know where 'there' is: no place was named before it"]
+  - text: count the cups on the table and in the cupboard
+    intent: count
+    answer: ["there is 1 cup in the cupboard: Cup46"]
+  - text: recycle the can on the left
+    map: recycling
+    goal: (in Can1 CanBin1)
+  - text: what is on the table and in the fridge
+    steps: [query, query]
+    answer: ["2. In the fridge (Refrigerator20): Butter26, Cheese25 and Yogurt27."]
+  - text: how many cups are on the coffee table and in the cupboard
+    steps: [count, count]
+    answer: ["1. There is 1 cup on the coffee table: Cup114. 2. There is 1 cup in the cupboard: Cup46."]
+  - text: bring me the milk, sorry, please
+    goal: bring CowsMilk-Product101
+  - text: put the cups on the coffee table in the dishwasher one by one
+    goal: (in Cup114 Dishwasher30)
   # a point of a recorded trajectory is no place to put things
   - text: put the cup on the point
     error: true

@@ -168,3 +168,33 @@ def test_a_shape_that_does_not_parse_is_kept_too():
             parse(text)
     info = _parsed.cache_info()
     assert info.misses == 2 and info.hits == 2  # the first part, then the whole request
+
+
+@pytest.mark.parametrize(("rewrite", "said", "read"), [
+    # a side after the noun is a position word before it, but not where a put goes
+    (grammar._side_first, "what is in the drawer on the left", "what is in the left drawer"),
+    (grammar._side_first, "put the cup on the left", "put the cup on the left"),
+    (grammar._side_first, "put the cup in the sink and the plate on the right",
+     "put the cup in the sink and the plate on the right"),
+    (grammar._side_first, "bring me the cup on the left table",
+     "bring me the cup on the left table"),
+    (grammar._side_first, "the one on the left", "the one on the left"),
+    (grammar._side_first, "what is on the left of the sink", "what is on the left of the sink"),
+    # "one" of a place, after a position word only
+    (grammar._place_one, "recycle the can on the left table and then the bottle on the right one",
+     "recycle the can on the left table and then the bottle on the right table"),
+    (grammar._place_one, "put the cups in the dishwasher one by one",
+     "put the cups in the dishwasher one by one"),
+    # "like" between commas is a filler; "I'd like" stays
+    (grammar._like_said, "so , like , find the cup", "so , find the cup"),
+    (grammar._like_said, "i would like the cup", "i would like the cup"),
+    # a question asked of each place, with its own relation or another
+    (grammar._each_place_asked, "how many cups are in the sink and the oven",
+     "how many cups are in the sink and how many cups are in the oven"),
+    (grammar._each_place_asked, "what is on the table and in the fridge",
+     "what is on the table and what is in the fridge"),
+    (grammar._each_place_asked, "how many cups are in the sink and the plates",
+     "how many cups are in the sink and the plates"),
+])
+def test_word_rewrites(rewrite, said, read):
+    assert " ".join(rewrite(words(said))) == read
