@@ -870,6 +870,8 @@ def _either_corrected(before: list[str], first: int, det: int, after: list[str],
     # cups": the cups on the table), then gone ("the plate" is not on the table)
     ends = [thing_end, places[-1]] if verb in _WHERE_TO_VERBS and places else \
         places[-1:] + [len(before)]
+    if any(_PHRASES.get((w,)) in ("REL", "FROM") for w in after):
+        ends = ends[-1:]  # ("the one on the coffee table" says where the thing is)
     return [(0, before[:first] + thing + before[end:]) for end in dict.fromkeys(ends)] \
         + [(1, before[:det] + place)]
 
