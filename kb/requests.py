@@ -337,7 +337,8 @@ class Interpreter(Goals):
         self._last_head = None
         self._moved.clear()
         said_before: Clause | None = None
-        for clause in _fold_picks(_excepted_done(list(clauses))):
+        folded = _fold_picks(_excepted_done(list(clauses)))
+        for index, clause in enumerate(folded):
             clause = self._another_source(clause, said_before, context)
             if steps and said_before is not None and _restates(said_before, clause):
                 # "I'd like a cup of something, can you get me a cup?": one cup, wanted
@@ -353,7 +354,8 @@ class Interpreter(Goals):
                 opened = steps[-1].target.individuals[0]
                 clause = replace(clause, source=Phrase(text=self._said_as(opened),
                                                        definite=True))
-            self._opened_holding = self._holding_taken(clause, clauses)
+            self._opened_holding = self._holding_taken(
+                clause, folded[index + 1] if index + 1 < len(folded) else None)
             step = self._step(clause, context)
             if clause.form in ("open", "close") and step.status == IMPOSSIBLE \
                     and step.target is not None and step.target.individuals \
@@ -394,15 +396,15 @@ class Interpreter(Goals):
             steps.append(step)
         return steps
 
-    def _holding_taken(self, clause: Clause, clauses: list[Clause]) -> set[URIRef]:
-        """Of "open the drawer" followed by "and take out the fork": the drawers the fork
-        is in, which the open then takes ("the drawer" alone would be the nearest)."""
-        index = next((k for k, c in enumerate(clauses) if c is clause), None)
-        if clause.form != "open" or clause.target is None or index is None \
-                or index + 1 >= len(clauses) or not clauses[index + 1].from_opened:
+    def _holding_taken(self, clause: Clause, following: Clause | None) -> set[URIRef]:
+        """Of "open the drawer" followed by "and take out the fork" (``following``): the
+        drawers the fork is in, which the open then takes ("the drawer" alone would be
+        the nearest)."""
+        if clause.form != "open" or clause.target is None or following is None \
+                or not following.from_opened:
             return set()
         places = self._ground(clause.target, "target", [], None).candidates
-        taken = [i for p in clauses[index + 1].objects
+        taken = [i for p in following.objects
                  for i in self._ground(replace(p, location=None), "object", [], None).candidates]
         return {p for p in places if any(self._at(o, "in", p) for o in taken)}
 
