@@ -1654,11 +1654,8 @@ def _side_first(found: list[str]) -> list[str]:
 
 def _verb_before(words: list[str]) -> str | None:
     """The word class of the last verb in ``words`` (polite words aside), or None."""
-    for k in range(len(words) - 1, -1, -1):
-        kind = _clause_verb(words[k:])
-        if kind is not None and _clause_verb(words[k:k + _LONGEST]) == kind:
-            return kind
-    return None
+    return next((kind for kind, _ in reversed(_word_classes(words))
+                 if kind in VERBS and kind != "POLITE"), None)
 
 
 #: Words for the whole home, and what may stand between a place word and them.
