@@ -8,6 +8,7 @@ printed as one line on stderr with exit status 2, never as a traceback.
 from __future__ import annotations
 
 import argparse
+import json
 import sys
 from collections.abc import Sequence
 from typing import Any
@@ -333,6 +334,9 @@ def main(argv: Sequence[str] | None = None) -> int:
         return args.handler(args)
     except HomekbError as exc:
         print(f"homekb {args.command}: error: {exc}", file=sys.stderr)
+        if getattr(args, "json", False):
+            # a program reading --json gets the error on stdout as well, as --batch does
+            print(json.dumps({"error": str(exc)}))
         return 2
     except KeyboardInterrupt:
         return 130

@@ -115,6 +115,18 @@ def test_bad_input_is_one_line_with_exit_2(capsys, args, fragment):
     assert len(lines) == 1 and fragment in lines[0], err
 
 
+@pytest.mark.parametrize("args, fragment", [
+    (["verify", "--json", "Cup68"], "Cup67"),
+    (["query", "--json", "--sparql", "SELECT ?x WHERE { ?x "], "SPARQL error"),
+    (["belongs", "cup", "--candidates", "kitchen|flurble", "--json"], "'flurble'"),
+])
+def test_bad_input_with_json_prints_the_error_as_json_too(capsys, args, fragment):
+    status, out, err = run(capsys, *args)
+    assert status == 2
+    error = json.loads(out)["error"]
+    assert fragment in error and error in err
+
+
 def test_malformed_map_names_file_and_line_without_traceback(tmp_path):
     broken = tmp_path / "broken.owl"
     broken.write_text('<?xml version="1.0"?>\n<rdf:RDF xmlns:rdf='

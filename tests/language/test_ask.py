@@ -363,6 +363,12 @@ def test_bad_input_is_one_line_and_exit_2(capsys, text, words):
     assert words in lines[0] and "Traceback" not in out.err
 
 
+def test_bad_input_with_json_is_a_json_error_and_exit_2(capsys):
+    assert main(["ask", "bring me the dog", "--json"]) == 2
+    out = capsys.readouterr()
+    assert json.loads(out.out)["error"].startswith("I don't see any dogs here")
+
+
 def test_impossible_exits_1_with_the_reason(capsys):
     assert main(["ask", "throw away the milk"]) == 1
     assert "no bin in this home" in capsys.readouterr().out
