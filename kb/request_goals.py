@@ -56,6 +56,7 @@ from homekb.kb.request_types import (
     Step,
 )
 from homekb.kb.request_words import (
+    SIDE_ONLY,
     Wording,
     article,
     capital,
@@ -574,12 +575,33 @@ class Goals:
         it wins against one whose noun names nothing here ("put the remote next to the book
         on the sofa", the remote lying elsewhere) unless its own place names nothing here
         either ("put the fork in the drawer left of the sink" with no sink)."""
+        if self._side_only(clause, step, verb):
+            return True
         if clause.relation in ("in", "on", "to"):
             return False
         step.status = IMPOSSIBLE
         step.score -= 0.5 if step.target is not None and step.target.candidates else 2.0
         step.answer = (f"I can {verb} things {how} something, not "
                        f"{clause.relation_words} it.")
+        return True
+
+    def _side_only(self, clause: Clause, step: Step, verb: str) -> bool:
+        """"Put the cup on the left", "... at the bottom": a side or part of a place said
+        with no place, answered as such (its word would otherwise be grounded as a thing:
+        the right as a point, the top as a shirt, the side as meat)."""
+        if clause.target is None:
+            return False
+        said = clause.target.said()
+        side = strip_det(without_quantity(said))
+        if said == side or not all(word in SIDE_ONLY for word in side.split()):
+            return False
+        step.status = UNKNOWN
+        relation = clause.relation_words or "in or on"
+        them = "them" if len(chosen_objects(step)) > 1 else "it"
+        step.answer = (f"'{f'{clause.relation_words} {said}'.strip()}' says where on a "
+                       f"place, not which place: say what to {verb} {them} {relation}"
+                       + (f" (for example 'the table on the {side}')."
+                          if side in ("left", "right") else "."))
         return True
 
     def _receptacle(self, clause: Clause, step: Step, objects: list[URIRef]) -> bool:

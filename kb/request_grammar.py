@@ -341,6 +341,15 @@ for _kind, _phrases in LEXICON.items():
         _PHRASES.setdefault(tuple(_phrase.split()), _kind)
 _LONGEST = max(len(p) for p in _PHRASES)
 
+
+
+def grammar_words() -> frozenset[str]:
+    """Every word of the grammar's fixed phrases (verbs, polite words, relations ...)."""
+    return _GRAMMAR_WORDS
+
+
+_GRAMMAR_WORDS = frozenset(w for phrase in _PHRASES for w in phrase)
+
 #: Quantifiers that say how many: "one of the cups" is one, "a few" three.
 COUNTS = {"one of": 1, "both": 2, "both of": 2, "a couple of": 2, "a few": 3, "several": 3}
 #: What a need said as a state asks for.
@@ -456,6 +465,8 @@ class Clause:
     correction: Correction | None = None
     #: Words said before the request that read as none ("my hands are full, ...").
     unread: str | None = None
+    #: What misspelled grammar words were read as ("I read 'brign' as 'bring'").
+    respelled: str | None = None
     #: Places said after "or", each with its relation: "is the yogurt in the fridge or in
     #: the cupboard" asks which of them (``target`` is the first).
     or_places: list[tuple[str, Phrase]] = field(default_factory=list)
@@ -1909,7 +1920,13 @@ _REWRITES = (_side_first, _corrected, _whole_home, _put_there, _each_place_asked
 
 
 class NotUnderstood(ValueError):
-    """No reading of the request."""
+    """No reading of the request; ``first_word`` is the word it was lost at when that
+    begins the request (polite words and thanks aside: "please feed the cat"), where
+    a verb the grammar lacks would stand."""
+
+    def __init__(self, message: str, first_word: str | None = None) -> None:
+        super().__init__(message)
+        self.first_word = first_word
 
 
 class EitherCorrection(NotUnderstood):
@@ -1982,11 +1999,15 @@ def _parse_tokens(text: str, tokens: list[tuple[str, str]]) -> list[list[Clause]
             if after is not None:
                 return after
             token = getattr(exc, "token", None)
-            where = ""
+            where, first = "", None
             if token is not None and str(token).isdigit():  # not the end of the input
-                where = f" (lost at '{tokens[int(token)][1]}')"
-            raise NotUnderstood(f"I could not read a request in {text.strip()!r}{where}"
-                                ) from None
+                at = int(token)
+                where = f" (lost at '{tokens[at][1]}')"
+                if tokens[at][0] == "WORD" and all(kind in ("POLITE", "THANKS", ",")
+                                                   for kind, _ in tokens[:at]):
+                    first = tokens[at][1]
+            raise NotUnderstood(f"I could not read a request in {text.strip()!r}{where}",
+                                first) from None
     return [resolve_between(reading) for reading in combine(
         [[_body(fill(tree, [phrase for _, phrase in part])) for tree in trees]
          for part, trees in zip(parts, shapes, strict=True)])]

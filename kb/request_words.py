@@ -92,6 +92,11 @@ behind beside next near by at from of with left right front closest nearest fart
 furthest""".split())
 
 
+#: Words for a side or part of a place, not a place ("put the cup on the left").
+SIDE_ONLY = frozenset("""left right top bottom front back middle side centre center corner
+edge end""".split())
+
+
 def without_quantity(text: str) -> str:
     """The phrase without its quantifier or number: 'all the cups' -> 'the cups',
     '3 cups' -> 'cups'."""

@@ -85,6 +85,7 @@ from homekb.kb.request_grammar import (
     Phrase,
     parse,
 )
+from homekb.kb.request_spelling import respelled, respelling_note, respellings
 from homekb.kb.request_types import (
     AMBIGUOUS,
     BAD_INPUT,
@@ -234,13 +235,21 @@ class Interpreter(Goals):
                                   NOT_UNDERSTOOD, "You did not ask anything.", None)
         began = time.perf_counter()
         try:
-            readings = parse(text)
+            readings = self._parse_respelled(text)
             self._parse_seconds = time.perf_counter() - began
         except NotUnderstood as exc:
             self._parse_seconds = time.perf_counter() - began
-            answer = (f"{exc}. I understand requests such as 'bring me the milk', "
-                      "'where is my cup?', 'put the cup in the dishwasher', 'tidy up the "
-                      "kitchen', 'throw away all the bottles' or 'count the cans'.")
+            wordnet = self.lexicon.wordnet
+            if exc.first_word and wordnet is not None and wordnet.is_verb(exc.first_word):
+                # "feed the cat": a verb, but none homekb does
+                answer = (f"I don't know how to {exc.first_word} (in {text.strip()!r}): I "
+                          "can bring, find, put, put away, throw away, count and weigh "
+                          "things, tidy up, set the table, load the dishwasher, and say "
+                          "what is where.")
+            else:
+                answer = (f"{exc}. I understand requests such as 'bring me the milk', "
+                          "'where is my cup?', 'put the cup in the dishwasher', 'tidy up "
+                          "the kitchen', 'throw away all the bottles' or 'count the cans'.")
             return Interpretation(text, [Step("none", status=NOT_UNDERSTOOD, answer=answer)],
                                   NOT_UNDERSTOOD, answer, None)
         best: list[Step] | None = None
@@ -271,6 +280,41 @@ class Interpreter(Goals):
         if choose is not None:
             best = self._reading(best_reading)
         return self._combine(text, best, len(readings))
+
+    def _parse_respelled(self, text: str) -> list[list[Clause]]:
+        """The readings of ``text``; when it has none, those of it with its misspelled
+        grammar words respelled ("brign me the milk"), their first clause saying so.
+        Raises the first :class:`NotUnderstood` when that does not parse either."""
+        try:
+            return parse(text)
+        except NotUnderstood as exc:
+            failure = exc
+        tried: list[list[tuple[str, str]]] = []
+        for as_near in (False, True):
+            changes = respellings(text, self._knows_word, self._names_spelled_like, as_near)
+            if not changes or changes in tried:
+                continue
+            tried.append(changes)
+            try:
+                readings = parse(respelled(text, changes))
+            except NotUnderstood:
+                continue
+            for reading in readings:
+                reading[0].respelled = respelling_note(changes)
+            return readings
+        raise failure
+
+    def _knows_word(self, word: str) -> bool:
+        """Whether ``word`` is a noun homekb knows (a name in the ontology or the map, or
+        a WordNet noun): such a word is never respelled as a grammar word."""
+        lemma = self.lexicon.lemma(word)
+        wordnet = self.lexicon.wordnet
+        return any(w in self.lexicon.surface for w in (word, lemma)) or \
+            wordnet is not None and (wordnet.has(word) or wordnet.has(lemma))
+
+    def _names_spelled_like(self, word: str) -> list[str]:
+        """Names of the ontology spelled much like ``word`` (difflib's ratio >= 0.7)."""
+        return self.lexicon.close_spellings(word, n=3, cutoff=0.7)
 
     def _of_corrected_kind(self, readings: list[list[Clause]]) -> list[list[Clause]]:
         """Of the readings of a correction that may take back the thing or the place ("put
@@ -836,6 +880,8 @@ class Interpreter(Goals):
     # ------------------------------------------------------------------ one clause
     def _step(self, clause: Clause, context: list[Grounded]) -> Step:
         step = Step(clause.intent)
+        if clause.respelled:
+            step.notes.append(clause.respelled)
         if clause.unread:
             step.notes.append(f"I took '{clause.unread}' as said to me, not as a request")
         head = None

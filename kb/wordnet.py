@@ -33,6 +33,7 @@ import os
 from dataclasses import dataclass
 from functools import lru_cache
 from pathlib import Path
+from typing import Any
 
 SEARCH_PATHS = ("/usr/share/wordnet", "/usr/local/share/wordnet", "/usr/share/wordnet/dict")
 
@@ -68,6 +69,27 @@ class Synset:
         return self.lexfile in PHYSICAL_LEXFILES
 
 
+def _search(index: mmap.mmap, lemma: str) -> bytes | None:
+    """The line of a sorted WordNet index file that begins with ``lemma``, or None."""
+    key = lemma.encode("utf-8")
+    lo, hi = 0, len(index)
+    while lo < hi:
+        mid = (lo + hi) // 2
+        start = index.rfind(b"\n", 0, mid) + 1
+        end = index.find(b"\n", start)
+        if end < 0:
+            end = len(index)
+        line = index[start:end]
+        word = b"" if line.startswith(b" ") else line.split(b" ", 1)[0]
+        if word == key:
+            return line
+        if word < key:
+            lo = end + 1
+        else:
+            hi = start
+    return None
+
+
 class WordNet:
     """WordNet's noun database in a directory, read on demand."""
 
@@ -83,27 +105,24 @@ class WordNet:
         self._exceptions: dict[str, list[str]] | None = None
         self._synsets: dict[int, Synset] = {}
         self._lookups: dict[str, tuple[int, ...]] = {}
+        self._verb_file: Any = None
+        self._verb_index: mmap.mmap | None = None
 
     # ------------------------------------------------------------------ index
     def _index_line(self, lemma: str) -> bytes | None:
-        key = lemma.encode("utf-8")
-        index = self._index
-        lo, hi = 0, len(index)
-        while lo < hi:
-            mid = (lo + hi) // 2
-            start = index.rfind(b"\n", 0, mid) + 1
-            end = index.find(b"\n", start)
-            if end < 0:
-                end = len(index)
-            line = index[start:end]
-            word = b"" if line.startswith(b" ") else line.split(b" ", 1)[0]
-            if word == key:
-                return line
-            if word < key:
-                lo = end + 1
-            else:
-                hi = start
-        return None
+        return _search(self._index, lemma)
+
+    def is_verb(self, word: str) -> bool:
+        """Whether ``word``, as said, is a verb's base form in WordNet (``index.verb``,
+        read on first use; False when the file is missing)."""
+        if self._verb_index is None:
+            path = self.root / "index.verb"
+            if not path.is_file():
+                return False
+            self._verb_file = open(path, "rb")  # noqa: SIM115 - kept open for the mmap
+            self._verb_index = mmap.mmap(self._verb_file.fileno(), 0, access=mmap.ACCESS_READ)
+        key = word.strip().lower().replace(" ", "_")
+        return bool(key) and _search(self._verb_index, key) is not None
 
     def offsets(self, lemma: str) -> tuple[int, ...]:
         """The noun synsets of an exact lemma (``tennis_ball``), most frequent sense first."""
@@ -203,6 +222,9 @@ class WordNet:
         """Release the files."""
         self._index.close()
         self._data.close()
+        if self._verb_index is not None:
+            self._verb_index.close()
+            self._verb_file.close()
         self._index_file.close()
         self._data_file.close()
 

@@ -1258,10 +1258,10 @@ requests:
     answer: ["(I took 'my hands are full' as said to me, not as a request)"]
   - text: it is late, bring me the milk and then put the cup in the dishwasher
     goal: (then (bring CowsMilk-Product101) (in Cup114 Dishwasher30))
-  # a first part that is no statement is not dropped
+  # a first part that is no statement is not dropped; its verb is one homekb lacks
   - text: feed the cat, then bring me the milk
     error: true
-    answer: ["I could not read a request in 'feed the cat, then bring me the milk' (lost at 'feed')"]
+    answer: ["I don't know how to feed (in 'feed the cat, then bring me the milk'): I can bring, find"]
   # where a put's thing goes, said as a side, stays where it goes (refused, not the
   # left plate put in the dishwasher)
   - text: put the cup in the dishwasher and the plate on the left
@@ -3547,5 +3547,65 @@ requests:
     error: true
   - text: the
     error: true
+  # a verb homekb lacks is named in the refusal
   - text: sing me a song
     error: true
+    answer: ["I don't know how to sing (in 'sing me a song'): I can bring, find, put"]
+  - text: could you please water the plants
+    error: true
+    answer: ["I don't know how to water"]
+  # a word with no verb or noun in it is still only not read
+  - text: blorf the cup
+    error: true
+    answer: ["I could not read a request in 'blorf the cup' (lost at 'blorf')"]
+  # ------------------------------------------------------------------ typing slips
+  # a grammar word one slip away is read as it, and the answer says so
+  - text: brign me the milk
+    intent: bring
+    goal: bring CowsMilk-Product101
+    answer: ["I read 'brign' as 'bring'"]
+  - text: plese put the cheese in the fridge
+    intent: put
+    goal: (in Cheese25 Refrigerator20)
+    answer: ["I read 'plese' as 'please'"]
+  - text: whre is the milk
+    intent: find
+    answer: ["I read 'whre' as 'where'"]
+  - text: culd you fecth me the butter and thne put it back
+    steps: [bring, put-away]
+    answer: ["I read 'culd' as 'could', 'fecth' as 'fetch', 'thne' as 'then'"]
+  - text: thorw awya the can
+    map: recycling
+    intent: dispose
+    answer: ["I read 'thorw' as 'throw', 'awya' as 'away'"]
+  - text: recylce all the bottles
+    map: recycling
+    intent: dispose
+    goal: (and (in Bottle1 BottleBin1) (in Bottle2 BottleBin1))
+  # as near a name as a grammar word: read so only because nothing else reads
+  - text: tiddy up the kitchen
+    intent: tidy
+    answer: ["I read 'tiddy' as 'tidy'"]
+  # a misspelled noun is asked back, not guessed
+  - text: brign me the chese
+    error: true
+    answer: ["did you mean cheese?"]
+  # ------------------------------------------------------------------ a side for a place
+  - text: put the cup on the left
+    error: true
+    answer: ["'on the left' says where on a place, not which place: say what to put it on (for example 'the table on the left')."]
+  - text: put the cups at the bottom
+    error: true
+    answer: ["'at the bottom' says where on a place, not which place: say what to put them at."]
+  - text: put the cup on the left side
+    error: true
+    answer: ["'on the left side' says where on a place"]
+  - text: put the mug on the right
+    map: recycling
+    error: true
+    answer: ["say what to put it on"]
+  # a side of a named place is still a place
+  - text: put the can on the left table
+    map: recycling
+    intent: put
+    goal: (on Can2 TableA)

@@ -39,6 +39,19 @@ def test_base_forms() -> None:
     assert wn.base_forms("xyzzy") == []
 
 
+def test_verbs_from_the_verb_index() -> None:
+    assert wn.is_verb("feed") and wn.is_verb("cook") and wn.is_verb("zip")
+    assert not wn.is_verb("cupboard") and not wn.is_verb("brign") and not wn.is_verb("")
+
+
+def test_without_a_verb_index_nothing_is_a_verb(tmp_path) -> None:
+    for name in ("index.noun", "data.noun"):
+        (tmp_path / name).write_bytes((wn.root / name).read_bytes())
+    nouns_only = WordNet(tmp_path)
+    assert nouns_only.has("cup") and not nouns_only.is_verb("feed")
+    nouns_only.close()
+
+
 def test_missing_directory(tmp_path) -> None:
     with pytest.raises(FileNotFoundError):
         WordNet(tmp_path)
