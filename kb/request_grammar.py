@@ -1810,6 +1810,9 @@ def _each_place_asked(found: list[str]) -> list[str]:
             start += 1
             continue
         k = start + len(asked)
+        # "how many cups are in the cupboards and the drawers": after a place said as a
+        # plural, a plural is another place
+        places_plural = _counted_after(out, k)
         while k < len(out) - 1 and out[k] != "then" and _PHRASES.get((out[k],)) not in VERBS:
             # a noun phrase after "and" or a comma (not "can you ...", "tell me ...", "what
             # ...", "please")
@@ -1819,7 +1822,8 @@ def _each_place_asked(found: list[str]) -> list[str]:
             said = {_PHRASES.get(tuple(out[again:again + n])) for n in range(1, _LONGEST + 1)}
             joined = out[k] in ("and", ",") and said <= {None, "DET", "QUANT"} \
                 and out[again] not in ("what", "where", "which", "how", "who", "i", "we") \
-                and not (asked[0] == "how" and _counted_after(out, again))
+                and not (asked[0] == "how" and not relation and not places_plural
+                         and _counted_after(out, again))
             if joined:
                 here = asked[:-1] + [out[k + 1]] if relation else asked
                 out[k + 1:again] = here
@@ -1835,7 +1839,8 @@ def _counted_after(out: list[str], k: int) -> bool:
     """Whether the noun phrase at word ``k`` looks like more things counted, not another
     place ("how many cups are in the cupboard and the plates"): its last word is said as a
     plural. Without the lexicon this is a guess, so such a request is not read at all
-    rather than read as "how many cups are in the plates"."""
+    rather than read as "how many cups are in the plates" (unless the relation is said
+    again, "... and in the drawers", or the first place was a plural too)."""
     end = next((m for m in range(k, len(out)) if _PHRASES.get((out[m],)) in ("REL", "AND")
                 or out[m] in _CLAUSE_BREAKS), len(out))
     last = out[end - 1] if end > k else ""
@@ -1853,6 +1858,12 @@ def _place_question(out: list[str], start: int) -> list[str] | None:
         if be is None:
             return None
         end = be + 1 + (out[be + 1:be + 2] == ["there"])
+        while end < len(out):  # "how many cups are there altogether in ..."
+            filler = next((n for n in (2, 1) if _PHRASES.get(tuple(out[end:end + n]))
+                           == "POLITE"), 0)
+            if not filler:
+                break
+            end += filler
     else:
         return None
     if out[start + 1:start + 2] == ["is"] or out[start + 1:start + 2] == ["are"] \

@@ -359,7 +359,27 @@ class Interpreter(Goals):
             answer = steps[0].answer
         else:
             answer = " ".join(f"{n}. {s.answer}" for n, s in enumerate(steps, 1))
+            total = self._total(text, steps)
+            if total is not None:
+                answer += f" {total}"
         return Interpretation(text, steps, status, answer, goal, readings)
+
+    def _total(self, text: str, steps: list[Step]) -> str | None:
+        """"How many cups are in the cupboard and the dishwasher in total": of counts of
+        one kind of thing in several places, with a total asked for, the things counted
+        once each ("In all: 2 cups."); else None."""
+        said = words_of(text)
+        asked = {"total", "altogether"} & set(said) or said[-2:] == ["in", "all"] \
+            or "all together" in " ".join(said)
+        if not asked or any(s.intent != "count" or s.status != OK or len(s.objects) != 1
+                            for s in steps):
+            return None
+        kinds = {s.objects[0].cls for s in steps}
+        if len(kinds) != 1 or None in kinds:
+            return None
+        counted = {i for s in steps for i in s.objects[0].individuals}
+        noun = self.lexicon.name(kinds.pop())
+        return f"In all: {len(counted)} {noun if len(counted) == 1 else plural(noun)}."
 
     def _reading(self, clauses: list[Clause]) -> list[Step]:
         cancelled = [k for k, c in enumerate(clauses) if c.form == "cancel"]

@@ -3609,3 +3609,24 @@ requests:
     map: recycling
     intent: put
     goal: (on Can2 TableA)
+  # ------------------------------------------------------------------ counts over places
+  - text: how many cups are in the cupboards and the drawers
+    steps: [count, count]
+    answer: ["1. There are 3 cups in the cupboards: Cup46, Cup95 and Cup94. 2. There is 1 cup in the drawers: Cup67."]
+  - text: how many cups are in the cupboard and in the drawers
+    steps: [count, count]
+    answer: ["2. There is 1 cup in the drawers: Cup67."]
+  # a plural after a singular place is more things counted: not guessed
+  - text: how many cups are in the cupboard and the plates
+    error: true
+  - text: how many cups are in the cupboard and the dishwasher in total
+    steps: [count, count]
+    answer: ["1. There is 1 cup in the cupboard: Cup46. 2. There is 1 cup in the dishwasher: Cup34. In all: 2 cups."]
+  - text: how many cups are there altogether in the cupboards, the drawers and the fridge
+    steps: [count, count, count]
+    answer: ["3. I see no cups in the fridge. In all: 4 cups."]
+  # no total unless asked
+  - text: how many cups are in the cupboards and the dishwasher
+    steps: [count, count]
+    answer: ["2. There is 1 cup in the dishwasher: Cup34."]
+    answer_lacks: ["In all"]
