@@ -41,6 +41,7 @@ from homekb.kb.request_grammar import (
     NOT_FULL,
     NOT_THERE,
     OPEN_STATES,
+    POWER_STATES,
     RELATION_WORDS,
     Clause,
     Phrase,
@@ -1620,6 +1621,14 @@ class Goals:
         if asked is None:
             return
         places, every = asked
+        if clause.state in POWER_STATES:
+            # "is the oven on?": a state the map does not record, said so (not guessed)
+            step.query = {"answer": None, "unknown": [str(p) for p in places]}
+            step.answer = (f"The map does not record whether "
+                           f"{join_words([self.words.name(p) for p in places])} "
+                           f"{'is' if len(places) == 1 else 'are'} on or off: it knows where "
+                           f"things are and whether doors and drawers are open.")
+            return
         asked_open = OPEN_STATES[clause.state or "open"]
         fixed = [p for p in places if not openings(self.kb, p)]
         opened = [p for p in places if p not in fixed and container_is_open(self.kb, p)]

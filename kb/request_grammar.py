@@ -186,6 +186,10 @@ LEXICON: dict[str, tuple[str, ...]] = {
     "OPEN": ("open", "close", "shut", "open up", "close up"),
     # "is the dishwasher open or closed?": which of the two (OPEN_STATES)
     "OPEN_STATE": ("open or closed", "closed or open", "open or shut", "shut or open"),
+    # "is the oven on?", "is the dishwasher switched off?" (POWER_STATES): a state the map
+    # does not record, asked as an open state is, at the end of such a question only
+    "POWER": ("turned on", "switched on", "turned off", "switched off", "on or off",
+              "off or on"),
     # "which drawer is open?", "which of the drawers are empty?" (where a clause starts)
     "WHICH": ("which", "which of", "check which", "see which", "find out which",
               "let me know which", "look which"),
@@ -292,6 +296,19 @@ NOT_FULL = "not full"
 OPEN_STATES: dict[str, bool | None] = {
     "open": True, "opened": True, "closed": False, "shut": False,
     **{phrase: None for phrase in LEXICON["OPEN_STATE"]}}
+#: The last word of "is the oven on?": whether it is on (None: "on or off?" asks which).
+#: The map records no such state; the answer says so.
+POWER_STATES: dict[str, bool | None] = {
+    "on": True, "off": False, "turned on": True, "switched on": True, "turned off": False,
+    "switched off": False, "on or off": None, "off or on": None}
+
+
+def state_value(state: str) -> bool | None:
+    """Whether an open or power state said is the positive one (None: "open or
+    closed?" asks which)."""
+    return OPEN_STATES.get(state, POWER_STATES.get(state))
+
+
 #: Words of where a thing lies that say no more than the place after them ("what is
 #: lying on the sofa", "the book sitting on the shelf"): left out before a relation.
 POSTURES = frozenset({"lying", "sitting", "standing", "resting", "lie", "sit", "stand"})
@@ -665,9 +682,13 @@ def _lex_words(found: list[str]) -> list[tuple[str, str]]:
         elif phrase == "full" and after in _CLAUSE_ENDS \
                 and _clause_opener(out, index) in ("BE", "CHECK_IF", "WHICH"):
             kind = "EMPTY"  # "is the fridge full?": the state FULL of an is_empty
-        elif phrase in OPEN_STATES and after in _CLAUSE_ENDS \
-                and _clause_opener(out, index) in ("BE", "CHECK_IF", "WHICH"):
-            kind = "OPEN_STATE"  # "is the fridge open", "are the drawers closed"
+        elif (phrase in OPEN_STATES or kind == "POWER") and after in _CLAUSE_ENDS \
+                and _clause_opener(out, index) in ("BE", "CHECK_IF", "WHICH") \
+                or phrase in ("on", "off") and after in _CLAUSE_ENDS \
+                and _clause_opener(out, index) in ("BE", "CHECK_IF"):
+            # "is the fridge open", "are the drawers closed", "is the oven (turned) on"
+            # (not "which table is the milk on": where)
+            kind = "OPEN_STATE"
         if kind == "POLITE" and phrase in ("just", "only") and before in (",", "AND") \
                 and after not in VERBS and _clause_opener(out, index - 1) == "NEG":
             kind, phrase = "EXCEPT", "but"  # "don't recycle the cans, just the bottles"
@@ -1500,7 +1521,7 @@ def _asks_negatively(out: list[tuple[str, str]], index: int) -> bool:
     # "isn't the milk in the fridge?" asks whether it is
     checks = out[index + 1][0] in ("DET", "WORD", "QUANT", "NUMBER") and any(
         kind == "REL" for kind, _ in out[index + 2:end])
-    return state in ("empty", "full") or OPEN_STATES.get(state) is not None or checks
+    return state in ("empty", "full") or state_value(state) is not None or checks
 
 
 def _negates_state(out: list[tuple[str, str]], index: int) -> bool:
@@ -1514,7 +1535,7 @@ def _negates_state(out: list[tuple[str, str]], index: int) -> bool:
         return out[index - 1][0] == "BE"
     state = out[index + 1][1]
     return following[1] in _CLAUSE_ENDS and (
-        state in ("empty", "full") or OPEN_STATES.get(state) is not None)
+        state in ("empty", "full") or state_value(state) is not None)
 
 
 def _clause_opener(out: list[tuple[str, str]], index: int) -> str | None:
@@ -2069,7 +2090,7 @@ def _contraries(clauses: list[Clause]) -> list[Clause]:
             continue
         if previous is None or previous.form not in ("is_empty", "is_open") or (
                 previous.form == "is_open" and previous.state is not None
-                and OPEN_STATES[previous.state] is None):  # "open or closed": no other
+                and state_value(previous.state) is None):  # "open or closed": no other
             raise NotUnderstood(
                 "'which are not' asks the other state of the question before it, and "
                 + ("'open or closed' has no other" if previous is not None
@@ -2276,6 +2297,8 @@ def contrary_state(form: str, state: str | None) -> str | None:
     closed."""
     if form == "is_empty":
         return {NOT_EMPTY: None, FULL: NOT_FULL, NOT_FULL: FULL}.get(state or "", NOT_EMPTY)
+    if state in POWER_STATES:
+        return "off" if POWER_STATES[state] else "on"
     return "closed" if OPEN_STATES[state or "open"] else "open"
 
 

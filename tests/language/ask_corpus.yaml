@@ -3630,3 +3630,18 @@ requests:
     steps: [count, count]
     answer: ["2. There is 1 cup in the dishwasher: Cup34."]
     answer_lacks: ["In all"]
+  # ------------------------------------------------------------------ on or off
+  # the map records no such state: said so, not guessed
+  - text: is the oven on?
+    intent: query
+    answer: ["The map does not record whether the oven (Oven70) is on or off"]
+  - text: could you check if the dishwasher is switched off
+    intent: query
+    answer: ["whether the dishwasher (Dishwasher30) is on or off"]
+  - text: is the oven on or off
+    intent: query
+    answer: ["does not record whether the oven (Oven70) is on or off"]
+  # "on" before a place is still where
+  - text: is the milk on the kitchen table
+    intent: query
+    answer: ["Yes"]
