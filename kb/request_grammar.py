@@ -540,6 +540,9 @@ def _lex_words(found: list[str]) -> list[tuple[str, str]]:
                 break
         else:
             kind, n = ("NUMBER" if found[i].isdigit() else "WORD"), 1
+        purpose = _purpose_said(found, i)
+        if purpose:
+            kind, n = "WORD", purpose  # "something to eat with": one open word
         if kind == "THANKS" and i + n < len(found) and found[i + n] == "for":
             # "thank you for the milk": what the thanks are for is part of them, up to
             # a request ("thanks for the milk bring me the cheese"; "thanks for putting
@@ -1682,6 +1685,31 @@ def _side_first(found: list[str]) -> list[str]:
         out.insert(det + 1, side)
         i += 1
     return out
+
+
+#: Words after "something to VERB" that end the phrase with it ("something to eat with").
+_PURPOSE_ENDS = frozenset({"with", "from", "on", "in", "out of"})
+
+
+def _purpose_said(found: list[str], i: int) -> int:
+    """The length of "something to VERB (PREPOSITION)" at word ``i`` ("something to read",
+    "anything to eat with", "something to drink from"), a thing named by what it is for
+    (the ontology's labels say which); 0 when there is none. The preposition is the
+    phrase's only where the clause ends after it ("something to put the cup in" is not
+    read)."""
+    if found[i] not in ("something", "anything") or found[i + 1:i + 2] != ["to"] \
+            or i + 2 >= len(found):
+        return 0
+    verb = found[i + 2]
+    if not verb.isalpha() or _PHRASES.get((verb,)) in ("DET", "PRONOUN", "REL", "QUANT") \
+            or verb in ("the", "a", "an"):
+        return 0
+    n = 3
+    if found[i + 3:i + 4] and found[i + 3] in _PURPOSE_ENDS and (
+            i + 4 == len(found) or found[i + 4] in _CLAUSE_BREAKS
+            or _PHRASES.get((found[i + 4],)) in ("POLITE", "AND", "THEN")):
+        n = 4
+    return n
 
 
 def _verb_before(words: list[str]) -> str | None:

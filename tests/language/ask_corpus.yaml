@@ -3645,3 +3645,18 @@ requests:
   - text: is the milk on the kitchen table
     intent: query
     answer: ["Yes"]
+  # ------------------------------------------------------------------ named by what it is for
+  - text: bring me something to eat with
+    intent: bring
+    goal: bring DinnerFork83
+  - text: could you get me something to drink from and something to read
+    intent: bring
+    goal: (then (bring Cup114) (bring Book111))
+  - text: I need something to cut with
+    intent: bring
+    goal: bring knowrob:Knife
+    search: true
+  # a preposition before a noun is no part of the phrase
+  - text: put something to the left of the sink
+    status: impossible
+    answer: ["I can put things in or on something, not to the left of it."]
