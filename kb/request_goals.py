@@ -364,9 +364,9 @@ class Goals:
 
     def _set_table(self, clause: Clause, step: Step) -> None:
         """"Set the table for two": of each kind a place setting has (the ontology's
-        ``homekb:settingPart``), as many as there are people on the table, the nearest
-        first, counting what is on it already. Of several tables, the one nearest to
-        what goes on it."""
+        ``homekb:settingPart``, of the setting for the meal said if there is one), as many
+        as there are people on the table, the nearest first, counting what is on it
+        already. Of several tables, one to eat at, nearest to what goes on it."""
         target = step.target
         if target is None:
             self._receptacle(clause, step, [])
@@ -383,7 +383,8 @@ class Goals:
             self._receptacle(clause, step, [])
             return
         people = clause.objects[0].number or 1
-        parts = sorted(self.kb.ontology.objects(HOMEKB.PlaceSetting, HOMEKB.settingPart), key=str)
+        setting = self._setting_for(clause.objects[0].text)
+        parts = sorted(self.kb.ontology.objects(setting, HOMEKB.settingPart), key=str)
         kinds = {part: sorted(self.lexicon.descendants([part]), key=str) for part in parts}
         spared = self._excluded(step)
         members = {part: [o for o in self._of_kinds(kinds[part]) if o not in spared]
@@ -394,7 +395,13 @@ class Goals:
             return sum(self._distance(o, xy) for part in parts
                        for o in self._nearest(members[part], xy)[:people])
 
-        table = min(tables, key=lambda t: (cost(t), str(t)))
+        def eaten_at(table: URIRef) -> bool:
+            return any(is_a(self.kb, t, KNOWROB.EatingTable)
+                       for t in self.kb.map.objects(table, RDF.type))
+
+        # a table one eats at before another (a coffee table with a cup on it is not
+        # "the table" set for breakfast), then the nearest to what goes on it
+        table = min(tables, key=lambda t: (not eaten_at(t), cost(t), str(t)))
         target.individuals = [table]
         step.relation = "on"
         chosen: list[URIRef] = []
@@ -423,13 +430,15 @@ class Goals:
         several = clause.target is not None and (
             self._plural(clause.target) or (clause.target.number or 1) > 1
             or clause.target.quant == "all")
+        why = ("a table to eat at, nearest to what goes on it"
+               if eaten_at(table) and not all(eaten_at(t) for t in tables)
+               else "the table nearest to what goes on it")
         if len(tables) > 1 and several:
             # "set both tables": one setting is one table's; another is a step of its own
             step.notes.append(f"I set one table at a time: I took {local_name(str(table))}, "
-                              f"the one nearest to what goes on it")
+                              f"{why}")
         elif len(tables) > 1 and clause.target is not None and clause.target.definite:
-            step.notes.append(f"I took {local_name(str(table))}, the table nearest to what "
-                              f"goes on it")
+            step.notes.append(f"I took {local_name(str(table))}, {why}")
         if already:
             step.notes.append(f"{join_words(already)} {'is' if len(already) == 1 else 'are'}"
                               " on it already")
@@ -440,15 +449,26 @@ class Goals:
             if short_of:
                 step.status = IMPOSSIBLE
                 step.answer = (f"There is nothing {'more ' if already else ''}here to set "
-                               f"{where} with.")
+                               f"{where} with ({'; '.join(step.notes)}).")
             else:
                 step.answer = f"{capital(where)} is already set."
             return
         atoms = [f"(on {local_name(str(o))} {local_name(str(table))})" for o in chosen]
         step.goal = conjunction(atoms)
-        step.answer = (f"I'll set {where} for "
+        meal = next(iter(self.kb.ontology.objects(setting, HOMEKB.settingMeal)), None)
+        step.answer = (f"I'll set {where}{f' for {meal}' if meal else ''} for "
                        f"{'one person' if people == 1 else f'{people} people'}: "
                        f"{join_words([local_name(str(o)) for o in chosen])}.")
+
+    def _setting_for(self, said: str) -> URIRef:
+        """The kind of place setting for the meal said ("place setting for breakfast": the
+        one whose ``homekb:settingMeal`` is breakfast), else ``homekb:PlaceSetting``."""
+        said_words = set(said.split())
+        for setting in sorted(self.kb.ontology.subjects(HOMEKB.settingMeal, None), key=str):
+            if any(str(meal) in said_words
+                   for meal in self.kb.ontology.objects(setting, HOMEKB.settingMeal)):
+                return setting
+        return HOMEKB.PlaceSetting
 
     def _of_kinds(self, kinds: list[URIRef]) -> list[URIRef]:
         """The movable things of any of ``kinds`` (by their asserted types), by name."""

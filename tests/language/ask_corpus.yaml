@@ -3660,3 +3660,17 @@ requests:
   - text: put something to the left of the sink
     status: impossible
     answer: ["I can put things in or on something, not to the left of it."]
+  # ------------------------------------------------------------------ a meal's setting
+  # breakfast: a bowl, a spoon and something to drink from (homekb:BreakfastSetting);
+  # the table is one to eat at, not the coffee table with a cup on it
+  - text: set the table for breakfast
+    intent: put
+    goal: (on Cup46 KitchenTable100)
+    answer: ["for breakfast for one person: Cup46", "there is no bowl and no cutlery spoon here"]
+  - text: set the coffee table for breakfast
+    status: impossible
+    answer: ["There is nothing more here to set the coffee table (CoffeeTable112) with (Cup114 is on it already; there is no bowl and no cutlery spoon here)."]
+  # other meals: the plain place setting
+  - text: set the table for lunch
+    intent: put
+    goal: (and (on Cup46 KitchenTable100) (on DinnerFork83 KitchenTable100))
