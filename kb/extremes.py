@@ -62,7 +62,9 @@ ALL_SAME_SIZE = "they are all the same size"
 Candidates = dict[URIRef, tuple[float, str, URIRef | None]]
 
 
-def _size(kb: KnowledgeBase, iri: URIRef, measure: str) -> float | None:
+def size_of(kb: KnowledgeBase, iri: URIRef, measure: str) -> float | None:
+    """The ``measure`` of ``iri``'s box: "volume" (m³), "height", "length" (the longer
+    horizontal extent) or "width" (the shorter), in metres; None without a box."""
     from homekb.kb.computables import relations_of
 
     box = relations_of(kb).box(iri)
@@ -107,7 +109,7 @@ def _measure(kb: KnowledgeBase, iri: URIRef, word: str, viewpoint: np.ndarray | 
         value = _position(kb, iri, axis, viewpoint)
     else:
         kind, sign, _ = SIZE_WORDS[word]
-        value = _size(kb, iri, kind)
+        value = size_of(kb, iri, kind)
     return None if value is None else value * sign
 
 
@@ -226,7 +228,10 @@ def apply_extremes(kb: KnowledgeBase, candidates: Candidates, attributes: list[s
 
 #: The phrases of "the cup closest to the sofa" and the relation each ranks by.
 RANK_PHRASES = {"closest to": "nearest", "nearest to": "nearest", "farthest from": "farthest",
-                "furthest from": "farthest"}
+                "furthest from": "farthest",
+                # of several, the one "closer" is the closest ("which cup is closer to ...")
+                "closer to": "nearest", "nearer to": "nearest", "farther from": "farthest",
+                "further from": "farthest"}
 #: Each ranking relation: the sign that makes the one meant the largest, and its word.
 DISTANCE_RELATIONS = {"nearest": (-1, "nearest"), "farthest": (1, "farthest")}
 #: Gaps within this many metres of each other are the same distance.

@@ -13,6 +13,7 @@ and the caches.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass, replace
 from typing import Any
 
@@ -20,7 +21,7 @@ from rdflib import OWL, RDF, URIRef
 
 from homekb.kb.computables import IN, ON, relations_of
 from homekb.kb.errors import InputError
-from homekb.kb.extremes import ALL_SAME_SIZE
+from homekb.kb.extremes import ALL_SAME_SIZE, SAME_DISTANCE, SAME_SIZE
 from homekb.kb.fit import fits, object_size
 from homekb.kb.grounding import (
     ATTRIBUTES,
@@ -1309,6 +1310,96 @@ class Goals:
         elif len(chosen) > 1:
             how = "near" if sign < 0 else "far"
             step.answer = f"{len(chosen)} are equally {how}: " + "; ".join(said) + "."
+
+    def _choice(self, clause: Clause, step: Step) -> None:
+        """"Which is closer to the sofa, the cup or the milk?", "which is bigger, the cup or
+        the plate?", "is the milk or the cheese heavier?": each thing named measured (of
+        several it may mean, the one "the cup" means elsewhere: the nearest, said in a
+        note), and the one that is so said, with the figures."""
+        if self._missing(step, clause.objects):
+            return
+        measure = self._choice_measure(clause, step)
+        if measure is None:
+            return
+        value_of, word, unit, sign = measure
+        named: list[tuple[URIRef, float | None]] = []
+        for phrase, g in zip(clause.objects, step.objects, strict=False):
+            self._select(phrase, g, step)
+            best = (g.individuals or g.candidates)[0]
+            g.individuals = [best]
+            named.append((best, value_of(best)))
+        if len({obj for obj, _ in named}) < len(named):
+            twice = next(o for k, (o, _) in enumerate(named) if o in {n for n, _ in named[:k]})
+            step.answer = f"You named one thing twice: {self.words.name(twice)}."
+            return
+        unknown = [obj for obj, value in named if value is None]
+        rows = [{"object": str(obj), "value": None if value is None else round(value, 4)}
+                for obj, value in named]
+        step.query = {"measure": word, "unit": unit.strip() or None, "objects": rows}
+        if unknown:
+            step.query["answer"] = None
+            how = "heavy" if unit == " kg" else "far" if clause.target is not None else "big"
+            step.answer = (f"The map does not say how {how} "
+                           f"{join_words([self.words.name(o) for o in unknown])} "
+                           f"{'is' if len(unknown) == 1 else 'are'}.")
+            return
+        ranked = sorted(named, key=lambda n: (-sign * n[1], str(n[0])))  # type: ignore
+        first, first_value = ranked[0]
+        said = [f"{self._choice_value(v, unit)} for {self.words.name(o)}" for o, v in ranked[1:]]
+        step.query["answer"] = str(first)
+        top, runner_up = abs(first_value), abs(ranked[1][1])  # type: ignore[arg-type]
+        same = abs(top - runner_up) <= SAME_DISTANCE if unit == " m" else \
+            max(top, runner_up) <= SAME_SIZE * min(top, runner_up)
+        if same:
+            step.query["answer"] = None
+            step.answer = (f"They are about the same: {self._choice_value(first_value, unit)} "
+                           f"for {self.words.name(first)}, {join_words(said)}.")
+            return
+        step.answer = (f"{capital(self.words.name(first))} is {word}: "
+                       f"{self._choice_value(first_value, unit)}, against {join_words(said)}.")
+
+    def _choice_measure(self, clause: Clause, step: Step
+                        ) -> tuple[Callable[[URIRef], float | None], str, str, int] | None:
+        """What a choice measures each thing by: (value of a thing, the words said, the
+        unit, +1 when the largest is the one meant, else -1); None when the landmark is
+        no place here (the step ended)."""
+        from homekb.kb.extremes import DISTANCE_RELATIONS, SIZE_WORDS, distances_to, size_of
+
+        if clause.target is not None:
+            target = step.target
+            assert target is not None
+            if self._no_place(step, target):
+                return None
+            landmarks = landmarks_of(self.kb, clause.target.said())
+            sign = DISTANCE_RELATIONS[clause.relation or "nearest"][0]
+
+            def gap(obj: URIRef) -> float | None:
+                found = distances_to(self.kb, [obj], landmarks).get(obj)
+                return None if found is None else found[0]
+
+            target.individuals = landmarks
+            return gap, f"{clause.relation_words} {self.words.name(landmarks[0])}", " m", sign
+        word = clause.state or "bigger"
+        if word in ("heavier", "lighter"):
+            def mass(obj: URIRef) -> float | None:
+                try:
+                    return float(self.kb.value(obj, KNOWROB.massOfObject))  # type: ignore
+                except (TypeError, ValueError):
+                    return None
+            return mass, word, " kg", 1 if word == "heavier" else -1
+        kind, sign, _ = SIZE_WORDS[word]
+
+        def size(obj: URIRef) -> float | None:
+            value = size_of(self.kb, obj, kind)
+            return None if value is None else value * (1000 if kind == "volume" else 100)
+
+        return size, word, " l" if kind == "volume" else " cm", sign
+
+    @staticmethod
+    def _choice_value(value: float | None, unit: str) -> str:
+        if value is None:
+            return "unknown"
+        return f"{value:.2f}{unit}" if unit in (" m", " kg") else f"{value:.1f}{unit}"
 
     def _identify(self, clause: Clause, step: Step) -> None:
         """"Which is the biggest plate?", "what is the top drawer?": the individuals the

@@ -286,6 +286,11 @@ NOT_EMPTY = "not empty"
 NOT_THERE = "not there"
 #: "Are there more cups than plates?": the words that compare two counts, and which way.
 COMPARATIVES = {"more": "more", "fewer": "fewer", "less": "fewer"}
+#: "Which is bigger, the cup or the plate?": what a choice among things measures, by the
+#: word said (a size of :data:`homekb.kb.extremes.SIZE_WORDS`, or the mass).
+CHOICE_MEASURES = {**{word: word for word, (_m, _s, superlative) in SIZE_WORDS.items()
+                      if word.endswith("er")},
+                   "heavier": "heavier", "lighter": "lighter"}
 #: "Is the fridge full?": whether more fits, which the map does not say (``Clause.state``
 #: of an is_empty; the answer says what is in it).
 FULL = "full"
@@ -637,6 +642,9 @@ def _lex_words(found: list[str]) -> list[tuple[str, str]]:
                 k == "COMPARE" for k, _ in itertools.takewhile(
                     lambda t: t[0] not in _SEPARATORS, reversed(tokens))):
             kind = "THAN"  # of a COMPARE in the same clause
+        if kind == "WORD" and phrase in CHOICE_MEASURES and before == "BE" \
+                and after in ("AND", ",") and _clause_opener(out, index) == "WHICH":
+            kind = "MEASURE"  # "which is bigger, the cup or the plate"
         if kind == "PUT" and phrase in ("take", "taking") and _says_nowhere(out[index + 1:]):
             kind = "PICK"  # "take the cup (on the table) and throw it away": picked up
         elif kind == "PUT" and phrase in ("return", "returning") \
@@ -1017,6 +1025,30 @@ def _what_ranked(found: list[str]) -> list[str]:
         if rank is not None and all((w,) not in _PHRASES for w in out[begin + 1:rank]):
             out[start:rank] = ["which", *out[begin + 1:rank], out[start + 1]]
     return out
+
+
+def _choice_first(found: list[str]) -> list[str]:
+    """"Is the milk or the cheese heavier?", "is the cup on the table or the one on the
+    counter closer to the sofa?": read as "which is heavier, the milk or the cheese" (a
+    choice among the things named), when the comparative comes after the last "or" and
+    ends the clause."""
+    out = list(found)
+    for start in range(len(out) - 4, -1, -1):
+        if out[start] not in ("is", "are") or not _clause_starts(out, start):
+            continue
+        stop = _clause_end(out, start + 1)
+        ors = [k for k in range(start + 1, stop) if out[k] == "or"]
+        if not ors:
+            continue
+        by = next((k for k in range(ors[-1] + 2, stop) if out[k] in CHOICE_MEASURES
+                   and k == stop - 1 or tuple(out[k:k + 2]) in _RANK_PAIRS), None)
+        if by is None:
+            continue
+        out[start:stop] = ["which", out[start], *out[by:stop], ",", *out[start + 1:by]]
+    return out
+
+
+_RANK_PAIRS = frozenset(tuple(p.split()) for p in RANK_PHRASES)
 
 
 def _which_extreme(found: list[str]) -> list[str]:
@@ -1972,11 +2004,11 @@ def _or_not(found: list[str]) -> list[str]:
 #: The word-level rewrites :func:`lex` makes, in order: corrections taken back ("...,
 #: no wait, ..."), then other ways of saying what the grammar reads in one way ("which
 #: cup is the biggest" as "which is the biggest cup").
-_REWRITES = (_side_first, _corrected, _whole_home, _put_there, _each_place_asked, _same_place_again,
-             _asked_which, _neither, _and_from, _at_least, _rank_order, _what_ranked,
-             _which_extreme, _which_holds, _nothing_there, _have_in_it, _which_one, _which_place,
-             _either_relation, _state_said_first, _over_here, _or_not, _counted_from,
-             _like_said, _place_one)
+_REWRITES = (_side_first, _corrected, _choice_first, _whole_home, _put_there, _each_place_asked,
+             _same_place_again, _asked_which, _neither, _and_from, _at_least, _rank_order,
+             _what_ranked, _which_extreme, _which_holds, _nothing_there, _have_in_it, _which_one,
+             _which_place, _either_relation, _state_said_first, _over_here, _or_not,
+             _counted_from, _like_said, _place_one)
 
 
 class NotUnderstood(ValueError):
@@ -2313,7 +2345,7 @@ _INTENTS = {"bring": "bring", "pick": "bring", "find": "find", "put": "put",
             "robot_place": "query", "state_contrary": "query", "out_of_place": "query",
             "belongs_check": "query", "belongs_in": "query",
             "belongs_where": "query", "which_ranked": "query", "identify": "query",
-            "compare": "query",
+            "compare": "query", "choice": "query",
             "put_back": "put",
             "unwanted": "bring", "untouched": "put", "put_down": "put", "load": "put",
             "help": "none", "setting": "put", "open_close": "none"}
@@ -2419,6 +2451,23 @@ def _clause(tree: Tree) -> Clause:
                                  number=said.number)]
         clause.relation, clause.relation_words = RANK_PHRASES[rank], rank
         clause.target = landmark
+    elif kind == "choice":
+        # "which cup is bigger, the one on the table or the one in the cupboard": the
+        # things named ("one" said as the noun asked of), and what they are measured by
+        clause.form = kind
+        nps = [c for c in tree.children if isinstance(c, Tree) and c.data == "np"]
+        asked = nps[0] if nps and tree.children.index(nps[0]) == 1 else None
+        clause.objects = [_item(t) for t in _children(tree, "item")]
+        if asked is not None:
+            noun = _np(asked).text.split()[-1]
+            for phrase in clause.objects:
+                phrase.text = " ".join(noun if w == "one" else w for w in phrase.text.split())
+        rank = _token(tree, "RANK")
+        if rank is not None:
+            clause.relation, clause.relation_words = RANK_PHRASES[rank], rank
+            clause.target = _np(nps[-1])
+        else:
+            clause.state = CHOICE_MEASURES[_token(tree, "MEASURE") or ""]
     elif kind in ("robot_place", "belongs_where", "state_contrary"):
         clause.form = kind
     elif kind == "compare":

@@ -3674,3 +3674,31 @@ requests:
   - text: set the table for lunch
     intent: put
     goal: (and (on Cup46 KitchenTable100) (on DinnerFork83 KitchenTable100))
+  # ------------------------------------------------------------------ which of the things named
+  - text: which cup is closer to the sofa, the one on the coffee table or the one on the counter
+    intent: query
+    answer: ["Cup114 is closer to the sofa (Sofa110): 1.23 m, against 4.83 m for Cup81."]
+  # said as a yes-or-no question, it is the same choice (not "is X or Y on the counter")
+  - text: is the cup on the coffee table or the cup on the counter closer to the sofa?
+    intent: query
+    answer: ["Cup114 is closer to the sofa (Sofa110)"]
+    answer_lacks: ["Yes"]
+  - text: which is farther from the fridge, the book on the sofa or the remote
+    intent: query
+    answer: ["RemoteControl113 is farther from the fridge (Refrigerator20): 6.76 m, against 6.34 m for Book111."]
+  - text: which is taller, the milk or the cereal?
+    intent: query
+    answer: ["BreakfastCereal45 is taller: 30.0 cm, against 20.0 cm for the milk (CowsMilk-Product101)."]
+  - text: which is smaller, the saucer or the plate in the cupboard
+    intent: query
+    answer: ["Saucer65 is smaller: 0.5 l, against 1.2 l for DinnerPlate44."]
+  - text: which is bigger, the cup on the counter or the cup in the dishwasher
+    intent: query
+    answer: ["They are about the same"]
+  # the map has no masses here: said so
+  - text: is the milk or the cheese heavier
+    intent: query
+    answer: ["The map does not say how heavy the milk (CowsMilk-Product101) and Cheese25 are."]
+  - text: which is closer to the sofa, the cup or the unicorn
+    error: true
+    answer: ["I don't see any unicorns here"]

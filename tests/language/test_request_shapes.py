@@ -195,6 +195,21 @@ def test_a_shape_that_does_not_parse_is_kept_too():
      "what is on the table and what is in the fridge"),
     (grammar._each_place_asked, "how many cups are in the sink and the plates",
      "how many cups are in the sink and the plates"),
+    # after a plural place a plural is another place; a filler after "are there" is skipped
+    (grammar._each_place_asked, "how many cups are in the cupboards and the drawers",
+     "how many cups are in the cupboards and how many cups are in the drawers"),
+    (grammar._each_place_asked, "how many cups are there altogether in the sink and the oven",
+     "how many cups are there altogether in the sink and how many cups are there altogether "
+     "in the oven"),
+    # a choice among things said as a yes-or-no question is asked as "which"
+    (grammar._choice_first, "is the milk or the cheese heavier",
+     "which is heavier , the milk or the cheese"),
+    (grammar._choice_first, "is the cup or the plate closer to the sofa",
+     "which is closer to the sofa , the cup or the plate"),
+    (grammar._choice_first, "is the cup closer to the sofa or the fridge",
+     "is the cup closer to the sofa or the fridge"),
+    (grammar._choice_first, "is the milk in the fridge or the cupboard",
+     "is the milk in the fridge or the cupboard"),
 ])
 def test_word_rewrites(rewrite, said, read):
     assert " ".join(rewrite(words(said))) == read
