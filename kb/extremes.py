@@ -58,6 +58,12 @@ SAME_POSITION = 0.01
 NOT_MEANT = 0.5
 #: The reason's words when a size word tells none apart (the answer looks for them).
 ALL_SAME_SIZE = "they are all the same size"
+#: The reason's words when a position word tells none apart, and how each direction is
+#: said in them ("the right bottle" of two bottles level in the map's frame).
+ALL_LEVEL = "seen in the map's frame, none is {} than the others"
+_LEVEL_SAID = {("y", 1): "further left", ("y", -1): "further right", ("z", 1): "higher",
+               ("z", -1): "lower", ("x", 1): "further to the front",
+               ("x", -1): "further to the back"}
 
 Candidates = dict[URIRef, tuple[float, str, URIRef | None]]
 
@@ -211,6 +217,13 @@ def apply_extremes(kb: KnowledgeBase, candidates: Candidates, attributes: list[s
         if len(measured) < 2:
             continue
         if word in POSITION_WORDS:
+            best = max(measured.values())
+            if len(measured) == len(candidates) \
+                    and all(v >= best - SAME_POSITION for v in measured.values()):
+                level = ALL_LEVEL.format(_LEVEL_SAID[POSITION_WORDS[word]])
+                for iri, (conf, why, cls) in list(candidates.items()):
+                    candidates[iri] = (conf, f"{why}; {level}", cls)
+                continue
             meant = f"the {word}most" if word in ("left", "right") else f"the {word} one"
             _pick(candidates, measured, meant, f"not the {word} one",
                   lambda v, best: v >= best - SAME_POSITION)
@@ -290,7 +303,7 @@ def apply_distance(kb: KnowledgeBase, candidates: Candidates, relation: str,
             candidates[iri] = (conf * NOT_MEANT, f"{why}; not the {said}, {away}", cls)
 
 
-__all__ = ["ALL_SAME_SIZE", "DISTANCE_RELATIONS", "ORDINAL_WORDS", "ORDINALS",
+__all__ = ["ALL_LEVEL", "ALL_SAME_SIZE", "DISTANCE_RELATIONS", "ORDINAL_WORDS", "ORDINALS",
            "POSITION_WORDS", "RANK_PHRASES",
            "SAME_DISTANCE", "SIZE_WORDS", "apply_distance", "apply_extremes", "by_distance",
            "distances_to", "stack"]

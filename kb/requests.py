@@ -48,6 +48,7 @@ from rdflib import RDF, RDFS, URIRef
 from homekb.kb.colours import COLOURS, colour_of, nearest_colour
 from homekb.kb.computables import relations_of
 from homekb.kb.extremes import (
+    ALL_LEVEL,
     ALL_SAME_SIZE,
     ORDINAL_WORDS,
     ORDINALS,
@@ -850,6 +851,9 @@ class Interpreter(Goals):
             step.notes.append("the map records no colour for them")
         if same_size:
             step.notes.append(ALL_SAME_SIZE)
+        level = re.search(ALL_LEVEL.format("[a-z ]+"), grounded.reason)
+        if level:
+            step.notes.append(level.group(0))
 
     def _colour_missed(self, attributes: Sequence[str], found: list[IndividualCandidate]
                        ) -> str:

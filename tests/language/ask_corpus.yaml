@@ -3702,3 +3702,8 @@ requests:
   - text: which is closer to the sofa, the cup or the unicorn
     error: true
     answer: ["I don't see any unicorns here"]
+  # a position word that tells none apart is said to (the bottles are level along the map's y)
+  - text: throw away the right bottle
+    map: recycling
+    intent: dispose
+    answer: ["seen in the map's frame, none is further right than the others"]
