@@ -1829,6 +1829,35 @@ def _word_classes(words: list[str]) -> list[tuple[str | None, int]]:
     return kinds
 
 
+#: Word classes a request said as a noun phrase and "please" may have ("the milk,
+#: please", "a cup from the cupboard please").
+_BARE_KINDS = frozenset({None, "DET", "QUANT", "REL", "POLITE", "AND", "THEN", "OF", "FROM",
+                         "NUMBER"})
+
+
+def _bare_request(found: list[str]) -> list[str]:
+    """"The milk, please", "a cup and a plate please": a noun phrase with "please" and no
+    verb or question word asks for it, read as "bring me ..." (said after the polite
+    words it begins with)."""
+    if "please" not in found:
+        return found
+    kinds = _word_classes(found)
+    if any(kind not in _BARE_KINDS for kind, _ in kinds):
+        return found
+    ends = [end for _, end in kinds]
+    starts = [0, *ends[:-1]]
+    if not any(kind is None and found[start] != "," for (kind, _), start in zip(kinds, starts,
+                                                                                  strict=True)):
+        return found
+    first = next((k for k, ((kind, _), start) in enumerate(zip(kinds, starts, strict=True))
+                  if kind != "POLITE" and found[start] != ","), len(kinds))
+    if first < len(kinds) - 1 and kinds[first][0] is None \
+            and kinds[first + 1][0] in ("DET", "QUANT", "NUMBER"):
+        return found  # "water the plants, please": a verb homekb lacks, not a noun
+    at = starts[first] if first < len(kinds) else len(found)
+    return [*found[:at], "bring", "me", *found[at:]]
+
+
 def _clause_verb(words: list[str]) -> str | None:
     """The word class of the first verb in ``words`` (after any polite words), each
     phrase read by its longest match ("could you", "throw away"), or None."""
@@ -2008,7 +2037,7 @@ _REWRITES = (_side_first, _corrected, _choice_first, _whole_home, _put_there, _e
              _same_place_again, _asked_which, _neither, _and_from, _at_least, _rank_order,
              _what_ranked, _which_extreme, _which_holds, _nothing_there, _have_in_it, _which_one,
              _which_place, _either_relation, _state_said_first, _over_here, _or_not,
-             _counted_from, _like_said, _place_one)
+             _counted_from, _like_said, _place_one, _bare_request)
 
 
 class NotUnderstood(ValueError):

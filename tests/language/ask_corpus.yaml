@@ -3707,3 +3707,18 @@ requests:
     map: recycling
     intent: dispose
     answer: ["seen in the map's frame, none is further right than the others"]
+  # ------------------------------------------------------------------ a noun phrase and "please"
+  - text: the milk, please
+    intent: bring
+    goal: bring CowsMilk-Product101
+  - text: please, a cup from the cupboard and the cheese
+    intent: bring
+    goal: (then (bring Cup46) (bring Cheese25))
+  - text: the butter please and then the yogurt
+    steps: [bring, bring]
+    goal: (then (bring Butter26) (bring Yogurt27))
+  # without "please" a noun phrase alone is no request
+  - text: the milk
+    error: true
+  - text: please
+    error: true

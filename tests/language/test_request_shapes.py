@@ -154,7 +154,8 @@ def test_steps_of_one_shape_are_parsed_once():
 @pytest.mark.parametrize("text, lost", [
     ("bring me the cup and then and bring the plate", "and"),
     ("put the cup and bring me the plate", "bring"),
-    ("the cup please", "the"),
+    # a noun phrase alone is no request ("the cup, please" asks for it)
+    ("the cup", "the"),
 ])
 def test_a_request_not_understood_says_where_it_was_lost(text, lost):
     with pytest.raises(NotUnderstood, match=f"lost at '{lost}'"):
@@ -210,6 +211,12 @@ def test_a_shape_that_does_not_parse_is_kept_too():
      "is the cup closer to the sofa or the fridge"),
     (grammar._choice_first, "is the milk in the fridge or the cupboard",
      "is the milk in the fridge or the cupboard"),
+    # a noun phrase with "please" asks for it; a verb homekb lacks before a noun phrase stays
+    (grammar._bare_request, "the milk , please", "bring me the milk , please"),
+    (grammar._bare_request, "please , milk and cheese", "please , bring me milk and cheese"),
+    (grammar._bare_request, "the milk", "the milk"),
+    (grammar._bare_request, "please water the plants", "please water the plants"),
+    (grammar._bare_request, "where is the milk please", "where is the milk please"),
 ])
 def test_word_rewrites(rewrite, said, read):
     assert " ".join(rewrite(words(said))) == read
