@@ -179,8 +179,15 @@ class Goals:
         if self._select_objects(clause, step, search=True, in_area=True):
             return
         # furniture does not move: the map says where it is; things are searched for
-        fixed = [i for g in step.objects for i in g.individuals if i not in self._movable]
-        movable = [[i for i in g.individuals if i in self._movable] for g in step.objects]
+        fixed = list(dict.fromkeys(i for g in step.objects for i in g.individuals
+                                   if i not in self._movable))
+        # "I can't find my book, the one that isn't on the shelf": one thing said twice is
+        # searched for once
+        seen: set[URIRef] = set()
+        movable = []
+        for g in step.objects:
+            movable.append([i for i in g.individuals if i in self._movable and i not in seen])
+            seen.update(movable[-1])
         phrases = list(clause.objects) + [None] * (len(step.objects) - len(clause.objects))
         for g, found, phrase in zip(step.objects, movable, phrases, strict=True):
             for i in found:
@@ -749,7 +756,10 @@ class Goals:
 
     def _put_away(self, clause: Clause, step: Step) -> None:
         for phrase, g in zip(clause.objects, step.objects, strict=False):
-            self._select(phrase, g, step, prefer=lambda i: not self._in_place(i),
+            # (of those out of place, one with a place to go: "what is on the coffee
+            # table? put it away" puts the cup away, not the remote the home has no place for)
+            self._select(phrase, g, step,
+                         prefer=lambda i: not self._in_place(i) and bool(self._storage(i)),
                          why="one out of place")
         for phrase, g in zip(clause.excepted, step.excepted, strict=False):
             g.individuals = list(g.candidates)

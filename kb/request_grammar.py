@@ -163,7 +163,8 @@ LEXICON: dict[str, tuple[str, ...]] = {
     "KNOW_WHERE": ("do you know where", "tell me where", "can you tell me where",
                    "could you tell me where", "let me know where", "any idea where",
                    "do you have any idea where", "have you any idea where", "show me where",
-                   "can you show me where", "could you show me where", "find out where"),
+                   "can you show me where", "could you show me where", "find out where",
+                   "i wonder where", "i am wondering where", "i was wondering where"),
     "PUT": ("put", "place", "move", "stick", "take", "carry", "putting", "placing",
             "moving", "taking", "pop", "return", "returning"),
     # "set the cup on the table" puts; "set the table (for two)" lays it (FOR only there)
@@ -353,7 +354,7 @@ GO_WORDS = frozenset({"go", "goes", "belong", "belongs", "go back"})
 #: down"); elsewhere they are open words ("bring me the stored milk", "the cup with the
 #: handle", "the down pillow").
 _CLOSED_AFTER = {"BELONG": {"WHERE", "DO", "WHAT", "SHOULD"},
-                 "SHOULD": {"WHERE", "WHAT", None}, "KEPT": {"WHERE", "WHAT"},
+                 "SHOULD": {"WHERE", "WHAT", None}, "KEPT": {"WHERE", "WHAT", "KNOW_WHERE"},
                  "BE_INF": {"SHOULD"},
                  "WITH": {"LOAD", "SET"}, "DOWN": {"PUT", "SET"}, "WEIGHT": {"WHAT", None},
                  "FOR": {"SET", "PUT", "LEAVE", "BRING", "GIVE"}}
@@ -1060,6 +1061,8 @@ def _which_extreme(found: list[str]) -> list[str]:
         if out[start] != "which" or not _clause_starts(out, start):
             continue
         stop = _clause_end(out, start + 1)
+        if out[stop:stop + 1] == [","] and "or" in out[stop:_clause_end(out, stop + 1)]:
+            continue  # "which plate is bigger, the one on the table or ...": a choice
         tail = out[start + 1:stop]
         if tail[-1:] in (["one"], ["ones"]):
             tail = tail[:-1]
@@ -1587,7 +1590,8 @@ def _clause_opener(out: list[tuple[str, str]], index: int) -> str | None:
 
 #: Words that ask a "which" question of someone ("tell me which cup is clean").
 _ASKING = (["tell", "me"], ["can", "you", "tell", "me"], ["could", "you", "tell", "me"],
-           ["show", "me"], ["do", "you", "know"], ["let", "me", "know"])
+           ["show", "me"], ["do", "you", "know"], ["let", "me", "know"], ["i", "wonder"],
+           ["i", "am", "wondering"], ["i", "was", "wondering"])
 
 
 def _asked_which(found: list[str]) -> list[str]:
@@ -1612,6 +1616,62 @@ def _asked_which(found: list[str]) -> list[str]:
         if article is not None and verb is not None and article < verb \
                 and stop - verb == 2 and _PHRASES.get((out[verb + 1],)) == "REL":
             out.insert(article, out.pop(verb))  # "which drawer is the fork in"
+            continue
+        belong = next((k for k in range(stop - 1, start, -1)
+                       if out[k] in _BELONG_VERBS), None)
+        article = None if belong is None else next(
+            (k for k in range(start + 2, belong) if out[k] in ("the", "my", "your")), None)
+        if article is not None and belong is not None and stop - belong == 2 \
+                and _PHRASES.get((out[belong + 1],)) == "REL":
+            # "which bin the cans belong in": "which bin do the cans belong in"
+            does = out[belong] in ("belongs", "goes")
+            out[belong] = {"belongs": "belong", "goes": "go"}.get(out[belong], out[belong])
+            out.insert(article, "does" if does else "do")
+    return out
+
+
+#: Verbs of an indirect question about where a thing goes ("which bin the cans belong
+#: in"), said back in a question's order with "do".
+_BELONG_VERBS = frozenset({"belong", "belongs", "go", "goes"})
+
+
+def _all_but(found: list[str]) -> list[str]:
+    """"Recycle all but one of the bottles", "... all the bottles except 2": said as "all the
+    bottles but one", "all the bottles but 2 ones", which the interpreter reads as all of
+    them less that many (see ``Interpreter._leave_some``)."""
+    out = list(found)
+    i = 0
+    while i < len(out) - 3:
+        if out[i] == "all" and out[i + 1] in ("but", "except") \
+                and (out[i + 2] == "one" or out[i + 2].isdigit()) and out[i + 3] == "of":
+            end = _clause_end(out, i + 4)
+            out[i:end] = ["all", *out[i + 4:end], "but", out[i + 2]]
+        i += 1
+    for i in range(len(out) - 1):
+        if out[i] in ("but", "except") and out[i + 1].isdigit() \
+                and (i + 2 == len(out) or out[i + 2] in _CLAUSE_BREAKS or out[i + 2] == "please"):
+            out.insert(i + 2, "ones")
+    return out
+
+
+def _with_the_others(found: list[str]) -> list[str]:
+    """"Put it on the shelf with the others", "... with the other books", "... with the
+    rest (of them)": where the others are says no more than the place said before it, so
+    a put's "with the others" at the end of its clause goes."""
+    out = list(found)
+    for i in range(len(out) - 2, 0, -1):
+        if out[i:i + 2] != ["with", "the"]:
+            continue
+        start = next((k for k in range(i - 1, -1, -1) if out[k] in _CLAUSE_BREAKS), -1) + 1
+        end = _clause_end(out, i)
+        said = out[i + 2:end]
+        if said[-1:] == ["please"]:
+            said = said[:-1]
+        others = said in (["others"], ["rest"], ["rest", "of", "them"]) \
+            or len(said) == 2 and said[0] == "other"
+        if others and _clause_verb(out[start:i]) in ("PUT", "STORE") \
+                and any(_PHRASES.get((w,)) == "REL" for w in out[start:i]):
+            del out[i:i + 2 + len(said)]
     return out
 
 
@@ -2037,7 +2097,8 @@ _REWRITES = (_side_first, _corrected, _choice_first, _whole_home, _put_there, _e
              _same_place_again, _asked_which, _neither, _and_from, _at_least, _rank_order,
              _what_ranked, _which_extreme, _which_holds, _nothing_there, _have_in_it, _which_one,
              _which_place, _either_relation, _state_said_first, _over_here, _or_not,
-             _counted_from, _like_said, _place_one, _bare_request)
+             _counted_from, _like_said, _place_one, _bare_request, _with_the_others,
+             _all_but)
 
 
 class NotUnderstood(ValueError):

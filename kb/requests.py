@@ -445,7 +445,7 @@ class Interpreter(Goals):
             found = [URIRef(o) for o in (step.query or {}).get("objects", [])]
             if found and not step.objects:
                 # "what is on the counter and then bring them": the things found there
-                named.insert(0, Grounded("what is there", None, found, 1.0,
+                named.insert(0, Grounded(FOUND_THERE, None, found, 1.0,
                                          "what I found there", candidates=found))
             if steps and step.intent == steps[-1].intent \
                     and not any(p.pronoun for p in clause.objects):
@@ -976,9 +976,13 @@ class Interpreter(Goals):
                            "'set the table for two'.")
             return step
         heads = [head_noun(p.text) for p in clause.objects if not p.everything]
+        left = sum(_count_only(p) or 0 for p in clause.excepted)
         for phrase in clause.excepted:
-            step.excepted.append(self._except_phrase(phrase, context, heads or [head]))
+            if not _count_only(phrase):
+                step.excepted.append(self._except_phrase(phrase, context, heads or [head]))
         excluded = self._excluded(step)
+        if left:
+            excluded |= self._leave_some(step, excluded, left)
         for g in step.excepted:
             g.individuals = list(g.candidates)
         emptied, removed = [], []
@@ -989,6 +993,14 @@ class Interpreter(Goals):
             if had and not g.candidates:
                 emptied.append(g)
         step.score = sum(_score(g) for g in step.objects + step.excepted)
+        if left and emptied and len(emptied) < len(step.objects) \
+                and len(clause.objects) == len(step.objects):
+            # "recycle the cans and the bottles except 2": the two left may be both cans,
+            # which then are no part of the step (not missing)
+            kept = [k for k, g in enumerate(step.objects) if all(g is not e for e in emptied)]
+            step.objects = [step.objects[k] for k in kept]
+            clause = replace(clause, objects=[clause.objects[k] for k in kept])
+            emptied = []
         if emptied and len(emptied) == len(step.objects) and clause.form == "exists":
             # "is there anything on the sofa besides the book?": no, only the book ("is
             # there nothing ... except the book?": yes)
@@ -1071,12 +1083,35 @@ class Interpreter(Goals):
                 return there, grounded
         return None
 
+    def _leave_some(self, step: Step, excluded: set[URIRef], count: int) -> set[URIRef]:
+        """"Recycle all the bottles but one": of the things meant (less those excepted by
+        name), the ``count`` farthest from me are left (the nearest are done), said in a
+        note; all of them when there are no more than that."""
+        meant = [c for g in step.objects for c in g.candidates if c not in excluded]
+        ranked = self._nearest(list(dict.fromkeys(meant)))
+        kept = set(ranked[max(0, len(ranked) - count):])
+        if kept:
+            names = join_words([local_name(str(i)) for i in ranked if i in kept])
+            step.notes.append(f"I leave {names}, as you said all but {count}"
+                              + (", the farthest from me" if self.start is not None else ""))
+        return kept
+
     def _except_phrase(self, phrase: Phrase, context: list[Grounded],
                        heads: list[str | None]) -> Grounded:
         """An excepted phrase; "the one in the drawer" is one of the objects named, the
-        first whose noun finds one ("the plates and the forks except the one in ...")."""
+        first whose noun finds one ("the plates and the forks except the one in ..."), and
+        "the ones on the table" those of every noun named ("recycle the cans and the
+        bottles, except the ones on the right table")."""
         first = self._ground(phrase, "object", context, heads[0])
-        if first.candidates or not any(w in ("one", "ones") for w in phrase.text.split()):
+        said = phrase.text.split()
+        if "ones" in said and len(heads) > 1:
+            for head in heads[1:]:
+                other = self._ground(phrase, "object", context, head)
+                first.candidates = list(dict.fromkeys([*first.candidates, *other.candidates]))
+                first.individuals = list(dict.fromkeys([*first.individuals,
+                                                        *other.individuals]))
+            return first
+        if first.candidates or not any(w in ("one", "ones") for w in said):
             return first
         for head in heads[1:]:
             other = self._ground(phrase, "object", context, head)
@@ -1232,6 +1267,22 @@ def _excepted_done(clauses: list[Clause]) -> list[Clause]:
                 replace(clause, negated=False, objects=done, excepted=[], ellipsis=True,
                     except_words=None)]
     return out
+
+
+def _count_only(phrase: Phrase) -> int | None:
+    """How many an excepted phrase leaves when it names only a count ("but one", "except
+    2 ones", as :func:`homekb.kb.request_grammar._all_but` says them), else None."""
+    said = phrase.text.split()
+    if said == ["one"]:
+        return 1
+    if len(said) == 2 and said[0].isdigit() and said[1] == "ones":
+        return int(said[0])
+    return None
+
+
+#: The phrase of the things a question found ("what is on the counter"), for a later
+#: "them" to mean.
+FOUND_THERE = "what is there"
 
 
 def _fold_picks(clauses: list[Clause]) -> list[Clause]:

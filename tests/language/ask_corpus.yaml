@@ -3722,3 +3722,50 @@ requests:
     error: true
   - text: please
     error: true
+  # ------------------------------------------------------------------ second probe's requests
+  - text: which plate is bigger, the one on the kitchen table or the one in the cupboard?
+    intent: query
+    answer: ["They are about the same: 1.2 l for DinnerPlate102, 1.2 l for DinnerPlate44."]
+  - text: which cup is taller, the one on the counter or the one on the coffee table
+    intent: query
+  - text: I wonder where the milk is
+    intent: find
+    goal: find CowsMilk-Product101
+  - text: could you tell me where the cheese is kept?
+    intent: query
+    answer: ["Cheese25 belongs in the fridge (Refrigerator20)"]
+  - text: I wonder which bin the cans belong in
+    map: recycling
+    intent: query
+    answer: ["Can1 and Can2 belong in CanBin1"]
+  - text: I can't find my book, the one that isn't on the shelf
+    intent: find
+    goal: find Book111
+  - text: grab the book from the sofa, put it on the shelf with the others, and then bring me the remote
+    goal: (then (in Book111 Shelf115) (bring RemoteControl113))
+  # after a question that found several things, "it" is one of them, named; of those put
+  # away, one with a place to go (the home has no place for the remote)
+  - text: what is on the coffee table? put it away
+    steps: [query, put-away]
+    status: ambiguous
+    answer: ["I'll put Cup114 where it belongs"]
+  # "the ones" after two nouns are of both
+  - text: recycle the cans and the bottles, except the ones on the right table
+    map: recycling
+    intent: dispose
+    goal: (and (in Can1 CanBin1) (in Bottle1 BottleBin1))
+  # all but a number: the farthest are left, and the answer says which
+  - text: recycle all the bottles but one
+    map: recycling
+    intent: dispose
+    goal: (in Bottle1 BottleBin1)
+    answer: ["I leave Bottle2, as you said all but 1, the farthest from me"]
+  - text: recycle all but one of the bottles
+    map: recycling
+    intent: dispose
+    goal: (in Bottle1 BottleBin1)
+  - text: recycle all the cans and the bottles except 2
+    map: recycling
+    intent: dispose
+    goal: (and (in Bottle1 BottleBin1) (in Bottle2 BottleBin1))
+    answer: ["I leave Can1 and Can2, as you said all but 2"]
