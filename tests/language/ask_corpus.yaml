@@ -3769,3 +3769,8 @@ requests:
     intent: dispose
     goal: (and (in Bottle1 BottleBin1) (in Bottle2 BottleBin1))
     answer: ["I leave Can1 and Can2, as you said all but 2"]
+  # "it" as the place of a thing named: the one thing named before
+  - text: get rid of the pouch, then recycle the can next to it, and finally bring me the mug
+    map: recycling
+    steps: [dispose, dispose, bring]
+    goal: (then (in Pouch1 CanBin1) (in Can2 CanBin1) (bring Mug1))
