@@ -335,8 +335,12 @@ def main(argv: Sequence[str] | None = None) -> int:
     except HomekbError as exc:
         print(f"homekb {args.command}: error: {exc}", file=sys.stderr)
         if getattr(args, "json", False):
-            # a program reading --json gets the error on stdout as well, as --batch does
-            print(json.dumps({"error": str(exc)}))
+            # a program reading --json gets the error on stdout as well, as --batch does,
+            # with what was made of the input when the command has it (ask: the
+            # interpretation, its phrases' nearest classes)
+            details = getattr(exc, "details", None) or {}
+            print(json.dumps({**details, "error": str(exc)}, indent=2 if details else None,
+                             default=str))
         return 2
     except KeyboardInterrupt:
         return 130

@@ -50,7 +50,12 @@ SHOWN_SEARCHES = 2
 
 
 class AskError(InputError):
-    """A request homekb cannot act on (nothing understood, nothing the home has)."""
+    """A request homekb cannot act on (nothing understood, nothing the home has);
+    ``details`` is the interpretation as ``--json`` gives it, when there is one."""
+
+    def __init__(self, message: str, details: dict[str, Any] | None = None) -> None:
+        super().__init__(message)
+        self.details = details
 
 
 def register(commands: Any) -> None:
@@ -156,7 +161,7 @@ class Session:
         _, interpreter = self.home(maps)
         result = interpreter.interpret(text)
         if result.status in BAD_INPUT:
-            raise AskError(" ".join(result.answer.split()))
+            raise AskError(" ".join(result.answer.split()), result.to_dict())
         data = result.to_dict()
         searches = [t for step in data["steps"] for t in step["search"]]
         if searches:

@@ -365,8 +365,11 @@ def test_bad_input_is_one_line_and_exit_2(capsys, text, words):
 
 def test_bad_input_with_json_is_a_json_error_and_exit_2(capsys):
     assert main(["ask", "bring me the dog", "--json"]) == 2
-    out = capsys.readouterr()
-    assert json.loads(out.out)["error"].startswith("I don't see any dogs here")
+    data = json.loads(capsys.readouterr().out)
+    assert data["error"].startswith("I don't see any dogs here")
+    # with the interpretation: what the phrase was taken as, and why it failed
+    assert data["intent"] == "bring" and data["status"] == "unknown" and data["goal"] is None
+    assert data["objects"][0]["phrase"] == "the dog" and data["objects"][0]["individual"] is None
 
 
 def test_impossible_exits_1_with_the_reason(capsys):
