@@ -673,6 +673,44 @@ HELD_OUT_16 = [
     ("leave the cheese in the fridge", "demo", "put", "(in Cheese25 Refrigerator20)", False),
 ]
 
+#: Written 2026-12-25 (ninth session) before its first run; harder forms on purpose
+#: (slips, comparisons, indirect questions, sequences).
+HELD_OUT_17 = [
+    ("could you brnig me the butter please", "demo", "bring", "bring Butter26", False),
+    ("the yogurt, please", "demo", "bring", "bring Yogurt27", False),
+    ("I was wondering where the remote is", "demo", "find", "find RemoteControl113", False),
+    ("which is closer to the fridge, the milk or the cereal", "demo", "query", None, False),
+    ("is the book on the sofa or the remote closer to the coffee table", "demo", "query",
+     None, False),
+    ("put the saucer in the wall cupboard and then bring me the cheese", "demo", "put",
+     "(then (in Saucer65 Cupboard90) (bring Cheese25))", False),
+    ("how many books are on the shelf and the sofa in total", "demo", "count", None, False),
+    ("is the fridge switched on", "demo", "query", None, False),
+    ("get me something to eat with", "demo", "bring", "bring DinnerFork83", False),
+    ("set the kitchen table for breakfast", "demo", "put", "(on Cup46 KitchenTable100)",
+     False),
+    ("plz put the milk in the fridge", "demo", "put",
+     "(in CowsMilk-Product101 Refrigerator20)", False),
+    ("polish the table", "demo", None, None, True),
+    ("tell me which drawer the saucer is in", "demo", "query", None, False),
+    ("put the fork on the right", "demo", None, None, True),
+    ("recycle every can but one", "recycling", "dispose", "(in Can1 CanBin1)", False),
+    ("thorw the pouch in the bin", "recycling", "dispose", "(in Pouch1 CanBin1)", False),
+    ("which is heavier, the mug or the pouch", "recycling", "query", None, False),
+    ("what is on the right table? throw the bottle away", "recycling", "query",
+     "(in Bottle2 BottleBin1)", False),
+    ("I wonder which bin the pouch goes in", "recycling", "query", None, False),
+    ("bring me the mug and the can from the right table", "recycling", "bring",
+     "(then (bring Mug1) (bring Can2))", False),
+    ("put the book on the shelf with the other books", "demo", "put",
+     "(in Book111 Shelf115)", False),
+    ("count the cups in the cupboards and the dishwasher", "demo", "count", None, False),
+    ("where are the forks kept", "demo", "query", None, False),
+    ("don't recycle the mug", "recycling", "none", None, False),
+    ("a fork and a plate please", "demo", "bring", "(then (bring DinnerFork83) "
+     "(bring DinnerPlate102))", False),
+]
+
 #: Each held-out set with its label in the results (its first score in it).
 HELD_OUT_SETS = [
     ("held-out paraphrases", HELD_OUT),
@@ -706,6 +744,8 @@ HELD_OUT_SETS = [
      "first run 23/25 intent and goal)", HELD_OUT_15),
     ("sixteenth held-out set (written 2026-12-25, eighth session, before its first run; "
      "first run 25/25 intent and goal)", HELD_OUT_16),
+    ("seventeenth held-out set (written 2026-12-25, ninth session, before its first run; "
+     "first run 24/25 intent and goal)", HELD_OUT_17),
 ]
 
 def _maps(tmp: Path) -> dict[str, str]:

@@ -605,6 +605,14 @@ class Interpreter(Goals):
                 eaten = [c for c in kept if c.cls is None or not is_a(self.kb, c.cls,
                                                                       KNOWROB.Drink)]
                 kept = eaten or kept
+            found_there = next((g.candidates for g in context[:1] if g.phrase == FOUND_THERE),
+                               [])
+            just_named = [c for c in kept if c.iri in found_there]
+            if role == "object" and phrase.definite and just_named and len(kept) > 1 \
+                    and not self._plural(phrase):
+                # "what is on the right table? throw the bottle away": the bottle just
+                # found there, not the one nearest to me
+                kept = just_named
             grounded.candidates = [c.iri for c in kept]
             grounded.reasons = {c.iri: c.reason for c in kept}
             grounded.confidence = top

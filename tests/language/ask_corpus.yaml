@@ -3774,3 +3774,11 @@ requests:
     map: recycling
     steps: [dispose, dispose, bring]
     goal: (then (in Pouch1 CanBin1) (in Can2 CanBin1) (bring Mug1))
+  # a definite thing after a question that found things is the one found, if there is one
+  - text: what is on the right table? throw the bottle away
+    map: recycling
+    steps: [query, dispose]
+    goal: (in Bottle2 BottleBin1)
+  - text: what's on the coffee table? bring me the cup
+    steps: [query, bring]
+    goal: bring Cup114
