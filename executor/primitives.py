@@ -216,6 +216,17 @@ RIM_ABOVE = 0.08
 #: it does not fit level (the hand pitched down at its near rim, low over the floor, struck
 #: the let-down door of a dishwasher or the walls beside it); let go, it falls flat.
 RIM_TILTS = (0.0, math.radians(20), math.radians(40))
+#: ... over a let-down door, the tilts tried are found from the door instead: first the
+#: one that brings its near rim (where the hand holds it) up level with the door's top,
+#: then those this far (radians) from it, in turn, none beyond ``RIM_TILT_MAX``. Lower,
+#: the wrist pitched down at the rim strikes the door; higher, the arm swinging in
+#: strikes the counter over the container: the tilts that work are a window 5-15 degrees
+#: wide that starts near the door's tilt, its top depending on how the object is held and
+#: from where (a plate into the demo dishwasher, tried every 5 degrees at the first
+#: spot: the door's tilt 27 degrees, windows 25-30, 25-35 and 25-40 on three jittered
+#: runs of bench/bench_run.py; the tilts 0, 20 and 40 alone missed two of them).
+RIM_TILT_OFFSETS = (0.0, math.radians(5), math.radians(10), math.radians(-5))
+RIM_TILT_MAX = math.radians(60)
 #: ... its way in checked before the base drives: the arm and what it holds this far
 #: (metres) from furniture and other objects, the hand's line motions in steps of this
 #: (metres), from at most this many stances for each way of putting it down.
@@ -1954,7 +1965,7 @@ class Primitives:
         go, then the hand back from under the rim and out the way it came."""
         robot, world = self.robot, self.world
         message = "no stance puts it down"
-        for down, away in self._rim_releases(held, info, spot, z, front):
+        for down, away in self._rim_releases(held, info, spot, z, front, sill):
             way = self._rim_way_in(down, held, info, front, sill)
             stances = self._stances(way[-2], down, None, RIM_STANCES, through=way[:-2],
                                     limit=RIM_DRIVE_LIMIT)
@@ -1980,15 +1991,18 @@ class Primitives:
         return False, message
 
     def _rim_releases(self, held: np.ndarray, info, spot: np.ndarray, z: float,  # noqa: ANN001
-                      front: np.ndarray) -> Iterator[tuple[np.ndarray, np.ndarray]]:
+                      front: np.ndarray, sill: float | None = None
+                      ) -> Iterator[tuple[np.ndarray, np.ndarray]]:
         """The hand's poses letting go of an object held by its rim over ``spot`` in a
-        container, with the horizontal direction from the spot to the hand: level first
-        (its centre at height ``z``), then tilted by each of ``RIM_TILTS``; the hand on
-        the side of the container's ``front`` and turned round the spot by up to 90
-        degrees either way."""
+        container, with the horizontal direction from the spot to the hand: tilted by
+        each of ``RIM_TILTS`` (level first, its centre at height ``z``) or, over a
+        let-down door whose top is at height ``sill``, by each of :func:`sill_tilts`; the
+        hand on the side of the container's ``front`` and turned round the spot by up to
+        90 degrees either way."""
         facing = math.atan2(front[1], front[0])
         half = max(info.size[0], info.size[1]) / 2
-        for tilt in RIM_TILTS:
+        tilts = RIM_TILTS if sill is None else sill_tilts(half, z, sill)
+        for tilt in tilts:
             for turn in (0, 30, -30, 60, -60, 90, -90):
                 angle = facing + math.radians(turn)
                 away = np.array([math.cos(angle), math.sin(angle), 0.0])
@@ -2023,14 +2037,19 @@ class Primitives:
         lines through the rest of ``way``, the arm's base at ``arm_base``, on one branch of
         the arm, with the arm and what it holds ``RIM_CLEARANCE`` clear of furniture and of
         other objects all the way (the swing from the carrying pose sampled as the motors
-        turn); None when there are none."""
+        turn); None when there are none. The swing is checked before the lines are
+        solved: it is what strikes most often (the counter over a dishwasher)."""
         robot = self.robot
         carrying = list(TUCKED)
         carrying[6] = robot.joint_positions()[6]
         q = robot.ik(way[0], seed=carrying, arm_base=arm_base)
         if q is None:
             return None
-        swing = robot.swing(q, carrying)
+        held = robot.held_body()
+        bodies = list(self.world.furniture) + [o.body for o in self.world.objects.values()
+                                               if o.body != held]
+        if robot.path_touches(robot.swing(q, carrying), bodies, arm_base, RIM_CLEARANCE):
+            return None
         path = [q]
         for start, end in zip(way, way[1:], strict=False):
             n = max(1, math.ceil(float(np.linalg.norm(end[:3, 3] - start[:3, 3])) / RIM_LINE_STEP))
@@ -2041,10 +2060,7 @@ class Primitives:
                 if q is None:
                     return None
                 path.append(q)
-        held = robot.held_body()
-        bodies = list(self.world.furniture) + [o.body for o in self.world.objects.values()
-                                               if o.body != held]
-        if robot.path_touches(swing + path, bodies, arm_base, RIM_CLEARANCE):
+        if robot.path_touches(path, bodies, arm_base, RIM_CLEARANCE):
             return None
         return path
 
@@ -2480,6 +2496,19 @@ def _lowest(pose: np.ndarray, size: Sequence[float]) -> float:
     """The height of the lowest corner of a box of ``size`` at ``pose``."""
     corners = np.array([[sx, sy, sz] for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)])
     return float(np.min((pose[:3, :3] @ (corners * np.asarray(size) / 2).T)[2]) + pose[2, 3])
+
+
+def sill_tilts(half: float, z: float, sill: float) -> list[float]:
+    """The tilts (radians, far rim down) to try putting down an object held by its rim,
+    ``half`` (metres) from its centre to its rim and its centre at height ``z`` were it
+    level, over a let-down door whose top is at height ``sill``: the one with its near
+    rim level with the door's top (raised ``2 * half * sin(tilt)`` over the far rim,
+    which stays at ``z``), then the others ``RIM_TILT_OFFSETS`` from it, within 0 and
+    ``RIM_TILT_MAX``."""
+    rise = float(np.clip((sill - z) / (2 * half), 0.0, 1.0))
+    door = min(math.asin(rise), RIM_TILT_MAX)
+    tilts = [door + offset for offset in RIM_TILT_OFFSETS]
+    return [t for t in tilts if 0.0 <= t <= RIM_TILT_MAX]
 
 
 def rim_rotation(outward: np.ndarray) -> np.ndarray:

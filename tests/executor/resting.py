@@ -65,13 +65,17 @@ class DemoRun(NamedTuple):
     before: Any
 
 
-def demo_run(goal: str, before: Callable[[KnowledgeBase, World], Any] | None = None
+def demo_run(goal: str, before: Callable[[KnowledgeBase, World], Any] | None = None,
+             prepare: Callable[[KnowledgeBase], tuple[float, float] | None] | None = None
              ) -> Iterator[DemoRun]:
     """A module fixture's body: one world of the demo home, the robot at its default
-    place, one run of ``goal``; the world and robot closed after the tests."""
+    place, one run of ``goal``; the world and robot closed after the tests. ``prepare``
+    changes the KB before the world is built from it and may say where the robot starts
+    instead."""
     kb = open_kb(["demo"])
+    at = prepare(kb) if prepare is not None else None
     world, _ = load_world(kb)
-    robot = place_robot(world)
+    robot = place_robot(world, at)
     read_back(world)
     noted = before(kb, world) if before is not None else None
     start = {obj: world.object_pose(obj) for obj in world.objects}

@@ -6,8 +6,12 @@ The plate is held by its rim, the hand pitched down at its near rim
 the let-down door in front of the dishwasher or the walls beside the plate, so the put
 tries the plate tilted, its far rim down, and lets it fall flat
 (:meth:`Primitives._put_down_by_rim_into`), every way checked clear before the base
-drives. One world and one run of ``(in DinnerPlate102 Dishwasher30)``; checked on the
-simulated poses and the door's joint after it.
+drives. Two worlds, one run of ``(in DinnerPlate102 Dishwasher30)`` in each: the demo
+home as it is, and with every object on a surface and the robot's start moved a few
+centimetres (as one of the jittered runs of bench/bench_run.py moves them: held and
+brought from there, the plate went in at the first spot only at tilts of 25 to 30
+degrees, which the fixed tilts 0, 20 and 40 degrees missed); checked on the simulated
+poses and the door's joint after it.
 """
 
 from __future__ import annotations
@@ -19,7 +23,9 @@ from resting import assert_upright_inside, demo_run
 
 from homekb.executor.state import read_back
 from homekb.kb.computables import IN, relations_of
+from homekb.kb.jitter import jitter
 from homekb.kb.namespaces import KNOWROB
+from homekb.kb.store import KnowledgeBase
 from homekb.planning.problem import AJAR_SHARE
 
 PLATE, DISHWASHER, OTHER = KNOWROB.DinnerPlate102, KNOWROB.Dishwasher30, KNOWROB.Cup34
@@ -27,9 +33,21 @@ PLATE, DISHWASHER, OTHER = KNOWROB.DinnerPlate102, KNOWROB.Dishwasher30, KNOWROB
 MOVED_LIMIT = 0.02
 
 
-@pytest.fixture(scope="module")
-def plate_run():
-    yield from demo_run("(in DinnerPlate102 Dishwasher30)")
+#: The second world: every object on a surface and the robot's start moved by up to this
+#: far (metres), with the random numbers of this seed, as bench/bench_run.py's seed 2
+#: moves them.
+JITTER, SEED = 0.05, 2
+
+
+def moved(kb: KnowledgeBase) -> tuple[float, float]:
+    """Move the objects on surfaces in ``kb`` (:func:`jitter`); the robot's start."""
+    return jitter(kb, SEED, JITTER)
+
+
+@pytest.fixture(scope="module", params=["as placed", "moved"])
+def plate_run(request):
+    yield from demo_run("(in DinnerPlate102 Dishwasher30)",
+                        prepare=moved if request.param == "moved" else None)
 
 
 def test_the_run_puts_the_plate_in_by_its_rim_and_its_goal_is_verified(plate_run):
@@ -67,3 +85,11 @@ def test_the_cup_already_in_the_dishwasher_stays_where_it_was(plate_run):
     world, start = plate_run.world, plate_run.start
     moved = float(np.linalg.norm(world.object_pose(OTHER)[:3, 3] - start[OTHER][:3, 3]))
     assert moved <= MOVED_LIMIT
+
+
+def test_no_other_object_is_moved(plate_run):
+    world, start = plate_run.world, plate_run.start
+    moved = {str(obj): round(float(np.linalg.norm(world.object_pose(obj)[:3, 3]
+                                                   - start[obj][:3, 3])), 3)
+             for obj in world.objects if obj != PLATE}
+    assert {obj: d for obj, d in moved.items() if d > MOVED_LIMIT} == {}
