@@ -1,9 +1,12 @@
 """Benchmark of plan-and-execute (``homekb run``) on the demo home.
 
-1. **Demo tasks, jittered**: three tasks (Cup81 from the counter into Drawer50,
+1. **Demo tasks, jittered**: five tasks (Cup81 from the counter into Drawer50,
    which must be opened and closed; the milk from the kitchen table into the
-   refrigerator; Cup81 into the dishwasher under the counter, its door let down),
-   each as its own run, over ``--runs`` seeds. Each seed moves
+   refrigerator; Cup81 into the dishwasher under the counter, its door let down;
+   the dinner plate from the kitchen table into the dishwasher, held by its rim;
+   the book brought from the sofa, pulled by its rim over the seat's edge), each as
+   its own run, over ``--runs`` seeds (the plate and the book, each run several times
+   as long, over ``--slow-runs``). Each seed moves
    every object standing on a surface (not inside a container) and the robot's
    start by up to 5 cm in x and y (uniform in the disc), in the map, before the
    world is built. Reported: success (reached and verified on the simulated
@@ -15,23 +18,25 @@
    counter onto the kitchen table, the robot starting at the counter) over
    ``--grasp-runs`` seeds. Target: the goal reached through replanning in >= 95 %.
 
-Writes the "Plan and execute" section of bench/RESULTS.md.
+Writes the "Plan and execute" section of bench/RESULTS.md, and every run's numbers to
+bench/bench_run.json: with ``--tasks`` (some of the demo tasks) or ``--grasp-runs 0``, the
+tasks not run this time are reported from that file as they were last measured (their
+date said beside them).
 
-Run: ``.venv/bin/python bench/bench_run.py [--runs 50] [--grasp-runs 40]``
+Run: ``.venv/bin/python bench/bench_run.py [--runs 50] [--slow-runs 10] [--grasp-runs 40]
+[--tasks "plate into Dishwasher30,book from Sofa110"]``
 """
 
 from __future__ import annotations
 
 import argparse
+import json
 import math
 import os
-import random
 import statistics
 import sys
 import time
 from pathlib import Path
-
-import numpy as np
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "bench"))
@@ -40,42 +45,29 @@ from results import machine_line, write_section  # noqa: E402
 
 from homekb.executor.faults import Faults  # noqa: E402
 from homekb.executor.run import Executor, load_world, place_robot  # noqa: E402
-from homekb.kb.computables import IN, ON  # noqa: E402
+from homekb.kb.jitter import jitter  # noqa: E402
 from homekb.kb.maps import open_kb  # noqa: E402
-from homekb.kb.verify import movable_objects  # noqa: E402
-from homekb.planning.navigation import default_start  # noqa: E402
 
 TASKS = {"cup into Drawer50": "(in Cup81 Drawer50)",
          "milk into Refrigerator20": "(in CowsMilk-Product101 Refrigerator20)",
-         "cup into Dishwasher30": "(in Cup81 Dishwasher30)"}
+         "cup into Dishwasher30": "(in Cup81 Dishwasher30)",
+         "plate into Dishwasher30": "(in DinnerPlate102 Dishwasher30)",
+         "book from Sofa110": "bring Book111"}
+#: Tasks run over ``--slow-runs`` seeds, not ``--runs`` (35-80 s of wall time a run).
+SLOW_TASKS = frozenset({"plate into Dishwasher30", "book from Sofa110"})
+#: Every run's numbers, by task, for reporting tasks not run this time.
+STORED = ROOT / "bench" / "bench_run.json"
+GRASP = "fail-grasp"
 GRASP_GOAL = "(on Cup81 KitchenTable100)"
 COUNTER_BASE = (2.25, 2.85)
 JITTER = 0.05
 
 
-def disc(rng: random.Random, radius: float) -> np.ndarray:
-    """A point uniform in the disc of ``radius``."""
-    r, a = radius * math.sqrt(rng.random()), rng.uniform(0, 2 * math.pi)
-    return np.array([r * math.cos(a), r * math.sin(a)])
-
-
 def jittered_kb(seed: int):
-    """The demo home with every object standing on a surface moved by up to 5 cm."""
-    rng = random.Random(seed)
+    """The demo home with every object standing on a surface and the robot's start moved
+    by up to ``JITTER`` (:func:`homekb.kb.jitter.jitter`), and that start."""
     kb = open_kb(["demo"])
-    kb.refresh()
-    for obj in sorted(movable_objects(kb), key=str):
-        if (obj, IN, None) in kb.derived or (obj, ON, None) not in kb.derived:
-            continue
-        pose = kb.pose(obj)
-        if pose is None:
-            continue
-        pose = pose.copy()
-        pose[:2, 3] += disc(rng, JITTER)
-        kb.set_pose(obj, pose)
-    x, y = default_start(kb)
-    start = np.array([x, y]) + disc(rng, JITTER)
-    return kb, (float(start[0]), float(start[1]))
+    return kb, jitter(kb, seed, JITTER)
 
 
 def one_run(goal: str, seed: int, jitter: bool = True, faults: Faults | None = None,
@@ -142,40 +134,79 @@ def shares(results: list[dict]) -> str:
     return ", ".join(f"{k} {100 * v:.1f} %" for k, v in parts.items())
 
 
-def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--runs", type=int, default=50, help="seeds per demo task")
-    parser.add_argument("--grasp-runs", type=int, default=40, help="seeds with --fail-grasp")
-    parser.add_argument("--no-write", action="store_true", help="do not touch RESULTS.md")
-    args = parser.parse_args()
-    load = os.getloadavg()[0] if hasattr(os, "getloadavg") else float("nan")
-    began = time.perf_counter()
-    runs: dict[str, list[dict]] = {task: [] for task in TASKS}
-    for seed in range(args.runs):
-        for task, goal in TASKS.items():
-            result = one_run(goal, seed)
-            runs[task].append(result)
+def load_stored(path: Path = STORED) -> dict[str, dict]:
+    """The stored measurements: task (or ``GRASP``) -> {"when", "load", "runs"}."""
+    if not path.is_file():
+        return {}
+    return json.loads(path.read_text(encoding="utf-8"))
+
+
+def save_stored(stored: dict[str, dict], path: Path = STORED) -> None:
+    """Write the stored measurements (see :func:`load_stored`)."""
+    path.write_text(json.dumps(stored, indent=1, sort_keys=True) + "\n", encoding="utf-8")
+
+
+def chosen_tasks(names: str | None) -> list[str]:
+    """The demo tasks named in ``--tasks`` (comma-separated), all when None."""
+    if names is None:
+        return list(TASKS)
+    chosen = [n.strip() for n in names.split(",") if n.strip()]
+    unknown = [n for n in chosen if n not in TASKS]
+    if unknown:
+        raise SystemExit(f"unknown tasks {unknown}; known: {list(TASKS)}")
+    return chosen
+
+
+def run_tasks(tasks: list[str], runs: int, slow_runs: int) -> dict[str, list[dict]]:
+    """Each of ``tasks`` over its seeds (``slow_runs`` for ``SLOW_TASKS``)."""
+    results: dict[str, list[dict]] = {task: [] for task in tasks}
+    for seed in range(max([runs, slow_runs] if tasks else [0])):
+        for task in tasks:
+            if seed >= (slow_runs if task in SLOW_TASKS else runs):
+                continue
+            result = one_run(TASKS[task], seed)
+            results[task].append(result)
             print(f"{task} seed {seed}: {result['status']} verified={result['verified']} "
                   f"sim {result['sim']:.1f} s wall {result['wall']:.1f} s"
                   + (f" | {result['reason']}" if not result["success"] else ""), flush=True)
+    return results
+
+
+def run_grasp(count: int) -> list[dict]:
+    """The pick-and-place with slipping grasps over ``count`` seeds."""
     grasp: list[dict] = []
-    for seed in range(args.grasp_runs):
+    for seed in range(count):
         result = one_run(GRASP_GOAL, seed, jitter=False, at=COUNTER_BASE,
                          faults=Faults(fail_grasp=0.3, seed=seed))
         grasp.append(result)
         print(f"fail-grasp seed {seed}: {result['status']} slips {result['faults']} "
               f"replans {result['replans']} wall {result['wall']:.1f} s"
               + (f" | {result['reason']}" if not result["success"] else ""), flush=True)
-    elapsed = time.perf_counter() - began
+    return grasp
+
+
+def report(stored: dict[str, dict], fresh: set[str], elapsed: float) -> str:
+    """The "Plan and execute" section from the stored measurements; ``fresh``: the keys
+    measured in this run (the others are said to be carried over)."""
+    runs = {task: stored[task]["runs"] for task in TASKS if task in stored}
+    grasp = stored.get(GRASP, {}).get("runs", [])
+    first = next((stored[k] for k in [*TASKS, GRASP] if k in fresh), None)
+    when = first["when"] if first else "No runs this time."
+    load = first["load"] if first else float("nan")
     everything = [r for results in runs.values() for r in results]
-    body = [machine_line() + f" Load average at the start: {load:.1f} (other work on the "
-            "machine slows wall times).", "",
-            f"Demo tasks on the demo home, {args.runs} seeds each, every object on a surface "
-            f"and the robot's start jittered by up to {100 * JITTER:.0f} cm (no faults); a "
-            "run succeeds when the goal is reached and verified on the whole simulated "
-            "state. Wall times exclude building the world and robot "
-            f"(mean {statistics.mean(r['setup'] for r in everything):.1f} s)." if everything
-            else "No demo runs.", ""]
+    body = [when + f" Load average at the start: {load:.1f} (other work on the "
+            "machine slows wall times).", ""]
+    old = [k for k in [*runs, *([GRASP] if grasp else [])] if k not in fresh]
+    if old:
+        body += ["Carried over from an earlier run of this benchmark (bench/bench_run.json): "
+                 + "; ".join(f"{k} ({stored[k]['when'].split('; ')[-1].rstrip('.')})"
+                             for k in old) + ".", ""]
+    body += [f"Demo tasks on the demo home, {runs_phrase(runs)}, every object on a surface "
+             f"and the robot's start jittered by up to {100 * JITTER:.0f} cm (no faults); a "
+             "run succeeds when the goal is reached and verified on the whole simulated "
+             "state. Wall times exclude building the world and robot "
+             f"(mean {statistics.mean(r['setup'] for r in everything):.1f} s)." if everything
+             else "No demo runs.", ""]
     if everything:
         body += summarise_tasks(runs)
         body += ["", "Wall time per executed action (all demo runs):", ""]
@@ -197,10 +228,50 @@ def main() -> None:
         failures = [f"seed {r['seed']}: {r['reason']}" for r in grasp if not r["success"]]
         body += [""] + [f"- {f}" for f in failures] if failures else []
     body += ["", f"Targets: >= 95 % success without faults; a whole demo task under 30 s "
-             f"wall; >= 95 % with slipping grasps. Benchmark wall time {elapsed / 60:.1f} min."]
-    text = "\n".join(body)
+             f"wall; >= 95 % with slipping grasps. Benchmark wall time {elapsed / 60:.1f} min"
+             + (" (this run)." if old else ".")]
+    return "\n".join(body)
+
+
+def runs_phrase(runs: dict[str, list[dict]]) -> str:
+    """'25 seeds each' or, when the tasks had different counts, 'seeds 0 to n-1 each (n
+    in the runs column)'."""
+    counts = {len(results) for results in runs.values()}
+    if len(counts) == 1:
+        return f"{counts.pop()} seeds each"
+    return "seeds 0 to n - 1 of each (n in the runs column)"
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--runs", type=int, default=50, help="seeds per demo task")
+    parser.add_argument("--slow-runs", type=int, default=10,
+                        help=f"seeds for the slow tasks ({', '.join(sorted(SLOW_TASKS))})")
+    parser.add_argument("--tasks", help="comma-separated demo tasks to run (default: all); "
+                        "the others are reported as stored in bench/bench_run.json")
+    parser.add_argument("--grasp-runs", type=int, default=40, help="seeds with --fail-grasp "
+                        "(0: report the stored ones)")
+    parser.add_argument("--no-write", action="store_true",
+                        help="do not touch RESULTS.md or bench/bench_run.json")
+    args = parser.parse_args()
+    tasks = chosen_tasks(args.tasks)
+    load = os.getloadavg()[0] if hasattr(os, "getloadavg") else float("nan")
+    when = machine_line()
+    began = time.perf_counter()
+    runs = run_tasks(tasks, args.runs, args.slow_runs)
+    grasp = run_grasp(args.grasp_runs)
+    elapsed = time.perf_counter() - began
+    stored = load_stored()
+    fresh = {task for task, results in runs.items() if results}
+    if grasp:
+        fresh.add(GRASP)
+    for key, results in [*runs.items(), (GRASP, grasp)]:
+        if results:
+            stored[key] = {"when": when, "load": load, "runs": results}
+    text = report(stored, fresh, elapsed)
     print(text)
     if not args.no_write:
+        save_stored(stored)
         write_section("Plan and execute", text)
 
 
