@@ -304,6 +304,5 @@ def apply_distance(kb: KnowledgeBase, candidates: Candidates, relation: str,
 
 
 __all__ = ["ALL_LEVEL", "ALL_SAME_SIZE", "DISTANCE_RELATIONS", "ORDINAL_WORDS", "ORDINALS",
-           "POSITION_WORDS", "RANK_PHRASES",
-           "SAME_DISTANCE", "SIZE_WORDS", "apply_distance", "apply_extremes", "by_distance",
-           "distances_to", "stack"]
+           "POSITION_WORDS", "RANK_PHRASES", "SAME_DISTANCE", "SIZE_WORDS", "apply_distance",
+           "apply_extremes", "by_distance", "distances_to", "size_of", "stack"]

@@ -625,7 +625,8 @@ class Goals:
         if said == side or not all(word in SIDE_ONLY for word in side.split()):
             return False
         step.status = UNKNOWN
-        relation = clause.relation_words or "in or on"
+        relation = clause.relation_words if clause.relation_words in ("in", "on", "into",
+                                                                     "onto") else "in or on"
         them = "them" if len(chosen_objects(step)) > 1 else "it"
         step.answer = (f"'{f'{clause.relation_words} {said}'.strip()}' says where on a "
                        f"place, not which place: say what to {verb} {them} {relation}"
@@ -1738,12 +1739,18 @@ class Goals:
         open (a shelf, a table) is said to be so."""
         from homekb.kb.articulation import container_is_open, openings
 
+        target = step.target
+        if clause.state in POWER_STATES and target is not None and not target.candidates \
+                and target.misfits:
+            # "is the milk on?": a thing, not furniture, but the answer is the same
+            target.candidates, target.misfits = target.misfits, []
         asked = self._places_asked(clause, step)
         if asked is None:
             return
         places, every = asked
         if clause.state in POWER_STATES:
             # "is the oven on?": a state the map does not record, said so (not guessed)
+            step.status = OK
             step.query = {"answer": None, "unknown": [str(p) for p in places]}
             step.answer = (f"The map does not record whether "
                            f"{join_words([self.words.name(p) for p in places])} "

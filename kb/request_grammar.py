@@ -365,7 +365,6 @@ for _kind, _phrases in LEXICON.items():
 _LONGEST = max(len(p) for p in _PHRASES)
 
 
-
 def grammar_words() -> frozenset[str]:
     """Every word of the grammar's fixed phrases (verbs, polite words, relations ...)."""
     return _GRAMMAR_WORDS
@@ -1035,21 +1034,25 @@ def _choice_first(found: list[str]) -> list[str]:
     ends the clause."""
     out = list(found)
     for start in range(len(out) - 4, -1, -1):
-        if out[start] not in ("is", "are") or not _clause_starts(out, start):
+        if out[start] not in ("is", "are") or not _clause_starts(out, start) \
+                or out[start + 1] == "there":
             continue
         stop = _clause_end(out, start + 1)
         ors = [k for k in range(start + 1, stop) if out[k] == "or"]
         if not ors:
             continue
+        # only a comparative: "... or on the table closest to the sofa" is a place
         by = next((k for k in range(ors[-1] + 2, stop) if out[k] in CHOICE_MEASURES
-                   and k == stop - 1 or tuple(out[k:k + 2]) in _RANK_PAIRS), None)
+                   and k == stop - 1 or tuple(out[k:k + 2]) in _COMPARED_PAIRS), None)
         if by is None:
             continue
         out[start:stop] = ["which", out[start], *out[by:stop], ",", *out[start + 1:by]]
     return out
 
 
-_RANK_PAIRS = frozenset(tuple(p.split()) for p in RANK_PHRASES)
+#: The rank phrases said as comparatives ("closer to", "farther from").
+_COMPARED_PAIRS = frozenset(tuple(p.split()) for p in RANK_PHRASES
+                            if p.split()[0].endswith("er"))
 
 
 def _which_extreme(found: list[str]) -> list[str]:
@@ -1655,9 +1658,10 @@ def _all_but(found: list[str]) -> list[str]:
 
 
 def _with_the_others(found: list[str]) -> list[str]:
-    """"Put it on the shelf with the others", "... with the other books", "... with the
-    rest (of them)": where the others are says no more than the place said before it, so
-    a put's "with the others" at the end of its clause goes."""
+    """"Put it on the shelf with the others", "... with the rest (of them)": with no noun
+    said, where the others are says no more than the place said before it, so a put's
+    "with the others" at the end of its clause goes ("with the other cups" stays a part
+    of the place: the drawer with cups in it)."""
     out = list(found)
     for i in range(len(out) - 2, 0, -1):
         if out[i:i + 2] != ["with", "the"]:
@@ -1667,8 +1671,8 @@ def _with_the_others(found: list[str]) -> list[str]:
         said = out[i + 2:end]
         if said[-1:] == ["please"]:
             said = said[:-1]
-        others = said in (["others"], ["rest"], ["rest", "of", "them"]) \
-            or len(said) == 2 and said[0] == "other"
+        # ("with the other cups" may say which place: the drawer that has cups)
+        others = said in (["others"], ["rest"], ["rest", "of", "them"])
         if others and _clause_verb(out[start:i]) in ("PUT", "STORE") \
                 and any(_PHRASES.get((w,)) == "REL" for w in out[start:i]):
             del out[i:i + 2 + len(said)]
@@ -1788,7 +1792,8 @@ def _purpose_said(found: list[str], i: int) -> int:
     "anything to eat with", "something to drink from"), a thing named by what it is for
     (the ontology's labels say which); 0 when there is none. The preposition is the
     phrase's only where the clause ends after it ("something to put the cup in" is not
-    read)."""
+    read); without one, a verb of the grammar's own is left to it ("is there something to
+    recycle")."""
     if found[i] not in ("something", "anything") or found[i + 1:i + 2] != ["to"] \
             or i + 2 >= len(found):
         return 0
@@ -1801,6 +1806,8 @@ def _purpose_said(found: list[str], i: int) -> int:
             i + 4 == len(found) or found[i + 4] in _CLAUSE_BREAKS
             or _PHRASES.get((found[i + 4],)) in ("POLITE", "AND", "THEN")):
         n = 4
+    if n == 3 and verb in _GRAMMAR_WORDS:
+        return 0  # "is there something to recycle": the grammar's own verb, as before
     return n
 
 
@@ -1891,16 +1898,18 @@ def _word_classes(words: list[str]) -> list[tuple[str | None, int]]:
 
 #: Word classes a request said as a noun phrase and "please" may have ("the milk,
 #: please", "a cup from the cupboard please").
-_BARE_KINDS = frozenset({None, "DET", "QUANT", "REL", "POLITE", "AND", "THEN", "OF", "FROM",
-                         "NUMBER"})
+_BARE_KINDS = frozenset({None, "DET", "QUANT", "REL", "POLITE", "THANKS", "AND", "THEN", "OF",
+                         "FROM", "NUMBER"})
+#: Words of a reply, not of a thing ("yes, please").
+_REPLIES = frozenset({"yes", "yeah", "yep", "sure", "no", "nope", "same", "more"})
 
 
 def _bare_request(found: list[str]) -> list[str]:
     """"The milk, please", "a cup and a plate please": a noun phrase with "please" and no
     verb or question word asks for it, read as "bring me ..." (said after the polite
     words it begins with)."""
-    if "please" not in found:
-        return found
+    if "please" not in found or _REPLIES & set(found):
+        return found  # ("yes please", "the same, please": replies to nothing asked)
     kinds = _word_classes(found)
     if any(kind not in _BARE_KINDS for kind, _ in kinds):
         return found
@@ -1910,7 +1919,7 @@ def _bare_request(found: list[str]) -> list[str]:
                                                                                   strict=True)):
         return found
     first = next((k for k, ((kind, _), start) in enumerate(zip(kinds, starts, strict=True))
-                  if kind != "POLITE" and found[start] != ","), len(kinds))
+                  if kind not in ("POLITE", "THANKS") and found[start] != ","), len(kinds))
     if first < len(kinds) - 1 and kinds[first][0] is None \
             and kinds[first + 1][0] in ("DET", "QUANT", "NUMBER"):
         return found  # "water the plants, please": a verb homekb lacks, not a noun
@@ -2185,14 +2194,32 @@ def _parse_tokens(text: str, tokens: list[tuple[str, str]]) -> list[list[Clause]
             if token is not None and str(token).isdigit():  # not the end of the input
                 at = int(token)
                 where = f" (lost at '{tokens[at][1]}')"
+                following = tokens[at + 1] if at + 1 < len(tokens) else None
                 if tokens[at][0] == "WORD" and all(kind in ("POLITE", "THANKS", ",")
                                                    for kind, _ in tokens[:at]):
-                    first = tokens[at][1]
+                    first = _verb_said(tokens[at][1], following)
             raise NotUnderstood(f"I could not read a request in {text.strip()!r}{where}",
                                 first) from None
     return [resolve_between(reading) for reading in combine(
         [[_body(fill(tree, [phrase for _, phrase in part])) for tree in trees]
          for part, trees in zip(parts, shapes, strict=True)])]
+
+
+#: Words after a verb that are part of it ("turn off the oven").
+_PARTICLES = frozenset({"on", "off", "up", "out", "down", "away", "over"})
+
+
+def _verb_said(word: str, following: tuple[str, str] | None) -> str | None:
+    """The verb a request that begins with the open word ``word`` may begin with, or None
+    when no object follows it ("milk in the fridge": a noun, not a verb); with a particle
+    after it, both ("turn off", or "cup on" in "cup on the table?": whether that is a
+    verb is WordNet's to say)."""
+    if following is not None and following[1] in _PARTICLES:
+        return f"{word} {following[1]}"
+    if following is None or following[0] not in ("DET", "QUANT", "NUMBER", "PRONOUN", "WORD",
+                                                  "ME", "EVERYTHING"):
+        return None
+    return word
 
 
 #: Words that make what is said a statement.

@@ -94,7 +94,7 @@ furthest""".split())
 
 #: Words for a side or part of a place, not a place ("put the cup on the left").
 SIDE_ONLY = frozenset("""left right top bottom front back middle side centre center corner
-edge end""".split())
+edge end far""".split())
 
 
 def without_quantity(text: str) -> str:

@@ -242,6 +242,7 @@ class Interpreter(Goals):
             self._parse_seconds = time.perf_counter() - began
             wordnet = self.lexicon.wordnet
             if exc.first_word and wordnet is not None and wordnet.is_verb(exc.first_word):
+                # ("turn off" is a verb with its particle, "cup on" none)
                 # "feed the cat": a verb, but none homekb does
                 answer = (f"I don't know how to {exc.first_word} (in {text.strip()!r}): I "
                           "can bring, find, put, put away, throw away, count and weigh "
@@ -306,12 +307,13 @@ class Interpreter(Goals):
         raise failure
 
     def _knows_word(self, word: str) -> bool:
-        """Whether ``word`` is a noun homekb knows (a name in the ontology or the map, or
-        a WordNet noun): such a word is never respelled as a grammar word."""
+        """Whether ``word`` is a word homekb knows (a name in the ontology or the map, or
+        a word of WordNet in any part of speech, inflected or not: "discarded",
+        "thrown"): such a word is never respelled as a grammar word."""
         lemma = self.lexicon.lemma(word)
         wordnet = self.lexicon.wordnet
         return any(w in self.lexicon.surface for w in (word, lemma)) or \
-            wordnet is not None and (wordnet.has(word) or wordnet.has(lemma))
+            wordnet is not None and wordnet.knows(word)
 
     def _names_spelled_like(self, word: str) -> list[str]:
         """Names of the ontology spelled much like ``word`` (difflib's ratio >= 0.7)."""
@@ -379,8 +381,9 @@ class Interpreter(Goals):
         if len(kinds) != 1 or None in kinds:
             return None
         counted = {i for s in steps for i in s.objects[0].individuals}
-        noun = self.lexicon.name(kinds.pop())
-        return f"In all: {len(counted)} {noun if len(counted) == 1 else plural(noun)}."
+        said = strip_det(head_noun(without_quantity(steps[0].objects[0].phrase)))
+        noun = singular(self.lexicon, said) if len(counted) == 1 else said
+        return f"In all: {len(counted)} {noun}."
 
     def _reading(self, clauses: list[Clause]) -> list[Step]:
         cancelled = [k for k, c in enumerate(clauses) if c.form == "cancel"]
@@ -553,9 +556,11 @@ class Interpreter(Goals):
             text = f"{text} {said} {where.text}"
         said = text.split()
         named = next((g.individuals for g in context if len(g.individuals) == 1), None)
+        landmark_note = ""
         if named and "it" in said[1:] and said.index("it", 1) == len(said) - 1:
             # "recycle the can next to it": the place is the one thing named before
             text = " ".join([*said[:-1], self._said_as(named[0])])
+            landmark_note = f"'it' is {local_name(str(named[0]))}, named before"
         if phrase.everything:
             return self._everything(phrase)
         if phrase.odd:
@@ -629,6 +634,8 @@ class Interpreter(Goals):
         else:
             source = phrase.location is not None and phrase.location[0] == "from"
             grounded.misses = self._place_missed(text, role, source)
+        if landmark_note:
+            grounded.note = landmark_note
         return grounded
 
     def _place_missed(self, text: str, role: str, source: bool = False) -> str:
@@ -1031,6 +1038,11 @@ class Interpreter(Goals):
             said = join_words([g.phrase for g in emptied])
             step.answer = (f"You excepted all of {said}: nothing is left, there is "
                            "nothing to do.")
+            if left:  # "recycle all the bottles but 3", with 2 here
+                there = len(set(removed))
+                things = join_words([strip_det(without_quantity(g.phrase)) for g in emptied])
+                step.answer = (f"There {'is' if there == 1 else 'are'} only {there} "
+                               f"({things}) here: all but {_count_said(left)} leaves none.")
             return step
         if clause.target is not None:
             # a place beside or under which to put something may be a thing that moves
@@ -1049,6 +1061,8 @@ class Interpreter(Goals):
         step.score -= {UNKNOWN: 3.0, IMPOSSIBLE: 2.0}.get(step.status, 0.0)
         if step.notes and step.status in (OK, AMBIGUOUS, SEARCH):
             step.answer = (step.answer + " (" + "; ".join(step.notes) + ")").strip()
+        elif clause.respelled:  # a refusal says too what it took the words as
+            step.answer = f"{step.answer} ({clause.respelled})".strip()
         return step
 
     def _another_source(self, clause: Clause, before: Clause | None,
@@ -1105,7 +1119,7 @@ class Interpreter(Goals):
         kept = set(ranked[max(0, len(ranked) - count):])
         if kept:
             names = join_words([local_name(str(i)) for i in ranked if i in kept])
-            step.notes.append(f"I leave {names}, as you said all but {count}"
+            step.notes.append(f"I leave {names}, as you said all but {_count_said(count)}"
                               + (", the farthest from me" if self.start is not None else ""))
         return kept
 
@@ -1291,6 +1305,11 @@ def _count_only(phrase: Phrase) -> int | None:
     if len(said) == 2 and said[0].isdigit() and said[1] == "ones":
         return int(said[0])
     return None
+
+
+def _count_said(count: int) -> str:
+    """A count as a person says it after "all but": "one", "2"."""
+    return "one" if count == 1 else str(count)
 
 
 #: The phrase of the things a question found ("what is on the counter"), for a later

@@ -46,6 +46,9 @@ PHYSICAL_LEXFILES = {
 # WordNet's detachment rules for nouns (morph.c).
 _NOUN_SUFFIXES = (("s", ""), ("ses", "s"), ("xes", "x"), ("zes", "z"), ("ches", "ch"),
                   ("shes", "sh"), ("men", "man"), ("ies", "y"))
+#: WordNet's detachment rules for verbs (morphy(7WN)): ending -> base ending.
+_VERB_SUFFIXES = (("s", ""), ("ies", "y"), ("es", "e"), ("es", ""), ("ed", "e"), ("ed", ""),
+                  ("ing", "e"), ("ing", ""))
 
 
 @dataclass(frozen=True)
@@ -105,24 +108,65 @@ class WordNet:
         self._exceptions: dict[str, list[str]] | None = None
         self._synsets: dict[int, Synset] = {}
         self._lookups: dict[str, tuple[int, ...]] = {}
-        self._verb_file: Any = None
-        self._verb_index: mmap.mmap | None = None
+        self._pos_files: list[Any] = []
+        self._pos_indexes: dict[str, mmap.mmap | None] = {}
+        self._pos_exception_maps: dict[str, dict[str, list[str]]] = {}
 
     # ------------------------------------------------------------------ index
     def _index_line(self, lemma: str) -> bytes | None:
         return _search(self._index, lemma)
 
+    def _pos_index(self, pos: str) -> mmap.mmap | None:
+        """The index file of a part of speech (verb, adj, adv), opened on first use; None
+        when it is missing."""
+        if pos not in self._pos_indexes:
+            path = self.root / f"index.{pos}"
+            found = None
+            if path.is_file():
+                handle = open(path, "rb")  # noqa: SIM115 - kept open for the mmap
+                self._pos_files.append(handle)
+                found = mmap.mmap(handle.fileno(), 0, access=mmap.ACCESS_READ)
+            self._pos_indexes[pos] = found
+        return self._pos_indexes[pos]
+
     def is_verb(self, word: str) -> bool:
         """Whether ``word``, as said, is a verb's base form in WordNet (``index.verb``,
         read on first use; False when the file is missing)."""
-        if self._verb_index is None:
-            path = self.root / "index.verb"
-            if not path.is_file():
-                return False
-            self._verb_file = open(path, "rb")  # noqa: SIM115 - kept open for the mmap
-            self._verb_index = mmap.mmap(self._verb_file.fileno(), 0, access=mmap.ACCESS_READ)
+        index = self._pos_index("verb")
         key = word.strip().lower().replace(" ", "_")
-        return bool(key) and _search(self._verb_index, key) is not None
+        return bool(key) and index is not None and _search(index, key) is not None
+
+    def knows(self, word: str) -> bool:
+        """Whether ``word`` is a word of WordNet in any part of speech, as said or
+        inflected ("discarded", "thrown", "trashy", "cups")."""
+        key = word.strip().lower()
+        if not key:
+            return False
+        if self.base_forms(key):
+            return True
+        for pos in ("verb", "adj", "adv"):
+            index = self._pos_index(pos)
+            if index is None:
+                continue
+            forms = [key, *self._pos_exceptions(pos).get(key, [])]
+            if pos == "verb":
+                forms += [key[:-len(suffix)] + ending for suffix, ending in _VERB_SUFFIXES
+                          if key.endswith(suffix) and len(key) > len(suffix) + 1]
+            if any(_search(index, form) is not None for form in forms):
+                return True
+        return False
+
+    def _pos_exceptions(self, pos: str) -> dict[str, list[str]]:
+        if pos not in self._pos_exception_maps:
+            found: dict[str, list[str]] = {}
+            path = self.root / f"{pos}.exc"
+            if path.is_file():
+                for line in path.read_text(encoding="utf-8").splitlines():
+                    parts = line.split()
+                    if len(parts) >= 2:
+                        found[parts[0]] = parts[1:]
+            self._pos_exception_maps[pos] = found
+        return self._pos_exception_maps[pos]
 
     def offsets(self, lemma: str) -> tuple[int, ...]:
         """The noun synsets of an exact lemma (``tennis_ball``), most frequent sense first."""
@@ -222,9 +266,11 @@ class WordNet:
         """Release the files."""
         self._index.close()
         self._data.close()
-        if self._verb_index is not None:
-            self._verb_index.close()
-            self._verb_file.close()
+        for index in self._pos_indexes.values():
+            if index is not None:
+                index.close()
+        for handle in self._pos_files:
+            handle.close()
         self._index_file.close()
         self._data_file.close()
 

@@ -3596,7 +3596,7 @@ requests:
     answer: ["'on the left' says where on a place, not which place: say what to put it on (for example 'the table on the left')."]
   - text: put the cups at the bottom
     error: true
-    answer: ["'at the bottom' says where on a place, not which place: say what to put them at."]
+    answer: ["'at the bottom' says where on a place, not which place: say what to put them in or on."]
   - text: put the cup on the left side
     error: true
     answer: ["'on the left side' says where on a place"]
@@ -3728,6 +3728,7 @@ requests:
     answer: ["They are about the same: 1.2 l for DinnerPlate102, 1.2 l for DinnerPlate44."]
   - text: which cup is taller, the one on the counter or the one on the coffee table
     intent: query
+    answer: ["They are about the same: 10.0 cm for Cup114, 10.0 cm for Cup81."]
   - text: I wonder where the milk is
     intent: find
     goal: find CowsMilk-Product101
@@ -3759,7 +3760,7 @@ requests:
     map: recycling
     intent: dispose
     goal: (in Bottle1 BottleBin1)
-    answer: ["I leave Bottle2, as you said all but 1, the farthest from me"]
+    answer: ["I leave Bottle2, as you said all but one, the farthest from me"]
   - text: recycle all but one of the bottles
     map: recycling
     intent: dispose
@@ -3782,3 +3783,64 @@ requests:
   - text: what's on the coffee table? bring me the cup
     steps: [query, bring]
     goal: bring Cup114
+  # ------------------------------------------------------------------ second reader's cases
+  # a word WordNet knows (inflected too) is no typing slip: a statement stays unread
+  - text: discarded the bottles
+    map: recycling
+    error: true
+    answer: ["lost at 'discarded'"]
+  - text: thrown away the pouch
+    map: recycling
+    error: true
+  - text: moved the cup to the table
+    error: true
+  # a superlative after "or" is a place's, not a choice
+  - text: is the cup in the dishwasher or the drawer nearest to the fridge
+    intent: query
+    answer_lacks: ["against"]
+  - text: is there a cup or a plate closest to the sofa
+    intent: query
+    answer: ["Yes"]
+  # "with the other cups" says which drawer: the one with cups in it
+  - text: put the cup in the drawer with the other cups
+    intent: put
+    goal: (in Cup114 Drawer13)
+  # the grammar's own verb after "something to" is read as before
+  - text: is there something to clean
+    intent: query
+    answer: ["No, I don't see anything to clean."]
+  # a noun before a place is no verb homekb lacks; a verb with its particle is named whole
+  - text: cup on the table?
+    error: true
+    answer: ["I could not read a request"]
+  - text: turn off the oven
+    error: true
+    answer: ["I don't know how to turn off (in 'turn off the oven')"]
+  # a reply to nothing asked is no thing asked for
+  - text: yes please
+    error: true
+    answer: ["I could not read a request"]
+  - text: thank you, the milk please
+    intent: bring
+    goal: bring CowsMilk-Product101
+  # a thing said to be on or off: the same answer as for an appliance
+  - text: is the milk on
+    intent: query
+    answer: ["The map does not record whether the milk (CowsMilk-Product101) is on or off"]
+  - text: recycle all the bottles but 3
+    map: recycling
+    error: true
+    answer: ["There are only 2 (bottles) here: all but 3 leaves none."]
+  - text: how many things are on the counter and the coffee table in total
+    steps: [count, count]
+    answer: ["In all: 4 things."]
+  - text: which is bigger, the cheese, the butter or the yogurt
+    intent: query
+    answer: ["Cheese25 is bigger: 0.5 l, against 0.4 l for Yogurt27 and 0.2 l for Butter26."]
+  - text: put the cup at the front
+    error: true
+    answer: ["'at the front' says where on a place, not which place: say what to put it in or on."]
+  # a refusal says what a slip was read as
+  - text: recylce the bottles
+    error: true
+    answer: ["I don't see any bottles here", "(I read 'recylce' as 'recycle')"]

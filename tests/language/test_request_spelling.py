@@ -55,7 +55,7 @@ def test_a_name_as_near_keeps_the_word_unless_asked_for_as_near():
     assert respellings("tiddy up", never, teddy, as_near=True) == [("tiddy", "tidy")]
 
 
-def test_a_name_nearer_than_any_grammar_word_keeps_the_word():
+def test_a_name_as_near_is_respelled_only_when_asked_and_a_nearer_one_never():
     # "grabb" is one slip from "grab"; a name spelled "grabbe" is as near, "grabb" nearer
     assert respellings("grabb the cup", never, no_names) == [("grabb", "grab")]
     assert respellings("grabb the cup", never, lambda _w: ["grabbe"], as_near=True) == \

@@ -44,6 +44,13 @@ def test_verbs_from_the_verb_index() -> None:
     assert not wn.is_verb("cupboard") and not wn.is_verb("brign") and not wn.is_verb("")
 
 
+def test_words_of_any_part_of_speech_inflected_or_not() -> None:
+    for word in ("discarded", "thrown", "taken", "moved", "trashy", "loud", "gone", "cups"):
+        assert wn.knows(word), word
+    for word in ("brign", "plese", "thne", "recylce", ""):
+        assert not wn.knows(word), word
+
+
 def test_without_a_verb_index_nothing_is_a_verb(tmp_path) -> None:
     for name in ("index.noun", "data.noun"):
         (tmp_path / name).write_bytes((wn.root / name).read_bytes())
