@@ -86,7 +86,7 @@ from homekb.kb.request_grammar import (
     Phrase,
     parse,
 )
-from homekb.kb.request_spelling import respelled, respelling_note, respellings
+from homekb.kb.request_spelling import choices, respelled, respelling_note, respellings
 from homekb.kb.request_types import (
     AMBIGUOUS,
     BAD_INPUT,
@@ -144,6 +144,8 @@ class Interpreter(Goals):
         #: The noun of the things the last step named ("recycle a bottle and then another
         #: one": a bottle).
         self._last_head: str | None = None
+        #: The respelling note a step of the reading said already (one says it).
+        self._respelled_said: str | None = None
         #: What an earlier step of the request carries somewhere ("... and then put it back
         #: where you found it" is not where it is then).
         self._moved: set[URIRef] = set()
@@ -284,26 +286,29 @@ class Interpreter(Goals):
         return self._combine(text, best, len(readings))
 
     def _parse_respelled(self, text: str) -> list[list[Clause]]:
-        """The readings of ``text``; when it has none, those of it with its misspelled
-        grammar words respelled ("brign me the milk"), their first clause saying so.
-        Raises the first :class:`NotUnderstood` when that does not parse either."""
+        """The readings of ``text``; when it has none, those of the first respelling of
+        its misspelled grammar words that has some ("brign me the milk"; "thne" is "the"
+        or "then", whichever reads), their clauses saying so. Raises the first
+        :class:`NotUnderstood` when none does."""
         try:
             return parse(text)
         except NotUnderstood as exc:
             failure = exc
         tried: list[list[tuple[str, str]]] = []
         for as_near in (False, True):
-            changes = respellings(text, self._knows_word, self._names_spelled_like, as_near)
-            if not changes or changes in tried:
-                continue
-            tried.append(changes)
-            try:
-                readings = parse(respelled(text, changes))
-            except NotUnderstood:
-                continue
-            for reading in readings:
-                reading[0].respelled = respelling_note(changes)
-            return readings
+            options = respellings(text, self._knows_word, self._names_of_length, as_near)
+            for changes in choices(options):
+                if changes in tried:
+                    continue
+                tried.append(changes)
+                try:
+                    readings = parse(respelled(text, changes))
+                except NotUnderstood:
+                    continue
+                for reading in readings:
+                    for clause in reading:  # (said once, by the first step: see _step)
+                        clause.respelled = respelling_note(changes)
+                return readings
         raise failure
 
     def _knows_word(self, word: str) -> bool:
@@ -315,9 +320,15 @@ class Interpreter(Goals):
         return any(w in self.lexicon.surface for w in (word, lemma)) or \
             wordnet is not None and wordnet.knows(word)
 
-    def _names_spelled_like(self, word: str) -> list[str]:
-        """Names of the ontology spelled much like ``word`` (difflib's ratio >= 0.7)."""
-        return self.lexicon.close_spellings(word, n=3, cutoff=0.7)
+    def _names_of_length(self, length: int) -> list[str]:
+        """The one-word names of the ontology and the map with ``length`` letters."""
+        def find() -> dict[int, list[str]]:
+            by_length: dict[int, list[str]] = {}
+            for key in self.lexicon.keys:
+                if " " not in key:
+                    by_length.setdefault(len(key), []).append(key)
+            return by_length
+        return self._cached(("names by length",), find).get(length, [])
 
     def _of_corrected_kind(self, readings: list[list[Clause]]) -> list[list[Clause]]:
         """Of the readings of a correction that may take back the thing or the place ("put
@@ -402,6 +413,7 @@ class Interpreter(Goals):
         spared = [p for c in clauses if c.negated and c.intent in ("put", "put-away", "dispose")
                   for p in c.objects if not (p.everything or p.pronoun)]
         self._picked_up.clear()
+        self._respelled_said = None
         self._last_head = None
         self._moved.clear()
         said_before: Clause | None = None
@@ -924,8 +936,10 @@ class Interpreter(Goals):
     # ------------------------------------------------------------------ one clause
     def _step(self, clause: Clause, context: list[Grounded]) -> Step:
         step = Step(clause.intent)
-        if clause.respelled:
-            step.notes.append(clause.respelled)
+        respelled = clause.respelled if clause.respelled != self._respelled_said else None
+        if respelled:
+            step.notes.append(respelled)
+            self._respelled_said = respelled
         if clause.unread:
             step.notes.append(f"I took '{clause.unread}' as said to me, not as a request")
         head = None
@@ -1061,8 +1075,8 @@ class Interpreter(Goals):
         step.score -= {UNKNOWN: 3.0, IMPOSSIBLE: 2.0}.get(step.status, 0.0)
         if step.notes and step.status in (OK, AMBIGUOUS, SEARCH):
             step.answer = (step.answer + " (" + "; ".join(step.notes) + ")").strip()
-        elif clause.respelled:  # a refusal says too what it took the words as
-            step.answer = f"{step.answer} ({clause.respelled})".strip()
+        elif respelled:  # a refusal says too what it took the words as
+            step.answer = f"{step.answer} ({respelled})".strip()
         return step
 
     def _another_source(self, clause: Clause, before: Clause | None,

@@ -3844,3 +3844,15 @@ requests:
   - text: recylce the bottles
     error: true
     answer: ["I don't see any bottles here", "(I read 'recylce' as 'recycle')"]
+  # three-letter slips; the note is said once, by the step that is left of a folded pick
+  - text: take the cup from the counter adn put it in the dishwasher
+    intent: put
+    goal: (in Cup81 Dishwasher30)
+    answer: ["(I read 'adn' as 'and')"]
+  - text: bring me teh milk
+    intent: bring
+    goal: bring CowsMilk-Product101
+  # "thn" is one slip from "then" and from "than": the one that reads
+  - text: bring me the milk thn the cheese
+    steps: [bring, bring]
+    answer: ["(I read 'thn' as 'then')"]
