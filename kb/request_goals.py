@@ -1408,6 +1408,7 @@ class Goals:
 
     @staticmethod
     def _choice_value(value: float | None, unit: str) -> str:
+        """A measure as the answer says it: "1.23 m", "0.6 l", "unknown"."""
         if value is None:
             return "unknown"
         return f"{value:.2f}{unit}" if unit in (" m", " kg") else f"{value:.1f}{unit}"

@@ -566,10 +566,11 @@ class Interpreter(Goals):
             said = {"to": "in", "from": "from"}.get(relation) or RELATION_WORDS.get(relation,
                                                                              "in")
             text = f"{text} {said} {where.text}"
-        said = text.split()
-        named = next((g.individuals for g in context if len(g.individuals) == 1), None)
         landmark_note = ""
-        if named and "it" in said[1:] and said.index("it", 1) == len(said) - 1:
+        said = text.split()
+        named = next((g.individuals for g in context if len(g.individuals) == 1), None) \
+            if len(said) > 1 and said[-1] == "it" else None
+        if named:
             # "recycle the can next to it": the place is the one thing named before
             text = " ".join([*said[:-1], self._said_as(named[0])])
             landmark_note = f"'it' is {local_name(str(named[0]))}, named before"

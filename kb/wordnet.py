@@ -105,7 +105,6 @@ class WordNet:
         self._data_file = open(data, "rb")  # noqa: SIM115
         self._index = mmap.mmap(self._index_file.fileno(), 0, access=mmap.ACCESS_READ)
         self._data = mmap.mmap(self._data_file.fileno(), 0, access=mmap.ACCESS_READ)
-        self._exceptions: dict[str, list[str]] | None = None
         self._synsets: dict[int, Synset] = {}
         self._lookups: dict[str, tuple[int, ...]] = {}
         self._pos_files: list[Any] = []
@@ -157,6 +156,8 @@ class WordNet:
         return False
 
     def _pos_exceptions(self, pos: str) -> dict[str, list[str]]:
+        """WordNet's exception list of a part of speech (``noun.exc``, ``verb.exc`` ...):
+        inflected form -> base forms, read on first use."""
         if pos not in self._pos_exception_maps:
             found: dict[str, list[str]] = {}
             path = self.root / f"{pos}.exc"
@@ -233,18 +234,6 @@ class WordNet:
         return depths
 
     # -------------------------------------------------------------- morphology
-    def _exception_map(self) -> dict[str, list[str]]:
-        if self._exceptions is None:
-            exceptions: dict[str, list[str]] = {}
-            path = self.root / "noun.exc"
-            if path.is_file():
-                for line in path.read_text(encoding="utf-8").splitlines():
-                    parts = line.split()
-                    if len(parts) >= 2:
-                        exceptions[parts[0]] = parts[1:]
-            self._exceptions = exceptions
-        return self._exceptions
-
     def base_forms(self, word: str) -> list[str]:
         """WordNet's noun base forms of ``word`` (``knives`` -> ``knife``), itself first
         when it is a noun; empty when WordNet has none."""
@@ -252,7 +241,7 @@ class WordNet:
         forms: list[str] = []
         if self.has(word):
             forms.append(word)
-        for base in self._exception_map().get(word, []):
+        for base in self._pos_exceptions("noun").get(word, []):
             if base not in forms:
                 forms.append(base)
         for suffix, ending in _NOUN_SUFFIXES:
