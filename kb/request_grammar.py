@@ -796,17 +796,17 @@ def _rank_order(found: list[str]) -> list[str]:
 
 
 #: Words between two clauses (as :func:`words` gives them).
-_CLAUSE_BREAKS = frozenset({",", "and", "then"})
+CLAUSE_BREAKS = frozenset({",", "and", "then"})
 
 
 def _clause_starts(out: list[str], start: int) -> bool:
     """Whether a clause begins at word ``start``."""
-    return start == 0 or out[start - 1] in _CLAUSE_BREAKS
+    return start == 0 or out[start - 1] in CLAUSE_BREAKS
 
 
 def _clause_end(out: list[str], start: int) -> int:
     """Where the clause that word ``start`` is in ends (the next break, or the end)."""
-    return next((i for i in range(start, len(out)) if out[i] in _CLAUSE_BREAKS), len(out))
+    return next((i for i in range(start, len(out)) if out[i] in CLAUSE_BREAKS), len(out))
 
 
 #: Words that take back what was just said: "bring me the cheese, no wait, the butter".
@@ -840,7 +840,7 @@ def _corrected(found: list[str]) -> list[str]:
                 or all(kind == "POLITE" for kind, _ in _word_classes(after)):
             continue  # ("bring me the milk, sorry, please": nothing said instead)
         start = next((i for i in range(len(before) - 1, -1, -1)
-                      if before[i] in _CLAUSE_BREAKS), -1) + 1
+                      if before[i] in CLAUSE_BREAKS), -1) + 1
         if _begins_request(after[0]) or after[0] in ("please", "could", "can"):
             # "bring me the milk, no wait, put it in the fridge": "it" is the milk
             taken_back = _first_noun_phrase(before[start:], dets)
@@ -929,7 +929,7 @@ def _first_noun_phrase(clause: list[str], dets: tuple[str, ...]) -> list[str]:
         return []
     stop = next((i for i in range(start + 1, len(clause))
                  if _PHRASES.get((clause[i],)) in ("FROM", "HERE", "POLITE")
-                 or clause[i] in _CLAUSE_BREAKS), len(clause))
+                 or clause[i] in CLAUSE_BREAKS), len(clause))
     verb = next((kind for w in clause[:start] if (kind := _PHRASES.get((w,))) in VERBS
                  and kind != "POLITE"), None)  # after "could you", "please"
     if verb in _WHERE_TO_VERBS:
@@ -964,7 +964,7 @@ def _and_from(found: list[str]) -> list[str]:
     for i in range(len(out) - 2, 0, -1):
         if out[i] != "and" or out[i + 1] in ("then", "from"):
             continue
-        before = list(itertools.takewhile(lambda w: w not in _CLAUSE_BREAKS,
+        before = list(itertools.takewhile(lambda w: w not in CLAUSE_BREAKS,
                                           reversed(out[:i])))
         after = out[i + 1:_clause_end(out, i + 1)]
         if "from" not in before:
@@ -1136,7 +1136,7 @@ def _have_in_it(found: list[str]) -> list[str]:
     ends = (("in", "it"), ("in", "them"), ("inside", "it"), ("inside", "them"), ("inside",))
     out = list(found)
     for stop in range(len(out), 0, -1):
-        if stop < len(out) and out[stop] not in _CLAUSE_BREAKS:
+        if stop < len(out) and out[stop] not in CLAUSE_BREAKS:
             continue
         end = next((e for e in ends if tuple(out[max(0, stop - len(e)):stop]) == e), None)
         if end is None:
@@ -1652,7 +1652,7 @@ def _all_but(found: list[str]) -> list[str]:
         i += 1
     for i in range(len(out) - 1):
         if out[i] in ("but", "except") and out[i + 1].isdigit() \
-                and (i + 2 == len(out) or out[i + 2] in _CLAUSE_BREAKS or out[i + 2] == "please"):
+                and (i + 2 == len(out) or out[i + 2] in CLAUSE_BREAKS or out[i + 2] == "please"):
             out.insert(i + 2, "ones")
     return out
 
@@ -1666,7 +1666,7 @@ def _with_the_others(found: list[str]) -> list[str]:
     for i in range(len(out) - 2, 0, -1):
         if out[i:i + 2] != ["with", "the"]:
             continue
-        start = next((k for k in range(i - 1, -1, -1) if out[k] in _CLAUSE_BREAKS), -1) + 1
+        start = next((k for k in range(i - 1, -1, -1) if out[k] in CLAUSE_BREAKS), -1) + 1
         end = _clause_end(out, i)
         said = out[i + 2:end]
         if said[-1:] == ["please"]:
@@ -1685,7 +1685,7 @@ def _over_here(found: list[str]) -> list[str]:
     out: list[str] = []
     for i, word in enumerate(found):
         after = found[i + 1:i + 2]
-        if word == "over" and i and (not after or after[0] in _CLAUSE_BREAKS
+        if word == "over" and i and (not after or after[0] in CLAUSE_BREAKS
                                      or after == ["please"]):
             out += ["over", "here"]
         elif not (word == "over" and i and found[i + 1:i + 3] in (["to", "me"], ["to", "us"])):
@@ -1757,18 +1757,18 @@ def _side_first(found: list[str]) -> list[str]:
     while i < len(out) - 2:
         side = _SIDES.get(tuple(out[i:i + 3]))
         det = next((k for k in range(i - 1, -1, -1) if out[k] in _SIDE_DETS
-                    or _PHRASES.get((out[k],)) is not None or out[k] in _CLAUSE_BREAKS), None)
+                    or _PHRASES.get((out[k],)) is not None or out[k] in CLAUSE_BREAKS), None)
         said = 4 if out[i + 3:i + 4] == ["side"] else 3  # "on the left side"
         after = out[i + said:i + said + 1]
         if side is None or det is None or out[det] not in _SIDE_DETS or det == i - 1 \
                 or out[det + 1:i] in (["one"], ["ones"]) \
-                or after and (after == ["of"] or after[0] not in _CLAUSE_BREAKS
+                or after and (after == ["of"] or after[0] not in CLAUSE_BREAKS
                               and _PHRASES.get((after[0],)) is None):
             # (a noun after the side word is its own: "on the left table"; "on the left
             # of the sink" is a relation)
             i += 1
             continue
-        start = next((k for k in range(det, -1, -1) if out[k] in _CLAUSE_BREAKS), -1) + 1
+        start = next((k for k in range(det, -1, -1) if out[k] in CLAUSE_BREAKS), -1) + 1
         end = _clause_end(out, i + said)
         placed = any(_PHRASES.get((w,)) == "REL" for w in out[start:det]) \
             or any(_PHRASES.get((w,)) == "REL" for w in out[i + said:end])
@@ -1803,7 +1803,7 @@ def _purpose_said(found: list[str], i: int) -> int:
         return 0
     n = 3
     if found[i + 3:i + 4] and found[i + 3] in _PURPOSE_ENDS and (
-            i + 4 == len(found) or found[i + 4] in _CLAUSE_BREAKS
+            i + 4 == len(found) or found[i + 4] in CLAUSE_BREAKS
             or _PHRASES.get((found[i + 4],)) in ("POLITE", "AND", "THEN")):
         n = 4
     if n == 3 and verb in _GRAMMAR_WORDS:
@@ -1834,7 +1834,7 @@ def _whole_home(found: list[str]) -> list[str]:
             k += 1
         after = found[k + 1:k + 2]
         if found[i] in ("in", "at", "around", "inside", "throughout") and k < len(found) \
-                and found[k] in _HOMES and (not after or after[0] in _CLAUSE_BREAKS
+                and found[k] in _HOMES and (not after or after[0] in CLAUSE_BREAKS
                                             or after[0] in ("is", "are", "please")):
             i = k + 1
             continue
@@ -1959,7 +1959,7 @@ def _put_there(found: list[str]) -> list[str]:
         extra = 2 if rest[:2] == ["as", "well"] else 1 if rest[:1] in (["too"], ["also"]) \
             else 0
         after = rest[extra:extra + 1]
-        ends = not after or after[0] in _CLAUSE_BREAKS or after == ["please"]
+        ends = not after or after[0] in CLAUSE_BREAKS or after == ["please"]
         said = " ".join(w for w in found[start:i] if w != ",")
         if found[i - 1] == "from":  # "take the cup from there": from the place named
             if not named:
@@ -2021,7 +2021,7 @@ def _counted_after(out: list[str], k: int) -> bool:
     rather than read as "how many cups are in the plates" (unless the relation is said
     again, "... and in the drawers", or the first place was a plural too)."""
     end = next((m for m in range(k, len(out)) if _PHRASES.get((out[m],)) in ("REL", "AND")
-                or out[m] in _CLAUSE_BREAKS), len(out))
+                or out[m] in CLAUSE_BREAKS), len(out))
     last = out[end - 1] if end > k else ""
     return last.endswith("s") and not last.endswith("ss")
 
@@ -2073,7 +2073,7 @@ def _counted_from(found: list[str]) -> list[str]:
                         if out[k] in ORDINAL_WORDS and out[k - 1] in ("the", "a", "my")),
                        None)  # "the second drawer", not "first take the cheese"
         after = out[i + 3:i + 4]
-        if counted is not None and (not after or after[0] in _CLAUSE_BREAKS
+        if counted is not None and (not after or after[0] in CLAUSE_BREAKS
                                     or after[0] == "please"
                                     or _PHRASES.get((after[0],)) == "REL"):
             end = _END_WORDS.get(out[i + 2], out[i + 2])

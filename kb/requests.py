@@ -78,6 +78,7 @@ from homekb.kb.namespaces import HOMEKB, KNOWROB, local_name, short
 from homekb.kb.preferences import preferred_or_storage_classes, preferred_or_storage_places
 from homekb.kb.request_goals import Goals, chosen_objects
 from homekb.kb.request_grammar import (
+    CLAUSE_BREAKS,
     FARTHEST,
     NEAREST,
     RELATION_WORDS,
@@ -85,6 +86,7 @@ from homekb.kb.request_grammar import (
     NotUnderstood,
     Phrase,
     parse,
+    words,
 )
 from homekb.kb.request_spelling import choices, respelled, respelling_note, respellings
 from homekb.kb.request_types import (
@@ -250,6 +252,9 @@ class Interpreter(Goals):
                           "can bring, find, put, put away, throw away, count and weigh "
                           "things, tidy up, set the table, load the dishwasher, and say "
                           "what is where.")
+                rest = _readable_rest(text)
+                if rest is not None:
+                    answer += f" (The rest, '{rest}', reads as a request: ask for it on its own.)"
             else:
                 answer = (f"{exc}. I understand requests such as 'bring me the milk', "
                           "'where is my cup?', 'put the cup in the dishwasher', 'tidy up "
@@ -1385,3 +1390,24 @@ def _score(g: Grounded) -> float:
 __all__ = ["AMBIGUOUS", "BAD_INPUT", "Grounded", "IMPOSSIBLE", "INTENTS", "Interpretation",
            "Interpreter", "KNOWN", "NEGATED", "NOT_UNDERSTOOD", "OK", "SEARCH", "Step",
            "UNKNOWN", "plural"]
+
+
+def _readable_rest(text: str) -> str | None:
+    """Of a request refused for its first verb ("feed the cat, then bring me the milk"),
+    the part after a clause break that reads as a request on its own ("bring me the
+    milk"), or None. Not done in part: the steps were asked together, maybe in order."""
+    said = words(text)
+    for k, word in enumerate(said):
+        if word not in CLAUSE_BREAKS:
+            continue
+        rest = said[k + 1:]
+        while rest and rest[0] in CLAUSE_BREAKS:
+            rest = rest[1:]
+        if not rest:
+            return None
+        try:
+            parse(" ".join(rest))
+        except NotUnderstood:
+            continue
+        return " ".join(rest)
+    return None

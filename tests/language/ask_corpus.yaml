@@ -1261,7 +1261,12 @@ requests:
   # a first part that is no statement is not dropped; its verb is one homekb lacks
   - text: feed the cat, then bring me the milk
     error: true
-    answer: ["I don't know how to feed (in 'feed the cat, then bring me the milk'): I can bring, find"]
+    answer: ["I don't know how to feed (in 'feed the cat, then bring me the milk'): I can bring, find",
+             "(The rest, 'bring me the milk', reads as a request: ask for it on its own.)"]
+  - text: feed the cat and the dog
+    error: true
+    answer: ["I don't know how to feed (in 'feed the cat and the dog'): I can bring, find"]
+    answer_lacks: ["The rest"]
   # where a put's thing goes, said as a side, stays where it goes (refused, not the
   # left plate put in the dishwasher)
   - text: put the cup in the dishwasher and the plate on the left
