@@ -34,7 +34,8 @@ Evidence (:mod:`homekb.kb.build_priors` regenerates everything, into
   bathroom cabinet) is a storage place for a class of the object (strength: the
   confidences of both readings, halved per step when the receptacle is known only
   by a broader class than the storage place), or the object has storage places and
-  this is none of them.
+  this is none of them; the ontology's usual places (``homekb:usualPlaceFor``: a
+  pillow on a bed, a toothbrush by the bathroom sink) count as storage places here.
 
 The model:
 
@@ -311,6 +312,7 @@ class PlacementModel:
         self.strong = float(model.get("knowledge_threshold", 0.0))
         self.offsets = np.asarray(model.get("verdict_offsets", [0.0, 0.0, 0.0]), dtype=float)
         self._storage_cache: dict[URIRef, list[tuple[URIRef, URIRef]]] = {}
+        self._usual: set[tuple[URIRef, URIRef]] = set()
         self._purpose_cache: dict[tuple[URIRef, str], tuple[float, float, str | None]] = {}
         self._place_cache: dict[tuple[str, str], list[Grounding]] = {}
 
@@ -463,13 +465,19 @@ class PlacementModel:
         return found
 
     def _storage_places(self, kb: KnowledgeBase, cls: URIRef) -> list[tuple[URIRef, URIRef]]:
-        """The ontology's storage places for ``cls`` with their reasons, once per class."""
-        from homekb.kb.storage import storage_classes_for
+        """The ontology's storage places and usual places for ``cls`` with their
+        reasons, once per class."""
+        from homekb.kb.storage import storage_classes_for, usual_place_classes_for
 
         places = self._storage_cache.get(cls)
         if places is None:
-            places = self._storage_cache[cls] = storage_classes_for(kb, cls)
+            usual = usual_place_classes_for(kb, cls)
+            self._usual.update((place, reason) for place, reason in usual)
+            places = self._storage_cache[cls] = storage_classes_for(kb, cls) + usual
         return places
+
+    def _axiom_kind(self, place: URIRef, reason: URIRef) -> str:
+        return "a usual place" if (place, reason) in self._usual else "a storage place"
 
     def axiom_places(self, kb: KnowledgeBase, objects: list[Grounding]
                      ) -> list[tuple[URIRef, URIRef]]:
@@ -508,7 +516,7 @@ class PlacementModel:
                         continue
                     if strength > best:
                         best = strength
-                        why = (f"{short(str(place))} is a storage place for "
+                        why = (f"{short(str(place))} is {self._axiom_kind(place, reason)} for "
                                f"{short(str(reason))} ({short(str(obj.cls))} is one); "
                                f"the receptacle is a {short(str(rec.cls))}")
         return round(best, 3), why
@@ -567,7 +575,9 @@ class PlacementModel:
             axioms = self.axiom_places(kb, profile.classes)
             if axioms:
                 elsewhere = profile.classes[0].confidence
-                elsewhere_why = ("the ontology's storage places for it are "
+                kinds = ("storage and usual places" if any(a in self._usual for a in axioms)
+                         else "storage places")
+                elsewhere_why = (f"the ontology's {kinds} for it are "
                                  + ", ".join(sorted({f"{short(str(p))} (as {short(str(r))})"
                                                      for p, r in axioms}))
                                  + "; this receptacle is none of them")
@@ -724,7 +734,11 @@ class PlacementModel:
                          ) -> tuple[str | None, list[Grounding], str]:
         """A receptacle name as Housekeep's receptacle, with its classes."""
         key = "_".join(words_of(text))
-        classes = ground(kb, text, FURNITURE) or ground(kb, text)
+        classes = ground(kb, text, FURNITURE)
+        if not classes and key not in self.receptacles and ground(kb, text, ROOMS):
+            raise InputError(f"{text!r} names a room, not a receptacle: give "
+                             f"ROOM|RECEPTACLE, e.g. '{key}|cabinet'")
+        classes = classes or ground(kb, text)
         if key in self.receptacles:
             return key, classes, "Housekeep's receptacle of that name"
         if not classes:
@@ -781,6 +795,8 @@ def load_model(path: str | Path | None = None) -> PlacementModel:
 
 def parse_candidate(text: str) -> tuple[str | None, str]:
     """``ROOM|RECEPTACLE`` (or a bare receptacle) as (room, receptacle) text."""
+    if text.count("|") > 1:
+        raise InputError(f"candidate {text!r} has more than one '|': give ROOM|RECEPTACLE")
     if "|" in text:
         room, _, receptacle = text.partition("|")
         if not words_of(receptacle):

@@ -47,6 +47,12 @@ _STORAGE_CLASSES_SPARQL = ("SELECT DISTINCT ?placeClass ?reason WHERE {" + _REST
                            + "  FILTER(isIRI(?placeClass))\n}")
 
 
+_USUAL_CLASSES_SPARQL = _STORAGE_CLASSES_SPARQL.replace(
+    "knowrob:typePrimaryFunction-StoragePlaceFor", "homekb:usualPlaceFor")
+_USUAL_RULE_SPARQL = STORAGE_RULE_SPARQL.replace(
+    "knowrob:typePrimaryFunction-StoragePlaceFor", "homekb:usualPlaceFor")
+
+
 def storage_reasons(kb: KnowledgeBase, place: URIRef, obj: URIRef) -> list[URIRef]:
     """The classes because of which ``place`` is a storage place for ``obj``.
 
@@ -71,6 +77,26 @@ def storage_classes_for(kb: KnowledgeBase, obj: URIRef) -> list[tuple[URIRef, UR
     """
     rows = sparql.select(kb, _STORAGE_CLASSES_SPARQL, {"object": obj})
     return sorted({(row.placeClass, row.reason) for row in rows},
+                  key=lambda pair: (str(pair[0]), str(pair[1])))
+
+
+def usual_place_classes_for(kb: KnowledgeBase, obj: URIRef) -> list[tuple[URIRef, URIRef]]:
+    """Classes of place where ``obj`` is usually kept while in use (a pillow on a bed, a
+    toothbrush by the bathroom sink), with the reason: (class, reason).
+
+    The same rule as :func:`storage_classes_for` over ``homekb:usualPlaceFor``
+    restrictions; a usual place is where an object belongs, but not where it is put
+    away, so "put away" and the Prolog storage predicates do not use it.
+    """
+    rows = sparql.select(kb, _USUAL_CLASSES_SPARQL, {"object": obj})
+    return sorted({(row.placeClass, row.reason) for row in rows},
+                  key=lambda pair: (str(pair[0]), str(pair[1])))
+
+
+def usual_places(kb: KnowledgeBase, obj: URIRef) -> list[tuple[URIRef, URIRef]]:
+    """Every individual that is a usual place for ``obj``, with the reason: (place, class)."""
+    rows = sparql.select(kb, _USUAL_RULE_SPARQL, {"object": obj})
+    return sorted({(row.place, row.reason) for row in rows if isinstance(row.place, URIRef)},
                   key=lambda pair: (str(pair[0]), str(pair[1])))
 
 

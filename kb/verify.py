@@ -4,7 +4,8 @@ For an object: where it is (its computed in/on relations), where it belongs (the
 storage places for it, with the reason class), and a verdict:
 
 * ``correct``: it is in a storage place for it (or on one that is an open surface,
-  such as a shelf; also when it is in a part of such a place);
+  such as a shelf; also when it is in a part of such a place), or, unless a
+  person's preference covers it, on a usual place for it (a pillow on a bed);
 * ``misplaced``: a storage rule covers it, but it is in none of its storage places;
   then the suggestions are storage places of the map that it fits into, nearest
   first;
@@ -26,6 +27,7 @@ from homekb.kb.preferences import (
     preferred_or_storage_places,
     preferred_storage,
 )
+from homekb.kb.storage import usual_places
 from homekb.kb.store import KnowledgeBase
 
 CORRECT, MISPLACED, NO_RULE = "correct", "misplaced", "no-rule"
@@ -147,6 +149,14 @@ def verify(kb: KnowledgeBase, obj: URIRef) -> Verdict:
     if good:
         verdict.verdict = CORRECT
         verdict.message = f"{name} is in its storage place {local_name(str(good[0]))}{rule}"
+        return verdict
+    # where a kind of thing is kept in use (a pillow on the bed) is not misplaced,
+    # unless a person's preference says where it goes
+    usual = ([] if preferred is not None
+             else sorted(where & {p for p, _ in usual_places(kb, obj)}, key=str))
+    if usual:
+        verdict.verdict = CORRECT
+        verdict.message = f"{name} is on its usual place {local_name(str(usual[0]))}"
         return verdict
     verdict.verdict = MISPLACED
     kinds = (preferred.placement.receptacle if preferred is not None

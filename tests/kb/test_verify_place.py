@@ -142,3 +142,41 @@ def test_objects_without_a_storage_axiom_are_judged_by_the_placement_priors(demo
     assert in_fridge.evidence["verdict"] == "implausible"
     assert in_fridge.verdict == MISPLACED
     assert in_fridge.evidence["score"] < on_table.evidence["score"]
+
+
+BEDROOM = """\
+homekb: 1
+namespace: http://homekb.org/homes/bedroom#
+map: BedroomMap
+rooms:
+  - {name: Bedroom1, class: BedRoom, box: {x: [0, 4], y: [0, 4]}}
+furniture:
+  - {name: Bed1, class: Bed-PieceOfFurniture, pose: {x: 1.0, y: 2.0},
+     size: [2.0, 1.4, 0.5]}
+  - {name: Wardrobe1, class: "homekb:Wardrobe", pose: {x: 3.5, y: 3.6, facing: -90},
+     size: [0.6, 1.2, 2.0]}
+  - {name: Table1, class: Table-PieceOfFurniture, pose: {x: 3.0, y: 1.0},
+     size: [0.6, 0.6, 0.7]}
+objects:
+  - {name: Pillow1, class: "homekb:Pillow", on: Bed1, size: [0.45, 0.45, 0.15]}
+  - {name: Pillow2, class: "homekb:Pillow", on: Table1, size: [0.45, 0.45, 0.15]}
+"""
+
+
+def test_an_object_on_its_usual_place_is_not_misplaced(tmp_path):
+    """A pillow on the bed is where it belongs (homekb:usualPlaceFor), though it is
+    stored in the wardrobe; a pillow on a table is misplaced and goes to the
+    wardrobe, its storage place."""
+    from homekb.kb.maps import open_kb
+
+    path = tmp_path / "bedroom.yaml"
+    path.write_text(BEDROOM, encoding="utf-8")
+    kb = open_kb([str(path)])
+    home = Namespace("http://homekb.org/homes/bedroom#")
+    on_bed = verify(kb, home.Pillow1)
+    assert on_bed.verdict == CORRECT
+    assert "usual place Bed1" in on_bed.message
+    on_table = verify(kb, home.Pillow2)
+    assert on_table.verdict == MISPLACED
+    assert on_table.belongs == [{"place": str(home.Wardrobe1),
+                                 "reason": "http://homekb.org/ontology#HouseholdTextile"}]

@@ -68,6 +68,24 @@ def test_names_outside_housekeep(kb: KnowledgeBase) -> None:
     assert "Wardrobe is a storage place for homekb:Clothing" in details
 
 
+@pytest.mark.parametrize(("obj", "usual", "other"), [
+    ("toothbrush", "bathroom|sink", "kitchen|fridge"),
+    ("shampoo", "bathroom|bathtub", "kitchen|fridge"),
+    ("dish soap", "kitchen|sink", "bedroom|bed"),
+    ("pillow", "bedroom|bed", "kitchen|sink"),
+    ("blanket", "living_room|sofa", "bathroom|bathtub"),
+])
+def test_usual_places_count_as_belonging(kb: KnowledgeBase, obj: str, usual: str,
+                                         other: str) -> None:
+    """Housekeep's train objects hold no toiletries or bedding; the ontology's usual
+    places (homekb:usualPlaceFor) say where such things are kept in use."""
+    ranked = {j.candidate: j for j in judge(kb, obj, [usual, other])}
+    assert ranked[usual].verdict == "correct"
+    assert ranked[usual].score > ranked[other].score
+    assert any("is a usual place for" in (e["detail"] or "")
+               for e in ranked[usual].evidence)
+
+
 def test_parse_candidate() -> None:
     assert parse_candidate("kitchen|fridge") == ("kitchen", "fridge")
     assert parse_candidate("fridge") == (None, "fridge")
@@ -75,6 +93,8 @@ def test_parse_candidate() -> None:
         parse_candidate("kitchen|")
     with pytest.raises(InputError):
         parse_candidate("  ")
+    with pytest.raises(InputError, match="more than one"):
+        parse_candidate("kitchen|fridge|x")
 
 
 def test_bad_input(kb: KnowledgeBase) -> None:
@@ -88,6 +108,8 @@ def test_bad_input(kb: KnowledgeBase) -> None:
         judge(kb, "", CUP)
     with pytest.raises(InputError):
         judge(kb, "cup", [])
+    with pytest.raises(InputError, match="names a room, not a receptacle"):
+        judge(kb, "milk", ["kitchen"])
 
 
 def test_judge_place_for_verify() -> None:
