@@ -13,11 +13,12 @@ and the caches.
 
 from __future__ import annotations
 
+import re
 from collections.abc import Callable
 from dataclasses import dataclass, replace
 from typing import Any
 
-from rdflib import OWL, RDF, URIRef
+from rdflib import OWL, RDF, RDFS, URIRef
 
 from homekb.kb.computables import IN, ON, relations_of
 from homekb.kb.errors import InputError
@@ -295,8 +296,8 @@ class Goals:
             kinds = self._storage_kinds(obj)
             if kinds and not any(p == target for p, _ in self._storage(obj)):
                 step.notes.append(f"{local_name(str(obj))} is usually kept in a "
-                                  + " or ".join(sorted({self.lexicon.name(c)
-                                                        for c, _ in kinds})))
+                                  + join_words(sorted({self.lexicon.name(c)
+                                                       for c, _ in kinds}), "or"))
         step.goal = conjunction(atoms)
         step.answer = (f"I'll put {join_words([self.words.name(o) for o in objects])} {relation} "
                        f"{self.words.name(target)}.")
@@ -952,6 +953,8 @@ class Goals:
                     step.answer = (f"There is no bin for {self.words.name(obj)} here (the "
                                    f"bins: {join_words([local_name(str(b)) for b in bins])}).")
                     return
+                step.notes.extend(n for n in self._why_this_bin(obj, own, bins)
+                                  if n not in step.notes)
         atoms = []
         for obj in objects:
             options = [b for b in bins_for[obj] if not self._fit_problem(obj, b)]
@@ -976,6 +979,29 @@ class Goals:
             first = bins_for[objects[0]][0]
             step.target = Grounded("bin", next(iter(self.kb.map.objects(first, RDF.type)),
                                                None), [first], 1.0, "the bin it belongs in")
+
+    def _why_this_bin(self, obj: URIRef, own: list[URIRef], bins: list[URIRef]) -> list[str]:
+        """What a person may not guess about the bin chosen for ``obj``: that a pouch
+        goes to the can bin (its rule, when the bin's name does not say it), or that a
+        mug thrown away is no waste (it goes to the general bin as asked)."""
+        name = local_name(str(obj))
+        if not own:
+            kinds = self._storage_kinds(obj)
+            if kinds and not any(p in bins for p, _ in self._storage(obj)):
+                kept = join_words(sorted({self.lexicon.name(c) for c, _ in kinds}), "or")
+                return [f"{name} is not waste, it is usually kept in a {kept}; as you asked, "
+                        f"it goes into the general bin"]
+            return []
+        notes = []
+        for place in own[:1]:
+            reasons = sorted({self.lexicon.name(r) for p, r in self._storage(obj) if p == place})
+            said = {w.lower() for w in re.findall(r"[A-Za-z][a-z]*", local_name(str(place)))}
+            said.update(str(self.kb.map.value(place, RDFS.label) or "").lower().split())
+            unsaid = [r for r in reasons if not set(r.split()) <= said]
+            if unsaid:
+                notes.append(f"{local_name(str(place))} is the bin for "
+                             + join_words([plural(r) for r in unsaid]))
+        return notes
 
     def _count(self, clause: Clause, step: Step) -> None:
         lines = []

@@ -669,6 +669,21 @@ requests:
     intent: dispose
     steps: [dispose, dispose]
     goal: (then (in Bottle1 BottleBin1) (in Can1 CanBin1))
+  - text: recycle the pouch
+    map: recycling
+    intent: dispose
+    goal: (in Pouch1 CanBin1)
+    answer: [CanBin1 is the bin for pouches]
+  - text: throw away the mug
+    map: recycling
+    intent: dispose
+    goal: (in Mug1 SmallBin1)
+    answer: [Mug1 is not waste, usually kept in a cupboard, as you asked, general bin]
+  - text: throw the bottles away
+    map: recycling
+    intent: dispose
+    goal: (and (in Bottle1 BottleBin1) (in Bottle2 BottleBin1))
+    answer_lacks: [the bin for, not waste]
   - text: recycle the cans and then the bottles
     map: recycling
     steps: [dispose, dispose]
