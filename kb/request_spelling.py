@@ -65,21 +65,26 @@ def within(word: str, other: str, limit: int) -> int | None:
 
 def respellings(text: str, known: Callable[[str], bool],
                 names: Callable[[int], Iterable[str]],
-                as_near: bool = False) -> list[tuple[str, list[str]]]:
+                as_near: bool = False, targets: Iterable[str] | None = None
+                ) -> list[tuple[str, list[str]]]:
     """(word as said, grammar words it may be) for each word of ``text`` taken as
     misspelled: not a grammar word, not ``known`` (a word homekb knows), within
     :func:`allowed_slips` of a grammar word, and nearer to it than to any of
     ``names(length)`` (the one-word names of the ontology of that length), or, with
     ``as_near``, as near ("tiddy up": "tidy" and "teddy"). The grammar words are those
     as near as the nearest, the one with more letters in order first ("whre": "where",
-    then "were"); which reads is for the parser to say (:func:`choices`)."""
+    then "were"); which reads is for the parser to say (:func:`choices`). ``targets``
+    replaces the grammar words as what a word may be misspelled from (the attribute
+    words: "the rigth table")."""
     grammar = grammar_words()
+    candidates = _candidates() if targets is None else tuple(
+        sorted(w for w in targets if len(w) >= SHORTEST and w.isalpha()))
     found: list[tuple[str, list[str]]] = []
     for word in dict.fromkeys(words(text)):
         if len(word) < SHORTEST or not word.isalpha() or word in grammar or known(word):
             continue
         limit = allowed_slips(word)
-        near = [(n, c) for c in _candidates() if (n := within(word, c, limit)) is not None]
+        near = [(n, c) for c in candidates if (n := within(word, c, limit)) is not None]
         if not near:
             continue
         distance = min(n for n, _ in near)

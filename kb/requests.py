@@ -85,10 +85,19 @@ from homekb.kb.request_grammar import (
     Clause,
     NotUnderstood,
     Phrase,
+    grammar_words,
     parse,
     words,
 )
-from homekb.kb.request_spelling import choices, respelled, respelling_note, respellings
+from homekb.kb.request_spelling import (
+    SHORTEST,
+    allowed_slips,
+    choices,
+    respelled,
+    respelling_note,
+    respellings,
+    within,
+)
 from homekb.kb.request_types import (
     AMBIGUOUS,
     BAD_INPUT,
@@ -238,6 +247,13 @@ class Interpreter(Goals):
             return Interpretation(str(text), [Step("none", status=NOT_UNDERSTOOD,
                                                    answer="You did not ask anything.")],
                                   NOT_UNDERSTOOD, "You did not ask anything.", None)
+        typo = self._misspelled_modifier(text)
+        if typo is not None:
+            word, name = typo
+            answer = (f"I don't know the word '{word}' (in {text.strip()!r}); did you mean "
+                      f"{name}?")
+            return Interpretation(text, [Step("none", status=NOT_UNDERSTOOD, answer=answer)],
+                                  NOT_UNDERSTOOD, answer, None)
         began = time.perf_counter()
         try:
             readings = self._parse_respelled(text)
@@ -296,7 +312,7 @@ class Interpreter(Goals):
         or "then", whichever reads), their clauses saying so. Raises the first
         :class:`NotUnderstood` when none does."""
         try:
-            return parse(text)
+            return self._attributes_respelled(text, parse(text))
         except NotUnderstood as exc:
             failure = exc
         tried: list[list[tuple[str, str]]] = []
@@ -315,6 +331,56 @@ class Interpreter(Goals):
                         clause.respelled = respelling_note(changes)
                 return readings
         raise failure
+
+    def _attributes_respelled(self, text: str, readings: list[list[Clause]]
+                              ) -> list[list[Clause]]:
+        """A request that reads with a word homekb does not know one slip from one
+        attribute word ("the bottle on the rigth table") is read with that word (and says
+        so): the reading would otherwise drop it and might take the left table. Kept as
+        read when the respelled text does not parse."""
+        options = respellings(text, self._knows_word, self._names_of_length,
+                              targets=ATTRIBUTES)
+        # ("others" is no misspelled "other": a word that is an attribute with an s is
+        # read as it is)
+        changes = [(word, near[0]) for word, near in options
+                   if len(near) == 1 and word not in (near[0] + "s", near[0] + "es")]
+        if not changes:
+            return readings
+        try:
+            respelled_readings = parse(respelled(text, changes))
+        except NotUnderstood:
+            return readings
+        for reading in respelled_readings:
+            for clause in reading:
+                clause.respelled = respelling_note(changes)
+        return respelled_readings
+
+    def _misspelled_modifier(self, text: str) -> tuple[str, str] | None:
+        """A word before a noun ("the cup on the coffe table") that homekb does not know
+        and that is one slip from one name of the ontology or the map, nearer than to
+        any other, and from no attribute word (those are read as the attribute): (word,
+        name). Grounding would read the phrase by its head noun alone, any table; so it
+        is asked back, as a misspelled head noun is by grounding ("the chese")."""
+        said = words(text)
+        grammar = grammar_words()
+        # "Tim's cup": a name, not a misspelled "tin"
+        owners = set(re.findall(r"([a-z]+)['\u2019]s\b", text.lower()))
+        for word, after in zip(said, said[1:], strict=False):
+            if (after == "," or after in grammar or len(word) < SHORTEST or not word.isalpha()
+                    or word in grammar or word in owners or self._knows_word(word)):
+                continue
+            limit = allowed_slips(word)
+            # (a misspelled grammar word is respelled by the parse, an attribute word
+            # by _attributes_respelled)
+            if any(within(word, w, limit) is not None for w in (*ATTRIBUTES, *grammar)):
+                continue
+            near = sorted((n, name) for length in range(len(word) - limit,
+                                                        len(word) + limit + 1)
+                          for name in self._names_of_length(length)
+                          if (n := within(word, name, limit)) is not None)
+            if near and (len(near) == 1 or near[0][0] < near[1][0]):
+                return word, near[0][1]
+        return None
 
     def _knows_word(self, word: str) -> bool:
         """Whether ``word`` is a word homekb knows (a name in the ontology or the map, or

@@ -3610,6 +3610,24 @@ requests:
   - text: brign me the chese
     error: true
     answer: ["did you mean cheese?"]
+  # so is a misspelled noun in front of another: read by its head alone it is any table
+  - text: bring me the cup on the coffe table
+    error: true
+    answer: ["I don't know the word 'coffe' (in 'bring me the cup on the coffe table'); did you mean coffee?"]
+  - text: bring me Tim's cup
+    intent: bring
+    answer_lacks: [did you mean]
+  # a misspelled attribute word is read as the attribute, and said so
+  - text: recycle the bottle on the rigth table
+    map: recycling
+    intent: dispose
+    goal: (in Bottle2 BottleBin1)
+    answer: ["I read 'rigth' as 'right'"]
+  - text: throw away the bottle on the lefft table
+    map: recycling
+    intent: dispose
+    goal: (in Bottle1 BottleBin1)
+    answer: ["I read 'lefft' as 'left'"]
   # ------------------------------------------------------------------ a side for a place
   - text: put the cup on the left
     error: true
