@@ -975,7 +975,8 @@ class Goals:
             by_bin.setdefault(join_words(options, "or"), []).append(local_name(str(obj)))
         step.answer = "I'll throw " + join_words([f"{join_words(things)} into {where}"
                                                   for where, things in by_bin.items()]) + "."
-        if step.target is None and chosen:
+        # (things that go to different bins have no one target: the goal says which)
+        if step.target is None and len(chosen) == 1:
             first = bins_for[objects[0]][0]
             step.target = Grounded("bin", next(iter(self.kb.map.objects(first, RDF.type)),
                                                None), [first], 1.0, "the bin it belongs in")

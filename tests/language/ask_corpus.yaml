@@ -672,6 +672,7 @@ requests:
   - text: recycle the pouch
     map: recycling
     intent: dispose
+    target: CanBin1
     goal: (in Pouch1 CanBin1)
     answer: [CanBin1 is the bin for pouches]
   - text: throw away the mug
@@ -2496,6 +2497,8 @@ requests:
       (and (in Bottle1 BottleBin1) (in Bottle2 BottleBin1) (in Can1 CanBin1) (in Can2 CanBin1)
       (in Pouch1 CanBin1))
     answer: [Bottle1 and Bottle2 into BottleBin1, Mug1 is not waste]
+    # two bins: no one target, the goal says which
+    target: null
   - text: throw everything away except the pouch
     map: recycling
     intent: dispose

@@ -105,8 +105,11 @@ def check(entry: dict, session: Session, home_files: dict[str, str]) -> None:
         assert sorted(_names(data["except"])) == sorted(entry["except"])
     if "target" in entry:
         target = data["target"]
-        assert target is not None
-        assert entry["target"] in (local_name(target), short(target))
+        if entry["target"] is None:
+            assert target is None
+        else:
+            assert target is not None
+            assert entry["target"] in (local_name(target), short(target))
     if "steps" in entry:
         assert [s["intent"] for s in data["steps"]] == entry["steps"]
     if "negated" in entry:
