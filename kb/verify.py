@@ -156,7 +156,7 @@ def verify(kb: KnowledgeBase, obj: URIRef) -> Verdict:
              else sorted(where & {p for p, _ in usual_places(kb, obj)}, key=str))
     if usual:
         verdict.verdict = CORRECT
-        verdict.message = f"{name} is on its usual place {local_name(str(usual[0]))}"
+        verdict.message = f"{name} is at its usual place {local_name(str(usual[0]))}"
         return verdict
     verdict.verdict = MISPLACED
     kinds = (preferred.placement.receptacle if preferred is not None
