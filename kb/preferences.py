@@ -87,18 +87,23 @@ class Placement:
     """Where an object goes by the preferences, and why."""
 
     object: str
-    receptacle: str
+    receptacle: str | None  # None only when the object is unknown (``error`` says why)
     rule: str
-    kind: str  # example, class, attribute, storage, priors
+    kind: str  # example, class, attribute, storage, priors, unknown
     category: str | None = None
     examples: list[str] = field(default_factory=list)
     confidence: float = 1.0
+    error: str | None = None
 
     def to_dict(self) -> dict[str, Any]:
-        """JSON-ready: ``{object, receptacle, rule, kind, category, examples, confidence}``."""
-        return {"object": self.object, "receptacle": self.receptacle, "rule": self.rule,
+        """JSON-ready: ``{object, receptacle, rule, kind, category, examples, confidence}``
+        and, for an object homekb cannot ground, ``error``."""
+        data = {"object": self.object, "receptacle": self.receptacle, "rule": self.rule,
                 "kind": self.kind, "category": self.category, "examples": self.examples,
                 "confidence": self.confidence}
+        if self.error is not None:
+            data["error"] = self.error
+        return data
 
 
 def _same(a: str, b: str) -> bool:
@@ -113,12 +118,21 @@ def learn(kb: KnowledgeBase, receptacles: list[str], examples: list[Any]) -> Pre
         raise InputError("receptacles must be a list of names")
     if examples is not None and not isinstance(examples, list):
         raise InputError(f"examples must be a list of [object, receptacle] pairs, got "
-                         f"{examples!r}")
+                         f"{json.dumps(examples, default=str)}")
     prefs = Preferences(list(receptacles), [])
     for receptacle in receptacles:
         prefs.receptacle_classes[receptacle] = ground_receptacle(kb, receptacle)
+    said: dict[tuple[str, ...], tuple[int, str]] = {}
     for number, example in enumerate(examples or [], 1):
-        prefs.examples.append(ground_example(kb, number, example, receptacles))
+        grounded = ground_example(kb, number, example, receptacles)
+        key = tuple(words_of(grounded.object))
+        if key in said and said[key][1] != grounded.receptacle:
+            first, where = said[key]
+            raise InputError(f"examples {first} and {number} contradict each other: "
+                             f"{grounded.object} -> {where} and -> {grounded.receptacle}; "
+                             f"give one receptacle per object")
+        said.setdefault(key, (number, grounded.receptacle))
+        prefs.examples.append(grounded)
     if not prefs.examples:
         raise InputError("no examples given: preferences need [object, receptacle] pairs")
     return prefs
@@ -142,7 +156,8 @@ def ground_example(kb: KnowledgeBase, number: int, example: Any, receptacles: li
     """Example ``number``, ``[object, receptacle]``, checked and grounded."""
     if (not isinstance(example, list | tuple) or len(example) != 2
             or not all(isinstance(x, str) for x in example)):
-        raise InputError(f"example {number} must be [object, receptacle], got {example!r}")
+        raise InputError(f"example {number} must be [object, receptacle], got "
+                         f"{json.dumps(example, default=str)}")
     obj, receptacle = example
     matches = [r for r in receptacles if _same(r, receptacle)]
     if not matches:
@@ -247,11 +262,26 @@ def _fallback(kb: KnowledgeBase, prefs: Preferences, obj: str, cls: URIRef) -> P
 def prefer(kb: KnowledgeBase, receptacles: list[str], examples: list[Any],
            objects: list[str]) -> list[Placement]:
     """Learn the preferences and place each object (names kept verbatim)."""
-    prefs = learn(kb, receptacles, examples)
+    return place_all(kb, learn(kb, receptacles, examples), objects)
+
+
+def place_all(kb: KnowledgeBase, prefs: Preferences, objects: list[str]) -> list[Placement]:
+    """Place each object by learned preferences (names kept verbatim; empty names left
+    out)."""
     names = [o for o in objects if words_of(o)]
     if not names:
         raise InputError("no objects to place")
-    return [place(kb, prefs, o) for o in names]
+    return [_place_or_say(kb, prefs, o) for o in names]
+
+
+def _place_or_say(kb: KnowledgeBase, prefs: Preferences, obj: str) -> Placement:
+    """:func:`place`, or for an object homekb cannot ground a placement that says so
+    (receptacle None), so that one unknown word does not cost the others theirs."""
+    try:
+        return place(kb, prefs, obj)
+    except InputError as exc:
+        return Placement(obj, None, f"not placed: {exc}", "unknown", confidence=0.0,
+                         error=str(exc))
 
 
 def read_examples(path: str | Path) -> tuple[list[str], list[Any]]:
@@ -504,6 +534,7 @@ def split_objects(text: str) -> list[str]:
 
 __all__ = ["LEARNED", "Example", "Placement", "PreferredStorage", "Preferences", "attach",
            "ground_example", "ground_receptacle", "learn", "learned_place", "load_preferences",
-           "place", "prefer", "preferred_or_storage_classes", "preferred_or_storage_places",
-           "preferences_triples", "preferred_storage", "read_examples", "restore_preferences",
+           "place", "place_all", "prefer", "preferred_or_storage_classes",
+           "preferred_or_storage_places", "preferences_triples", "preferred_storage",
+           "read_examples", "restore_preferences",
            "split_objects", "with_preferences"]

@@ -10,6 +10,7 @@ the rule is printed. ``--batch FILE.jsonl`` takes one request per line
 from __future__ import annotations
 
 import argparse
+import sys
 from typing import Any
 
 from homekb.cli_common import add_json, add_map_options, emit
@@ -43,18 +44,27 @@ def register(commands: Any) -> None:
     parser.set_defaults(handler=run)
 
 
-def answer(kb: Any, receptacles: Any, examples: Any, objects: Any) -> dict[str, Any]:
-    """The JSON answer for one request."""
-    from homekb.kb.preferences import prefer, split_objects
+def answer(kb: Any, receptacles: Any, examples: Any, objects: Any,
+           source: str | None = None) -> dict[str, Any]:
+    """The JSON answer for one request (``source``: the file the receptacles and examples
+    come from, named by their errors). An object homekb cannot ground gets a placement
+    with receptacle null and an ``error``; the others are placed."""
+    from homekb.kb.preferences import learn, place_all, split_objects
 
     if isinstance(objects, str):
         objects = split_objects(objects)
     if not isinstance(objects, list) or not all(isinstance(o, str) for o in objects):
         raise InputError('"objects" must be a list of names (or one comma-separated text)')
     if not isinstance(examples, list):
-        raise InputError('"examples" must be a list of [object, receptacle] pairs')
-    placements = prefer(kb, receptacles, examples, objects)
-    return {"placements": [p.to_dict() for p in placements]}
+        raise InputError('"examples" must be a list of [object, receptacle] pairs',
+                         source=source)
+    try:
+        prefs = learn(kb, receptacles, examples)
+    except InputError as exc:
+        if exc.source is None and source is not None:
+            raise InputError(str(exc), source=source) from None
+        raise
+    return {"placements": [p.to_dict() for p in place_all(kb, prefs, objects)]}
 
 
 def run(args: argparse.Namespace) -> int:
@@ -69,12 +79,19 @@ def run(args: argparse.Namespace) -> int:
         return run_batch(args.batch, lambda request: answer(
             kb, request.get("receptacles"), request.get("examples"), request.get("objects")))
     receptacles, examples = read_examples(args.examples)
-    data = answer(kb, receptacles, examples, split_objects(args.objects))
+    data = answer(kb, receptacles, examples, split_objects(args.objects),
+                  source=args.examples)
 
     def text() -> str:
         width = max(len(p["object"]) for p in data["placements"])
-        return "\n".join(f"{p['object']:<{width}} -> {p['receptacle']}   ({p['rule']})"
-                         for p in data["placements"])
+        shown = [p["receptacle"] or "(nowhere)" for p in data["placements"]]
+        room = max(len(r) for r in shown)
+        return "\n".join(f"{p['object']:<{width}} -> {r:<{room}}   ({p['rule']})"
+                         for p, r in zip(data["placements"], shown, strict=True))
 
     emit(args, data, text)
-    return 0
+    # an object homekb cannot ground is bad input, though the others are placed
+    unknown = [p for p in data["placements"] if "error" in p]
+    for placement in unknown:
+        print(f"homekb prefer: error: {placement['error']}", file=sys.stderr)
+    return 2 if unknown else 0

@@ -99,7 +99,13 @@ def test_bad_input(kb: KnowledgeBase) -> None:
     with pytest.raises(UnknownTermError):
         learn(kb, ["flurbozz"], [["fork", "flurbozz"]])
     with pytest.raises(UnknownTermError):
-        prefer(kb, ["drawer"], [["fork", "drawer"]], ["xyzzy"])
+        place(kb, learn(kb, ["drawer"], [["fork", "drawer"]]), "xyzzy")
+    # one unknown object does not cost the others their places
+    placed = prefer(kb, ["drawer"], [["fork", "drawer"]], ["xyzzy", "knife"])
+    assert placed[0].receptacle is None and "unknown object 'xyzzy'" in placed[0].error
+    assert placed[1].receptacle == "drawer" and placed[1].error is None
+    with pytest.raises(InputError, match="examples 1 and 3 contradict each other"):
+        learn(kb, ["drawer", "shelf"], [["mug", "shelf"], ["fork", "drawer"], ["mug", "drawer"]])
     with pytest.raises(InputError):
         learn(kb, ["drawer"], [])
     with pytest.raises(InputError):
@@ -143,9 +149,17 @@ def test_cli_text(examples_file: Path, capsys) -> None:
 
 
 def test_cli_bad_input(examples_file: Path, tmp_path: Path, capsys) -> None:
-    assert main(["prefer", "--examples", str(examples_file), "--objects", "xyzzy"]) == 2
-    err = capsys.readouterr().err
-    assert err.startswith("homekb prefer: error:") and "Traceback" not in err
+    assert main(["prefer", "--examples", str(examples_file), "--objects", "xyzzy, bowl",
+                 "--json"]) == 2
+    captured = capsys.readouterr()
+    assert captured.err.startswith("homekb prefer: error:") and "Traceback" not in captured.err
+    placements = json.loads(captured.out)["placements"]
+    assert [p["receptacle"] for p in placements] == [None, "upper cabinet"]
+    # an error in the examples names the file
+    bad = tmp_path / "bad.yml"
+    bad.write_text(yaml.safe_dump({"receptacles": ["drawer"], "examples": [["fork", "box"]]}))
+    assert main(["prefer", "--examples", str(bad), "--objects", "bowl"]) == 2
+    assert f"{bad}: example 1" in capsys.readouterr().err
     assert main(["prefer", "--examples", str(tmp_path / "missing.yml"),
                  "--objects", "bowl"]) == 2
     assert main(["prefer", "--objects", "bowl"]) == 2
