@@ -801,7 +801,10 @@ def parse_candidate(text: str) -> tuple[str | None, str]:
         room, _, receptacle = text.partition("|")
         if not words_of(receptacle):
             raise InputError(f"candidate {text!r} names no receptacle after '|'")
-        return (room if words_of(room) else None), receptacle
+        if not words_of(room):
+            raise InputError(f"candidate {text!r} names no room before '|': give "
+                             f"ROOM|RECEPTACLE, or the receptacle alone")
+        return room, receptacle
     if not words_of(text):
         raise InputError(f"empty candidate {text!r}: give ROOM|RECEPTACLE")
     return None, text

@@ -43,6 +43,9 @@ from homekb.kb.request_parser import MAX_READINGS, combine, cut, fill, forget_pa
 #: Words of one request, at most: Earley parsing grows with the cube of the length, and
 #: a longer request is better said in parts.
 MAX_WORDS = 60
+#: Longer requests are refused too (sixty words are rarely more than 400 letters; one
+#: huge word would otherwise be echoed back in every answer).
+MAX_CHARACTERS = 600
 
 _CONTRACTIONS = {
     "don't": "do not", "dont": "do not", "doesn't": "does not", "didn't": "did not",
@@ -2146,6 +2149,9 @@ def parse(text: str) -> list[list[Clause]]:
     if len(words(text)) > MAX_WORDS:
         raise NotUnderstood(f"The request has more than {MAX_WORDS} words; please say it in "
                             "shorter parts")
+    if len(text) > MAX_CHARACTERS:
+        raise NotUnderstood(f"The request has more than {MAX_CHARACTERS} characters; please "
+                            "say it in shorter parts")
     try:
         return _parse_tokens(text, lex(text))
     except EitherCorrection as either:

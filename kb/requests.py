@@ -247,13 +247,6 @@ class Interpreter(Goals):
             return Interpretation(str(text), [Step("none", status=NOT_UNDERSTOOD,
                                                    answer="You did not ask anything.")],
                                   NOT_UNDERSTOOD, "You did not ask anything.", None)
-        typo = self._misspelled_modifier(text)
-        if typo is not None:
-            word, name = typo
-            answer = (f"I don't know the word '{word}' (in {text.strip()!r}); did you mean "
-                      f"{name}?")
-            return Interpretation(text, [Step("none", status=NOT_UNDERSTOOD, answer=answer)],
-                                  NOT_UNDERSTOOD, answer, None)
         began = time.perf_counter()
         try:
             readings = self._parse_respelled(text)
@@ -277,6 +270,15 @@ class Interpreter(Goals):
                           "the kitchen', 'throw away all the bottles' or 'count the cans'.")
             return Interpretation(text, [Step("none", status=NOT_UNDERSTOOD, answer=answer)],
                                   NOT_UNDERSTOOD, answer, None)
+        respelled_words = {word for reading in readings for clause in reading
+                           for word in re.findall(r"'([^']+)' as", clause.respelled or "")}
+        typo = self._misspelled_modifier(text, respelled_words)
+        if typo is not None:
+            word, name = typo
+            answer = (f"I don't know the word '{word}' (in {text.strip()!r}); did you mean "
+                      f"{name}?")
+            return Interpretation(text, [Step("none", status=NOT_UNDERSTOOD, answer=answer)],
+                                  NOT_UNDERSTOOD, answer, None, len(readings))
         best: list[Step] | None = None
         best_reading: list[Clause] | None = None
         best_score = -math.inf
@@ -355,30 +357,32 @@ class Interpreter(Goals):
                 clause.respelled = respelling_note(changes)
         return respelled_readings
 
-    def _misspelled_modifier(self, text: str) -> tuple[str, str] | None:
+    def _misspelled_modifier(self, text: str, respelled_words: set[str]
+                             ) -> tuple[str, str] | None:
         """A word before a noun ("the cup on the coffe table") that homekb does not know
         and that is one slip from one name of the ontology or the map, nearer than to
         any other, and from no attribute word (those are read as the attribute): (word,
         name). Grounding would read the phrase by its head noun alone, any table; so it
-        is asked back, as a misspelled head noun is by grounding ("the chese")."""
+        is asked back, as a misspelled head noun is by grounding ("the chese").
+        ``respelled_words`` are those the reading took as grammar words already."""
         said = words(text)
         grammar = grammar_words()
         # "Tim's cup": a name, not a misspelled "tin"
         owners = set(re.findall(r"([a-z]+)['\u2019]s\b", text.lower()))
         for word, after in zip(said, said[1:], strict=False):
             if (after == "," or after in grammar or len(word) < SHORTEST or not word.isalpha()
-                    or word in grammar or word in owners or self._knows_word(word)):
+                    or word in grammar or word in owners or word in respelled_words
+                    or self._knows_word(word)):
                 continue
             limit = allowed_slips(word)
-            # (a misspelled grammar word is respelled by the parse, an attribute word
-            # by _attributes_respelled)
-            if any(within(word, w, limit) is not None for w in (*ATTRIBUTES, *grammar)):
-                continue
+            if any(within(word, w, limit) is not None for w in ATTRIBUTES):
+                continue  # (read as the attribute by _attributes_respelled)
             near = sorted((n, name) for length in range(len(word) - limit,
                                                         len(word) + limit + 1)
                           for name in self._names_of_length(length)
                           if (n := within(word, name, limit)) is not None)
-            if near and (len(near) == 1 or near[0][0] < near[1][0]):
+            if near and (len(near) == 1 or near[0][0] < near[1][0]) \
+                    and near[0][1] not in grammar:
                 return word, near[0][1]
         return None
 

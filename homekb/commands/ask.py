@@ -270,7 +270,13 @@ def run(args: argparse.Namespace) -> int:
             elif maps is not None and not (isinstance(maps, list)
                                            and all(isinstance(m, str) for m in maps)):
                 raise InputError('"map" must be a map name or a list of them')
-            return session.answer(request.get("text"), maps or args.maps)
+            try:
+                return session.answer(request.get("text"), maps or args.maps)
+            except AskError as exc:
+                if exc.details is None:
+                    raise
+                # as ask --json gives it: the interpretation, and the error
+                return {**exc.details, "error": str(exc)}
 
         return run_batch(args.batch, handle)
     data = session.answer(args.text, args.maps)

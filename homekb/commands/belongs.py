@@ -116,7 +116,8 @@ def run(args: argparse.Namespace) -> int:
 def run_batch(path: str, handle: Any) -> int:
     """Answer each JSON line of ``path`` with ``handle(request)``; one JSON line out each.
 
-    A bad line gets ``{"line": N, "error": "..."}`` and the exit status becomes 2.
+    A bad line gets ``{"line": N, "error": "..."}`` (with what ``handle`` could say of it,
+    when it answers with an ``error`` of its own) and the exit status becomes 2.
     """
     from pathlib import Path
 
@@ -129,10 +130,14 @@ def run_batch(path: str, handle: Any) -> int:
             if not line.strip():
                 continue
             try:
-                request = json.loads(line)
+                request = json.loads(line.rstrip("\r\n"))
                 if not isinstance(request, dict):
                     raise InputError("a request must be a JSON object")
                 result = {"line": number, **handle(request)}
+                # (an answer that says its error: ask's full interpretation; prefer's
+                # object it could not place)
+                if "error" in result or any("error" in p for p in result.get("placements", [])):
+                    status = 2
             except json.JSONDecodeError as exc:
                 result = {"line": number, "error": f"not JSON: {exc.msg} at column {exc.colno}"}
                 status = 2

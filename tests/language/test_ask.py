@@ -356,6 +356,7 @@ def test_interactive_asks_only_for_the_reading_chosen(monkeypatch, capsys):
     ("bring me the dog", "I don't see any dogs here"),
     ("put the cup in the flurble", "I don't know what 'the flurble' is"),
     ("where is knowrob:Cup67') , shell('ls", "I don't see any"),
+    ("bring me the " + "x" * 20000, "more than 600 characters"),
 ])
 def test_bad_input_is_one_line_and_exit_2(capsys, text, words):
     assert main(["ask", text]) == 2
@@ -364,6 +365,7 @@ def test_bad_input_is_one_line_and_exit_2(capsys, text, words):
     lines = out.err.strip().splitlines()
     assert len(lines) == 1 and lines[0].startswith("homekb ask: error: ")
     assert words in lines[0] and "Traceback" not in out.err
+    assert len(lines[0]) < 1000  # (a huge request is not echoed back)
 
 
 def test_bad_input_with_json_is_a_json_error_and_exit_2(capsys):
@@ -406,6 +408,8 @@ def test_batch_answers_each_line_with_a_kb_per_map(tmp_path, capsys, home_files)
     assert answers[0]["query"] == {"count": 7}
     assert answers[1]["goal"] == "(then (in Bottle1 BottleBin1) (in Can1 CanBin1))"
     assert "I don't see any dogs here" in answers[2]["error"]
+    # a line homekb cannot act on carries its interpretation, as ask --json does
+    assert answers[2]["status"] == "unknown" and answers[2]["intent"] == "bring"
     assert "text" in answers[3]["error"] and "not JSON" in answers[5]["error"]
     assert answers[4]["query"] == {"count": 2}
 

@@ -93,6 +93,8 @@ def test_parse_candidate() -> None:
         parse_candidate("kitchen|")
     with pytest.raises(InputError):
         parse_candidate("  ")
+    with pytest.raises(InputError, match="no room before"):
+        parse_candidate("|fridge")
     with pytest.raises(InputError, match="more than one"):
         parse_candidate("kitchen|fridge|x")
 
@@ -181,10 +183,13 @@ def test_cli_batch(tmp_path: Path, capsys) -> None:
         json.dumps({"object": "towel", "candidates": ["bathroom|shelf", "kitchen|oven"]}),
         json.dumps({"object": "cup", "candidates": ["kitchen|flurbozz"]}),
         "[1, 2]",
+        '{"object": "cup", "candidates": ["kitchen|top_cabinet"]',
     ]) + "\n")
     assert main(["belongs", "--batch", str(batch)]) == 2
     lines = [json.loads(x) for x in capsys.readouterr().out.splitlines()]
-    assert len(lines) == 4
+    assert len(lines) == 5
     assert lines[0]["candidates"][0]["candidate"] == "kitchen|top_cabinet"
     assert lines[1]["object"] == "towel" and len(lines[1]["candidates"]) == 2
     assert "receptacle" in lines[2]["error"] and lines[3]["line"] == 4
+    # the column where the line stops being JSON, not the next line's first
+    assert lines[4]["error"] == "not JSON: Expecting ',' delimiter at column 56"
