@@ -10,6 +10,9 @@ storage places for it, with the reason class), and a verdict:
   then the suggestions are storage places of the map that it fits into, nearest
   first;
 * ``no-rule``: no storage axiom covers its class.
+
+An object no storage axiom covers, or whose storage places the home lacks (a remote
+control with no TV stand), is judged where it is by the placement priors instead.
 """
 
 from __future__ import annotations
@@ -89,21 +92,23 @@ def _find_movable(kb: KnowledgeBase, relations: SpatialRelations) -> list[URIRef
 
 
 def _judge_by_priors(kb: KnowledgeBase, obj: URIRef, verdict: Verdict,
-                     places: list[URIRef]) -> Verdict:
-    """No storage axiom covers the object: judge where it is by the placement priors
-    (co-occurrence, room and Housekeep train priors; :mod:`homekb.kb.placement_priors`).
-    ``correct`` stays correct; ``misplaced`` and ``implausible`` count as misplaced."""
+                     places: list[URIRef], why: str | None = None) -> Verdict:
+    """No storage axiom covers the object (or, as ``why`` says, the home has none of its
+    storage places): judge where it is by the placement priors (co-occurrence, room and
+    Housekeep train priors; :mod:`homekb.kb.placement_priors`). ``correct`` stays
+    correct; ``misplaced`` and ``implausible`` count as misplaced."""
     name = local_name(str(obj))
+    why = why or f"no storage rule covers {name}"
     if not places:
-        verdict.verdict = NO_RULE
-        verdict.message = f"no storage rule covers {name}, and it is in or on nothing known"
+        verdict.verdict = NO_RULE if why.startswith("no storage rule") else MISPLACED
+        verdict.message = f"{why}, and it is in or on nothing known"
         return verdict
     from homekb.kb.placement_priors import judge_place
 
     judgement = judge_place(kb, obj, places[0])
     verdict.evidence = judgement.to_dict()
     verdict.verdict = CORRECT if judgement.verdict == "correct" else MISPLACED
-    verdict.message = (f"no storage rule covers {name}; by the placement priors it is "
+    verdict.message = (f"{why}; by the placement priors it is "
                        f"{judgement.verdict} on or in {local_name(str(places[0]))} "
                        f"(score {judgement.score:.2f})")
     return verdict
@@ -158,11 +163,15 @@ def verify(kb: KnowledgeBase, obj: URIRef) -> Verdict:
         verdict.verdict = CORRECT
         verdict.message = f"{name} is at its usual place {local_name(str(usual[0]))}"
         return verdict
-    verdict.verdict = MISPLACED
     kinds = (preferred.placement.receptacle if preferred is not None
              else ", ".join(sorted({local_name(str(c)) for c, _ in classes})))
-    here = ", ".join(f"{e['relation']} {local_name(e['place'])}" for e in verdict.located)
     an = "an" if kinds[:1].lower() in tuple("aeiou") else "a"
+    if preferred is None and not places:
+        # a remote with no TV stand in the home: where it is may still be a good place
+        return _judge_by_priors(kb, obj, verdict, containers + supports,
+                                f"{name} belongs in {an} {kinds}, and this home has none")
+    verdict.verdict = MISPLACED
+    here = ", ".join(f"{e['relation']} {local_name(e['place'])}" for e in verdict.located)
     verdict.message = f"{name} is {here or 'nowhere known'}, but belongs in {an} {kinds}{rule}"
     if preferred is not None and not places:
         verdict.message += ", and this home has none"
@@ -171,10 +180,12 @@ def verify(kb: KnowledgeBase, obj: URIRef) -> Verdict:
     for place in sorted(allowed, key=lambda p: (_distance(kb, obj, p), str(p))):
         if object_size(kb, place) is None:
             continue
-        answer = fits(kb, obj, place)
-        if answer.fits:
+        # a counter or shelf top holds what is put on it; a container must fit it inside
+        answer = fits(kb, obj, place) if relations.is_container(place) else None
+        if answer is None or answer.fits:
             verdict.suggestions.append({"place": str(place),
                                         "distance": round(_distance(kb, obj, place), 3),
                                         "reason": next(str(r) for p, r in places if p == place),
-                                        "fit": answer.reason})
+                                        "fit": answer.reason if answer is not None else
+                                        "an open surface: it goes on top"})
     return verdict

@@ -78,6 +78,10 @@ def test_demo_home_verdicts(demo):
     assert milk.suggestions[0]["place"] == str(KNOWROB.Refrigerator20)
     cup = verify(demo, KNOWROB.Cup81)
     assert cup.verdict == MISPLACED
+    # the demo home has no TV stand: where the remote is, the placement priors judge
+    remote = verify(demo, KNOWROB.RemoteControl113)
+    assert "belongs in a TVStand, and this home has none" in remote.message
+    assert remote.evidence["candidate"] == "living room|coffee table"
     assert {s["place"] for s in cup.suggestions} >= {str(KNOWROB.Dishwasher30)}
     distances = [s["distance"] for s in cup.suggestions]
     assert distances == sorted(distances)

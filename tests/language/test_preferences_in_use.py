@@ -59,6 +59,20 @@ def test_verify_follows_the_preferences(demo) -> None:
     assert [local_name(b["place"]) for b in book.belongs] == ["Shelf115"]
 
 
+def test_verify_suggests_a_preferred_counter(tmp_path: Path) -> None:
+    """A surface (the counter) holds what is put on it: it is suggested, though nothing
+    fits inside it."""
+    path = tmp_path / "counter.yml"
+    path.write_text(yaml.safe_dump({"receptacles": ["counter"],
+                                    "examples": [["milk", "counter"]]}), encoding="utf-8")
+    kb = open_kb(["demo"])
+    load_preferences(kb, path)
+    milk = verify(kb, URIRef(str(KNOWROB) + "CowsMilk-Product101"))
+    assert milk.verdict == MISPLACED
+    assert [local_name(s["place"]) for s in milk.suggestions] == ["CounterTop80"]
+    assert milk.suggestions[0]["fit"] == "an open surface: it goes on top"
+
+
 def test_without_preferences_the_axioms_decide() -> None:
     kb = open_kb(["demo"])
     assert preferred_storage(kb, KNOWROB.Cup81) is None
