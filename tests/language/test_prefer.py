@@ -44,6 +44,12 @@ def test_issue_example(kb: KnowledgeBase) -> None:
     assert "shampoo" in rules["conditioner"].rule
 
 
+def test_chopsticks_go_with_the_cutlery(kb: KnowledgeBase) -> None:
+    # (WordNet alone would read them as tableware, a vessel, and send them with plates)
+    placed = prefer(kb, KITCHEN["receptacles"], KITCHEN["examples"], ["chopsticks"])[0]
+    assert placed.receptacle == "drawer" and placed.category.endswith("#FoodUtensil")
+
+
 @pytest.mark.parametrize("scenario", SCENARIOS["scenarios"], ids=lambda s: s["name"])
 def test_scenarios(kb: KnowledgeBase, scenario: dict) -> None:
     placements = prefer(kb, scenario["receptacles"], scenario["examples"],
