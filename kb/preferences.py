@@ -40,6 +40,7 @@ judgements towards the preferred receptacle (:func:`with_preferences`).
 from __future__ import annotations
 
 import json
+import re
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -528,8 +529,9 @@ def _move_probabilities(probabilities: dict[str, float], correct: float,
 
 
 def split_objects(text: str) -> list[str]:
-    """``"a, b, c"`` -> ``["a", "b", "c"]`` (each name kept as written)."""
-    return [part.strip() for part in text.split(",") if part.strip()]
+    """``"a, b, c"`` -> ``["a", "b", "c"]`` (each name kept as written; a semicolon
+    separates too, "and" does not: "salt and pepper shaker" is one thing)."""
+    return [part.strip() for part in re.split(r"[,;]", text) if part.strip()]
 
 
 __all__ = ["LEARNED", "Example", "Placement", "PreferredStorage", "Preferences", "attach",

@@ -35,7 +35,7 @@ def register(commands: Any) -> None:
     parser.add_argument("--examples", "-e", metavar="FILE.yml",
                         help="receptacles: [...] and examples: [[object, receptacle], ...]")
     parser.add_argument("--objects", "-o", metavar='"a, b, c"',
-                        help="the objects to place, separated by commas")
+                        help="the objects to place, separated by commas or semicolons")
     parser.add_argument("--batch", metavar="FILE.jsonl",
                         help='one request per line: {"receptacles": [...], "examples": '
                              '[...], "objects": [...]}')

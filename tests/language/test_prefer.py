@@ -122,6 +122,8 @@ def test_bad_input(kb: KnowledgeBase) -> None:
 
 def test_split_objects() -> None:
     assert split_objects(" bowl,knife , a ladle,, ") == ["bowl", "knife", "a ladle"]
+    assert split_objects("cup; bowl, salt and pepper shaker") == [
+        "cup", "bowl", "salt and pepper shaker"]
 
 
 def test_read_examples(tmp_path: Path, examples_file: Path) -> None:
