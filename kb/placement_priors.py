@@ -35,7 +35,9 @@ Evidence (:mod:`homekb.kb.build_priors` regenerates everything, into
   confidences of both readings, halved per step when the receptacle is known only
   by a broader class than the storage place), or the object has storage places and
   this is none of them; the ontology's usual places (``homekb:usualPlaceFor``: a
-  pillow on a bed, a toothbrush by the bathroom sink) count as storage places here.
+  pillow on a bed, a toothbrush by the bathroom sink) count as storage places here,
+  and for an object said to be dirty ("dirty socks") its places when dirty
+  (``homekb:placeWhenDirtyFor``: the laundry basket) replace them.
 
 The model:
 
@@ -264,6 +266,7 @@ class Profile:
     popularity: np.ndarray | None = None  # (pairs, 3) vote shares over the other objects
     positive_rate: np.ndarray | None = None  # (pairs,) smoothed share of positives
     receptacle_residual: np.ndarray | None = None  # (receptacles,) see receptacle_residual
+    dirty: bool = False  # said to be dirty or used ("dirty socks"): see _storage_places
 
 
 class PlacementModel:
@@ -311,8 +314,9 @@ class PlacementModel:
         self.trust = float(model.get("knowledge_trust", KNOWLEDGE_TRUST))
         self.strong = float(model.get("knowledge_threshold", 0.0))
         self.offsets = np.asarray(model.get("verdict_offsets", [0.0, 0.0, 0.0]), dtype=float)
-        self._storage_cache: dict[URIRef, list[tuple[URIRef, URIRef]]] = {}
-        self._usual: set[tuple[URIRef, URIRef]] = set()
+        self._storage_cache: dict[tuple[URIRef, bool], list[tuple[URIRef, URIRef]]] = {}
+        #: what a (place, reason) that is no storage place is: "a usual place", ...
+        self._kinds: dict[tuple[URIRef, URIRef], str] = {}
         self._purpose_cache: dict[tuple[URIRef, str], tuple[float, float, str | None]] = {}
         self._place_cache: dict[tuple[str, str], list[Grounding]] = {}
 
@@ -464,24 +468,38 @@ class PlacementModel:
                     break
         return found
 
-    def _storage_places(self, kb: KnowledgeBase, cls: URIRef) -> list[tuple[URIRef, URIRef]]:
+    def _storage_places(self, kb: KnowledgeBase, cls: URIRef, dirty: bool = False
+                        ) -> list[tuple[URIRef, URIRef]]:
         """The ontology's storage places and usual places for ``cls`` with their
-        reasons, once per class."""
-        from homekb.kb.storage import storage_classes_for, usual_place_classes_for
+        reasons, once per class; for a thing said to be ``dirty``, its places when dirty
+        instead (the laundry basket, the dishwasher), when the ontology names any."""
+        from homekb.kb.storage import (
+            DIRTY_PLACE_PROPERTY,
+            USUAL_PLACE_PROPERTY,
+            place_classes_for,
+            storage_classes_for,
+        )
 
-        places = self._storage_cache.get(cls)
+        places = self._storage_cache.get((cls, dirty))
         if places is None:
-            usual = usual_place_classes_for(kb, cls)
-            self._usual.update((place, reason) for place, reason in usual)
-            places = self._storage_cache[cls] = storage_classes_for(kb, cls) + usual
+            if dirty:
+                places = place_classes_for(kb, cls, DIRTY_PLACE_PROPERTY)
+                self._kinds.update({p: "a place when dirty" for p in places})
+                if places:
+                    self._storage_cache[(cls, dirty)] = places
+                    return places
+            usual = place_classes_for(kb, cls, USUAL_PLACE_PROPERTY)
+            self._kinds.update({p: "a usual place" for p in usual})
+            places = self._storage_cache[(cls, dirty)] = storage_classes_for(kb, cls) + usual
         return places
 
     def _axiom_kind(self, place: URIRef, reason: URIRef) -> str:
-        return "a usual place" if (place, reason) in self._usual else "a storage place"
+        return self._kinds.get((place, reason), "a storage place")
 
-    def axiom_places(self, kb: KnowledgeBase, objects: list[Grounding]
+    def axiom_places(self, kb: KnowledgeBase, objects: list[Grounding], dirty: bool = False
                      ) -> list[tuple[URIRef, URIRef]]:
-        """The storage place classes the ontology gives the object's best readings."""
+        """The storage place classes the ontology gives the object's best readings (for
+        a dirty thing, its places when dirty where there are any)."""
         if not objects:
             return []
         top = objects[0].confidence
@@ -489,14 +507,15 @@ class PlacementModel:
         for obj in objects:
             if obj.confidence < 0.5 * top:
                 continue
-            places = self._storage_places(kb, obj.cls)
+            places = self._storage_places(kb, obj.cls, dirty)
             found.extend(p for p in places if p not in found)
         return found
 
     def storage(self, kb: KnowledgeBase, objects: list[Grounding],
-                receptacle_classes: list[Grounding]) -> tuple[float, str | None]:
+                receptacle_classes: list[Grounding], dirty: bool = False
+                ) -> tuple[float, str | None]:
         """Whether a class of the receptacle is a storage place for a class of the
-        object: (strength, explanation)."""
+        object (for a ``dirty`` one, a place when dirty): (strength, explanation)."""
         if not objects or not receptacle_classes:
             return 0.0, None
         lex = lexicon(kb)
@@ -505,7 +524,7 @@ class PlacementModel:
         for obj in objects:
             if obj.confidence < 0.5 * top:
                 continue
-            for place, reason in self._storage_places(kb, obj.cls):
+            for place, reason in self._storage_places(kb, obj.cls, dirty):
                 for rec in receptacle_classes:
                     if place in lex.ancestors(rec.cls):
                         strength = obj.confidence * rec.confidence
@@ -568,14 +587,16 @@ class PlacementModel:
         if storage is None:
             places = (self.place_classes(kb, room, receptacle, receptacle_classes)
                       if kb is not None and receptacle else receptacle_classes)
-            storage = (self.storage(kb, profile.classes, places)
+            storage = (self.storage(kb, profile.classes, places, profile.dirty)
                        if kb is not None else (0.0, None))
         elsewhere, elsewhere_why = 0.0, None
         if kb is not None and storage[0] == 0 and profile.classes:
-            axioms = self.axiom_places(kb, profile.classes)
+            axioms = self.axiom_places(kb, profile.classes, profile.dirty)
             if axioms:
                 elsewhere = profile.classes[0].confidence
-                kinds = ("storage and usual places" if any(a in self._usual for a in axioms)
+                said = {self._axiom_kind(p, r) for p, r in axioms}
+                kinds = ("places when dirty" if said == {"a place when dirty"} else
+                         "storage and usual places" if "a usual place" in said
                          else "storage places")
                 elsewhere_why = (f"the ontology's {kinds} for it are "
                                  + ", ".join(sorted({f"{short(str(p))} (as {short(str(r))})"
@@ -793,6 +814,19 @@ def load_model(path: str | Path | None = None) -> PlacementModel:
     return _load(str(path or PRIORS_FILE))
 
 
+#: Words that say a thing is dirty or used, and so goes where dirty things go.
+DIRTY_WORDS = frozenset("dirty used soiled unwashed filthy muddy stained sweaty smelly worn"
+                        .split())
+
+
+def said_dirty(kb: KnowledgeBase, phrase: str) -> bool:
+    """Whether the noun phrase says its thing is dirty ("dirty socks", "a used cup")."""
+    from homekb.kb.grounding import analyse
+
+    analysis = analyse(kb, phrase)
+    return bool(DIRTY_WORDS & {*analysis.attributes, *analysis.modifiers})
+
+
 def parse_candidate(text: str) -> tuple[str | None, str]:
     """``ROOM|RECEPTACLE`` (or a bare receptacle) as (room, receptacle) text."""
     if text.count("|") > 1:
@@ -823,6 +857,7 @@ def judge(kb: KnowledgeBase, obj: str, candidates: list[str], *,
     classes = ground_or_fail(kb, obj, kind="object")
     profile = model.profile(kb, obj)
     profile.classes = classes
+    profile.dirty = said_dirty(kb, obj)
     results = []
     for candidate in candidates:
         room_text, receptacle_text = parse_candidate(candidate)
@@ -839,7 +874,7 @@ def judge(kb: KnowledgeBase, obj: str, candidates: list[str], *,
         evidence.append({"source": "receptacle", "detail": f"{receptacle_text!r}: {how}",
                          "value": receptacle})
         places = model.place_classes(kb, room_text, receptacle_text, receptacle_classes)
-        storage = model.storage(kb, classes, places)
+        storage = model.storage(kb, classes, places, profile.dirty)
         x, more = model.features(kb, profile, room, receptacle, receptacle_classes, storage)
         evidence.extend(more)
         p = model.judge_rows(x)[0]

@@ -9,7 +9,7 @@ Prolog predicates ``storagePlaceFor/2`` and ``storagePlaceForBecause/3`` impleme
 the same rule over the mirror, and the tests check that both agree.
 
 >>> from homekb.kb.store import KnowledgeBase
->>> from homekb.kb.namespaces import KNOWROB
+>>> from homekb.kb.namespaces import HOMEKB, KNOWROB
 >>> from rdflib import RDF
 >>> kb = KnowledgeBase()
 >>> _ = kb.tell(KNOWROB.Dishwasher1, RDF.type, KNOWROB.Dishwasher)
@@ -23,7 +23,7 @@ from __future__ import annotations
 from rdflib import OWL, RDF, RDFS, URIRef
 
 from homekb.kb import sparql
-from homekb.kb.namespaces import KNOWROB
+from homekb.kb.namespaces import HOMEKB, KNOWROB
 from homekb.kb.store import KnowledgeBase
 
 STORAGE_PROPERTY = KNOWROB["typePrimaryFunction-StoragePlaceFor"]
@@ -47,10 +47,16 @@ _STORAGE_CLASSES_SPARQL = ("SELECT DISTINCT ?placeClass ?reason WHERE {" + _REST
                            + "  FILTER(isIRI(?placeClass))\n}")
 
 
-_USUAL_CLASSES_SPARQL = _STORAGE_CLASSES_SPARQL.replace(
-    "knowrob:typePrimaryFunction-StoragePlaceFor", "homekb:usualPlaceFor")
-_USUAL_RULE_SPARQL = STORAGE_RULE_SPARQL.replace(
-    "knowrob:typePrimaryFunction-StoragePlaceFor", "homekb:usualPlaceFor")
+# The same rule for any place property, the property passed as a binding (?property).
+_PLACE_CLASSES_SPARQL = _STORAGE_CLASSES_SPARQL.replace(
+    "knowrob:typePrimaryFunction-StoragePlaceFor", "?property")
+_PLACE_RULE_SPARQL = STORAGE_RULE_SPARQL.replace(
+    "knowrob:typePrimaryFunction-StoragePlaceFor", "?property")
+
+#: Where things of a kind are kept while in use (a pillow on the bed).
+USUAL_PLACE_PROPERTY = HOMEKB.usualPlaceFor
+#: Where things of a kind go when dirty (a used cup into the dishwasher).
+DIRTY_PLACE_PROPERTY = HOMEKB.placeWhenDirtyFor
 
 
 def storage_reasons(kb: KnowledgeBase, place: URIRef, obj: URIRef) -> list[URIRef]:
@@ -80,22 +86,28 @@ def storage_classes_for(kb: KnowledgeBase, obj: URIRef) -> list[tuple[URIRef, UR
                   key=lambda pair: (str(pair[0]), str(pair[1])))
 
 
-def usual_place_classes_for(kb: KnowledgeBase, obj: URIRef) -> list[tuple[URIRef, URIRef]]:
-    """Classes of place where ``obj`` is usually kept while in use (a pillow on a bed, a
-    toothbrush by the bathroom sink), with the reason: (class, reason).
-
-    The same rule as :func:`storage_classes_for` over ``homekb:usualPlaceFor``
-    restrictions; a usual place is where an object belongs, but not where it is put
-    away, so "put away" and the Prolog storage predicates do not use it.
-    """
-    rows = sparql.select(kb, _USUAL_CLASSES_SPARQL, {"object": obj})
+def place_classes_for(kb: KnowledgeBase, obj: URIRef, prop: URIRef
+                      ) -> list[tuple[URIRef, URIRef]]:
+    """Classes of place that carry a ``prop some Reason`` restriction with ``obj`` a
+    Reason, by the storage rule: (class, reason). ``prop`` is
+    :data:`USUAL_PLACE_PROPERTY` (where a thing is kept in use: a pillow on a bed, a
+    toothbrush by the bathroom sink) or :data:`DIRTY_PLACE_PROPERTY` (where it goes
+    dirty: the laundry basket, the dishwasher). Neither is where a thing is put away, so
+    "put away" and the Prolog storage predicates do not use them."""
+    rows = sparql.select(kb, _PLACE_CLASSES_SPARQL, {"object": obj, "property": prop})
     return sorted({(row.placeClass, row.reason) for row in rows},
                   key=lambda pair: (str(pair[0]), str(pair[1])))
 
 
+def usual_place_classes_for(kb: KnowledgeBase, obj: URIRef) -> list[tuple[URIRef, URIRef]]:
+    """Classes of place where ``obj`` is usually kept while in use: (class, reason)."""
+    return place_classes_for(kb, obj, USUAL_PLACE_PROPERTY)
+
+
 def usual_places(kb: KnowledgeBase, obj: URIRef) -> list[tuple[URIRef, URIRef]]:
     """Every individual that is a usual place for ``obj``, with the reason: (place, class)."""
-    rows = sparql.select(kb, _USUAL_RULE_SPARQL, {"object": obj})
+    rows = sparql.select(kb, _PLACE_RULE_SPARQL, {"object": obj,
+                                                  "property": USUAL_PLACE_PROPERTY})
     return sorted({(row.place, row.reason) for row in rows if isinstance(row.place, URIRef)},
                   key=lambda pair: (str(pair[0]), str(pair[1])))
 

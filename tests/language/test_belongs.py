@@ -86,6 +86,20 @@ def test_usual_places_count_as_belonging(kb: KnowledgeBase, obj: str, usual: str
                for e in ranked[usual].evidence)
 
 
+def test_dirty_things_go_where_dirty_things_go(kb: KnowledgeBase) -> None:
+    """homekb:placeWhenDirtyFor: said to be dirty, socks belong in the laundry basket
+    rather than the dresser they are stored in, a used cup in the dishwasher rather than
+    the cupboard."""
+    places = ["bedroom|dresser", "bathroom|laundry basket"]
+    assert judge(kb, "socks", places)[0].candidate == "bedroom|dresser"
+    dirty = judge(kb, "dirty socks", places)
+    assert dirty[0].candidate == "bathroom|laundry basket"
+    assert any("is a place when dirty for" in (e["detail"] or "") for e in dirty[0].evidence)
+    places = ["kitchen|top_cabinet", "kitchen|dishwasher"]
+    assert judge(kb, "cup", places)[0].candidate == "kitchen|top_cabinet"
+    assert judge(kb, "a used cup", places)[0].candidate == "kitchen|dishwasher"
+
+
 def test_parse_candidate() -> None:
     assert parse_candidate("kitchen|fridge") == ("kitchen", "fridge")
     assert parse_candidate("fridge") == (None, "fridge")
