@@ -16,7 +16,7 @@ from typing import Any
 
 from homekb import __version__
 from homekb.cli_common import add_json, add_map_options, emit, open_kb
-from homekb.kb.errors import HomekbError
+from homekb.kb.errors import HomekbError, UnknownTermError
 
 EXAMPLES = """\
 examples:
@@ -262,6 +262,15 @@ def _cmd_export(args: argparse.Namespace) -> int:
     return 0
 
 
+def _named_objects(kb: Any, phrase: str, movable: list) -> list:
+    """The movable objects of the map a phrase names best ("cup": every cup)."""
+    from homekb.kb.grounding import ground_individual
+
+    found = [c for c in ground_individual(kb, phrase, limit=1000) if c.iri in set(movable)]
+    return sorted({c.iri for c in found if c.confidence >= found[0].confidence - 1e-9},
+                  key=str) if found else []
+
+
 def _cmd_verify(args: argparse.Namespace) -> int:
     from dataclasses import asdict
 
@@ -270,8 +279,17 @@ def _cmd_verify(args: argparse.Namespace) -> int:
     from homekb.kb.verify import MISPLACED, movable_objects, verify
 
     kb = open_kb(args)
-    targets = [resolve(kb, name) for name in args.objects] or movable_objects(kb)
-    verdicts = [verify(kb, obj) for obj in targets]
+    targets: list = []
+    for name in args.objects:
+        try:
+            found = [resolve(kb, name)]
+        except UnknownTermError:
+            # "cup", "the milk": the movable objects the words name, else the error
+            found = _named_objects(kb, name, movable_objects(kb))
+            if not found:
+                raise
+        targets.extend(t for t in found if t not in targets)
+    verdicts = [verify(kb, obj) for obj in targets or movable_objects(kb)]
 
     def text() -> str:
         lines = []

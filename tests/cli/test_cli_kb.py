@@ -9,7 +9,7 @@ import pytest
 import rdflib
 
 from homekb.cli import main
-from homekb.kb.namespaces import KNOWROB
+from homekb.kb.namespaces import KNOWROB, local_name
 
 DATA = Path(__file__).resolve().parents[2].parent / "shared" / "data"
 CCRL2 = DATA / "knowrob" / "ccrl2_semantic_map.owl"
@@ -97,6 +97,14 @@ def test_verify_and_place_at_json(capsys):
     task = json.loads(out)
     assert task["target"] == str(KNOWROB.Dishwasher30)
     assert [s["action"] for s in task["steps"]] == ["open", "place-in", "close"]
+
+
+def test_verify_takes_a_kind_of_object(capsys):
+    # "cup": every cup of the map, each once
+    status, out, _ = run(capsys, "verify", "--json", "cup", "Cup81")
+    verified = [v["object"] for v in json.loads(out)]
+    assert status == 1 and len(verified) == 7 and len(set(verified)) == 7
+    assert all(local_name(v).startswith("Cup") for v in verified)
 
 
 @pytest.mark.parametrize("args, fragment", [
