@@ -91,7 +91,8 @@ def build_parser() -> argparse.ArgumentParser:
                     "misplaced, no-rule) and, for misplaced ones, storage places in the map "
                     "that it fits into, nearest first. Exit status 1 when any is misplaced.")
     verify.add_argument("objects", nargs="*", metavar="OBJECT",
-                        help="objects to verify (default: every movable object)")
+                        help="objects to verify, by name (Cup81) or in words (cup: every cup; "
+                             "\"the milk\"); default: every movable object")
     add_map_options(verify, preferences=True)
     add_json(verify)
     verify.set_defaults(handler=_cmd_verify)
