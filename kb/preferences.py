@@ -253,11 +253,13 @@ def _fallback(kb: KnowledgeBase, prefs: Preferences, obj: str, cls: URIRef) -> P
                          "storage", None, [], round(strength, 3))
     judged = judge(kb, obj, list(prefs.receptacles))
     top = judged[0]
+    favour = (f"the placement priors favour {top.candidate} (score {top.score:.2f}, "
+              f"{top.verdict})" if top.verdict == "correct" else
+              f"none of the receptacles suits it well: the placement priors judge even the "
+              f"best, {top.candidate}, {top.verdict} (score {top.score:.2f})")
     return Placement(obj, top.candidate,
                      f"no example's category covers {obj} ({short(str(cls))}) without "
-                     f"contradiction; the placement priors favour {top.candidate} "
-                     f"(score {top.score:.2f}, {top.verdict})", "priors", None, [],
-                     round(top.score, 3))
+                     f"contradiction; {favour}", "priors", None, [], round(top.score, 3))
 
 
 def prefer(kb: KnowledgeBase, receptacles: list[str], examples: list[Any],

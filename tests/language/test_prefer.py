@@ -97,6 +97,10 @@ def test_fallback_to_priors_names_it(kb: KnowledgeBase) -> None:
     placement = place(kb, prefs, "apple")
     assert placement.kind == "priors" and placement.receptacle in ("bed", "kitchen counter")
     assert "placement priors" in placement.rule
+    # a best that is still implausible is said so, not passed off as a fit
+    placement = place(kb, learn(kb, ["fridge"], [["milk", "fridge"]]), "hammer")
+    assert placement.kind == "priors" and placement.receptacle == "fridge"
+    assert "none of the receptacles suits it well" in placement.rule
 
 
 def test_bad_input(kb: KnowledgeBase) -> None:
