@@ -711,6 +711,43 @@ HELD_OUT_17 = [
      "(bring DinnerPlate102))", False),
 ]
 
+HELD_OUT_18 = [
+    ("fetch the yoghurt from the fridge", "demo", "bring", "bring Yogurt27", False),
+    ("would you mind putting the cheese on the kitchen table", "demo", "put",
+     "(on Cheese25 KitchenTable100)", False),
+    ("where might I find the cereal", "demo", "find", "find BreakfastCereal45", False),
+    ("put the milk back in the fridge", "demo", "put",
+     "(in CowsMilk-Product101 Refrigerator20)", False),
+    ("please put the saucer away", "demo", "put-away", None, False),
+    ("throw the right can away", "recycling", "dispose", "(in Can2 CanBin1)", False),
+    ("recycle the bottle on the left table and the can on the right table", "recycling",
+     "dispose", "(and (in Bottle1 BottleBin1) (in Can2 CanBin1))", False),
+    ("how many bottles are there", "recycling", "count", None, False),
+    ("is there any milk in the fridge", "demo", "query", None, False),
+    ("bring me the book that is on the sofa", "demo", "bring", "bring Book111", False),
+    ("put the fork from the counter in the cutlery drawer", "demo", "put",
+     "(in DinnerFork83 Drawer50)", False),
+    ("take the cup off the coffee table and put it in the dishwasher", "demo", "put",
+     "(in Cup114 Dishwasher30)", False),
+    ("don't throw away the pouch", "recycling", "none", None, False),
+    ("throw away all the cans except the one on the left table", "recycling", "dispose",
+     "(in Can2 CanBin1)", False),
+    ("can you tell me what is in the wall cupboard", "demo", "query", None, False),
+    ("I'm thirsty, get me some milk", "demo", "bring", "bring CowsMilk-Product101", False),
+    ("dispose of the pouch", "recycling", "dispose", "(in Pouch1 CanBin1)", False),
+    ("bring me the remote from the coffe table", "demo", None, None, True),
+    ("could you put the butter on the counter", "demo", "put", "(on Butter26 CounterTop80)",
+     False),
+    ("are there any plates on the kitchen table", "demo", "query", None, False),
+    ("recycle teh bottles", "recycling", "dispose",
+     "(and (in Bottle1 BottleBin1) (in Bottle2 BottleBin1))", False),
+    ("put the book on the bookshelf", "demo", "put", "(in Book111 Shelf115)", False),
+    ("bring the yogurt and the cheese to me", "demo", "bring",
+     "(then (bring Yogurt27) (bring Cheese25))", False),
+    ("sing me a song", "demo", None, None, True),
+    ("put the mug on the left table", "recycling", "put", "(on Mug1 TableA)", False),
+]
+
 #: Each held-out set with its label in the results (its first score in it).
 HELD_OUT_SETS = [
     ("held-out paraphrases", HELD_OUT),
@@ -746,6 +783,9 @@ HELD_OUT_SETS = [
      "first run 25/25 intent and goal)", HELD_OUT_16),
     ("seventeenth held-out set (written 2026-12-25, ninth session, before its first run; "
      "first run 24/25 intent and goal)", HELD_OUT_17),
+    ("eighteenth held-out set (written 2026-12-25, tenth session, before its first run; "
+     "first run 24/25 intent, 23/25 with goal; 'where might I find the cereal' and 'throw "
+     "the right can away' fixed after)", HELD_OUT_18),
 ]
 
 def _maps(tmp: Path) -> dict[str, str]:

@@ -94,6 +94,32 @@ def _position(kb: KnowledgeBase, iri: URIRef, axis: str, viewpoint: np.ndarray |
     return float((inverse @ pose[:, 3])["xyz".index(axis)])
 
 
+def _by_holder_label(kb: KnowledgeBase, candidates: Candidates, word: str) -> bool:
+    """Level in the map's frame, "the right can" may still name the one on the table
+    labelled "right table": keep the candidates in or on a thing whose label has the
+    word, lower the others, and say so. False (nothing changed) when none or all are."""
+    from rdflib import RDFS
+
+    from homekb.kb.computables import IN, ON
+
+    said: dict[URIRef, str] = {}
+    for iri in candidates:
+        for prop in (ON, IN):
+            for holder in kb.derived.objects(iri, prop):
+                label = str(kb.map.value(holder, RDFS.label) or "")
+                if word in label.lower().split():
+                    said[iri] = f"{'on' if prop == ON else 'in'} the {label} " \
+                                f"({local_name(str(holder))})"
+    if not said or len(said) == len(candidates):
+        return False
+    for iri, (conf, why, cls) in list(candidates.items()):
+        if iri in said:
+            candidates[iri] = (conf, f"{why}; {said[iri]}", cls)
+        else:
+            candidates[iri] = (conf * NOT_MEANT, f"{why}; not on or in the {word} one", cls)
+    return True
+
+
 def _pick(candidates: Candidates, measured: dict[URIRef, float], meant: str,
           not_meant: str, same: Callable[[float, float], bool]) -> None:
     """Keep the candidates whose measure is the largest, or the ``same`` as it (a tie,
@@ -220,6 +246,8 @@ def apply_extremes(kb: KnowledgeBase, candidates: Candidates, attributes: list[s
             best = max(measured.values())
             if len(measured) == len(candidates) \
                     and all(v >= best - SAME_POSITION for v in measured.values()):
+                if _by_holder_label(kb, candidates, word):
+                    continue
                 level = ALL_LEVEL.format(_LEVEL_SAID[POSITION_WORDS[word]])
                 for iri, (conf, why, cls) in list(candidates.items()):
                     candidates[iri] = (conf, f"{why}; {level}", cls)

@@ -148,7 +148,8 @@ LEXICON: dict[str, tuple[str, ...]] = {
                       *(f"have {who} {verb}" for verb in ("put", "left", "kept", "placed")))),
                   "have you seen", "did you see", "where did i last see",
                   "where can i find", "where could i find", "where do i find",
-                  "where would i find"),
+                  "where would i find", "where might i find", "where may i find",
+                  "where will i find", "where should i look for"),
     # "where does the milk go?": where it belongs (see BELONG, SHOULD, KEPT)
     "WHERE_STORE": ("where should i put", "where do i put", "where shall i put",
                     "where should i keep", "where should i store", "where do i store",

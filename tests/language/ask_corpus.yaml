@@ -3620,6 +3620,21 @@ requests:
   - text: bring me Tim's cup
     intent: bring
     answer_lacks: [did you mean]
+  # level in the map's frame, "the right can" is the one on the table labelled right
+  - text: recycle the right can
+    map: recycling
+    intent: dispose
+    goal: (in Can2 CanBin1)
+  - text: bring me the left can
+    map: recycling
+    intent: bring
+    goal: bring Can1
+  - text: where might I find the cereal
+    intent: find
+    goal: find BreakfastCereal45
+  - text: where should I look for the remote
+    intent: find
+    goal: find RemoteControl113
   # a misspelled attribute word is read as the attribute, and said so
   - text: recycle the bottle on the rigth table
     map: recycling
@@ -3743,11 +3758,13 @@ requests:
   - text: which is closer to the sofa, the cup or the unicorn
     error: true
     answer: ["I don't see any unicorns here"]
-  # a position word that tells none apart is said to (the bottles are level along the map's y)
+  # the bottles are level along the map's y: the word picks the one on the table
+  # labelled "right table"
   - text: throw away the right bottle
     map: recycling
     intent: dispose
-    answer: ["seen in the map's frame, none is further right than the others"]
+    goal: (in Bottle2 BottleBin1)
+    answer_lacks: ["none is further right"]
   # ------------------------------------------------------------------ a noun phrase and "please"
   - text: the milk, please
     intent: bring
