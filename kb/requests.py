@@ -360,10 +360,11 @@ class Interpreter(Goals):
     def _misspelled_modifier(self, text: str, respelled_words: set[str]
                              ) -> tuple[str, str] | None:
         """A word before a noun ("the cup on the coffe table") that homekb does not know
-        and that is one slip from one name of the ontology or the map, nearer than to
-        any other, and from no attribute word (those are read as the attribute): (word,
-        name). Grounding would read the phrase by its head noun alone, any table; so it
-        is asked back, as a misspelled head noun is by grounding ("the chese").
+        and that is one slip from one name of the ontology or the map that makes a name
+        with the noun ("coffee table"), nearer than to any other, and from no attribute
+        word (those are read as the attribute): (word, name). Grounding would read the
+        phrase by its head noun alone, any table; so it is asked back, as a misspelled
+        head noun is by grounding ("the chese").
         ``respelled_words`` are those the reading took as grammar words already."""
         said = words(text)
         grammar = grammar_words()
@@ -377,10 +378,13 @@ class Interpreter(Goals):
             limit = allowed_slips(word)
             if any(within(word, w, limit) is not None for w in ATTRIBUTES):
                 continue  # (read as the attribute by _attributes_respelled)
+            # only a name that makes a name with the next word ("coffee table"): "the
+            # ipad charger" is a charger, whatever an ipad is
             near = sorted((n, name) for length in range(len(word) - limit,
                                                         len(word) + limit + 1)
                           for name in self._names_of_length(length)
-                          if (n := within(word, name, limit)) is not None)
+                          if (n := within(word, name, limit)) is not None
+                          and self.lexicon.lookup([name, after]))
             if near and (len(near) == 1 or near[0][0] < near[1][0]) \
                     and near[0][1] not in grammar:
                 return word, near[0][1]

@@ -3620,6 +3620,12 @@ requests:
   - text: bring me Tim's cup
     intent: bring
     answer_lacks: [did you mean]
+  # (an unknown word that is a slip from no compound name with the noun is left be)
+  - text: bring me the ipad charger
+    intent: bring
+    search: true
+    answer: [I'll search for it and bring it to you]
+    answer_lacks: [did you mean]
   # level in the map's frame, "the right can" is the one on the table labelled right
   - text: recycle the right can
     map: recycling
