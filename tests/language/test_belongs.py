@@ -66,6 +66,8 @@ def test_names_outside_housekeep(kb: KnowledgeBase) -> None:
     details = " ".join(e["detail"] for e in wardrobe.evidence)
     assert "nearest Housekeep room by class: utility_room" in details
     assert "Wardrobe is a storage place for homekb:Clothing" in details
+    ranked = judge(kb, "hammer", ["kitchen|drawer", "garage|workbench"])
+    assert ranked[0].candidate == "garage|workbench" and ranked[0].verdict == "correct"
 
 
 @pytest.mark.parametrize(("obj", "usual", "other"), [
