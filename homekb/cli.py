@@ -267,7 +267,8 @@ def _named_objects(kb: Any, phrase: str, movable: list) -> list:
     """The movable objects of the map a phrase names best ("cup": every cup)."""
     from homekb.kb.grounding import ground_individual
 
-    found = [c for c in ground_individual(kb, phrase, limit=1000) if c.iri in set(movable)]
+    wanted = set(movable)
+    found = [c for c in ground_individual(kb, phrase, limit=1000) if c.iri in wanted]
     return sorted({c.iri for c in found if c.confidence >= found[0].confidence - 1e-9},
                   key=str) if found else []
 

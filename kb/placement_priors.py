@@ -315,8 +315,8 @@ class PlacementModel:
         self.strong = float(model.get("knowledge_threshold", 0.0))
         self.offsets = np.asarray(model.get("verdict_offsets", [0.0, 0.0, 0.0]), dtype=float)
         self._storage_cache: dict[tuple[URIRef, bool], list[tuple[URIRef, URIRef]]] = {}
-        #: what a (place, reason) that is no storage place is: "a usual place", ...
-        self._kinds: dict[tuple[URIRef, URIRef], str] = {}
+        #: what a (place, reason, dirty) that is no storage place is: "a usual place", ...
+        self._kinds: dict[tuple[URIRef, URIRef, bool], str] = {}
         self._purpose_cache: dict[tuple[URIRef, str], tuple[float, float, str | None]] = {}
         self._place_cache: dict[tuple[str, str], list[Grounding]] = {}
 
@@ -484,17 +484,19 @@ class PlacementModel:
         if places is None:
             if dirty:
                 places = place_classes_for(kb, cls, DIRTY_PLACE_PROPERTY)
-                self._kinds.update({p: "a place when dirty" for p in places})
+                self._kinds.update({(*p, True): "a place when dirty" for p in places})
                 if places:
                     self._storage_cache[(cls, dirty)] = places
                     return places
-            usual = place_classes_for(kb, cls, USUAL_PLACE_PROPERTY)
-            self._kinds.update({p: "a usual place" for p in usual})
-            places = self._storage_cache[(cls, dirty)] = storage_classes_for(kb, cls) + usual
+            stored = storage_classes_for(kb, cls)
+            usual = [p for p in place_classes_for(kb, cls, USUAL_PLACE_PROPERTY)
+                     if p not in stored]
+            self._kinds.update({(*p, dirty): "a usual place" for p in usual})
+            places = self._storage_cache[(cls, dirty)] = stored + usual
         return places
 
-    def _axiom_kind(self, place: URIRef, reason: URIRef) -> str:
-        return self._kinds.get((place, reason), "a storage place")
+    def _axiom_kind(self, place: URIRef, reason: URIRef, dirty: bool = False) -> str:
+        return self._kinds.get((place, reason, dirty), "a storage place")
 
     def axiom_places(self, kb: KnowledgeBase, objects: list[Grounding], dirty: bool = False
                      ) -> list[tuple[URIRef, URIRef]]:
@@ -535,7 +537,8 @@ class PlacementModel:
                         continue
                     if strength > best:
                         best = strength
-                        why = (f"{short(str(place))} is {self._axiom_kind(place, reason)} for "
+                        kind = self._axiom_kind(place, reason, dirty)
+                        why = (f"{short(str(place))} is {kind} for "
                                f"{short(str(reason))} ({short(str(obj.cls))} is one); "
                                f"the receptacle is a {short(str(rec.cls))}")
         return round(best, 3), why
@@ -594,7 +597,7 @@ class PlacementModel:
             axioms = self.axiom_places(kb, profile.classes, profile.dirty)
             if axioms:
                 elsewhere = profile.classes[0].confidence
-                said = {self._axiom_kind(p, r) for p, r in axioms}
+                said = {self._axiom_kind(p, r, profile.dirty) for p, r in axioms}
                 kinds = ("places when dirty" if said == {"a place when dirty"} else
                          "storage and usual places" if "a usual place" in said
                          else "storage places")

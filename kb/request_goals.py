@@ -993,16 +993,13 @@ class Goals:
                 return [f"{name} is not waste, it is usually kept in a {kept}; as you asked, "
                         f"it goes into the general bin"]
             return []
-        notes = []
-        for place in own[:1]:
-            reasons = sorted({self.lexicon.name(r) for p, r in self._storage(obj) if p == place})
-            said = {w.lower() for w in re.findall(r"[A-Za-z][a-z]*", local_name(str(place)))}
-            said.update(str(self.kb.map.value(place, RDFS.label) or "").lower().split())
-            unsaid = [r for r in reasons if not set(r.split()) <= said]
-            if unsaid:
-                notes.append(f"{local_name(str(place))} is the bin for "
-                             + join_words([plural(r) for r in unsaid]))
-        return notes
+        place = own[0]
+        reasons = sorted({self.lexicon.name(r) for p, r in self._storage(obj) if p == place})
+        said = {w.lower() for w in re.findall(r"[A-Za-z][a-z]*", local_name(str(place)))}
+        said.update(str(self.kb.map.value(place, RDFS.label) or "").lower().split())
+        unsaid = [r for r in reasons if not set(r.split()) <= said]
+        return [f"{local_name(str(place))} is the bin for "
+                + join_words([plural(r) for r in unsaid])] if unsaid else []
 
     def _count(self, clause: Clause, step: Step) -> None:
         lines = []

@@ -9,7 +9,7 @@ Prolog predicates ``storagePlaceFor/2`` and ``storagePlaceForBecause/3`` impleme
 the same rule over the mirror, and the tests check that both agree.
 
 >>> from homekb.kb.store import KnowledgeBase
->>> from homekb.kb.namespaces import HOMEKB, KNOWROB
+>>> from homekb.kb.namespaces import KNOWROB
 >>> from rdflib import RDF
 >>> kb = KnowledgeBase()
 >>> _ = kb.tell(KNOWROB.Dishwasher1, RDF.type, KNOWROB.Dishwasher)

@@ -100,6 +100,10 @@ def test_dirty_things_go_where_dirty_things_go(kb: KnowledgeBase) -> None:
     places = ["kitchen|top_cabinet", "kitchen|dishwasher"]
     assert judge(kb, "cup", places)[0].candidate == "kitchen|top_cabinet"
     assert judge(kb, "a used cup", places)[0].candidate == "kitchen|dishwasher"
+    # (the same process judging a clean cup next calls the dishwasher its storage place)
+    clean = {j.candidate: j for j in judge(kb, "cup", places)}["kitchen|dishwasher"]
+    assert any("Dishwasher is a storage place for" in (e["detail"] or "")
+               for e in clean.evidence)
 
 
 def test_parse_candidate() -> None:
