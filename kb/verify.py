@@ -92,15 +92,16 @@ def _find_movable(kb: KnowledgeBase, relations: SpatialRelations) -> list[URIRef
 
 
 def _judge_by_priors(kb: KnowledgeBase, obj: URIRef, verdict: Verdict,
-                     places: list[URIRef], why: str | None = None) -> Verdict:
-    """No storage axiom covers the object (or, as ``why`` says, the home has none of its
-    storage places): judge where it is by the placement priors (co-occurrence, room and
-    Housekeep train priors; :mod:`homekb.kb.placement_priors`). ``correct`` stays
-    correct; ``misplaced`` and ``implausible`` count as misplaced."""
+                     places: list[URIRef], lacking: str | None = None) -> Verdict:
+    """No storage axiom covers the object (or the home has none of its storage places,
+    ``lacking``: "a TVStand"): judge where it is by the placement priors (co-occurrence,
+    room and Housekeep train priors; :mod:`homekb.kb.placement_priors`). ``correct``
+    stays correct; ``misplaced`` and ``implausible`` count as misplaced."""
     name = local_name(str(obj))
-    why = why or f"no storage rule covers {name}"
+    why = (f"{name} belongs in {lacking}, and this home has none" if lacking
+           else f"no storage rule covers {name}")
     if not places:
-        verdict.verdict = NO_RULE if why.startswith("no storage rule") else MISPLACED
+        verdict.verdict = MISPLACED if lacking else NO_RULE
         verdict.message = f"{why}, and it is in or on nothing known"
         return verdict
     from homekb.kb.placement_priors import judge_place
@@ -168,8 +169,7 @@ def verify(kb: KnowledgeBase, obj: URIRef) -> Verdict:
     an = "an" if kinds[:1].lower() in tuple("aeiou") else "a"
     if preferred is None and not places:
         # a remote with no TV stand in the home: where it is may still be a good place
-        return _judge_by_priors(kb, obj, verdict, containers + supports,
-                                f"{name} belongs in {an} {kinds}, and this home has none")
+        return _judge_by_priors(kb, obj, verdict, containers + supports, f"{an} {kinds}")
     verdict.verdict = MISPLACED
     here = ", ".join(f"{e['relation']} {local_name(e['place'])}" for e in verdict.located)
     verdict.message = f"{name} is {here or 'nowhere known'}, but belongs in {an} {kinds}{rule}"
