@@ -107,7 +107,7 @@ def _by_holder_label(kb: KnowledgeBase, candidates: Candidates, word: str) -> bo
         for prop in (ON, IN):
             for holder in kb.derived.objects(iri, prop):
                 label = str(kb.map.value(holder, RDFS.label) or "")
-                if word in label.lower().split():
+                if word.removesuffix("most") in label.lower().split():
                     said[iri] = f"{'on' if prop == ON else 'in'} the {label} " \
                                 f"({local_name(str(holder))})"
     if not said or len(said) == len(candidates):
@@ -116,7 +116,8 @@ def _by_holder_label(kb: KnowledgeBase, candidates: Candidates, word: str) -> bo
         if iri in said:
             candidates[iri] = (conf, f"{why}; {said[iri]}", cls)
         else:
-            candidates[iri] = (conf * NOT_MEANT, f"{why}; not on or in the {word} one", cls)
+            candidates[iri] = (conf * NOT_MEANT,
+                               f"{why}; not on or in the {word.removesuffix('most')} one", cls)
     return True
 
 

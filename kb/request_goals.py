@@ -916,8 +916,8 @@ class Goals:
             for obj in objects:
                 kinds = self._storage_kinds(obj)
                 if kinds and not any(p == chosen_bin for p, _ in self._storage(obj)):
-                    step.notes.append(f"{local_name(str(obj))} belongs in a " + " or ".join(
-                        sorted({self.lexicon.name(c) for c, _ in kinds})))
+                    step.notes.append(f"{local_name(str(obj))} belongs in a " + join_words(
+                        sorted({self.lexicon.name(c) for c, _ in kinds}), "or"))
             bins_for = {o: [chosen_bin] for o in objects}
         else:
             bins = self._bins()
@@ -990,15 +990,15 @@ class Goals:
             kinds = self._storage_kinds(obj)
             if kinds and not any(p in bins for p, _ in self._storage(obj)):
                 kept = join_words(sorted({self.lexicon.name(c) for c, _ in kinds}), "or")
-                return [f"{name} is not waste, it is usually kept in a {kept}; as you asked, "
-                        f"it goes into the general bin"]
+                return [f"{name} is not waste but is usually kept in a {kept}; it goes "
+                        f"into the general bin, as you asked"]
             return []
         place = own[0]
         reasons = sorted({self.lexicon.name(r) for p, r in self._storage(obj) if p == place})
         said = {w.lower() for w in re.findall(r"[A-Za-z][a-z]*", local_name(str(place)))}
         said.update(str(self.kb.map.value(place, RDFS.label) or "").lower().split())
         unsaid = [r for r in reasons if not set(r.split()) <= said]
-        return [f"{local_name(str(place))} is the bin for "
+        return [f"{local_name(str(place))} also takes "
                 + join_words([plural(r) for r in unsaid])] if unsaid else []
 
     def _count(self, clause: Clause, step: Step) -> None:

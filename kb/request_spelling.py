@@ -81,7 +81,8 @@ def respellings(text: str, known: Callable[[str], bool],
         sorted(w for w in targets if len(w) >= SHORTEST and w.isalpha()))
     found: list[tuple[str, list[str]]] = []
     for word in dict.fromkeys(words(text)):
-        if len(word) < SHORTEST or not word.isalpha() or word in grammar or known(word):
+        if len(word) < SHORTEST or not word.isalpha() or word in grammar or known(word) \
+                or word in candidates:
             continue
         limit = allowed_slips(word)
         near = [(n, c) for c in candidates if (n := within(word, c, limit)) is not None]

@@ -340,8 +340,9 @@ class Interpreter(Goals):
         attribute word ("the bottle on the rigth table") is read with that word (and says
         so): the reading would otherwise drop it and might take the left table. Kept as
         read when the respelled text does not parse."""
-        options = respellings(text, self._knows_word, self._names_of_length,
-                              targets=ATTRIBUTES)
+        names = _names_said(text)
+        options = respellings(text, lambda w: w in names or self._knows_inflected(w),
+                              self._names_of_length, targets=ATTRIBUTES)
         # ("others" is no misspelled "other": a word that is an attribute with an s is
         # read as it is)
         changes = [(word, near[0]) for word, near in options
@@ -368,12 +369,11 @@ class Interpreter(Goals):
         ``respelled_words`` are those the reading took as grammar words already."""
         said = words(text)
         grammar = grammar_words()
-        # "Tim's cup": a name, not a misspelled "tin"
-        owners = set(re.findall(r"([a-z]+)['\u2019]s\b", text.lower()))
+        names = _names_said(text)
         for word, after in zip(said, said[1:], strict=False):
-            if (after == "," or after in grammar or len(word) < SHORTEST or not word.isalpha()
-                    or word in grammar or word in owners or word in respelled_words
-                    or self._knows_word(word)):
+            if (after == "," or len(word) < SHORTEST or not word.isalpha()
+                    or word in grammar or word in names or word in respelled_words
+                    or self._knows_inflected(word)):
                 continue
             limit = allowed_slips(word)
             if any(within(word, w, limit) is not None for w in ATTRIBUTES):
@@ -389,6 +389,20 @@ class Interpreter(Goals):
                     and near[0][1] not in grammar:
                 return word, near[0][1]
         return None
+
+    def _knows_inflected(self, word: str) -> bool:
+        """:meth:`_knows_word`, or an adjective's comparative or superlative of a known
+        word ("lightest", "bigger", "tidier"): such a word is not misspelled."""
+        if self._knows_word(word):
+            return True
+        for suffix in ("est", "er"):
+            if word.endswith(suffix) and len(word) > len(suffix) + 2:
+                base = word[:-len(suffix)]
+                bases = {base, base + "e", base[:-1] if base[-1:] == base[-2:-1] else base,
+                         base[:-1] + "y" if base.endswith("i") else base}
+                if any(self._knows_word(b) for b in bases):
+                    return True
+        return False
 
     def _knows_word(self, word: str) -> bool:
         """Whether ``word`` is a word homekb knows (a name in the ontology or the map, or
@@ -1340,6 +1354,18 @@ class Interpreter(Goals):
                 step.answer = f"I don't see any {noun} here{nearest}."
             return True
         return False
+
+
+def _names_said(text: str) -> set[str]:
+    """Words of ``text`` that read as names of people or brands, lower case: written with
+    a capital inside a sentence ("give it to Fred", "the Kallax shelf"), or owning
+    something ("Tim's cup"). They are not respelled."""
+    said = set(re.findall(r"([A-Za-z]+)['\u2019]s\b", text))
+    for match in re.finditer(r"\b[A-Z][a-z]+\b", text):
+        before = text[:match.start()].rstrip()
+        if before and before[-1] not in ".!?;:":
+            said.add(match.group(0))
+    return {w.lower() for w in said}
 
 
 def _restates(wanted: Clause, clause: Clause) -> bool:

@@ -674,17 +674,17 @@ requests:
     intent: dispose
     target: CanBin1
     goal: (in Pouch1 CanBin1)
-    answer: [CanBin1 is the bin for pouches]
+    answer: [CanBin1 also takes pouches]
   - text: throw away the mug
     map: recycling
     intent: dispose
     goal: (in Mug1 SmallBin1)
-    answer: [Mug1 is not waste, usually kept in a cupboard, as you asked, general bin]
+    answer: [Mug1 is not waste but is usually kept in a cupboard, general bin, as you asked]
   - text: throw the bottles away
     map: recycling
     intent: dispose
     goal: (and (in Bottle1 BottleBin1) (in Bottle2 BottleBin1))
-    answer_lacks: [the bin for, not waste]
+    answer_lacks: [also takes, not waste]
   - text: recycle the cans and then the bottles
     map: recycling
     steps: [dispose, dispose]
@@ -3641,6 +3641,22 @@ requests:
   - text: where should I look for the remote
     intent: find
     goal: find RemoteControl113
+  # a name of a person is no misspelled attribute ('Fred' is not 'red'), nor is an
+  # adjective's superlative ('lightest' is not 'highest')
+  - text: bring me Fred's book
+    intent: bring
+    answer_lacks: [I read]
+  - text: bring me the lightest book
+    intent: bring
+    answer_lacks: [I read]
+  - text: bring me the rightmost bottle
+    map: recycling
+    intent: bring
+    goal: bring Bottle2
+  - text: put the bottle in the botle bin
+    map: recycling
+    error: true
+    answer: ["did you mean bottle?"]
   # a misspelled attribute word is read as the attribute, and said so
   - text: recycle the bottle on the rigth table
     map: recycling
