@@ -847,8 +847,14 @@ class Goals:
             if g.cls == HOMEKB.EverydayObject and not g.phrase.startswith(("the ", "a ")):
                 g.individuals = [o for o, _ in parts]
         step.goal = formulas[0] if len(formulas) == 1 else "(and " + " ".join(formulas) + ")"
+        # one place for each ("(in Mug1 Cupboard1)"): named; several: the plan chooses
+        single = [re.fullmatch(r"\((in|on) (\S+) (\S+)\)", f) for f in formulas]
+        places = (", " + join_words([f"{m.group(2)} {m.group(1)} {m.group(3)}"
+                                    if len(parts) > 1 else f"{m.group(1)} {m.group(3)}"
+                                    for m in single if m is not None])
+                  if all(single) else "")
         step.answer = (f"I'll put {join_words([local_name(str(o)) for o, _ in parts])} where "
-                       f"{'it belongs' if len(parts) == 1 else 'they belong'}{leave}.")
+                       f"{'it belongs' if len(parts) == 1 else 'they belong'}{places}{leave}.")
         if done and not only_misplaced:
             step.notes.append(join_words([local_name(str(o)) for o in done]) + " already "
                               + ("is" if len(done) == 1 else "are") + " in place")

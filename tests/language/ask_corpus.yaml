@@ -675,6 +675,11 @@ requests:
     target: CanBin1
     goal: (in Pouch1 CanBin1)
     answer: [CanBin1 also takes pouches]
+  - text: put the mug away
+    map: recycling
+    intent: put-away
+    goal: (in Mug1 Cupboard1)
+    answer: ["I'll put Mug1 where it belongs, in Cupboard1."]
   - text: throw away the mug
     map: recycling
     intent: dispose
@@ -2068,7 +2073,7 @@ requests:
     intent: put-away
     steps: [put-away]
     goal: (in CowsMilk-Product101 Refrigerator20)
-    answer: ["I'll put CowsMilk-Product101 where it belongs."]
+    answer: ["I'll put CowsMilk-Product101 where it belongs, in Refrigerator20."]
   - text: bring me the milk and then put it away
     steps: [bring, put-away]
     goal: (then (bring CowsMilk-Product101) (in CowsMilk-Product101 Refrigerator20))
