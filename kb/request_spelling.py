@@ -53,6 +53,11 @@ def _candidates() -> tuple[str, ...]:
     return tuple(sorted(w for w in grammar_words() if len(w) >= SHORTEST and w.isalpha()))
 
 
+@lru_cache(maxsize=4)
+def _targets(words_said: frozenset[str]) -> tuple[str, ...]:
+    return tuple(sorted(w for w in words_said if len(w) >= SHORTEST and w.isalpha()))
+
+
 def within(word: str, other: str, limit: int) -> int | None:
     """The slips between two words when they are at most ``limit``, else None; words
     whose lengths or letters differ by more are ruled out before counting (a slip changes
@@ -65,7 +70,7 @@ def within(word: str, other: str, limit: int) -> int | None:
 
 def respellings(text: str, known: Callable[[str], bool],
                 names: Callable[[int], Iterable[str]],
-                as_near: bool = False, targets: Iterable[str] | None = None
+                as_near: bool = False, targets: frozenset[str] | None = None
                 ) -> list[tuple[str, list[str]]]:
     """(word as said, grammar words it may be) for each word of ``text`` taken as
     misspelled: not a grammar word, not ``known`` (a word homekb knows), within
@@ -77,8 +82,7 @@ def respellings(text: str, known: Callable[[str], bool],
     replaces the grammar words as what a word may be misspelled from (the attribute
     words: "the rigth table")."""
     grammar = grammar_words()
-    candidates = _candidates() if targets is None else tuple(
-        sorted(w for w in targets if len(w) >= SHORTEST and w.isalpha()))
+    candidates = _candidates() if targets is None else _targets(targets)
     found: list[tuple[str, list[str]]] = []
     for word in dict.fromkeys(words(text)):
         if len(word) < SHORTEST or not word.isalpha() or word in grammar or known(word) \

@@ -341,7 +341,7 @@ class Interpreter(Goals):
         so): the reading would otherwise drop it and might take the left table. Kept as
         read when the respelled text does not parse."""
         names = _names_said(text)
-        options = respellings(text, lambda w: w in names or self._knows_inflected(w),
+        options = respellings(text, lambda w: w in names or self._knows_word(w),
                               self._names_of_length, targets=ATTRIBUTES)
         # ("others" is no misspelled "other": a word that is an attribute with an s is
         # read as it is)
@@ -373,7 +373,7 @@ class Interpreter(Goals):
         for word, after in zip(said, said[1:], strict=False):
             if (after == "," or len(word) < SHORTEST or not word.isalpha()
                     or word in grammar or word in names or word in respelled_words
-                    or self._knows_inflected(word)):
+                    or self._knows_word(word)):
                 continue
             limit = allowed_slips(word)
             if any(within(word, w, limit) is not None for w in ATTRIBUTES):
@@ -389,20 +389,6 @@ class Interpreter(Goals):
                     and near[0][1] not in grammar:
                 return word, near[0][1]
         return None
-
-    def _knows_inflected(self, word: str) -> bool:
-        """:meth:`_knows_word`, or an adjective's comparative or superlative of a known
-        word ("lightest", "bigger", "tidier"): such a word is not misspelled."""
-        if self._knows_word(word):
-            return True
-        for suffix in ("est", "er"):
-            if word.endswith(suffix) and len(word) > len(suffix) + 2:
-                base = word[:-len(suffix)]
-                bases = {base, base + "e", base[:-1] if base[-1:] == base[-2:-1] else base,
-                         base[:-1] + "y" if base.endswith("i") else base}
-                if any(self._knows_word(b) for b in bases):
-                    return True
-        return False
 
     def _knows_word(self, word: str) -> bool:
         """Whether ``word`` is a word homekb knows (a name in the ontology or the map, or

@@ -71,9 +71,7 @@ def storage_reasons(kb: KnowledgeBase, place: URIRef, obj: URIRef) -> list[URIRe
 
 def storage_places(kb: KnowledgeBase, obj: URIRef) -> list[tuple[URIRef, URIRef]]:
     """Every individual that is a storage place for ``obj``, with the reason: (place, class)."""
-    rows = sparql.select(kb, STORAGE_RULE_SPARQL, {"object": obj})
-    return sorted({(row.place, row.reason) for row in rows if isinstance(row.place, URIRef)},
-                  key=lambda pair: (str(pair[0]), str(pair[1])))
+    return _pairs(sparql.select(kb, STORAGE_RULE_SPARQL, {"object": obj}), "place")
 
 
 def storage_classes_for(kb: KnowledgeBase, obj: URIRef) -> list[tuple[URIRef, URIRef]]:
@@ -81,9 +79,7 @@ def storage_classes_for(kb: KnowledgeBase, obj: URIRef) -> list[tuple[URIRef, UR
 
     Unlike :func:`storage_places` this does not need the map to have such a place.
     """
-    rows = sparql.select(kb, _STORAGE_CLASSES_SPARQL, {"object": obj})
-    return sorted({(row.placeClass, row.reason) for row in rows},
-                  key=lambda pair: (str(pair[0]), str(pair[1])))
+    return _pairs(sparql.select(kb, _STORAGE_CLASSES_SPARQL, {"object": obj}), "placeClass")
 
 
 def place_classes_for(kb: KnowledgeBase, obj: URIRef, prop: URIRef
@@ -94,9 +90,8 @@ def place_classes_for(kb: KnowledgeBase, obj: URIRef, prop: URIRef
     toothbrush by the bathroom sink) or :data:`DIRTY_PLACE_PROPERTY` (where it goes
     dirty: the laundry basket, the dishwasher). Neither is where a thing is put away, so
     "put away" and the Prolog storage predicates do not use them."""
-    rows = sparql.select(kb, _PLACE_CLASSES_SPARQL, {"object": obj, "property": prop})
-    return sorted({(row.placeClass, row.reason) for row in rows},
-                  key=lambda pair: (str(pair[0]), str(pair[1])))
+    return _pairs(sparql.select(kb, _PLACE_CLASSES_SPARQL, {"object": obj, "property": prop}),
+                  "placeClass")
 
 
 def usual_place_classes_for(kb: KnowledgeBase, obj: URIRef) -> list[tuple[URIRef, URIRef]]:
@@ -106,9 +101,14 @@ def usual_place_classes_for(kb: KnowledgeBase, obj: URIRef) -> list[tuple[URIRef
 
 def usual_places(kb: KnowledgeBase, obj: URIRef) -> list[tuple[URIRef, URIRef]]:
     """Every individual that is a usual place for ``obj``, with the reason: (place, class)."""
-    rows = sparql.select(kb, _PLACE_RULE_SPARQL, {"object": obj,
-                                                  "property": USUAL_PLACE_PROPERTY})
-    return sorted({(row.place, row.reason) for row in rows if isinstance(row.place, URIRef)},
+    return _pairs(sparql.select(kb, _PLACE_RULE_SPARQL, {"object": obj,
+                                                         "property": USUAL_PLACE_PROPERTY}),
+                  "place")
+
+
+def _pairs(rows: list, place: str) -> list[tuple[URIRef, URIRef]]:
+    """The distinct (place, reason) of a rule's rows, sorted; places that are IRIs."""
+    return sorted({(row[place], row.reason) for row in rows if isinstance(row[place], URIRef)},
                   key=lambda pair: (str(pair[0]), str(pair[1])))
 
 

@@ -49,6 +49,9 @@ _NOUN_SUFFIXES = (("s", ""), ("ses", "s"), ("xes", "x"), ("zes", "z"), ("ches", 
 #: WordNet's detachment rules for verbs (morphy(7WN)): ending -> base ending.
 _VERB_SUFFIXES = (("s", ""), ("ies", "y"), ("es", "e"), ("es", ""), ("ed", "e"), ("ed", ""),
                   ("ing", "e"), ("ing", ""))
+#: WordNet's detachment rules for adjectives (morphy(7WN)); "bigger", "tidier" are in
+#: adj.exc.
+_ADJ_SUFFIXES = (("er", ""), ("est", ""), ("er", "e"), ("est", "e"))
 
 
 @dataclass(frozen=True)
@@ -137,7 +140,7 @@ class WordNet:
 
     def knows(self, word: str) -> bool:
         """Whether ``word`` is a word of WordNet in any part of speech, as said or
-        inflected ("discarded", "thrown", "trashy", "cups")."""
+        inflected ("discarded", "thrown", "trashy", "cups", "lightest", "bigger")."""
         key = word.strip().lower()
         if not key:
             return False
@@ -148,9 +151,9 @@ class WordNet:
             if index is None:
                 continue
             forms = [key, *self._pos_exceptions(pos).get(key, [])]
-            if pos == "verb":
-                forms += [key[:-len(suffix)] + ending for suffix, ending in _VERB_SUFFIXES
-                          if key.endswith(suffix) and len(key) > len(suffix) + 1]
+            suffixes = {"verb": _VERB_SUFFIXES, "adj": _ADJ_SUFFIXES}.get(pos, ())
+            forms += [key[:-len(suffix)] + ending for suffix, ending in suffixes
+                      if key.endswith(suffix) and len(key) > len(suffix) + 1]
             if any(_search(index, form) is not None for form in forms):
                 return True
         return False
