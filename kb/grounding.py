@@ -1170,8 +1170,11 @@ STATE_WORDS = {"open": True, "opened": True, "closed": False, "empty": True, "fu
 def _keep_in_state(kb: KnowledgeBase,
                    candidates: dict[URIRef, tuple[float, str, URIRef | None]],
                    attributes: list[str]) -> None:
-    """"The open drawers", "an empty cup": keep the candidates in that state. A thing
-    with nothing to open is neither open nor closed, and stays."""
+    """"The open drawers", "an empty drawer": keep the candidates in that state. A thing
+    with nothing to open is neither open nor closed, and stays. A thing that is carried
+    (a cup, a bottle) and holds nothing in the map may still be full of a drink, which
+    the map does not record: it stays, undecided (its reason does not say "it is
+    full"), unless another candidate is shown in the state asked for."""
     from homekb.kb.articulation import container_is_open, openings
     from homekb.kb.computables import IN, ON
     from homekb.kb.verify import movable_objects
@@ -1180,12 +1183,16 @@ def _keep_in_state(kb: KnowledgeBase,
     movable = set(movable_objects(kb)) if {"empty", "full"} & set(asked) else set()
     for word in asked:
         wanted = STATE_WORDS[word]
+        undecided: list[URIRef] = []
         for iri, (conf, why, cls) in list(candidates.items()):
             if word in ("empty", "full"):
                 # what lies in the drawer above is not "on" the one below
                 held = {o for o in kb.derived.subjects(IN, iri) if o in movable} | {
                     o for o in kb.derived.subjects(ON, iri)
                     if o in movable and not any(kb.derived.objects(o, IN))}
+                if not held and iri in movable:
+                    undecided.append(iri)
+                    continue
                 state = not held
             elif openings(kb, iri):
                 state = container_is_open(kb, iri)
@@ -1194,6 +1201,9 @@ def _keep_in_state(kb: KnowledgeBase,
             if state == wanted:
                 candidates[iri] = (conf, why + f"; it is {word}", cls)
             else:
+                del candidates[iri]
+        if len(candidates) > len(undecided):
+            for iri in undecided:
                 del candidates[iri]
 
 

@@ -20,12 +20,21 @@ from typing import Any
 
 from rdflib import OWL, RDF, RDFS, URIRef
 
+from homekb.kb.colours import COLOURS
 from homekb.kb.computables import IN, ON, relations_of
 from homekb.kb.errors import InputError
-from homekb.kb.extremes import ALL_SAME_SIZE, SAME_DISTANCE, SAME_SIZE
+from homekb.kb.extremes import (
+    ALL_SAME_SIZE,
+    ORDINAL_WORDS,
+    POSITION_WORDS,
+    SAME_DISTANCE,
+    SAME_SIZE,
+    SIZE_WORDS,
+)
 from homekb.kb.fit import fits, object_size
 from homekb.kb.grounding import (
     ATTRIBUTES,
+    STATE_WORDS,
     Lexicon,
     is_a,
     landmarks_of,
@@ -77,6 +86,20 @@ from homekb.kb.verify import wholes
 
 #: Things a "where does it go" answer names at most (the JSON has the same rows).
 SHOWN_PLACES = 5
+
+
+def unjudged_words(phrase: Phrase, grounded: Grounded, candidates: list[URIRef]) -> list[str]:
+    """The attributes of a phrase that nothing in the map decides for these candidates
+    ("clean", "broken", "cold"; "full" for a cup, which may hold a drink the map does
+    not record): not a colour, a size, a position, a distance, "other", an ordinal the
+    grounding judged or a state the map holds for each of them (open, empty ...)."""
+    words = phrase.text.split()
+    return [w for w in words if w in ATTRIBUTES and w not in COLOURS
+            and w not in SIZE_WORDS and w not in POSITION_WORDS and w not in NEAREST
+            and w not in FARTHEST and w != "other" and w not in STATE_WORDS
+            and not (w in ORDINAL_WORDS and f"; the {w}" in grounded.reason)] + [
+        w for w in words if w in STATE_WORDS and not all(
+            f"; it is {w}" in grounded.reasons.get(i, grounded.reason) for i in candidates)]
 
 
 @dataclass
@@ -1038,6 +1061,17 @@ class Goals:
                              + (f" ({missing})" if missing else ""))
             else:
                 count = len(g.individuals)
+                unknown = unjudged_words(phrase, g, g.individuals)
+                if unknown:
+                    # "how many dirty cups": all the cups are counted, and the answer
+                    # says the map cannot tell which are dirty
+                    noun = " ".join(w for w in noun.split() if w not in unknown)
+                    step.notes.append(f"the map does not say which "
+                                      f"{'is' if count == 1 else 'are'} {join_words(unknown)}")
+                if "colour is not known" in g.reason:
+                    # "how many red cups": of no known colour, they are counted as cups
+                    noun = " ".join(w for w in noun.split() if w not in COLOURS)
+                    step.notes.append("the map records no colour for them")
                 word = strip_det(noun) if count != 1 else head_noun(strip_det(noun))
                 word = word if count != 1 else singular(self.lexicon, word)
                 if count == 1 and not where:

@@ -37,6 +37,7 @@ from typing import NamedTuple
 from lark import Token, Tree
 from lark.exceptions import LarkError
 
+from homekb.kb.colours import COLOURS
 from homekb.kb.extremes import ORDINAL_WORDS, POSITION_WORDS, RANK_PHRASES, SIZE_WORDS
 from homekb.kb.request_parser import MAX_READINGS, combine, cut, fill, forget_parses, readings
 
@@ -746,9 +747,13 @@ def _lex_words(found: list[str]) -> list[tuple[str, str]]:
 _WHICH_ASKS = frozenset({"do", "does", "did", "should", "shall", "must", "is", "are"})
 
 
-#: The states "how many drawers are empty?" may ask of, as the attribute that says it.
+#: The states "how many drawers are empty?" may ask of, as the attribute that says it;
+#: "how many cups are dirty?" and "... are red?" are read the same way (the map may not
+#: decide "dirty", and the answer says so).
 _STATE_ADJECTIVES = {"empty": "empty", "full": "full", "open": "open", "opened": "open",
-                     "closed": "closed", "shut": "closed"}
+                     "closed": "closed", "shut": "closed",
+                     **{w: w for w in ("clean", "dirty", "wet", "dry", "broken", "used", "hot",
+                                       "cold", "warm", "fresh", *COLOURS)}}
 
 
 def _state_said_first(found: list[str]) -> list[str]:

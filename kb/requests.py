@@ -50,17 +50,14 @@ from homekb.kb.computables import relations_of
 from homekb.kb.extremes import (
     ALL_LEVEL,
     ALL_SAME_SIZE,
-    ORDINAL_WORDS,
     ORDINALS,
     POSITION_WORDS,
     RANK_PHRASES,
-    SIZE_WORDS,
     stack,
 )
 from homekb.kb.grounding import (
     ATTRIBUTES,
     OBJECTS,
-    STATE_WORDS,
     UNLABELLED,
     IndividualCandidate,
     analyse,
@@ -76,11 +73,10 @@ from homekb.kb.grounding import (
 )
 from homekb.kb.namespaces import HOMEKB, KNOWROB, local_name, short
 from homekb.kb.preferences import preferred_or_storage_classes, preferred_or_storage_places
-from homekb.kb.request_goals import Goals, chosen_objects
+from homekb.kb.request_goals import Goals, chosen_objects, unjudged_words
 from homekb.kb.request_grammar import (
     CLAUSE_BREAKS,
     FARTHEST,
-    NEAREST,
     RELATION_WORDS,
     Clause,
     NotUnderstood,
@@ -884,8 +880,7 @@ class Interpreter(Goals):
             return
         # an ordinal counted from an end is judged ("the second drawer": its reason says
         # "the second from the top", see extremes.apply_extremes)
-        unjudged = [w for w in _unjudged(phrase)
-                    if not (w in ORDINAL_WORDS and f"; the {w}" in grounded.reason)]
+        unjudged = unjudged_words(phrase, grounded, candidates)
         if unjudged:
             # "a clean cup", "the dirty plates", "a cold drink": the map does not say, and
             # the answer says so
@@ -1364,15 +1359,6 @@ def _restates(wanted: Clause, clause: Clause) -> bool:
              for c in (wanted, clause)]
     return bool(heads[0]) and heads[0] == heads[1] and not any(
         "another" in p.text.split() or p.quant == "another" for p in clause.objects)
-
-
-def _unjudged(phrase: Phrase) -> list[str]:
-    """The attributes of a phrase that nothing in the map decides ("clean", "broken",
-    "cold"): not a colour, a size, a position, a distance, "other" or a state the map
-    holds (open, empty ...)."""
-    return [w for w in phrase.text.split() if w in ATTRIBUTES and w not in COLOURS
-            and w not in SIZE_WORDS and w not in POSITION_WORDS and w not in NEAREST
-            and w not in FARTHEST and w != "other" and w not in STATE_WORDS]
 
 
 #: The words that, after a refusal, say what is to be done instead ("don't recycle the

@@ -129,6 +129,11 @@ requests:
     status: ambiguous
     goal: bring Cup46
     answer: [there are 6 cups]
+  - text: bring me the full cup
+    intent: bring
+    status: ambiguous
+    goal: bring Cup114
+    answer: [there are 7 cups, the map does not say which is full]
   - text: bring me the red cup
     intent: bring
     status: ambiguous
@@ -785,6 +790,24 @@ requests:
     query: {count: 2}
   - text: count the dogs
     error: true
+  # an attribute the map does not decide: all of the kind are counted, and the answer
+  # says so; a cup may be full of a drink the map does not record
+  - text: how many cups are dirty?
+    intent: count
+    query: {count: 7}
+    answer: [There are 7 cups, the map does not say which are dirty]
+  - text: how many full cups are there
+    intent: count
+    query: {count: 7}
+    answer: [There are 7 cups, the map does not say which are full]
+  - text: how many cups are red
+    intent: count
+    query: {count: 7}
+    answer: [There are 7 cups, the map records no colour for them]
+  - text: how many drawers are empty?
+    intent: count
+    query: {count: 1}
+    answer: [There is 1 empty drawer]
   # ------------------------------------------------------------------ weigh
   - text: weigh the pouch
     map: recycling
