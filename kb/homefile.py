@@ -165,6 +165,7 @@ from rdflib.term import Node
 from homekb.kb import geometry
 from homekb.kb.colours import COLOURS, colour_literal
 from homekb.kb.errors import InputError
+from homekb.kb.inputfiles import read_text
 from homekb.kb.knowrob_map import LoadReport
 from homekb.kb.namespaces import (
     HOMEKB,
@@ -332,13 +333,7 @@ TRAJECTORY_KEYS = ("name", "frame", "points", "count", "front")
 def load_home(kb: KnowledgeBase, path: str | Path) -> LoadReport:
     """Compile a home file and add its triples to ``kb``'s map graph, all or nothing."""
     source = str(path)
-    file = Path(path)
-    if not file.is_file():
-        raise InputError("no such file", source=source)
-    try:
-        text = file.read_text(encoding="utf-8")
-    except UnicodeDecodeError as exc:
-        raise InputError(f"not UTF-8 text: {exc.reason}", source=source) from exc
+    text = read_text(path, source)
     triples, report = compile_home(kb, text, source)
     with kb.transaction():
         report.added = kb.add_triples(triples, MAP_GRAPH)

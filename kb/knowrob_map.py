@@ -76,6 +76,7 @@ from rdflib import OWL, RDF, RDFS, XSD, Graph, Literal, URIRef
 from rdflib.term import Node
 
 from homekb.kb.errors import InputError
+from homekb.kb.inputfiles import require_file
 from homekb.kb.namespaces import HOMEKB, KNOWROB, MAP_GRAPH, MATRIX_PROPERTIES, local_name, short
 from homekb.kb.store import KnowledgeBase, Triple, time_of
 
@@ -211,8 +212,7 @@ def is_knowrob_import(iri: str) -> bool:
 # ------------------------------------------------------------------------ staging
 def _stage(kb: KnowledgeBase, path: Path, source: str
            ) -> tuple[list[Triple], LoadReport, list[tuple[Node, Node]]]:
-    if not path.is_file():
-        raise InputError("no such file", source=source)
+    require_file(path, source)
     fmt = RDF_SUFFIXES.get(path.suffix.lower(), "xml")
     report = LoadReport(source=source, kind="knowrob-owl" if fmt == "xml" else fmt)
     data = path.read_bytes()

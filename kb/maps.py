@@ -32,6 +32,7 @@ from rdflib.graph import DATASET_DEFAULT_GRAPH_ID
 
 from homekb.kb.errors import InputError
 from homekb.kb.homefile import HOMES_DIR, load_home
+from homekb.kb.inputfiles import require_file
 from homekb.kb.knowrob_map import LoadReport, load_knowrob_map, parse_error
 from homekb.kb.namespaces import (
     DERIVED_GRAPH,
@@ -68,8 +69,7 @@ def load_map(kb: KnowledgeBase, spec: str | Path) -> LoadReport:
     path = Path(text)
     if not path.suffix and "/" not in text and "\\" not in text and not path.exists():
         return load_home(kb, builtin_home_path(text))
-    if not path.is_file():
-        raise InputError("no such file", source=text)
+    require_file(path, text)
     suffix = path.suffix.lower()
     if suffix in HOME_SUFFIXES:
         return load_home(kb, text)
@@ -98,8 +98,7 @@ def load_maps(kb: KnowledgeBase, specs: Sequence[str | Path]) -> list[LoadReport
 def load_saved_kb(kb: KnowledgeBase, path: str | Path) -> LoadReport:
     """Merge a KB saved by :meth:`KnowledgeBase.save` (TriG) into ``kb``."""
     source = str(path)
-    if not Path(path).is_file():
-        raise InputError("no such file", source=source)
+    require_file(path, source)
     loaded = Dataset(default_union=True)
     try:
         loaded.parse(source, format="trig")

@@ -56,6 +56,7 @@ from scipy.optimize import linear_sum_assignment
 from homekb.kb.computables import subclasses
 from homekb.kb.errors import InputError
 from homekb.kb.fit import typical_size
+from homekb.kb.inputfiles import read_text
 from homekb.kb.namespaces import HOMEKB, KNOWROB, local_name
 from homekb.kb.scene_graph import OBJECT, scene_graph, superclasses
 from homekb.kb.store import KnowledgeBase
@@ -380,11 +381,8 @@ def read_detections(kb: KnowledgeBase, path: str | Path
     from homekb.kb.names import resolve
 
     source = str(path)
-    file = Path(path)
-    if not file.is_file():
-        raise InputError("no such file", source=source)
     try:
-        data = json.loads(file.read_text(encoding="utf-8"))
+        data = json.loads(read_text(path, source))
     except json.JSONDecodeError as exc:
         raise InputError(f"not JSON: {exc.msg}", source=source, line=exc.lineno,
                          column=exc.colno) from exc

@@ -58,6 +58,7 @@ from homekb.kb.grounding import (
     lexicon,
     words_of,
 )
+from homekb.kb.inputfiles import read_text
 from homekb.kb.namespaces import HOMEKB, short
 from homekb.kb.store import KnowledgeBase
 
@@ -289,11 +290,9 @@ def _place_or_say(kb: KnowledgeBase, prefs: Preferences, obj: str) -> Placement:
 
 def read_examples(path: str | Path) -> tuple[list[str], list[Any]]:
     """``receptacles`` and ``examples`` from a preferences YAML file."""
-    file = Path(path)
-    if not file.is_file():
-        raise InputError("no such file", source=str(path))
+    text = read_text(path)
     try:
-        data = yaml.safe_load(file.read_text(encoding="utf-8"))
+        data = yaml.safe_load(text)
     except yaml.YAMLError as exc:
         mark = getattr(exc, "problem_mark", None)
         raise InputError(f"not valid YAML: {getattr(exc, 'problem', exc)}", source=str(path),

@@ -256,6 +256,9 @@ def run(args: argparse.Namespace) -> int:
 
     if args.batch is None and args.text is None:
         raise InputError('give a request: homekb ask "bring me the milk", or --batch FILE')
+    if args.batch is not None and args.text is not None:
+        raise InputError("give a request or --batch FILE, not both (each line of the batch "
+                         "is a request)")
     if args.batch is not None and (args.run or args.interactive):
         raise InputError("--batch answers requests; it does not take --run or --interactive")
     if args.start is not None and not all(math.isfinite(v) for v in args.start):

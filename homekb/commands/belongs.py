@@ -83,6 +83,9 @@ def run(args: argparse.Namespace) -> int:
 
     if args.batch is None and (args.object is None or not args.candidates):
         raise InputError("give OBJECT and --candidates ROOM|RECEPTACLE ..., or --batch FILE")
+    if args.batch is not None and (args.object is not None or args.candidates):
+        raise InputError("give OBJECT and --candidates or --batch FILE, not both (each line "
+                         "of the batch names its own)")
     model = load_model(args.priors)
     kb = knowledge_base(args)
     if args.batch is not None:
@@ -119,31 +122,30 @@ def run_batch(path: str, handle: Any) -> int:
     A bad line gets ``{"line": N, "error": "..."}`` (with what ``handle`` could say of it,
     when it answers with an ``error`` of its own) and the exit status becomes 2.
     """
-    from pathlib import Path
+    from homekb.kb.inputfiles import read_text
 
-    file = Path(path)
-    if not file.is_file():
-        raise InputError("no such file", source=path)
+    text = read_text(path)
+    if not text.strip():
+        raise InputError("no requests: the file is empty", source=path)
     status = 0
-    with open(file, encoding="utf-8") as lines:
-        for number, line in enumerate(lines, 1):
-            if not line.strip():
-                continue
-            try:
-                request = json.loads(line.rstrip("\r\n"))
-                if not isinstance(request, dict):
-                    raise InputError("a request must be a JSON object")
-                result = {"line": number, **handle(request)}
-                # (an answer that says its error: ask's full interpretation; prefer's
-                # object it could not place)
-                if "error" in result or any("error" in p for p in result.get("placements", [])):
-                    status = 2
-            except json.JSONDecodeError as exc:
-                result = {"line": number, "error": f"not JSON: {exc.msg} at column {exc.colno}"}
+    for number, line in enumerate(text.split("\n"), 1):
+        if not line.strip():
+            continue
+        try:
+            request = json.loads(line.rstrip("\r\n"))
+            if not isinstance(request, dict):
+                raise InputError("a request must be a JSON object")
+            result = {"line": number, **handle(request)}
+            # (an answer that says its error: ask's full interpretation; prefer's
+            # object it could not place)
+            if "error" in result or any("error" in p for p in result.get("placements", [])):
                 status = 2
-            except HomekbError as exc:
-                result = {"line": number, "error": str(exc)}
-                status = 2
-            print(json.dumps(result, default=str))
-            sys.stdout.flush()
+        except json.JSONDecodeError as exc:
+            result = {"line": number, "error": f"not JSON: {exc.msg} at column {exc.colno}"}
+            status = 2
+        except HomekbError as exc:
+            result = {"line": number, "error": str(exc)}
+            status = 2
+        print(json.dumps(result, default=str))
+        sys.stdout.flush()
     return status

@@ -74,6 +74,9 @@ def run(args: argparse.Namespace) -> int:
 
     if args.batch is None and (args.examples is None or args.objects is None):
         raise InputError('give --examples FILE.yml and --objects "a, b, c", or --batch FILE')
+    if args.batch is not None and (args.examples is not None or args.objects is not None):
+        raise InputError("give --examples and --objects or --batch FILE, not both (each line "
+                         "of the batch names its own)")
     kb = knowledge_base(args)
     if args.batch is not None:
         return run_batch(args.batch, lambda request: answer(
