@@ -74,6 +74,7 @@ from __future__ import annotations
 
 import json
 import math
+import re
 from collections import defaultdict
 from dataclasses import dataclass, field
 from functools import lru_cache
@@ -595,9 +596,11 @@ class PlacementModel:
         elsewhere, elsewhere_why = 0.0, None
         if kb is not None and storage[0] == 0 and profile.classes:
             axioms = self.axiom_places(kb, profile.classes, profile.dirty)
-            if axioms:
+            said = {self._axiom_kind(p, r, profile.dirty) for p, r in axioms}
+            # usual places say where a thing is while in use, not where else it may be
+            # put away: with no storage place known, being elsewhere says nothing
+            if axioms and said != {"a usual place"}:
                 elsewhere = profile.classes[0].confidence
-                said = {self._axiom_kind(p, r, profile.dirty) for p, r in axioms}
                 kinds = ("places when dirty" if said == {"a place when dirty"} else
                          "storage and usual places" if "a usual place" in said
                          else "storage places")
@@ -902,7 +905,8 @@ def place_candidate(kb: KnowledgeBase, place: URIRef) -> str:
         types = sorted((t for t in kb.dataset.objects(node, RDF.type)
                         if isinstance(t, URIRef) and t != OWL.NamedIndividual), key=str)
         if types:
-            return lex.name(types[0])
+            # "table (piece of furniture)": the qualifier is no part of the name
+            return re.sub(r"\s*\([^)]*\)", "", lex.name(types[0])).strip() or lex.name(types[0])
         label = kb.dataset.value(node, RDFS.label)
         return str(label) if label is not None else local_name(str(node))
 

@@ -91,14 +91,37 @@ def _find_movable(kb: KnowledgeBase, relations: SpatialRelations) -> list[URIRef
             and any(t in everyday for t in kb.dataset.objects(obj, RDF.type))]
 
 
+def _a(kinds: str) -> str:
+    return "an" if kinds[:1].lower() in tuple("aeiou") else "a"
+
+
+def _usual_kinds(kb: KnowledgeBase, obj: URIRef) -> str:
+    """The classes of the object's usual places ("KeyHook"), named for a sentence."""
+    from homekb.kb.storage import usual_place_classes_for
+
+    return ", ".join(sorted({local_name(str(place)) for t in kb.dataset.objects(obj, RDF.type)
+                             if isinstance(t, URIRef)
+                             for place, _ in usual_place_classes_for(kb, t)}))
+
+
+def _at_usual_place(verdict: Verdict, name: str, place: URIRef) -> Verdict:
+    verdict.verdict = CORRECT
+    verdict.message = f"{name} is at its usual place {local_name(str(place))}"
+    return verdict
+
+
 def _judge_by_priors(kb: KnowledgeBase, obj: URIRef, verdict: Verdict,
-                     places: list[URIRef], lacking: str | None = None) -> Verdict:
+                     places: list[URIRef], lacking: str | None = None,
+                     usually: str | None = None) -> Verdict:
     """No storage axiom covers the object (or the home has none of its storage places,
-    ``lacking``: "a TVStand"): judge where it is by the placement priors (co-occurrence,
-    room and Housekeep train priors; :mod:`homekb.kb.placement_priors`). ``correct``
-    stays correct; ``misplaced`` and ``implausible`` count as misplaced."""
+    ``lacking``: "a TVStand"; or none of its usual places, ``usually``: "a KeyHook"):
+    judge where it is by the placement priors (co-occurrence, room and Housekeep train
+    priors; :mod:`homekb.kb.placement_priors`). ``correct`` stays correct;
+    ``misplaced`` and ``implausible`` count as misplaced."""
     name = local_name(str(obj))
     why = (f"{name} belongs in {lacking}, and this home has none" if lacking
+           else f"{name} is usually on or in {usually}, and this home has none; no "
+                f"storage rule covers it" if usually
            else f"no storage rule covers {name}")
     if not places:
         verdict.verdict = MISPLACED if lacking else NO_RULE
@@ -139,9 +162,6 @@ def verify(kb: KnowledgeBase, obj: URIRef) -> Verdict:
     if preferred is not None:
         verdict.preference = preferred.placement.rule
     verdict.belongs = [{"place": str(p), "reason": str(r)} for p, r in places]
-    if preferred is None and not classes:
-        return _judge_by_priors(kb, obj, verdict, containers + supports)
-    allowed = {p for p, _ in places}
     where = set(containers)
     for c in containers:
         where.update(wholes(kb, c))
@@ -149,24 +169,32 @@ def verify(kb: KnowledgeBase, obj: URIRef) -> Verdict:
         if not relations.is_container(s):
             where.add(s)
             where.update(wholes(kb, s))
-    good = sorted(where & allowed, key=str)
     name = local_name(str(obj))
+    # where a kind of thing is kept in use (a pillow on the bed) is not misplaced,
+    # unless a person's preference says where it goes
+    usual = ([] if preferred is not None
+             else sorted(where & {p for p, _ in usual_places(kb, obj)}, key=str))
+    if preferred is None and not classes:
+        if usual:
+            return _at_usual_place(verdict, name, usual[0])
+        kinds = _usual_kinds(kb, obj)
+        if kinds:
+            # keys with no key hook in the home: where they are may still be good
+            return _judge_by_priors(kb, obj, verdict, containers + supports,
+                                    usually=f"{_a(kinds)} {kinds}")
+        return _judge_by_priors(kb, obj, verdict, containers + supports)
+    allowed = {p for p, _ in places}
+    good = sorted(where & allowed, key=str)
     rule = f" (by your preferences: {preferred.placement.rule})" if preferred else ""
     if good:
         verdict.verdict = CORRECT
         verdict.message = f"{name} is in its storage place {local_name(str(good[0]))}{rule}"
         return verdict
-    # where a kind of thing is kept in use (a pillow on the bed) is not misplaced,
-    # unless a person's preference says where it goes
-    usual = ([] if preferred is not None
-             else sorted(where & {p for p, _ in usual_places(kb, obj)}, key=str))
     if usual:
-        verdict.verdict = CORRECT
-        verdict.message = f"{name} is at its usual place {local_name(str(usual[0]))}"
-        return verdict
+        return _at_usual_place(verdict, name, usual[0])
     kinds = (preferred.placement.receptacle if preferred is not None
              else ", ".join(sorted({local_name(str(c)) for c, _ in classes})))
-    an = "an" if kinds[:1].lower() in tuple("aeiou") else "a"
+    an = _a(kinds)
     if preferred is None and not places:
         # a remote with no TV stand in the home: where it is may still be a good place
         return _judge_by_priors(kb, obj, verdict, containers + supports, f"{an} {kinds}")

@@ -78,10 +78,11 @@ def test_demo_home_verdicts(demo):
     assert milk.suggestions[0]["place"] == str(KNOWROB.Refrigerator20)
     cup = verify(demo, KNOWROB.Cup81)
     assert cup.verdict == MISPLACED
-    # the demo home has no TV stand: where the remote is, the placement priors judge
+    # the remote's storage place, a TV stand, the demo home lacks; but the coffee table
+    # is where a remote usually lies
     remote = verify(demo, KNOWROB.RemoteControl113)
-    assert "belongs in a TVStand, and this home has none" in remote.message
-    assert remote.evidence["candidate"] == "living room|coffee table"
+    assert remote.verdict == CORRECT
+    assert remote.message == "RemoteControl113 is at its usual place CoffeeTable112"
     assert {s["place"] for s in cup.suggestions} >= {str(KNOWROB.Dishwasher30)}
     distances = [s["distance"] for s in cup.suggestions]
     assert distances == sorted(distances)
@@ -184,3 +185,31 @@ def test_an_object_on_its_usual_place_is_not_misplaced(tmp_path):
     assert on_table.verdict == MISPLACED
     assert on_table.belongs == [{"place": str(home.Wardrobe1),
                                  "reason": "http://homekb.org/ontology#HouseholdTextile"}]
+
+
+#: A hallway with a side table, and keys on it: their usual place, a key hook, the home
+#: lacks.
+KEYS_HOME = """\
+homekb: 1
+namespace: http://homekb.org/homes/keys#
+map: KeysMap
+rooms:
+  - {name: Hallway1, class: Hallway, label: hallway, box: {x: [0, 4], y: [0, 3]}}
+furniture:
+  - {name: SideTable1, class: Table-PieceOfFurniture, label: side table,
+     pose: {x: 1.0, y: 2.6, facing: -90}, size: {depth: 0.4, width: 0.8, height: 0.75}}
+objects:
+  - {name: Keys1, class: "homekb:Keys", on: SideTable1, size: [0.08, 0.04, 0.02]}
+"""
+
+
+def test_places_the_home_lacks_leave_the_judgement_to_the_priors(tmp_path: Path) -> None:
+    from homekb.kb.maps import open_kb
+
+    home = tmp_path / "keys.yaml"
+    home.write_text(KEYS_HOME, encoding="utf-8")
+    kb = open_kb([str(home)])
+    keys = verify(kb, Namespace("http://homekb.org/homes/keys#").Keys1)
+    assert keys.message.startswith("Keys1 is usually on or in a KeyHook, and this home has none; "
+                                   "no storage rule covers it; by the placement priors it is ")
+    assert keys.evidence["candidate"] == "hallway|table"  # not "table (piece of furniture)"

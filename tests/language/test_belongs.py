@@ -76,6 +76,13 @@ def test_names_outside_housekeep(kb: KnowledgeBase) -> None:
     ("dish soap", "kitchen|sink", "bedroom|bed"),
     ("pillow", "bedroom|bed", "kitchen|sink"),
     ("blanket", "living_room|sofa", "bathroom|bathtub"),
+    ("apple", "kitchen|fruit_bowl", "kitchen|fridge"),
+    ("keys", "hallway|key_hook", "kitchen|fridge"),
+    ("cutting board", "kitchen|counter", "bedroom|bed"),
+    ("towel", "bathroom|towel_rack", "kitchen|oven"),
+    ("phone charger", "bedroom|nightstand", "bathroom|bathtub"),
+    ("remote control", "living_room|coffee_table", "kitchen|fridge"),
+    ("dish rack", "kitchen|counter", "bedroom|bed"),
 ])
 def test_usual_places_count_as_belonging(kb: KnowledgeBase, obj: str, usual: str,
                                          other: str) -> None:
@@ -86,6 +93,22 @@ def test_usual_places_count_as_belonging(kb: KnowledgeBase, obj: str, usual: str
     assert ranked[usual].score > ranked[other].score
     assert any("is a usual place for" in (e["detail"] or "")
                for e in ranked[usual].evidence)
+
+
+def test_the_ice_cube_tray_is_kept_in_the_freezer(kb: KnowledgeBase) -> None:
+    ranked = judge(kb, "ice cube tray", ["living_room|sofa", "kitchen|freezer"])
+    assert ranked[0].candidate == "kitchen|freezer" and ranked[0].verdict == "correct"
+    assert ranked[1].verdict == "implausible"
+
+
+def test_usual_places_alone_do_not_count_against_other_places(kb: KnowledgeBase) -> None:
+    """Keys hang on a key hook, but the ontology names no place they are put away in:
+    a hallway table is not judged against them for being no key hook (as a wardrobe
+    is for a shirt, which has a storage place)."""
+    table = judge(kb, "keys", ["hallway|table"])[0]
+    assert not any("none of them" in (e["detail"] or "") for e in table.evidence)
+    shirt = judge(kb, "shirt", ["bedroom|table"])[0]
+    assert any("none of them" in (e["detail"] or "") for e in shirt.evidence)
 
 
 def test_dirty_things_go_where_dirty_things_go(kb: KnowledgeBase) -> None:

@@ -216,7 +216,9 @@ def test_knowrob_storage_restrictions(onto: Graph) -> None:
     assert frozenset({KNOWROB.FoodUtensil, KNOWROB.FoodVessel}) in storage_fillers(
         onto, KNOWROB.Drawer)
     assert storage_fillers(onto, KNOWROB.Refrigerator) == [frozenset({KNOWROB.Perishable})]
-    assert storage_fillers(onto, KNOWROB["Refrigerator-Freezer"]) == [frozenset({KNOWROB.Frozen})]
+    # KnowRob's freezer stores frozen things; homekb adds the ice cube tray
+    assert sorted(storage_fillers(onto, KNOWROB["Refrigerator-Freezer"]), key=str) == [
+        frozenset({HOMEKB.IceCubeTray}), frozenset({KNOWROB.Frozen})]
     # what follows for objects, by KnowRob's rule
     cup = storage_classes_for(onto, KNOWROB.Cup)
     assert {KNOWROB.Cupboard, KNOWROB.Dishwasher, KNOWROB.Drawer} <= cup
