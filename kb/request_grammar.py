@@ -515,7 +515,15 @@ def words(text: str) -> list[str]:
     text = re.sub(r"'ve\b", " have", text)
     text = re.sub(r"'s\b", "", text)
     found = re.findall(r"[a-z0-9][a-z0-9\-]*|,", text.replace("_", " ").replace("'", ""))
+    # a word typed twice ("bring me the the milk") is said once
+    found = [w for k, w in enumerate(found)
+             if not (k and w == found[k - 1] and w in _SAID_ONCE)]
     return [_NUMBERS.get(w, _SHORT.get(w, w)) for w in found]
+
+
+#: Words that are never meant twice in a row.
+_SAID_ONCE = frozenset({"the", "a", "an", "my", "me", "to", "in", "on", "into", "of", "and",
+                        "from", "is", "are", "it"})
 
 
 #: Words written short in a hurry.

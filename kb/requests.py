@@ -119,6 +119,7 @@ from homekb.kb.request_words import (
     place_cut,
     plural,
     singular,
+    spoken_back,
     strip_det,
     without_quantity,
 )
@@ -238,11 +239,19 @@ class Interpreter(Goals):
 
     def _interpret(self, text: str) -> Interpretation:
         self._fresh()
+        self._names = _names_said(text) if isinstance(text, str) else set()
         self._parse_seconds = 0.0
         if not isinstance(text, str) or not words_of(text):
             return Interpretation(str(text), [Step("none", status=NOT_UNDERSTOOD,
                                                    answer="You did not ask anything.")],
                                   NOT_UNDERSTOOD, "You did not ask anything.", None)
+        negative = re.search(r"(?<![\w-])-\s*\d+(?:\s+[A-Za-z]+)?", text)
+        if negative:
+            # "bring me -1 cups": read as "1 cups" it would be done
+            answer = (f"'{negative.group(0)}' is fewer than none: say how many, as in "
+                      "'bring me 2 cups'.")
+            return Interpretation(text, [Step("none", status=NOT_UNDERSTOOD, answer=answer)],
+                                  NOT_UNDERSTOOD, answer, None)
         began = time.perf_counter()
         try:
             readings = self._parse_respelled(text)
@@ -260,6 +269,11 @@ class Interpreter(Goals):
                 rest = _readable_rest(text)
                 if rest is not None:
                     answer += f" (The rest, '{rest}', reads as a request: ask for it on its own.)"
+            elif str(exc) == f"I could not read a request in {text.strip()!r}" \
+                    and (placing := _place_left_out(text)) is not None:
+                # "put the milk": where to is not said
+                answer = (f"Where should I put {placing}? Say where (as in 'put {placing} "
+                          f"on the table'), or 'put {placing} away'.")
             else:
                 answer = (f"{exc}. I understand requests such as 'bring me the milk', "
                           "'where is my cup?', 'put the cup in the dishwasher', 'tidy up "
@@ -384,6 +398,28 @@ class Interpreter(Goals):
             if near and (len(near) == 1 or near[0][0] < near[1][0]) \
                     and near[0][1] not in grammar:
                 return word, near[0][1]
+        return None
+
+    def _person(self, phrase: Phrase) -> str | None:
+        """How the answer names the person a phrase means ("Fred", "your mum", "him"),
+        or None: a name said as one that the home and the lexicon do not know, or a
+        noun whose most frequent senses are people (WordNet's noun.person) and not an
+        artifact first ("mum", not "dishwasher")."""
+        said = phrase.text.split()
+        head = said[-1] if said else ""
+        if len(said) == 1 and head in _PEOPLE_PRONOUNS:
+            return _PEOPLE_PRONOUNS[head]
+        if any(c.confidence >= KNOWN for c in self._individuals(phrase.text)):
+            return None
+        if head in self._names and head not in self.lexicon.surface:
+            return spoken_back(phrase.text).replace(head, head.capitalize())
+        wordnet = self.lexicon.wordnet
+        if wordnet is None or self.lexicon.lookup([head]):
+            return None
+        senses = wordnet.synsets(next(iter(wordnet.base_forms(head)), head))[:2]
+        if senses and senses[0].lexfile != WORDNET_ARTIFACTS and any(
+                s.lexfile == WORDNET_PEOPLE for s in senses):
+            return spoken_back(phrase.text)
         return None
 
     def _knows_word(self, word: str) -> bool:
@@ -1133,6 +1169,18 @@ class Interpreter(Goals):
                 step.answer = (f"There {'is' if there == 1 else 'are'} only {there} "
                                f"({things}) here: all but {_count_said(left)} leaves none.")
             return step
+        person = self._person(clause.target) if clause.intent == "put" \
+            and clause.relation == "to" and clause.target is not None else None
+        if person is not None:
+            # "give the cup to Fred", "take the milk to my mum": the map has no people
+            things = join_words([g.phrase for g in step.objects]) or "it"
+            step.status = IMPOSSIBLE
+            head = person.split()[-1]
+            are = head in ("they", "we") or self.lexicon.lemma(head.lower()) != head.lower()
+            step.answer = (f"I can only bring things to you: the map does not say where "
+                           f"{person} {'are' if are else 'is'} (say 'bring me "
+                           f"{spoken_back(things)}').")
+            return step
         if clause.target is not None:
             # a place beside or under which to put something may be a thing that moves
             # ("put the remote next to the book"): only in and on need a receptacle
@@ -1462,6 +1510,35 @@ def _score(g: Grounded) -> float:
 __all__ = ["AMBIGUOUS", "BAD_INPUT", "Grounded", "IMPOSSIBLE", "INTENTS", "Interpretation",
            "Interpreter", "KNOWN", "NEGATED", "NOT_UNDERSTOOD", "OK", "SEARCH", "Step",
            "UNKNOWN", "plural"]
+
+
+#: People said as pronouns, as the answer names them ("bring the cup to him").
+_PEOPLE_PRONOUNS = {"him": "he", "her": "she", "them": "they", "us": "we"}
+#: WordNet's lexicographer files of nouns for people and for artifacts.
+WORDNET_PEOPLE, WORDNET_ARTIFACTS = 18, 6
+
+#: Verbs that move a thing to a place, which a request must then say.
+_PLACING_VERBS = frozenset({"put", "place", "move", "set", "stick", "pop"})
+
+
+def _place_left_out(text: str) -> str | None:
+    """"Put the milk": the thing said (as said: "the milk"), when the request reads once
+    a place is given ("... away"), else None."""
+    said = words(text)
+    while said and said[0] in ("please", ","):
+        said = said[1:]
+    while said and said[-1] in ("please", ","):
+        said = said[:-1]
+    if len(said) < 2 or said[0] not in _PLACING_VERBS or "," in said:
+        return None
+    try:
+        readings = parse(" ".join([*said, "away"]))
+    except NotUnderstood:
+        return None
+    if not any(len(clauses) == 1 and clauses[0].intent == "put-away" and clauses[0].objects
+               for clauses in readings):
+        return None
+    return " ".join(said[1:])
 
 
 def _readable_rest(text: str) -> str | None:

@@ -213,7 +213,9 @@ class Session:
                 said_for.add((str(what), entry.get("within")))
                 more = " ..." if len(plan) > SHOWN_STEPS else ""
                 same = sum(e["phrase"] == entry["phrase"] for e in searches) > 1
-                said = local_name(entry["individual"]) if same and entry.get("individual") \
+                name = local_name(entry["individual"]) if entry.get("individual") else None
+                # ("where is Cup81": the map's name as the map spells it)
+                said = name if name and (same or entry["phrase"] == name.lower()) \
                     else entry["phrase"]
                 sentences.append(f"To find {spoken_back(said)} I'll {', then '.join(shown)}"
                                  f"{more} (expected {entry['expected_cost']:.0f} s).")

@@ -282,6 +282,46 @@ requests:
   - text: take the milk out of the fridge
     error: true
     answer: [I see the milk (CowsMilk-Product101), but it is not in or on the fridge]
+  # a person as where to: the map has no people, so only "to me" is done
+  - text: give the cup to Fred
+    intent: put
+    status: impossible
+    goal: null
+    answer: [I can only bring things to you, where Fred is, bring me the cup]
+  - text: take the milk to my mum
+    intent: put
+    status: impossible
+    goal: null
+    answer: [where your mum is]
+  - text: give the books to the kids
+    intent: put
+    status: impossible
+    answer: [where the kids are]
+  - text: bring the cup to him
+    intent: put
+    status: impossible
+    answer: [where he is]
+  - text: hand the cup to me
+    intent: bring
+    goal: bring Cup114
+  - text: give the cup to the dishwasher
+    intent: put
+    goal: (in Cup114 Dishwasher30)
+  # where to, not said: asked back
+  - text: put the milk
+    error: true
+    answer: ["Where should I put the milk?", "'put the milk away'"]
+  - text: please move the books
+    error: true
+    answer: ["Where should I put the books?"]
+  # fewer than none
+  - text: bring me -1 cups
+    error: true
+    answer: ["'-1 cups' is fewer than none"]
+  # a word typed twice
+  - text: bring me the the milk
+    intent: bring
+    goal: bring CowsMilk-Product101
   - text: put the cup under the table
     intent: put
     status: impossible
