@@ -128,6 +128,7 @@ class Goals:
     #: What an earlier step of the request being read picks up (its goal holds it).
     _picked_up: set[URIRef]
     _moved: set[URIRef]
+    _moved_to: dict[URIRef, str]
     #: Of an "open" followed by a take-out: the places it may mean that hold what is
     #: taken out.
     _opened_holding: set[URIRef]
@@ -179,7 +180,7 @@ class Goals:
             step.goal = "(then " + " ".join(f"(bring {n})" for n in names) + ")"
         parts, missing = [], []
         for i in chosen_objects(step):
-            parts.append(f"{self.words.name(i)}, {self.words.place(i)}")
+            parts.append(f"{self.words.name(i)}, {self._moved_to.get(i) or self.words.place(i)}")
         for g in step.objects:
             if not g.individuals and g.area is not None:
                 # "find a book in the kitchen and then bring it"

@@ -157,6 +157,9 @@ class Interpreter(Goals):
         #: What an earlier step of the request carries somewhere ("... and then put it back
         #: where you found it" is not where it is then).
         self._moved: set[URIRef] = set()
+        #: Where an earlier step leaves what it moves: "in the fridge (Refrigerator20),
+        #: where step 1 puts it" (a later "bring it to me" starts there).
+        self._moved_to: dict[URIRef, str] = {}
         self._opened_holding: set[URIRef] = set()
         self._fresh()
 
@@ -400,6 +403,19 @@ class Interpreter(Goals):
                 return word, near[0][1]
         return None
 
+    def _note_moved_to(self, step: Step, number: int) -> None:
+        """Remember where step ``number`` leaves each thing it moves."""
+        target = step.target
+        for obj in chosen_objects(step):
+            if step.intent == "bring":
+                self._moved_to[obj] = f"from you, where step {number} brings it"
+            elif target is not None and len(target.individuals) == 1 \
+                    and step.relation in ("in", "on"):
+                self._moved_to[obj] = (f"from {self.words.name(target.individuals[0])}, "
+                                       f"where step {number} puts it")
+            else:
+                self._moved_to[obj] = f"from where step {number} puts it"
+
     def _person(self, phrase: Phrase) -> str | None:
         """How the answer names the person a phrase means ("Fred", "your mum", "him"),
         or None: a name said as one that the home and the lexicon do not know, or a
@@ -527,6 +543,7 @@ class Interpreter(Goals):
         self._respelled_said = None
         self._last_head = None
         self._moved.clear()
+        self._moved_to.clear()
         said_before: Clause | None = None
         folded = _fold_picks(_excepted_done(list(clauses)))
         for index, clause in enumerate(folded):
@@ -562,6 +579,7 @@ class Interpreter(Goals):
                                        if local_name(str(o)) == held)
             if step.goal and step.intent in ("bring", "put", "put-away", "dispose"):
                 self._moved.update(chosen_objects(step))
+                self._note_moved_to(step, len(steps) + 1)
             # "it" may be the thing or the place named before: "what is in the fridge and
             # then put the milk in it"
             named = [*step.objects, *([step.target] if step.target is not None else [])]

@@ -322,6 +322,11 @@ requests:
   - text: bring me the the milk
     intent: bring
     goal: bring CowsMilk-Product101
+  # a later step starts where an earlier one leaves the thing
+  - text: put the milk in the fridge and then bring it to me
+    steps: [put, bring]
+    goal: (then (in CowsMilk-Product101 Refrigerator20) (bring CowsMilk-Product101))
+    answer: ["2. I'll bring you the milk (CowsMilk-Product101), from the fridge (Refrigerator20), where step 1 puts it."]
   - text: put the cup under the table
     intent: put
     status: impossible
