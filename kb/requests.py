@@ -114,6 +114,7 @@ from homekb.kb.request_types import (
 from homekb.kb.request_words import (
     COLLECTIVE,
     Wording,
+    article,
     head_noun,
     join_words,
     place_cut,
@@ -1398,9 +1399,44 @@ class Interpreter(Goals):
                 step.answer = f"I don't see anything there: {grounded.reason}."
             else:
                 noun = noun if self._plural(phrase) else plural(noun)
-                step.answer = f"I don't see any {noun} here{nearest}."
+                kin = self._kin_in_map(grounded.cls) if grounded.confidence >= KNOWN else None
+                if kin is not None:
+                    # "put the mug in the dishwasher" with cups only: say what there is
+                    things, kind = kin
+                    step.answer = (f"I don't see any {noun} here, but I see {things} "
+                                   f"({kind}): say which you mean.")
+                else:
+                    step.answer = f"I don't see any {noun} here{nearest}."
             return True
         return False
+
+    def _kin_in_map(self, cls: URIRef | None) -> tuple[str, str] | None:
+        """Things of the map of the kind just above ``cls`` (for a mug: the cups; for a
+        glass: the cups, drinking vessels too), said as "7 cups" and how they are kin
+        ("a mug is a kind of cup"); None when the map has none."""
+        if cls is None:
+            return None
+        lex = self.lexicon
+        for parent in sorted(lex.parents.get(cls, ()), key=str):
+            if parent in OBJECTS or not lex.class_keys.get(parent):
+                continue
+            kin = sorted((o for o in self._movable if any(
+                is_a(self.kb, t, parent) for t in self.kb.dataset.objects(o, RDF.type))),
+                key=str)
+            if not kin:
+                continue
+            kinds = sorted({t for o in kin for t in self.kb.dataset.objects(o, RDF.type)
+                            if isinstance(t, URIRef) and is_a(self.kb, t, parent)
+                            and t in lex.class_keys}, key=str)
+            by_kind = [(k, sum(1 for o in kin if (o, RDF.type, k) in self.kb.dataset))
+                       for k in kinds]
+            things = join_words([f"{n} {plural(lex.name(k)) if n != 1 else lex.name(k)}"
+                                 for k, n in by_kind if n])
+            name, wanted = lex.name(parent), lex.name(cls)
+            how = (f"{article(wanted)} is a kind of {name}" if kinds == [parent]
+                   else f"{plural(name)}, as {article(wanted)} is")
+            return things, how
+        return None
 
 
 def _names_said(text: str) -> set[str]:

@@ -327,6 +327,13 @@ requests:
     steps: [put, bring]
     goal: (then (in CowsMilk-Product101 Refrigerator20) (bring CowsMilk-Product101))
     answer: ["2. I'll bring you the milk (CowsMilk-Product101), from the fridge (Refrigerator20), where step 1 puts it."]
+  # none of the kind, but kin of it: said, not guessed
+  - text: put the mug in the dishwasher
+    error: true
+    answer: ["I don't see any mugs here, but I see 7 cups (a mug is a kind of cup)"]
+  - text: put the glass in the dishwasher
+    error: true
+    answer: ["but I see 7 cups (drinking vessels, as a glass is)"]
   - text: put the cup under the table
     intent: put
     status: impossible
