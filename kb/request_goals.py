@@ -81,6 +81,7 @@ from homekb.kb.request_words import (
     without_quantity,
 )
 from homekb.kb.scene_graph import scene_graph
+from homekb.kb.storage import places_when_dirty
 from homekb.kb.store import KnowledgeBase
 from homekb.kb.verify import wholes
 
@@ -370,15 +371,19 @@ class Goals:
         relation = self._relation("in", place) or "in"
         step.relation = relation
         excluded = self._excluded(step)
+        # what is kept there, or goes there to be washed (the dishes and the cutlery)
         out_of_place = [o for o in sorted(self._movable, key=str)
-                        if not self._in_place(o) and any(p == place for p, _ in self._storage(o))]
+                        if not self._in_place(o) and any(
+                            p == place for p, _ in [*self._storage(o),
+                                                    *places_when_dirty(self.kb, o)])]
         kept_there = [o for o in out_of_place if o not in excluded]
         misfits = [o for o in kept_there if relation == "in" and self._fit_problem(o, place)]
         chosen = [o for o in kept_there if o not in misfits]
         where = self.words.name(place)
-        step.objects = [Grounded("what is out of place and kept there", None, chosen, 1.0,
+        step.objects = [Grounded("what is out of place and goes there", None, chosen, 1.0,
                                  f"out of place, and kept {relation} {local_name(str(place))}"
-                                 " by the storage rules", candidates=chosen)]
+                                 " by the storage rules or put there when dirty",
+                                 candidates=chosen)]
         if misfits:
             step.notes.append(join_words([local_name(str(o)) for o in misfits])
                               + f" would not fit {relation} {local_name(str(place))}")
@@ -392,7 +397,7 @@ class Goals:
         left = [local_name(str(o)) for o in out_of_place if o in excluded]
         step.answer = (f"I'll load {where} with "
                        f"{join_words([local_name(str(o)) for o in chosen])}: what is out of "
-                       f"place and kept there" + (f", leaving out {join_words(left)}"
+                       f"place and goes there" + (f", leaving out {join_words(left)}"
                                                   if left else "") + ".")
 
     def _set_table(self, clause: Clause, step: Step) -> None:

@@ -106,6 +106,14 @@ def usual_places(kb: KnowledgeBase, obj: URIRef) -> list[tuple[URIRef, URIRef]]:
                   "place")
 
 
+def places_when_dirty(kb: KnowledgeBase, obj: URIRef) -> list[tuple[URIRef, URIRef]]:
+    """Every individual that is a place for ``obj`` when dirty (the dishwasher for a
+    cup), with the reason: (place, class)."""
+    return _pairs(sparql.select(kb, _PLACE_RULE_SPARQL, {"object": obj,
+                                                         "property": DIRTY_PLACE_PROPERTY}),
+                  "place")
+
+
 def _pairs(rows: list, place: str) -> list[tuple[URIRef, URIRef]]:
     """The distinct (place, reason) of a rule's rows, sorted; places that are IRIs."""
     return sorted({(row[place], row.reason) for row in rows if isinstance(row[place], URIRef)},

@@ -356,16 +356,17 @@ requests:
     intent: put
     steps: [put]
     goal: (in CowsMilk-Product101 Refrigerator20)
-  # "load the dishwasher": what is out of place and kept there (storage rules) goes in
+  # "load the dishwasher": what is out of place and kept there (storage rules), or put
+  # there when dirty (the fork on the counter), goes in
   - text: load the dishwasher
     intent: put
     target: Dishwasher30
-    goal: (and (in Cup114 Dishwasher30) (in Cup81 Dishwasher30) (in DinnerPlate102 Dishwasher30))
-    objects: [{individual: Cup114}, {individual: Cup81}, {individual: DinnerPlate102}]
+    goal: (and (in Cup114 Dishwasher30) (in Cup81 Dishwasher30) (in DinnerFork83 Dishwasher30) (in DinnerPlate102 Dishwasher30))
+    objects: [{individual: Cup114}, {individual: Cup81}, {individual: DinnerFork83}, {individual: DinnerPlate102}]
     answer: [I'll load the dishwasher (Dishwasher30) with]
   - text: please fill the dishwasher except the plates
     intent: put
-    goal: (and (in Cup114 Dishwasher30) (in Cup81 Dishwasher30))
+    goal: (and (in Cup114 Dishwasher30) (in Cup81 Dishwasher30) (in DinnerFork83 Dishwasher30))
     except: [DinnerPlate102, DinnerPlate44]
   - text: load the fridge
     intent: put
@@ -515,7 +516,7 @@ requests:
   # what another step spares, "load" and "set the table" leave too (as tidy does)
   - text: don't touch the cups and load the dishwasher
     steps: [none, put]
-    goal: (in DinnerPlate102 Dishwasher30)
+    goal: (and (in DinnerFork83 Dishwasher30) (in DinnerPlate102 Dishwasher30))
     answer: [leaving out Cup114 and Cup81]
   - text: leave the plate alone and set the table for two
     steps: [none, put]
@@ -529,7 +530,7 @@ requests:
   # the excepted named are those it would have loaded
   - text: load the dishwasher except the cups
     intent: put
-    goal: (in DinnerPlate102 Dishwasher30)
+    goal: (and (in DinnerFork83 Dishwasher30) (in DinnerPlate102 Dishwasher30))
     answer: [leaving out Cup114 and Cup81.]
   - text: set a table for twelve
     intent: put
