@@ -83,7 +83,7 @@ from homekb.kb.request_words import (
 from homekb.kb.scene_graph import scene_graph
 from homekb.kb.storage import places_when_dirty
 from homekb.kb.store import KnowledgeBase
-from homekb.kb.verify import wholes
+from homekb.kb.verify import placed_at, usual_places_unless_preferred, wholes
 
 #: Things a "where does it go" answer names at most (the JSON has the same rows).
 SHOWN_PLACES = 5
@@ -149,6 +149,8 @@ class Goals:
         elif clause.intent in ("put", "dispose") and clause.target is not None:
             verb = "put" if clause.intent == "put" else "throw"
             said = f"{verb} {what} {clause.relation_words} {clause.target.said()}"
+        elif clause.intent == "tidy" and clause.area is not None:
+            said = f"tidy up {clause.area.said()}"  # "don't tidy up the kitchen"
         step.answer = f"All right, I won't {spoken_back(said)}."
         target = step.target
         if clause.intent == "dispose" and target is not None and target.candidates \
@@ -159,6 +161,8 @@ class Goals:
         for g in step.objects:
             g.individuals = self._nearest(g.candidates)[:1] if not g.individuals else \
                 g.individuals
+        if target is not None and not target.individuals and len(target.candidates) == 1:
+            target.individuals = list(target.candidates)  # "the kitchen": Kitchen1
         return step
 
     # ------------------------------------------------------------------ intents
@@ -733,15 +737,11 @@ class Goals:
         return "" if answer.fits else answer.reason
 
     def _in_place(self, obj: URIRef) -> bool:
-        allowed = {p for p, _ in self._storage(obj)}
-        if not allowed:
-            return False
-        where: set = set()
-        for prop in (IN, ON):
-            for place in self.kb.derived.objects(obj, prop):
-                where.add(place)
-                where.update(wholes(self.kb, place))  # type: ignore[arg-type]
-        return bool(where & allowed)
+        """Whether ``obj`` is in or on one of its storage places, or (unless a person's
+        preference says where it goes) at a usual place of its kind, as ``verify``
+        judges: the remote on the coffee table is where it belongs."""
+        allowed = {p for p, _ in self._storage(obj)} | usual_places_unless_preferred(self.kb, obj)
+        return bool(allowed and placed_at(self.kb, obj) & allowed)
 
     def _away_formula(self, obj: URIRef, avoid: URIRef | None = None
                       ) -> tuple[str | None, str]:
@@ -911,9 +911,8 @@ class Goals:
             else "on"
         objects = [o for o in sorted(self._movable, key=str)
                    if self._at(o, relation, place) and o not in excluded]
-        step.notes.append(f"homekb's tidy goal covers the whole home; for "
-                          f"{self.words.name(place)} the goal lists its objects that are out "
-                          f"of place")
+        step.notes.append(f"only what is {relation} {self.words.name(place)}; the rest of the "
+                          f"home stays as it is")
         self._away_goal(step, objects, True, excluded, where=f" {relation} "
                         f"{self.words.name(place)}")
 

@@ -60,6 +60,30 @@ def wholes(kb: KnowledgeBase, part: URIRef) -> list[URIRef]:
     return list(known[part])
 
 
+def placed_at(kb: KnowledgeBase, obj: URIRef) -> set[URIRef]:
+    """The places ``obj`` is in, or on an open surface of, with the wholes they are part
+    of (a cup in a drawer is also in the drawer's cupboard); derived relations must be
+    fresh."""
+    relations = relations_of(kb)
+    where: set[URIRef] = set()
+    for container in kb.derived.objects(obj, IN):
+        where.add(container)  # type: ignore[arg-type]
+        where.update(wholes(kb, container))  # type: ignore[arg-type]
+    for support in kb.derived.objects(obj, ON):
+        if not relations.is_container(support):  # type: ignore[arg-type]
+            where.add(support)  # type: ignore[arg-type]
+            where.update(wholes(kb, support))  # type: ignore[arg-type]
+    return where
+
+
+def usual_places_unless_preferred(kb: KnowledgeBase, obj: URIRef) -> set[URIRef]:
+    """The usual places of ``obj``'s kind (a pillow's bed), unless a person's preference
+    says where it goes: being there is not being misplaced."""
+    if preferred_storage(kb, obj) is not None:
+        return set()
+    return {place for place, _ in usual_places(kb, obj)}
+
+
 def _find_wholes(kb: KnowledgeBase, part: URIRef) -> list[URIRef]:
     found: list[URIRef] = []
     frontier = [part]
@@ -162,18 +186,10 @@ def verify(kb: KnowledgeBase, obj: URIRef) -> Verdict:
     if preferred is not None:
         verdict.preference = preferred.placement.rule
     verdict.belongs = [{"place": str(p), "reason": str(r)} for p, r in places]
-    where = set(containers)
-    for c in containers:
-        where.update(wholes(kb, c))
-    for s in supports:
-        if not relations.is_container(s):
-            where.add(s)
-            where.update(wholes(kb, s))
+    where = placed_at(kb, obj)
     name = local_name(str(obj))
-    # where a kind of thing is kept in use (a pillow on the bed) is not misplaced,
-    # unless a person's preference says where it goes
-    usual = ([] if preferred is not None
-             else sorted(where & {p for p, _ in usual_places(kb, obj)}, key=str))
+    # where a kind of thing is kept in use (a pillow on the bed) is not misplaced
+    usual = sorted(where & usual_places_unless_preferred(kb, obj), key=str)
     if preferred is None and not classes:
         if usual:
             return _at_usual_place(verdict, name, usual[0])

@@ -43,7 +43,7 @@ from homekb.kb.names import resolve
 from homekb.kb.namespaces import local_name
 from homekb.kb.preferences import preferred_or_storage_classes, preferred_or_storage_places
 from homekb.kb.store import KnowledgeBase
-from homekb.kb.verify import movable_objects, wholes
+from homekb.kb.verify import movable_objects, placed_at, usual_places_unless_preferred
 
 #: The goal predicates of the household domain and their arities.
 GOAL_PREDICATES: dict[str, int] = {"in": 2, "on": 2, "opened": 1, "holding": 1, "hand-free": 0}
@@ -312,7 +312,8 @@ def tidy_targets(kb: KnowledgeBase, cache: StorageCache | None = None
     misplaced objects left out, with the reason.
 
     An object is misplaced when a storage rule covers it but it is in (or on an open
-    surface of) none of its storage places or their parts, as :func:`verify` decides.
+    surface of) none of its storage places or their parts, nor at a usual place of its
+    kind, as :func:`verify` decides.
     """
     cache = cache or StorageCache(kb)
     relations = relations_of(kb)
@@ -323,18 +324,11 @@ def tidy_targets(kb: KnowledgeBase, cache: StorageCache | None = None
         places = cache.places(obj)
         if not places and not cache.classes(obj):
             continue  # no rule: neither correct nor misplaced
+        allowed = {p for p, _ in places} | usual_places_unless_preferred(kb, obj)
+        if placed_at(kb, obj) & allowed:
+            continue  # correct, or at a usual place of its kind (the remote's coffee table)
         containers = sorted(kb.derived.objects(obj, IN), key=str)
         supports = sorted(kb.derived.objects(obj, ON), key=str)
-        allowed = {p for p, _ in places}
-        where = set(containers)
-        for c in containers:
-            where.update(wholes(kb, c))  # type: ignore[arg-type]
-        for s in supports:
-            if not relations.is_container(s):  # type: ignore[arg-type]
-                where.add(s)
-                where.update(wholes(kb, s))  # type: ignore[arg-type]
-        if where & allowed:
-            continue  # correct
         name = local_name(str(obj))
         if not places:
             kinds = ", ".join(sorted({local_name(str(c)) for c, _ in cache.classes(obj)}))

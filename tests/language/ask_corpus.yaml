@@ -334,6 +334,12 @@ requests:
   - text: put the glass in the dishwasher
     error: true
     answer: ["but I see 7 cups (drinking vessels, as a glass is)"]
+  - text: do not tidy up the kitchen
+    intent: none
+    status: negated
+    goal: null
+    target: Kitchen1
+    answer: ["All right, I won't tidy up the kitchen."]
   - text: put the cup under the table
     intent: put
     status: impossible
@@ -691,7 +697,7 @@ requests:
       DinnerFork83 Drawer61) (in DinnerFork83 Drawer13)) (or (in DinnerPlate102 Cupboard40) (in
       DinnerPlate102 Drawer50) (in DinnerPlate102 Drawer57) (in DinnerPlate102 Drawer61) (in
       DinnerPlate102 Dishwasher30) (in DinnerPlate102 Cupboard90) (in DinnerPlate102 Drawer13)))
-    answer: [whole home]
+    answer: ["the rest of the home stays as it is"]
   - text: please tidy the living room
     intent: tidy
     target: LivingRoom1
