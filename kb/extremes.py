@@ -1,12 +1,12 @@
-"""Which individual a position, size or ordinal word picks out: "the top drawer", "the
-leftmost cup", "the big plate", "the tallest bottle", "the second drawer from the top",
-"the middle drawer", "the cup closest to the sofa".
+"""Which individual a position, size, mass or ordinal word picks out: "the top drawer",
+"the leftmost cup", "the big plate", "the tallest bottle", "the heaviest can", "the second
+drawer from the top", "the middle drawer", "the cup closest to the sofa".
 
 Each word names a measure of an individual (a coordinate of its pose, seen from the
-viewpoint, or an extent of its box) and a direction; of several candidates the word
-means the one at that end. A size word only tells candidates apart when their sizes
-differ: when the largest is within :data:`SAME_SIZE` of the smallest, the word picks
-none and says so, rather than taking one at random.
+viewpoint, an extent of its box, or the mass the map records) and a direction; of
+several candidates the word means the one at that end. A size word only tells
+candidates apart when their sizes differ: when the largest is within :data:`SAME_SIZE`
+of the smallest, the word picks none and says so, rather than taking one at random.
 """
 
 from __future__ import annotations
@@ -45,6 +45,12 @@ _SIZE_GROUPS = (
 SIZE_WORDS: dict[str, tuple[str, int, str]] = {
     word: (measure, sign, superlative) for measure, sign, superlative, said in _SIZE_GROUPS
     for word in said.split()}
+#: Mass words: the direction and how the answer says it ("the heaviest cup"). A map
+#: holds a mass (``knowrob:massOfObject``, kg) only for what was weighed; without two
+#: known masses the word picks none, and the answer says the map does not tell.
+MASS_WORDS: dict[str, tuple[int, str]] = {
+    "heavy": (1, "heaviest"), "heavier": (1, "heaviest"), "heaviest": (1, "heaviest"),
+    "lighter": (-1, "lightest"), "lightest": (-1, "lightest")}
 #: Ordinal words: which one counted from an end ("the second drawer from the top").
 ORDINALS = {"first": 1, "second": 2, "third": 3, "fourth": 4, "fifth": 5, "sixth": 6,
             "2nd": 2, "3rd": 3, "4th": 4, "5th": 5}
@@ -83,6 +89,16 @@ def size_of(kb: KnowledgeBase, iri: URIRef, measure: str) -> float | None:
         return float(extents[2])
     horizontal = sorted(extents[:2])
     return float(horizontal[1] if measure == "length" else horizontal[0])
+
+
+def mass_of(kb: KnowledgeBase, iri: URIRef) -> float | None:
+    """The mass of ``iri`` in kg (``knowrob:massOfObject``); None when the map has none."""
+    from homekb.kb.namespaces import KNOWROB
+
+    try:
+        return float(kb.value(iri, KNOWROB.massOfObject))  # type: ignore[arg-type]
+    except (TypeError, ValueError):
+        return None
 
 
 def _position(kb: KnowledgeBase, iri: URIRef, axis: str, viewpoint: np.ndarray | None
@@ -140,6 +156,9 @@ def _measure(kb: KnowledgeBase, iri: URIRef, word: str, viewpoint: np.ndarray | 
     if word in POSITION_WORDS:
         axis, sign = POSITION_WORDS[word]
         value = _position(kb, iri, axis, viewpoint)
+    elif word in MASS_WORDS:
+        sign = MASS_WORDS[word][0]
+        value = mass_of(kb, iri)
     else:
         kind, sign, _ = SIZE_WORDS[word]
         value = size_of(kb, iri, kind)
@@ -236,7 +255,8 @@ def apply_extremes(kb: KnowledgeBase, candidates: Candidates, attributes: list[s
         _apply_ordinal(kb, candidates, said, end, viewpoint)
         attributes = [w for w in attributes if w not in (said, end)]
     for word in attributes:
-        if len(candidates) < 2 or word not in POSITION_WORDS and word not in SIZE_WORDS:
+        if len(candidates) < 2 or word not in POSITION_WORDS and word not in SIZE_WORDS \
+                and word not in MASS_WORDS:
             continue
         measured = {iri: value for iri in candidates
                     if (value := _measure(kb, iri, word, viewpoint)) is not None
@@ -256,6 +276,11 @@ def apply_extremes(kb: KnowledgeBase, candidates: Candidates, attributes: list[s
             meant = f"the {word}most" if word in ("left", "right") else f"the {word} one"
             _pick(candidates, measured, meant, f"not the {word} one",
                   lambda v, best: v >= best - SAME_POSITION)
+            continue
+        if word in MASS_WORDS:
+            most = MASS_WORDS[word][1]
+            _pick(candidates, measured, f"the {most}", f"not the {most}",
+                  lambda v, best: v >= best - 1e-9)
             continue
         sizes = [abs(v) for v in measured.values()]
         if max(sizes) / min(sizes) <= SAME_SIZE:
@@ -332,6 +357,7 @@ def apply_distance(kb: KnowledgeBase, candidates: Candidates, relation: str,
             candidates[iri] = (conf * NOT_MEANT, f"{why}; not the {said}, {away}", cls)
 
 
-__all__ = ["ALL_LEVEL", "ALL_SAME_SIZE", "DISTANCE_RELATIONS", "ORDINAL_WORDS", "ORDINALS",
-           "POSITION_WORDS", "RANK_PHRASES", "SAME_DISTANCE", "SIZE_WORDS", "apply_distance",
-           "apply_extremes", "by_distance", "distances_to", "size_of", "stack"]
+__all__ = ["ALL_LEVEL", "ALL_SAME_SIZE", "DISTANCE_RELATIONS", "MASS_WORDS", "ORDINAL_WORDS",
+           "ORDINALS", "POSITION_WORDS", "RANK_PHRASES", "SAME_DISTANCE", "SIZE_WORDS",
+           "apply_distance", "apply_extremes", "by_distance", "distances_to", "mass_of",
+           "size_of", "stack"]

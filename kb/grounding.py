@@ -49,6 +49,7 @@ import math
 import re
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
+from functools import lru_cache
 from typing import NamedTuple
 
 import numpy as np
@@ -59,6 +60,7 @@ from rdflib.term import Node
 from homekb.kb.colours import COLOURS, colour_of, nearest_colour
 from homekb.kb.errors import InputError, UnknownTermError
 from homekb.kb.extremes import (
+    MASS_WORDS,
     NOT_MEANT,
     ORDINAL_WORDS,
     POSITION_WORDS,
@@ -100,13 +102,24 @@ silver golden beige turquoise big small large little tiny huge tall short long w
 empty full clean dirty open closed opened new old wet dry broken used hot cold warm fresh
 top bottom upper lower middle left right front back leftmost rightmost topmost highest
 lowest nearest closest farthest furthest far near first second third last other
-favourite favorite""".split(), *SIZE_WORDS, *POSITION_WORDS, *ORDINAL_WORDS])
+favourite favorite""".split(), *SIZE_WORDS, *POSITION_WORDS, *ORDINAL_WORDS, *MASS_WORDS])
+
+
+@lru_cache(maxsize=4096)
+def is_attribute(word: str) -> bool:
+    """Whether ``word`` says what a thing is like rather than what it is: a word of
+    :data:`ATTRIBUTES`, or one WordNet knows only as an adjective ("dusty", "heaviest",
+    "sticky"), which names no kind."""
+    if word in ATTRIBUTES:
+        return True
+    wordnet = default_wordnet()
+    return wordnet is not None and wordnet.is_adjective_only(word)
 
 
 def without_attributes(noun: str) -> str:
     """A noun without its attribute words, the kind its candidates are all of ("the dirty
-    cup" among 7 cups names 7 cups, "the first drawer" 4 drawers)."""
-    return " ".join(w for w in noun.split() if w not in ATTRIBUTES) or noun
+    cup" among 7 cups names 7 cups, "the first drawer" 4 drawers, "the dusty cup" 7)."""
+    return " ".join(w for w in noun.split() if not is_attribute(w)) or noun
 
 
 #: Words before "of" that measure or hold what follows ("a cup of tea" is tea).
@@ -537,7 +550,7 @@ def _lexicon_matches(lex: Lexicon, tokens: list[str], found: _Candidates,
 def _modifier_factor(modifiers: Sequence[str]) -> float:
     factor = 1.0
     for word in modifiers:
-        factor *= MODIFIER_ADJECTIVE if word in ATTRIBUTES else MODIFIER_NOUN
+        factor *= MODIFIER_ADJECTIVE if is_attribute(word) else MODIFIER_NOUN
     return factor
 
 
@@ -675,9 +688,10 @@ def _ground_words(lex: Lexicon, words: list[str], found: _Candidates,
             context = f"head noun '{' '.join(head)}' of '{phrase}': "
         if _lexicon_matches(lex, head, found, scale, context):
             analysis.head, analysis.modifiers = head, [w for w in modifiers
-                                                       if w not in ATTRIBUTES]
-            analysis.attributes = [w for w in modifiers if w in ATTRIBUTES]
+                                                       if not is_attribute(w)]
+            analysis.attributes = [w for w in modifiers if is_attribute(w)]
             if modifiers:
+                # WordNet names some kinds with an adjective: "wooden spoon"
                 content = [w for w in modifiers if w not in ATTRIBUTES]
                 if content:
                     _wordnet_matches(lex, [*content, *head], found, 1.0, phrase)

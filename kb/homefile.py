@@ -7,6 +7,7 @@ handles one representation:
 * each room, piece of furniture, part and object is an individual with
   ``rdf:type`` its class (and ``owl:NamedIndividual``), ``rdfs:label`` when given,
   ``knowrob:mainColorOfObject`` ("r g b a") when a ``colour`` is given,
+  ``knowrob:massOfObject`` (kg, ``xsd:double``) when an object's ``mass`` is given,
   ``knowrob:depthOfObject`` / ``widthOfObject`` / ``heightOfObject`` (x, y, z
   extents in metres, ``xsd:double``);
 * rooms, furniture and loose objects are ``knowrob:describedInMap`` the home's
@@ -116,6 +117,7 @@ optional and what the default is):
       - name: Cup7
         class: Cup
         colour: red              # optional: a colour word or [r, g, b] from 0 to 1
+        mass: 0.25               # optional, kg ("the heaviest cup" compares them)
         on: CounterTop6          # stands on its top; at: offset in its frame (x, y, yaw)
         at: {x: 0.0, y: 0.3}
         size: {depth: 0.08, width: 0.08, height: 0.1}
@@ -321,8 +323,8 @@ FURNITURE_KEYS = ("name", "class", "label", "colour", "room", "pose", "size", "p
                   "opening_trajectory")
 PART_KEYS = ("name", "class", "label", "colour", "size", "at", "joint", "parts",
              "opening_trajectory")
-OBJECT_KEYS = ("name", "class", "label", "colour", "room", "pose", "on", "in", "at", "size",
-               "parts", "opening_trajectory")
+OBJECT_KEYS = ("name", "class", "label", "colour", "mass", "room", "pose", "on", "in", "at",
+               "size", "parts", "opening_trajectory")
 POSE_KEYS = ("x", "y", "z", "yaw", "facing", "matrix")
 AT_KEYS = ("x", "y", "z", "yaw", "level")
 JOINT_KEYS = ("name", "type", "side", "min", "max", "value", "axis")
@@ -915,6 +917,12 @@ class _Compiler:
         if "colour" in entity.keys:
             self.add(entity.iri, KNOWROB.mainColorOfObject,
                      Literal(colour_literal(_colour(entity.keys["colour"]))))
+        if "mass" in entity.keys:
+            mass = entity.keys["mass"].number(f"mass of {entity.name}")
+            if mass <= 0:
+                raise entity.keys["mass"].error(f"mass of {entity.name} must be above 0 kg, "
+                                                f"not {mass:g}")
+            self.add(entity.iri, KNOWROB.massOfObject, _double(mass))
         if entity.size is not None:
             for prop, value in zip((KNOWROB.depthOfObject, KNOWROB.widthOfObject,
                                     KNOWROB.heightOfObject), entity.size, strict=True):

@@ -25,11 +25,13 @@ from homekb.kb.computables import IN, ON, relations_of
 from homekb.kb.errors import InputError
 from homekb.kb.extremes import (
     ALL_SAME_SIZE,
+    MASS_WORDS,
     ORDINAL_WORDS,
     POSITION_WORDS,
     SAME_DISTANCE,
     SAME_SIZE,
     SIZE_WORDS,
+    mass_of,
 )
 from homekb.kb.fit import fits, object_size
 from homekb.kb.grounding import (
@@ -37,6 +39,7 @@ from homekb.kb.grounding import (
     STATE_WORDS,
     Lexicon,
     is_a,
+    is_attribute,
     landmarks_of,
     lexicon,
     relation_holds,
@@ -95,10 +98,11 @@ def unjudged_words(phrase: Phrase, grounded: Grounded, candidates: list[URIRef])
     not record): not a colour, a size, a position, a distance, "other", an ordinal the
     grounding judged or a state the map holds for each of them (open, empty ...)."""
     words = phrase.text.split()
-    return [w for w in words if w in ATTRIBUTES and w not in COLOURS
+    return [w for w in words if is_attribute(w) and w not in COLOURS
             and w not in SIZE_WORDS and w not in POSITION_WORDS and w not in NEAREST
             and w not in FARTHEST and w != "other" and w not in STATE_WORDS
-            and not (w in ORDINAL_WORDS and f"; the {w}" in grounded.reason)] + [
+            and not (w in ORDINAL_WORDS and f"; the {w}" in grounded.reason)
+            and not (w in MASS_WORDS and f"; the {MASS_WORDS[w][1]}" in grounded.reason)] + [
         w for w in words if w in STATE_WORDS and not all(
             f"; it is {w}" in grounded.reasons.get(i, grounded.reason) for i in candidates)]
 
@@ -1461,12 +1465,8 @@ class Goals:
             return gap, f"{clause.relation_words} {self.words.name(landmarks[0])}", " m", sign
         word = clause.state or "bigger"
         if word in ("heavier", "lighter"):
-            def mass(obj: URIRef) -> float | None:
-                try:
-                    return float(self.kb.value(obj, KNOWROB.massOfObject))  # type: ignore
-                except (TypeError, ValueError):
-                    return None
-            return mass, word, " kg", 1 if word == "heavier" else -1
+            return (lambda obj: mass_of(self.kb, obj)), word, " kg", \
+                1 if word == "heavier" else -1
         kind, sign, _ = SIZE_WORDS[word]
 
         def size(obj: URIRef) -> float | None:
@@ -1491,6 +1491,10 @@ class Goals:
                 self._select(phrase, g, step)  # "which is the nearest cup": to me
             else:  # a question: all that the words fit as well, not one chosen
                 g.individuals = list(g.candidates)
+                unjudged = unjudged_words(phrase, g, g.individuals)
+                if unjudged:  # "what is the lightest book", no masses in the map
+                    which = "which is" if len(g.individuals) > 1 else "whether it is"
+                    step.notes.append(f"the map does not say {which} {join_words(unjudged)}")
             if "colour is not known" in g.reason:
                 step.notes.append("the map records no colour for them")
         if self._missing(step, clause.objects):

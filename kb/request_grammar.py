@@ -38,7 +38,13 @@ from lark import Token, Tree
 from lark.exceptions import LarkError
 
 from homekb.kb.colours import COLOURS
-from homekb.kb.extremes import ORDINAL_WORDS, POSITION_WORDS, RANK_PHRASES, SIZE_WORDS
+from homekb.kb.extremes import (
+    MASS_WORDS,
+    ORDINAL_WORDS,
+    POSITION_WORDS,
+    RANK_PHRASES,
+    SIZE_WORDS,
+)
 from homekb.kb.request_parser import MAX_READINGS, combine, cut, fill, forget_parses, readings
 
 #: Words of one request, at most: Earley parsing grows with the cube of the length, and
@@ -1095,8 +1101,8 @@ def _which_extreme(found: list[str]) -> list[str]:
         if said_the:
             extreme = extreme[1:]
         # "which cups are left" (remaining) is no position: only "the left one" is
-        if len(extreme) == 1 and (extreme[0] in SIZE_WORDS or extreme[0] in POSITION_WORDS
-                                  and (said_the or one)):
+        if len(extreme) == 1 and (extreme[0] in SIZE_WORDS or extreme[0] in MASS_WORDS
+                                  or extreme[0] in POSITION_WORDS and (said_the or one)):
             out[start:stop] = ["which", tail[be], "the", extreme[0], *tail[:be]]
     return out
 

@@ -146,17 +146,27 @@ class WordNet:
             return False
         if self.base_forms(key):
             return True
-        for pos in ("verb", "adj", "adv"):
-            index = self._pos_index(pos)
-            if index is None:
-                continue
-            forms = [key, *self._pos_exceptions(pos).get(key, [])]
-            suffixes = {"verb": _VERB_SUFFIXES, "adj": _ADJ_SUFFIXES}.get(pos, ())
-            forms += [key[:-len(suffix)] + ending for suffix, ending in suffixes
-                      if key.endswith(suffix) and len(key) > len(suffix) + 1]
-            if any(_search(index, form) is not None for form in forms):
-                return True
-        return False
+        return any(self._in_pos(pos, key) for pos in ("verb", "adj", "adv"))
+
+    def is_adjective_only(self, word: str) -> bool:
+        """Whether ``word`` is an adjective, as said or inflected ("dusty", "heaviest"),
+        and neither a noun nor a verb's base form: it says what a thing is like, never
+        what it is ("plastic", "coffee" and "clean" are not)."""
+        key = word.strip().lower()
+        return bool(key) and not self.base_forms(key) and not self.is_verb(key) \
+            and self._in_pos("adj", key)
+
+    def _in_pos(self, pos: str, key: str) -> bool:
+        """Whether ``key`` is a word of the part of speech ``pos`` (verb, adj, adv), as
+        said or inflected by WordNet's exceptions and detachment rules."""
+        index = self._pos_index(pos)
+        if index is None:
+            return False
+        forms = [key, *self._pos_exceptions(pos).get(key, [])]
+        suffixes = {"verb": _VERB_SUFFIXES, "adj": _ADJ_SUFFIXES}.get(pos, ())
+        forms += [key[:-len(suffix)] + ending for suffix, ending in suffixes
+                  if key.endswith(suffix) and len(key) > len(suffix) + 1]
+        return any(_search(index, form) is not None for form in forms)
 
     def _pos_exceptions(self, pos: str) -> dict[str, list[str]]:
         """WordNet's exception list of a part of speech (``noun.exc``, ``verb.exc`` ...):

@@ -13,6 +13,7 @@ import yaml
 
 from homekb.cli import main
 from homekb.commands.ask import AskError, Session
+from homekb.kb.errors import InputError
 from homekb.kb.namespaces import local_name, short
 from homekb.kb.request_grammar import LEXICON
 
@@ -282,6 +283,49 @@ def test_a_size_word_among_things_of_one_size_picks_none_and_says_so(session):
     assert data["goal"] in ("bring DinnerPlate102", "bring DinnerPlate44")
     assert "there are 2 plates:" in data["answer"]
     assert "they are all the same size" in data["answer"]
+
+
+#: Three mugs of which two were weighed.
+MASS_HOME = SIZE_HOME.replace("class: DrinkingMug, on: TableA, at: {x: -0.2, y: 0.2},",
+                              "class: DrinkingMug, mass: 0.31, on: TableA, at: {x: -0.2, "
+                              "y: 0.2},").replace(
+    "class: DrinkingMug, on: TableA, at: {x: 0.2, y: 0.2},",
+    "class: DrinkingMug, mass: 0.42, on: TableA, at: {x: 0.2, y: 0.2},")
+
+
+def test_mass_words_pick_by_the_masses_the_map_records(session, tmp_path):
+    assert MASS_HOME.count("mass: ") == 2
+    home = tmp_path / "masses.yaml"
+    home.write_text(MASS_HOME, encoding="utf-8")
+    data = session.answer("bring me the heaviest mug", [str(home)])
+    assert data["goal"] == "bring Mug2" and "the heaviest" in data["objects"][0]["reason"]
+    assert "does not say" not in data["answer"]
+    assert session.answer("bring me the lightest mug", [str(home)])["goal"] == "bring Mug1"
+    data = session.answer("which mug is the heaviest", [str(home)])
+    assert data["query"] == {"objects": [str(data["objects"][0]["individual"])]}
+    assert local_name(data["objects"][0]["individual"]) == "Mug2"
+
+
+def test_words_the_map_cannot_judge_are_said_not_carried_into_the_kind(session):
+    # no masses in the demo, and nothing records dust: the word chooses none
+    for text, word in (("bring me the heaviest cup", "heaviest"),
+                       ("bring me the dusty cup", "dusty")):
+        data = session.answer(text, ["demo"])
+        assert data["goal"] == "bring Cup114"
+        assert f"the map does not say which is {word}" in data["answer"]
+        assert "there are 7 cups:" in data["answer"]
+    data = session.answer("what is the heaviest thing in the fridge", ["demo"])
+    assert sorted(local_name(o) for o in data["query"]["objects"]) == [
+        "Butter26", "Cheese25", "Yogurt27"]
+    assert "the map does not say which is heaviest" in data["answer"]
+
+
+def test_a_mass_must_be_a_positive_number(session, tmp_path):
+    home = tmp_path / "bad_mass.yaml"
+    home.write_text(MASS_HOME.replace("mass: 0.42", "mass: -1"), encoding="utf-8")
+    with pytest.raises(InputError, match=r"bad_mass.yaml:15: mass of Mug2 must be above 0 kg, "
+                                         r"not -1"):
+        session.answer("bring me the heaviest mug", [str(home)])
 
 
 def test_start_coordinates_must_be_finite(capsys):
