@@ -1040,6 +1040,9 @@ class Goals:
                 + join_words([plural(r) for r in unsaid])] if unsaid else []
 
     def _count(self, clause: Clause, step: Step) -> None:
+        if clause.form == "out_of_place":  # "how many things are out of place?"
+            self._out_of_place(clause, step)
+            return
         lines = []
         total = 0
         heads = [h for p in clause.objects if (h := head_noun(p.text)) not in ("one", "ones")]
@@ -1335,6 +1338,12 @@ class Goals:
         said = [self._misplaced_sentence(o) for o in away[:SHOWN_PLACES]]
         if len(away) > SHOWN_PLACES:
             said.append(f"({len(away) - SHOWN_PLACES} more in --json.)")
+        if clause.intent == "count":
+            step.query["count"] = len(away if misplaced else placed)
+            step.answer = self._counted_sentence(clause, len(away), len(placed), misplaced)
+            if misplaced:
+                step.answer = " ".join([step.answer, *said])
+            return
         if placed and not (misplaced and clause.which):
             names = [capital(self.words.name(o)) for o in placed[:SHOWN_PLACES]]
             if len(placed) > SHOWN_PLACES:
@@ -1350,6 +1359,28 @@ class Goals:
             return
         said[0] = said[0][:1].lower() + said[0][1:] if said[0].startswith("The ") else said[0]
         step.answer = f"{'Yes' if yes else 'No'}: " + " ".join(said)
+
+    def _counted_sentence(self, clause: Clause, away: int, placed: int, misplaced: bool
+                          ) -> str:
+        """"3 things are out of place.", "No cups are where they belong.": how many of
+        the things asked about are in none of their places, or in one."""
+        phrase = clause.objects[0]
+        count = away if misplaced else placed
+        noun = "thing" if phrase.everything else head_noun(strip_det(
+            without_quantity(phrase.said())))
+        if self._plural(phrase) and not phrase.everything:
+            noun = noun if count != 1 else singular(self.lexicon, noun)
+        elif count != 1:
+            noun = plural(noun)
+        state = ("out of place" if misplaced else
+                 "where it belongs" if count == 1 else "where they belong")
+        said = "No" if count == 0 else str(count)
+        sentence = f"{said} {noun} {'is' if count == 1 else 'are'} {state}"
+        other = placed if misplaced else away
+        if other:
+            sentence += (f"; {other} {'is' if other == 1 else 'are'} "
+                         f"{'where they belong' if misplaced else 'out of place'}")
+        return sentence + "."
 
     def _which_ranked(self, clause: Clause, step: Step) -> None:
         """"Which cup is closest to the sofa?": the one the grounding picked out by its

@@ -2635,6 +2635,8 @@ def _clause(tree: Tree) -> Clause:
         clause.form = kind
         clause.state = "misplaced" if _token(tree, "MISPLACED") is not None else "in place"
         clause.which = _token(tree, "WHICH") is not None or _token(tree, "WHAT") is not None
+        if _token(tree, "HOW_MANY") is not None:  # "how many cups are out of place": count
+            clause.intent, clause.which = "count", True
         if not clause.objects:  # "what is out of place (in the kitchen)?": of everything
             where = _child(tree, "location")
             clause.objects = [Phrase(text="everything", everything=True, quant="all",

@@ -2806,6 +2806,19 @@ requests:
   - text: which cups are out of place? put them in the dishwasher
     steps: [query, put]
     goal: (and (in Cup114 Dishwasher30) (in Cup81 Dishwasher30))
+  - text: how many cups are out of place?
+    intent: count
+    goal: null
+    query: {count: 2, out_of_place: ["http://knowrob.org/kb/knowrob.owl#Cup114", "http://knowrob.org/kb/knowrob.owl#Cup81"]}
+    answer: ["2 cups are out of place; 5 are where they belong. Cup114 is on the coffee table"]
+  - text: how many things in the fridge are where they belong
+    intent: count
+    query: {count: 3, out_of_place: []}
+    answer: ["3 things are where they belong."]
+  - text: how many milks are out of place
+    intent: count
+    query: {count: 1}
+    answer: ["1 milk is out of place. The milk (CowsMilk-Product101) is on the kitchen table"]
   # whether a thing belongs in a place, and what belongs there
   - text: does the milk belong in the fridge?
     intent: query
