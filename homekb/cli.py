@@ -16,7 +16,7 @@ from typing import Any
 
 from homekb import __version__
 from homekb.cli_common import add_json, add_map_options, emit, open_kb
-from homekb.kb.errors import HomekbError, UnknownTermError
+from homekb.kb.errors import HomekbError, InputError, UnknownTermError
 
 EXAMPLES = """\
 examples:
@@ -273,6 +273,24 @@ def _named_objects(kb: Any, phrase: str, movable: list) -> list:
                   key=str) if found else []
 
 
+def _not_named(kb: Any, phrase: str, movable: list) -> str | None:
+    """Why ``phrase`` names no movable object: it names furniture or a room, or a kind the
+    map has none of; None when it names nothing known."""
+    from homekb.kb.grounding import ground, ground_individual
+    from homekb.kb.namespaces import short
+
+    found = ground_individual(kb, phrase, limit=3)
+    if found and found[0].confidence >= 0.5:
+        names = ", ".join(short(c.iri) for c in found if c.confidence >= found[0].confidence
+                          - 1e-9)
+        return (f"'{phrase}' names {names}, which is no movable object: verify judges where "
+                f"movable objects are ({len(movable)} in this map)")
+    classes = ground(kb, phrase, limit=1)
+    if classes and classes[0].confidence >= 0.5:
+        return f"the map has no {phrase!r} ({short(classes[0].cls)}) to verify"
+    return None
+
+
 def _cmd_verify(args: argparse.Namespace) -> int:
     from dataclasses import asdict
 
@@ -289,7 +307,10 @@ def _cmd_verify(args: argparse.Namespace) -> int:
             # "cup", "the milk": the movable objects the words name, else the error
             found = _named_objects(kb, name, movable_objects(kb))
             if not found:
-                raise
+                why = _not_named(kb, name, movable_objects(kb))
+                if why is None:
+                    raise
+                raise InputError(why) from None
         targets.extend(t for t in found if t not in targets)
     verdicts = [verify(kb, obj) for obj in targets or movable_objects(kb)]
 

@@ -105,13 +105,22 @@ lowest nearest closest farthest furthest far near first second third last other
 favourite favorite""".split(), *SIZE_WORDS, *POSITION_WORDS, *ORDINAL_WORDS, *MASS_WORDS])
 
 
+#: Words WordNet knows only as adjectives that say how many or how much, or which of
+#: those said before ("all", "several", "very", "a different cup"), not what one is like.
+NOT_ATTRIBUTES = frozenset("""all every each both any some several many most such only
+another random certain less neither whatever very just pretty remaining additional
+different lone""".split())
+
+
 @lru_cache(maxsize=4096)
 def is_attribute(word: str) -> bool:
     """Whether ``word`` says what a thing is like rather than what it is: a word of
     :data:`ATTRIBUTES`, or one WordNet knows only as an adjective ("dusty", "heaviest",
-    "sticky"), which names no kind."""
+    "sticky"), which names no kind (not one of :data:`NOT_ATTRIBUTES`)."""
     if word in ATTRIBUTES:
         return True
+    if word in NOT_ATTRIBUTES:
+        return False
     wordnet = default_wordnet()
     return wordnet is not None and wordnet.is_adjective_only(word)
 

@@ -1673,6 +1673,12 @@ def _all_but(found: list[str]) -> list[str]:
             end = _clause_end(out, i + 4)
             out[i:end] = ["all", *out[i + 4:end], "but", out[i + 2]]
         i += 1
+    for i in range(len(out) - 2):
+        # "put all the cups except 2 in the dishwasher": the place said first
+        if out[i] in ("but", "except") and out[i + 1].isdigit() \
+                and _PHRASES.get((out[i + 2],)) == "REL":
+            end = _clause_end(out, i + 2)
+            out[i:end] = [*out[i + 2:end], *out[i:i + 2]]
     for i in range(len(out) - 1):
         if out[i] in ("but", "except") and out[i + 1].isdigit() \
                 and (i + 2 == len(out) or out[i + 2] in CLAUSE_BREAKS or out[i + 2] == "please"):
@@ -2396,6 +2402,8 @@ def _np(tree: Tree) -> Phrase:
 def _item(tree: Tree) -> Phrase:
     location = _child(tree, "location")
     everything = _token(tree, "EVERYTHING")
+    if tree.data == "what_there":
+        everything = "everything"  # "(except) what is on the table": all that is there
     if everything is not None:
         phrase = Phrase(text=everything, everything=True, quant="all")
         source = _child(tree, "source")
@@ -2478,7 +2486,8 @@ def _objects(tree: Tree | None) -> tuple[list[Phrase], list[Phrase]]:
 
 
 def _except(tree: Tree | None) -> list[Phrase]:
-    return [] if tree is None else [_item(t) for t in _children(tree, "item")]
+    return [] if tree is None else [_item(t) for t in tree.children
+                                    if isinstance(t, Tree) and t.data in ("item", "what_there")]
 
 
 _INTENTS = {"bring": "bring", "pick": "bring", "find": "find", "put": "put",

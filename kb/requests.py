@@ -1287,6 +1287,11 @@ class Interpreter(Goals):
         bottles, except the ones on the right table")."""
         first = self._ground(phrase, "object", context, heads[0])
         said = phrase.text.split()
+        if not first.candidates and not phrase.everything and "one" not in said \
+                and "ones" not in said:
+            held = self._held_by_place(phrase, context)
+            if held is not None:
+                return held
         if "ones" in said and len(heads) > 1:
             for head in heads[1:]:
                 other = self._ground(phrase, "object", context, head)
@@ -1301,6 +1306,21 @@ class Interpreter(Goals):
             if other.candidates:
                 return other
         return first
+
+    def _held_by_place(self, phrase: Phrase, context: list[Grounded]) -> Grounded | None:
+        """An excepted place, read as what is there ("tidy up everything except the living
+        room": what is in it; "... except the sofa": what is on it); None when the words
+        name no place."""
+        place = self._ground(phrase, "area", context, None)
+        places = place.individuals or place.candidates
+        if not places:
+            return None
+        relation = "in" if places[0] in self._rooms or \
+            relations_of(self.kb).is_container(places[0]) else "on"
+        held = self._everything(Phrase(text="everything", everything=True, quant="all",
+                                       location=(relation, phrase)))
+        held.phrase = f"what is {relation} {phrase.said()}"
+        return held
 
     def _one_of(self, clause: Clause, step: Step) -> None:
         """"the cheese or the butter": the first that the home has (the first said, when

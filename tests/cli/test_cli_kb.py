@@ -114,6 +114,9 @@ def test_verify_takes_a_kind_of_object(capsys):
     (["query", "--sparql", "SELECT ?x WHERE { ?x "], "SPARQL error"),
     (["info", "--map", "/nonexistent/map.owl"], "/nonexistent/map.owl"),
     (["verify", "Cup68"], "Cup67"),
+    # words that name furniture, or a kind the map has none of, say so
+    (["verify", "the sofa"], "'the sofa' names knowrob:Sofa110, which is no movable object"),
+    (["verify", "mug"], "the map has no 'mug' (knowrob:DrinkingMug)"),
     (["place-at", "Cup67", "100", "100", "1"], "outside the map"),
 ])
 def test_bad_input_is_one_line_with_exit_2(capsys, args, fragment):

@@ -2806,6 +2806,34 @@ requests:
   - text: which cups are out of place? put them in the dishwasher
     steps: [query, put]
     goal: (and (in Cup114 Dishwasher30) (in Cup81 Dishwasher30))
+  # "except two" before the place: the place is still where to
+  - text: put all the cups except two in the dishwasher
+    intent: put
+    goal: (and (in Cup114 Dishwasher30) (in Cup46 Dishwasher30) (in Cup81 Dishwasher30) (in Cup95 Dishwasher30) (in Cup34 Dishwasher30))
+    answer: [I leave Cup94 and Cup67, as you said all but 2, the farthest from me]
+    answer_lacks: [the map does not say]
+  # an excepted place leaves what is in or on it
+  - text: tidy up everything except the living room
+    intent: tidy
+    except: [Book111, Book116, Book117, Cup114, RemoteControl113]
+    goal: >-
+      (and (in CowsMilk-Product101 Refrigerator20) (or (in Cup81 Cupboard90) (in Cup81
+      Dishwasher30) (in Cup81 Cupboard40) (in Cup81 Drawer13) (in Cup81 Drawer50) (in Cup81
+      Drawer57) (in Cup81 Drawer61)) (or (in DinnerFork83 Drawer50) (in DinnerFork83 Drawer57)
+      (in DinnerFork83 Drawer61) (in DinnerFork83 Drawer13)) (or (in DinnerPlate102
+      Cupboard40) (in DinnerPlate102 Drawer50) (in DinnerPlate102 Drawer57) (in DinnerPlate102
+      Drawer61) (in DinnerPlate102 Dishwasher30) (in DinnerPlate102 Cupboard90) (in
+      DinnerPlate102 Drawer13)))
+  - text: put everything away except what is on the coffee table
+    intent: put-away
+    except: [Cup114, RemoteControl113]
+    answer: [leaving out Cup114 and RemoteControl113.]
+  - text: tidy up everything but leave the sofa
+    intent: tidy
+    except: [Book111]
+  - text: tidy up everything
+    intent: tidy
+    goal: tidy
   - text: how many cups are out of place?
     intent: count
     goal: null
