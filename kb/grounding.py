@@ -105,11 +105,13 @@ lowest nearest closest farthest furthest far near first second third last other
 favourite favorite""".split(), *SIZE_WORDS, *POSITION_WORDS, *ORDINAL_WORDS, *MASS_WORDS])
 
 
-#: Words WordNet knows only as adjectives that say how many or how much, or which of
-#: those said before ("all", "several", "very", "a different cup"), not what one is like.
+#: Words WordNet knows only as adjectives that say how many or how much, which of those
+#: said before, where, or what was done with it ("all", "several", "very", "a different
+#: cup", "the cup on the table", "the milk kept in the fridge"), not what one is like.
 NOT_ATTRIBUTES = frozenset("""all every each both any some several many most such only
 another random certain less neither whatever very just pretty remaining additional
-different lone""".split())
+different lone about after ahead alone apart away next on off under together nearer
+farther kept placed done finished moving supposed turned misplaced left""".split())
 
 
 @lru_cache(maxsize=4096)

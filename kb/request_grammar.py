@@ -658,12 +658,18 @@ def _lex_words(found: list[str]) -> list[tuple[str, str]]:
                     lambda t: t[0] not in _SEPARATORS, out[index + 1:]):
             kind = "COMPARE"  # "are there more cups than plates"
         elif (kind, phrase) == ("WORD", "than") and any(
-                k == "COMPARE" for k, _ in itertools.takewhile(
-                    lambda t: t[0] not in _SEPARATORS, reversed(tokens))):
-            kind = "THAN"  # of a COMPARE in the same clause
+                k == "COMPARE" or k == "MEASURE" or k == "RANK" and opener == "BE"
+                for k, _ in itertools.takewhile(
+                    lambda t: t[0] not in _SEPARATORS, reversed(tokens))
+                for opener in [_clause_opener(out, index)]):
+            kind = "THAN"  # of a COMPARE in the same clause, or of a measure asked of one
         if kind == "WORD" and phrase in CHOICE_MEASURES and before == "BE" \
                 and after in ("AND", ",") and _clause_opener(out, index) == "WHICH":
             kind = "MEASURE"  # "which is bigger, the cup or the plate"
+        elif kind == "WORD" and phrase in CHOICE_MEASURES \
+                and out[index + 1:index + 2] == [("WORD", "than")] \
+                and _clause_opener(out, index) == "BE":
+            kind = "MEASURE"  # "is the cheese heavier than the butter"
         if kind == "PUT" and phrase in ("take", "taking") and _says_nowhere(out[index + 1:]):
             kind = "PICK"  # "take the cup (on the table) and throw it away": picked up
         elif kind == "PUT" and phrase in ("return", "returning") \
@@ -2607,6 +2613,7 @@ def _clause(tree: Tree) -> Clause:
         # "which cup is bigger, the one on the table or the one in the cupboard": the
         # things named ("one" said as the noun asked of), and what they are measured by
         clause.form = kind
+        clause.which = _token(tree, "THAN") is None  # "is the cup bigger than ...": yes or no
         nps = [c for c in tree.children if isinstance(c, Tree) and c.data == "np"]
         asked = nps[0] if nps and tree.children.index(nps[0]) == 1 else None
         clause.objects = [_item(t) for t in _children(tree, "item")]

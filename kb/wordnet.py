@@ -149,9 +149,9 @@ class WordNet:
         return any(self._in_pos(pos, key) for pos in ("verb", "adj", "adv"))
 
     def is_adjective_only(self, word: str) -> bool:
-        """Whether ``word`` is an adjective, as said or inflected ("dusty", "heaviest"),
-        and neither a noun nor a verb's base form: it says what a thing is like, never
-        what it is ("plastic", "coffee" and "clean" are not)."""
+        """Whether ``word`` is an adjective, as said or inflected ("dusty", "heaviest",
+        "chipped"), and neither a noun nor a verb's base form: it says what a thing is like,
+        never what it is ("plastic", "coffee" and "clean" are not)."""
         key = word.strip().lower()
         return bool(key) and not self.base_forms(key) and not self.is_verb(key) \
             and self._in_pos("adj", key)

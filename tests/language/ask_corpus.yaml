@@ -2812,6 +2812,25 @@ requests:
     goal: (and (in Cup114 Dishwasher30) (in Cup46 Dishwasher30) (in Cup81 Dishwasher30) (in Cup95 Dishwasher30) (in Cup34 Dishwasher30))
     answer: [I leave Cup94 and Cup67, as you said all but 2, the farthest from me]
     answer_lacks: [the map does not say]
+  # "is the X bigger than the Y": whether the first is, with the figures
+  - text: is the plate bigger than the cup?
+    intent: query
+    goal: null
+    query: {answer: true}
+    answer: ["Yes: DinnerPlate102 is bigger: 1.2 l, against 0.6 l for Cup114."]
+  - text: is the cup on the table bigger than the plate
+    intent: query
+    query: {answer: false}
+    answer: ["No: DinnerPlate102 is bigger"]
+    answer_lacks: [does not say]
+  - text: is the milk closer to the sofa than the cereal
+    intent: query
+    query: {answer: true}
+    answer: ["Yes: the milk (CowsMilk-Product101) is closer to the sofa (Sofa110): 4.17 m, against 4.30 m for BreakfastCereal45."]
+  - text: is the cheese heavier than the butter
+    intent: query
+    query: {answer: null}
+    answer: [The map does not say how heavy Cheese25 and Butter26 are.]
   # an excepted place leaves what is in or on it
   - text: tidy up everything except the living room
     intent: tidy

@@ -304,6 +304,12 @@ def test_mass_words_pick_by_the_masses_the_map_records(session, tmp_path):
     data = session.answer("which mug is the heaviest", [str(home)])
     assert data["query"] == {"objects": [str(data["objects"][0]["individual"])]}
     assert local_name(data["objects"][0]["individual"]) == "Mug2"
+    # a yes-or-no comparison of two: by the masses, with the figures
+    data = session.answer("is Mug1 heavier than Mug2?", [str(home)])
+    assert data["intent"] == "query" and data["query"]["answer"] is False
+    assert data["answer"] == "No: Mug2 is heavier: 0.42 kg, against 0.31 kg for Mug1."
+    data = session.answer("is Mug1 lighter than Mug2", [str(home)])
+    assert data["query"]["answer"] is True and data["answer"].startswith("Yes: Mug1 is lighter")
 
 
 def test_words_the_map_cannot_judge_are_said_not_carried_into_the_kind(session):
