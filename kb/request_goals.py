@@ -92,6 +92,15 @@ from homekb.kb.verify import placed_at, usual_places_unless_preferred, wholes
 SHOWN_PLACES = 5
 
 
+def any_of(said: str) -> str:
+    """"any cups", and for a thing named by what it is for "anything (cold) to drink"
+    (not "any anything to drink")."""
+    words = said.split()
+    if "anything" not in words and "something" not in words:
+        return f"any {said}"
+    return " ".join(["anything", *(w for w in words if w not in ("anything", "something"))])
+
+
 def unjudged_words(phrase: Phrase, grounded: Grounded, candidates: list[URIRef]) -> list[str]:
     """The attributes of a phrase that nothing in the map decides for these candidates
     ("clean", "broken", "cold"; "full" for a cup, which may hold a drink the map does
@@ -2021,7 +2030,7 @@ class Goals:
             said = join_words([strip_det(without_quantity(p.said())).removeprefix("no ")
                                for p in clause.objects], "or")
             nothing = all(p.everything for p in clause.objects)
-            step.answer = (("Yes: I see nothing" if nothing else f"Yes: I don't see any {said}")
+            step.answer = (("Yes: I see nothing" if nothing else f"Yes: I don't see {any_of(said)}")
                            + f" {where}." if not found else "No: "
                            + join_words([f"{local_name(str(i))} {self.words.place(i)}"
                                          for i in found]) + ".")
@@ -2041,7 +2050,7 @@ class Goals:
             said = join_words([strip_det(without_quantity(p.said())) for p in missing], "or")
             instead = self._found_elsewhere(missing) if located is not None else []
             lacking.append(("I don't see anything" if all(p.everything for p in missing)
-                            else f"I don't see any {said}") + f" {where}" + (
+                            else f"I don't see {any_of(said)}") + f" {where}" + (
                 ": " + join_words(instead) if instead else ""))
         for phrase, individuals, ok in zip(clause.objects, found_of, enough, strict=False):
             if individuals and not ok:  # "two cups", one there
@@ -2095,7 +2104,7 @@ class Goals:
                           "or")
         step.answer = (f"{'None' if clause.which else 'No'}: "
                        + capital(self.words.where_each(there)) if there
-                       else f"{'None' if clause.which else 'No'}, I don't see any {said} "
+                       else f"{'None' if clause.which else 'No'}, I don't see {any_of(said)} "
                             "here") + "."
 
     def _which_of_places(self, clause: Clause, step: Step) -> None:
@@ -2173,7 +2182,7 @@ class Goals:
                and g.confidence >= KNOWN for g in step.objects):
             said = join_words([strip_det(without_quantity(p.said())) for p in clause.objects])
             step.query = {"holds": False, "objects": []}
-            step.answer = f"No, I don't see any {said} in the map."
+            step.answer = f"No, I don't see {any_of(said)} in the map."
             return
         # "is the cheese in the fridge and the milk on the table": a thing said with its
         # own place is checked there (its grounding did), the others at the place said last

@@ -1692,6 +1692,19 @@ def _all_but(found: list[str]) -> list[str]:
     return out
 
 
+def _quality_before_purpose(found: list[str]) -> list[str]:
+    """"Bring me something cold to drink", "anything hot to eat": said as "cold something
+    to drink", the quality a word before the thing named by its purpose."""
+    from homekb.kb.grounding import is_attribute
+
+    out = list(found)
+    for i in range(len(out) - 3):
+        if out[i] in ("something", "anything") and out[i + 2] == "to" \
+                and out[i + 1].isalpha() and is_attribute(out[i + 1]):
+            out[i:i + 2] = [out[i + 1], out[i]]
+    return out
+
+
 def _with_the_others(found: list[str]) -> list[str]:
     """"Put it on the shelf with the others", "... with the rest (of them)": with no noun
     said, where the others are says no more than the place said before it, so a put's
@@ -2141,8 +2154,8 @@ _REWRITES = (_side_first, _corrected, _choice_first, _whole_home, _put_there, _e
              _same_place_again, _asked_which, _neither, _and_from, _at_least, _rank_order,
              _what_ranked, _which_extreme, _which_holds, _nothing_there, _have_in_it, _which_one,
              _which_place, _either_relation, _state_said_first, _over_here, _or_not,
-             _counted_from, _like_said, _place_one, _bare_request, _with_the_others,
-             _all_but)
+             _counted_from, _like_said, _place_one, _bare_request, _quality_before_purpose,
+             _with_the_others, _all_but)
 
 
 class NotUnderstood(ValueError):

@@ -2831,6 +2831,15 @@ requests:
     intent: query
     query: {answer: null}
     answer: [The map does not say how heavy Cheese25 and Butter26 are.]
+  # a quality said between "something" and its purpose belongs to the thing
+  - text: bring me something cold to drink
+    intent: bring
+    goal: bring CowsMilk-Product101
+    answer: [the map does not say whether it is cold]
+  - text: is there anything cold to drink in the fridge
+    intent: query
+    query: {exists: false}
+    answer: ["No, I don't see anything cold to drink in the fridge."]
   # an excepted place leaves what is in or on it
   - text: tidy up everything except the living room
     intent: tidy
