@@ -302,11 +302,16 @@ class Goals:
         if clause.form == "found_at":
             self._put_back(clause, step)
             return
-        # "move the plate to the table": of several plates, one not on the table already
+        # "move the plate to the table": of several plates, one not on the table already;
+        # "leave the cup on the counter": the one there, if one is
         places = step.target.candidates if step.target is not None else []
-        if self._select_objects(clause, step, prefer=lambda o: not any(
-                self._at(o, relation, p) for p in places for relation in ("in", "on")),
-                why="not there already"):
+
+        def there(obj: URIRef) -> bool:
+            return any(self._at(obj, relation, p) for p in places for relation in ("in", "on"))
+
+        leave = clause.form == "leave" and len(places) == 1  # of several tables, none yet
+        if self._select_objects(clause, step, prefer=there if leave else lambda o: not there(o),
+                                why="there already" if leave else "not there already"):
             return
         objects = chosen_objects(step)
         if self._unplaceable(clause, step, "put", "in or on"):
@@ -341,8 +346,14 @@ class Goals:
                                   + join_words(sorted({self.lexicon.name(c)
                                                        for c, _ in kinds}), "or"))
         step.goal = conjunction(atoms)
-        step.answer = (f"I'll put {join_words([self.words.name(o) for o in objects])} {relation} "
-                       f"{self.words.name(target)}.")
+        names = join_words([self.words.name(o) for o in objects])
+        if clause.form == "leave" and all(self._at(o, relation, target) for o in objects):
+            # "leave the cup on the counter", one is there: it stays
+            step.notes[:] = [n for n in step.notes if "already" not in n]
+            step.answer = (f"I'll leave {names} {relation} {self.words.name(target)}, where "
+                           f"{'it is' if len(objects) == 1 else 'they are'}.")
+            return
+        step.answer = f"I'll put {names} {relation} {self.words.name(target)}."
 
     def _put_back(self, clause: Clause, step: Step) -> None:
         """"Put the book back where you found it": in or on what holds it in the map, which

@@ -81,7 +81,7 @@ LEXICON: dict[str, tuple[str, ...]] = {
                "quickly", "i want you to", "i would like you to", "i need you to", "go and",
                "go ahead and", "for me", "if you can",
                "when you can", "if possible", "right now", "now", "soon", "could you please",
-               "tell me", "let me know", "find out",
+               "tell me", "let me know", "find out", "too", "as well",
                "would you please", "can you please", "be so kind and",
                "would you be so kind as to", "could you be so kind as to",
                "be so kind as to", "would you kindly", "could you kindly", "anymore",
@@ -144,7 +144,7 @@ LEXICON: dict[str, tuple[str, ...]] = {
     "FIND": ("find", "locate", "look for", "search for", "search", "looking for",
              "i can not find", "we can not find", "i lost", "i have lost", "we lost",
              "i misplaced", "show me", "i cannot find", "we cannot find",
-             "go find", "i am looking for", "help me find", "finding", "find me"),
+             "go find", "i am looking for", "help me find", "finding", "find me", "list"),
     "WHERE": ("where",),
     # "where are you?" (and "where is the robot?", see lex): the robot itself
     "YOU": ("you",),
@@ -1204,7 +1204,7 @@ def _things_there(out: list[tuple[str, str]]) -> dict[int, tuple[str, str] | Non
         if out[verb][0] in _TAKES_THINGS and (verb == index - 1 or out[verb][0] in (
                 "BRING", "GIVE")):
             changes[index], changes[index + 1] = ("EVERYTHING", "everything"), None
-        elif out[index - 1] == ("FIND", "show me"):
+        elif out[index - 1] in (("FIND", "show me"), ("FIND", "list")):
             changes[index - 1] = None
     return changes
 
@@ -1622,7 +1622,8 @@ def _clause_opener(out: list[tuple[str, str]], index: int) -> str | None:
 
 #: Words that ask a "which" question of someone ("tell me which cup is clean").
 _ASKING = (["tell", "me"], ["can", "you", "tell", "me"], ["could", "you", "tell", "me"],
-           ["show", "me"], ["do", "you", "know"], ["let", "me", "know"], ["i", "wonder"],
+           ["show", "me"], ["list"], ["do", "you", "know"], ["let", "me", "know"],
+           ["i", "wonder"],
            ["i", "am", "wondering"], ["i", "was", "wondering"])
 
 
@@ -1689,6 +1690,45 @@ def _all_but(found: list[str]) -> list[str]:
         if out[i] in ("but", "except") and out[i + 1].isdigit() \
                 and (i + 2 == len(out) or out[i + 2] in CLAUSE_BREAKS or out[i + 2] == "please"):
             out.insert(i + 2, "ones")
+    return out
+
+
+def _were_where(found: list[str]) -> list[str]:
+    """"Were is the remote?", "were are the cups": a "where" typed without its "h" (a
+    clause never begins "were is")."""
+    return ["where" if w == "were" and _clause_starts(found, i)
+            and found[i + 1:i + 2] in (["is"], ["are"], ["do"], ["does"], ["did"], ["should"])
+            else w for i, w in enumerate(found)]
+
+
+#: Words that send the robot somewhere before the request proper ("go to the kitchen and").
+_GOING = (["go", "to"], ["go", "into"], ["go", "over", "to"], ["head", "to"],
+          ["head", "over", "to"], ["come", "to"], ["walk", "to"])
+_GOING_LEAD = frozenset({"please", "could", "can", "would", "will", "you", "robot", "hey",
+                         "ok", "okay", "first"})
+
+
+def _going_first(found: list[str]) -> list[str]:
+    """"Go to the living room and bring me the remote": the going is how the request is
+    done, which the plan works out, so the request is the rest ("bring me the remote")."""
+    out = list(found)
+    start = 0
+    while start < len(out):
+        said = next((g for g in _GOING if out[start:start + len(g)] == g), None)
+        lead = start  # "could you go to ...", "please go to ..."
+        while lead > 0 and out[lead - 1] in _GOING_LEAD:
+            lead -= 1
+        if said is None or not _clause_starts(out, lead):
+            start += 1
+            continue
+        stop = _clause_end(out, start + len(said))
+        rest = stop
+        while rest < len(out) and out[rest] in ("and", "then", ","):
+            rest += 1
+        if stop == len(out) or rest == len(out):
+            start += 1  # "go to the kitchen" alone asks for nothing done there
+            continue
+        del out[start:rest]
     return out
 
 
@@ -2150,7 +2190,8 @@ def _or_not(found: list[str]) -> list[str]:
 #: The word-level rewrites :func:`lex` makes, in order: corrections taken back ("...,
 #: no wait, ..."), then other ways of saying what the grammar reads in one way ("which
 #: cup is the biggest" as "which is the biggest cup").
-_REWRITES = (_side_first, _corrected, _choice_first, _whole_home, _put_there, _each_place_asked,
+_REWRITES = (_were_where, _going_first, _side_first, _corrected, _choice_first, _whole_home,
+             _put_there, _each_place_asked,
              _same_place_again, _asked_which, _neither, _and_from, _at_least, _rank_order,
              _what_ranked, _which_extreme, _which_holds, _nothing_there, _have_in_it, _which_one,
              _which_place, _either_relation, _state_said_first, _over_here, _or_not,
@@ -2578,6 +2619,8 @@ def _clause(tree: Tree) -> Clause:
         where = _location(location)
         for phrase in clause.objects:
             phrase.location = where
+    if kind == "put" and _token(tree, "LEAVE") is not None:
+        clause.form = "leave"  # "leave the cup on the counter": the one there, if one is
     if kind in ("clear", "empty"):
         # what is in or on it ("on" the dishwasher is on top of it only)
         clause.objects = [Phrase(text="everything", everything=True, quant="all",

@@ -273,6 +273,11 @@ class Interpreter(Goals):
                 rest = _readable_rest(text)
                 if rest is not None:
                     answer += f" (The rest, '{rest}', reads as a request: ask for it on its own.)"
+            elif re.match(r"\W*(?:(?:please|could|can|would|will|you|robot|hey)\W+)*"
+                          r"(?:go|head|come|walk)\s+(?:over\s+)?(?:to|into)\b", text.lower()):
+                # "go to the kitchen": a going with nothing to do there
+                answer = ("I go somewhere only to do something there: say what, as in 'go "
+                          "to the kitchen and bring me the milk'.")
             elif str(exc) == f"I could not read a request in {text.strip()!r}" \
                     and (placing := _place_left_out(text)) is not None:
                 # "put the milk": where to is not said

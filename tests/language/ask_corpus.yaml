@@ -2328,6 +2328,29 @@ requests:
   - text: leave the remote on the couch
     intent: put
     goal: (on RemoteControl113 Sofa110)
+  # of several, "leave" means the one there already: it stays, and the next step takes
+  # another
+  - text: leave the cup on the counter and bring me the one from the coffee table
+    steps: [put, bring]
+    goal: (then (on Cup81 CounterTop80) (bring Cup114))
+    answer: ["1. I'll leave Cup81 on the counter (CounterTop80), where it is."]
+  # going somewhere is how a request is done; alone it asks for nothing
+  - text: could you go to the living room and bring me the remote
+    intent: bring
+    goal: bring RemoteControl113
+  - text: go to the kitchen
+    error: true
+    answer: [I go somewhere only to do something there]
+  # "were" for "where", "list" for "tell me", "too" said after
+  - text: were is the remote?
+    intent: find
+    objects: [{individual: RemoteControl113}]
+  - text: list what is in the fridge
+    intent: query
+    answer: ["In the fridge (Refrigerator20): Butter26, Cheese25 and Yogurt27."]
+  - text: bring me the cup too
+    intent: bring
+    goal: bring Cup114
   - text: leave the milk where it is
     intent: none
     goal: null
