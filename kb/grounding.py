@@ -114,6 +114,24 @@ different lone about after ahead alone apart away next on off under together nea
 farther kept placed done finished moving supposed turned misplaced left""".split())
 
 
+def one_slip(said: str, name: str) -> bool:
+    """Whether ``said`` is ``name`` with one typing slip: a letter left out, added or
+    changed, or two neighbours swapped."""
+    if said == name:
+        return False
+    if len(said) == len(name):
+        differ = [i for i, (a, b) in enumerate(zip(said, name, strict=True)) if a != b]
+        return len(differ) == 1 or (len(differ) == 2 and differ[1] == differ[0] + 1
+                                    and said[differ[0]] == name[differ[1]]
+                                    and said[differ[1]] == name[differ[0]])
+    short, long_ = sorted((said, name), key=len)
+    if len(long_) - len(short) != 1:
+        return False
+    i = next((k for k, (a, b) in enumerate(zip(short, long_, strict=False)) if a != b),
+             len(short))
+    return short[i:] == long_[i + 1:]
+
+
 @lru_cache(maxsize=4096)
 def is_attribute(word: str) -> bool:
     """Whether ``word`` says what a thing is like rather than what it is: a word of
@@ -275,16 +293,21 @@ class Lexicon:
         self._ancestor_distances: dict[URIRef, dict[URIRef, int]] = {}
 
     def close_spellings(self, text: str, n: int = 3, cutoff: float = 0.8) -> list[str]:
-        """The names spelled most like ``text`` (difflib's ratio, at least ``cutoff``), best
-        first; kept per text until :meth:`forget_spellings`."""
+        """The names spelled most like ``text``, best first: those one typing slip away
+        (of four letters or more: "mlik" and "milj" are milk, which difflib's ratio puts at
+        only 0.75), then by difflib's ratio, at least ``cutoff``; kept per text until
+        :meth:`forget_spellings`."""
         key = (text, n, cutoff)
         if key not in self._spellings:
+            slipped = sorted(k for k in self.keys if abs(len(k) - len(text)) <= 1
+                             and one_slip(text, k)) if len(text) >= 4 else []
             # a name this much shorter or longer cannot reach the cutoff (difflib's
             # real_quick_ratio bound), so the slow comparison skips it
             low = len(text) * cutoff / (2 - cutoff) - 1e-9
             high = len(text) * (2 - cutoff) / cutoff + 1e-9 if cutoff > 0 else math.inf
             near = [k for k in self.keys if low <= len(k) <= high]
-            self._spellings[key] = difflib.get_close_matches(text, near, n=n, cutoff=cutoff)
+            close = difflib.get_close_matches(text, near, n=n, cutoff=cutoff)
+            self._spellings[key] = list(dict.fromkeys([*slipped, *close]))[:n]
         return self._spellings[key]
 
     def forget_spellings(self) -> None:

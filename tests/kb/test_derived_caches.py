@@ -9,7 +9,7 @@ import pytest
 from rdflib import RDF, RDFS, Literal
 
 from homekb.kb.articulation import container_is_open, openings, set_joint
-from homekb.kb.grounding import ground_individual, lexicon
+from homekb.kb.grounding import ground_individual, lexicon, one_slip
 from homekb.kb.maps import open_kb
 from homekb.kb.namespaces import KNOWROB
 from homekb.kb.spatial import translation
@@ -70,9 +70,19 @@ def test_close_spellings_are_difflibs_over_all_names(demo):
             elif at < len(word):
                 word[at:at + 1] = [] if change == 1 else [rng.choice("bdnrst")]
         text = "".join(word)
+        # one slip away first (of four letters or more), then difflib's over all names
+        slipped = sorted(k for k in lex.keys if one_slip(text, k)) if len(text) >= 4 else []
         for cutoff in (0.6, 0.8):
-            assert lex.close_spellings(text, 3, cutoff) == difflib.get_close_matches(
-                text, lex.keys, n=3, cutoff=cutoff), text
+            assert lex.close_spellings(text, 3, cutoff) == list(dict.fromkeys(
+                [*slipped, *difflib.get_close_matches(text, lex.keys, n=3, cutoff=cutoff)]
+            ))[:3], text
+
+
+def test_a_name_one_slip_away_is_close_though_difflib_rates_it_low(demo):
+    lex = lexicon(demo)
+    assert difflib.SequenceMatcher(None, "mlik", "milk").ratio() < 0.8
+    assert lex.close_spellings("mlik")[0] == "milk"  # two letters swapped
+    assert lex.close_spellings("milj")[0] == "milk"  # one changed
 
 
 def test_movable_objects_follow_a_new_object_and_are_a_copy(demo):
