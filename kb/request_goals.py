@@ -1238,8 +1238,9 @@ class Goals:
             step.answer = (f"I know what is in, on, under or next to "
                            f"{self.words.name(place)}, not what is {clause.relation_words} it.")
             return
-        holding = {p: sorted({o for o in self._movable if self._related(o, relation, p)},
-                             key=str) for p in places}
+        excluded = self._excluded(step)  # "what is in the fridge besides the cheese"
+        holding = {p: sorted({o for o in self._movable if self._related(o, relation, p)
+                              and o not in excluded}, key=str) for p in places}
         if relation in ("side", "near"):
             # "what is next to the fridge": the furniture beside it too, after the things
             for p in places:
@@ -1264,7 +1265,12 @@ class Goals:
         elif inside:
             step.answer = f"{capital(relation)} {self.words.name(place)}: {self._listed(inside)}."
         else:
-            step.answer = f"There is nothing {relation} {self.words.name(place)}."
+            step.answer = (f"There is nothing {'else ' if excluded else ''}{relation} "
+                           f"{self.words.name(place)}.")
+        besides = sorted((o for o in excluded if self._related(o, said_relation, place)),
+                         key=str)
+        if besides and len(places) == 1 and not step.answer.startswith("There is nothing"):
+            step.answer = f"{step.answer[:-1]}, besides {self._listed(besides)}."
 
     def _listed(self, found: list[URIRef]) -> str:
         """Things by their names, then furniture as the answer names it ("Cup81 and the

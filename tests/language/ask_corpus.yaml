@@ -2341,6 +2341,17 @@ requests:
   - text: go to the kitchen
     error: true
     answer: [I go somewhere only to do something there]
+  # what else is there: the excepted things are left out of the list, and said
+  - text: what's in the fridge besides the cheese?
+    intent: query
+    query: {objects: ["http://knowrob.org/kb/knowrob.owl#Butter26", "http://knowrob.org/kb/knowrob.owl#Yogurt27"]}
+    answer: ["In the fridge (Refrigerator20): Butter26 and Yogurt27, besides Cheese25."]
+  - text: what is in the fridge apart from the milk
+    intent: query
+    answer: ["In the fridge (Refrigerator20): Butter26, Cheese25 and Yogurt27."]
+  - text: bring me a few plates
+    intent: bring
+    answer: [you asked for a few, there are only 2]
   # "were" for "where", "list" for "tell me", "too" said after
   - text: were is the remote?
     intent: find
