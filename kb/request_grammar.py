@@ -100,7 +100,10 @@ LEXICON: dict[str, tuple[str, ...]] = {
                "still"),
     # alone, thanks are answered; with a request, polite words (see lex)
     "THANKS": ("thanks", "thank you", "thanks a lot", "thank you very much", "many thanks",
-               "cheers", "thank you so much", "great thanks", "ok thanks", "okay thanks"),
+               "cheers", "thank you so much", "great thanks", "ok thanks", "okay thanks",
+               # a closing word: nothing more is asked
+               "that is all", "that is all for now", "that will be all", "that is it",
+               "nothing else", "nothing more", "that is everything"),
     "NEG": ("do not", "never", "no need to", "you must not", "you should not",
             "please do not", "there is no need to", "i do not want you to",
             "i would rather you did not"),
@@ -731,6 +734,10 @@ def _lex_words(found: list[str]) -> list[tuple[str, str]]:
         if kind in ("HELP", "THANKS") and any(k not in ("POLITE", ",", "AND", "HELP", "THANKS")
                                               for k, _ in out):
             kind = "POLITE"  # "help me tidy up", "thanks, and bring me the milk"
+        if kind == "THANKS" and any(k == "THANKS" for k, _ in tokens):
+            while tokens and tokens[-1][0] in (",", "AND"):
+                tokens.pop()  # "thanks, that's all": one word back
+            continue
         if kind == "POLITE" and phrase in ("tell me", "let me know") \
                 and _asks_weight(out[index + 1:]):
             tokens += [("WHAT", "what"), ("BE", "is")]  # "tell me the pouch's weight"

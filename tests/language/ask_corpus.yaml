@@ -2352,6 +2352,15 @@ requests:
   - text: bring me a few plates
     intent: bring
     answer: [you asked for a few, there are only 2]
+  # a closing word asks nothing more: answered once
+  - text: thanks, that's all
+    intent: none
+    goal: null
+    answer: [You're welcome.]
+    answer_lacks: ["2."]
+  - text: bring me the milk, that's all
+    intent: bring
+    goal: bring CowsMilk-Product101
   # "were" for "where", "list" for "tell me", "too" said after
   - text: were is the remote?
     intent: find
