@@ -1739,6 +1739,30 @@ def _going_first(found: list[str]) -> list[str]:
     return out
 
 
+def _purpose_after_noun(found: list[str]) -> list[str]:
+    """"Bring me a book to read", "get me a cup to drink from": what the thing is for,
+    said after it at the end of a fetch, names no place (a person, "to Fred", is no
+    verb), and changes nothing in which thing is brought; it goes, as "for dinner" does."""
+    from homekb.kb.wordnet import default_wordnet
+
+    wordnet = default_wordnet()
+    if wordnet is None:
+        return found
+    out = list(found)
+    for i in range(len(out) - 2, 1, -1):
+        if out[i] != "to" or not out[i + 1].isalpha() or (out[i + 1],) in _PHRASES:
+            continue
+        end = i + 2 + (out[i + 2:i + 3] in (["from"], ["with"], ["in"], ["on"], ["out"]))
+        if not (end == len(out) or out[end] in CLAUSE_BREAKS) or not wordnet.is_verb(out[i + 1]):
+            continue
+        start = next((k for k in range(i - 1, -1, -1) if out[k] in CLAUSE_BREAKS), -1) + 1
+        said = out[start:i]
+        if _verb_before(said) in ("BRING", "GIVE", "FIND") and any(
+                w in ("a", "an", "some", "another") for w in said[1:]):
+            del out[i:end]
+    return out
+
+
 def _quality_before_purpose(found: list[str]) -> list[str]:
     """"Bring me something cold to drink", "anything hot to eat": said as "cold something
     to drink", the quality a word before the thing named by its purpose."""
@@ -2202,7 +2226,8 @@ _REWRITES = (_were_where, _going_first, _side_first, _corrected, _choice_first, 
              _same_place_again, _asked_which, _neither, _and_from, _at_least, _rank_order,
              _what_ranked, _which_extreme, _which_holds, _nothing_there, _have_in_it, _which_one,
              _which_place, _either_relation, _state_said_first, _over_here, _or_not,
-             _counted_from, _like_said, _place_one, _bare_request, _quality_before_purpose,
+             _counted_from, _like_said, _place_one, _bare_request, _purpose_after_noun,
+             _quality_before_purpose,
              _with_the_others, _all_but)
 
 

@@ -2352,6 +2352,13 @@ requests:
   - text: bring me a few plates
     intent: bring
     answer: [you asked for a few, there are only 2]
+  # what a fetched thing is for, said after it, changes nothing in which is brought
+  - text: hey robot, can you grab me a book to read?
+    intent: bring
+    goal: bring Book111
+  - text: bring me a cup to drink from
+    intent: bring
+    goal: bring Cup114
   # a closing word asks nothing more: answered once
   - text: thanks, that's all
     intent: none
