@@ -1870,6 +1870,19 @@ class Goals:
         step.answer = f"{'Yes' if yes else 'No'}: " + "; ".join(
             [*contents, *([emptied] if emptied else [])]) + "."
 
+    def _quality(self, clause: Clause, step: Step) -> None:
+        """"Is the cup on the counter dirty?", "is the milk cold?": a quality no map
+        records, said so of the things meant (not a yes for being there)."""
+        if self._select_objects(clause, step):
+            return
+        objects = chosen_objects(step)
+        step.query = {"answer": None, "unknown": [str(o) for o in objects]}
+        step.answer = (f"The map does not say whether "
+                       f"{join_words([self.words.name(o) for o in objects])} "
+                       f"{'is' if len(objects) == 1 else 'are'} {clause.state}: it knows "
+                       f"where things are, their sizes and colours, and whether doors and "
+                       f"drawers are open.")
+
     def _is_open(self, clause: Clause, step: Step) -> None:
         """"Is the fridge open?": by the positions of its doors' or drawers' joints, yes or
         no; "are the drawers closed?" answers for each of them. A place with nothing to

@@ -188,7 +188,8 @@ LEXICON: dict[str, tuple[str, ...]] = {
     # alone, a question about homekb itself; before a request, polite ("help me tidy up")
     # "never mind", "forget it": nothing to do, acknowledged
     "CANCEL": ("never mind", "nevermind", "forget it", "forget that", "cancel that",
-               "cancel", "forget about it"),
+               "cancel", "forget about it", "stop", "stop it", "stop that", "stop everything",
+               "halt", "stop what you are doing", "abort"),
     "HELP": ("what can you do", "what do you do", "what can i ask", "what can i ask you",
              "what can you help with", "how can you help", "help", "help me", "help please",
              "what are you able to do"),
@@ -728,6 +729,10 @@ def _lex_words(found: list[str]) -> list[tuple[str, str]]:
             # "is the fridge open", "are the drawers closed", "is the oven (turned) on"
             # (not "which table is the milk on": where)
             kind = "OPEN_STATE"
+        elif kind == "WORD" and after in _CLAUSE_ENDS and _is_quality(phrase) and (
+                _clause_opener(out, index) == "BE" and before == "WORD"
+                or _clause_opener(out, index) == "CHECK_IF" and before == "BE"):
+            kind = "QUALITY"  # "is the cup on the counter dirty?"
         if kind == "POLITE" and phrase in ("just", "only") and before in (",", "AND") \
                 and after not in VERBS and _clause_opener(out, index - 1) == "NEG":
             kind, phrase = "EXCEPT", "but"  # "don't recycle the cans, just the bottles"
@@ -1576,6 +1581,19 @@ def _asks_weight(rest: list[tuple[str, str]]) -> bool:
     clause = list(itertools.takewhile(lambda t: t[0] not in ("AND", "THEN", ","), rest))
     kinds = [k for k, _ in clause if k != "POLITE"]
     return bool(kinds) and kinds[-1] == "WEIGHT" and not VERBS.intersection(kinds)
+
+
+def _is_quality(word: str) -> bool:
+    """Whether ``word`` says a quality of a thing that no map records ("dirty", "cold",
+    "sticky"): an attribute word that is no colour, size, position, mass or ordinal, and
+    none of the states the map holds (open, empty, full)."""
+    from homekb.kb.grounding import is_attribute
+
+    return is_attribute(word) and word not in COLOURS and word not in SIZE_WORDS \
+        and word not in POSITION_WORDS and word not in MASS_WORDS \
+        and word not in ORDINAL_WORDS and word not in OPEN_STATES \
+        and word not in ("empty", "full", "other", "last", "favourite", "favorite", "new",
+                         "old", "far", "near", "nearest", "closest", "farthest", "furthest")
 
 
 #: The word classes after the last word of a clause (or None: the request's end).
@@ -2586,6 +2604,7 @@ _INTENTS = {"bring": "bring", "pick": "bring", "find": "find", "put": "put",
             "put_away": "put-away", "clear": "put-away", "empty": "put-away", "tidy": "tidy",
             "dispose": "dispose", "count": "count", "weigh": "weigh", "contents": "query",
             "exists": "query", "check": "query", "is_empty": "query", "is_open": "query",
+            "quality": "query",
             "robot_place": "query", "state_contrary": "query", "out_of_place": "query",
             "belongs_check": "query", "belongs_in": "query",
             "belongs_where": "query", "which_ranked": "query", "identify": "query",
@@ -2745,6 +2764,8 @@ def _clause(tree: Tree) -> Clause:
             where = _child(tree, "location")
             clause.objects = [Phrase(text="everything", everything=True, quant="all",
                                      location=None if where is None else _location(where))]
+    elif kind == "quality":
+        clause.form, clause.state = kind, _token(tree, "QUALITY")
     elif kind == "load":
         clause.form = "load"
         clause.relation, clause.relation_words = "in", "in"

@@ -2359,6 +2359,25 @@ requests:
   - text: bring me a cup to drink from
     intent: bring
     goal: bring Cup114
+  # a quality no map records is said so, not answered yes for being there
+  - text: is the cup on the counter dirty?
+    intent: query
+    goal: null
+    query: {answer: null, unknown: ["http://knowrob.org/kb/knowrob.owl#Cup81"]}
+    answer: [The map does not say whether Cup81 is dirty]
+    answer_lacks: ["Yes"]
+  - text: is the milk cold
+    intent: query
+    query: {answer: null}
+    answer: [The map does not say whether the milk (CowsMilk-Product101) is cold]
+  - text: check if the plates are clean
+    intent: query
+    answer: [The map does not say whether DinnerPlate102 and DinnerPlate44 are clean]
+  # "stop" and "halt" cancel
+  - text: stop!
+    intent: none
+    goal: null
+    answer: [All right, I won't do anything.]
   # a closing word asks nothing more: answered once
   - text: thanks, that's all
     intent: none
