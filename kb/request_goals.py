@@ -337,7 +337,7 @@ class Goals:
                 step.answer = f"{capital(self.words.name(obj))} does not fit: {problem}."
                 return
             atoms.append(f"({relation} {local_name(str(obj))} {local_name(str(target))})")
-            if self._at(obj, relation, target):
+            if self._at(obj, relation, target) and obj not in self._moved:
                 step.notes.append(f"{local_name(str(obj))} is already {relation} "
                                   f"{self.words.name(target)}")
             kinds = self._storage_kinds(obj)
@@ -810,6 +810,13 @@ class Goals:
         return out
 
     def _put_away(self, clause: Clause, step: Step) -> None:
+        if clause.form == "back" and step.objects and all(
+                (g.individuals or g.candidates) and all(
+                    o in self._moved for o in g.individuals or g.candidates)
+                for g in step.objects):
+            # "bring me the remote and then put it back": where it was taken from
+            self._put_back(replace(clause, form="found_at"), step)
+            return
         for phrase, g in zip(clause.objects, step.objects, strict=False):
             # (of those out of place, one with a place to go: "what is on the coffee
             # table? put it away" puts the cup away, not the remote the home has no place for)

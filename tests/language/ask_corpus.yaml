@@ -2359,6 +2359,14 @@ requests:
   - text: bring me a cup to drink from
     intent: bring
     goal: bring Cup114
+  # "put it back" after a step that carries it: where it was taken from
+  - text: bring me the remote and then put it back
+    steps: [bring, put-away]
+    goal: (then (bring RemoteControl113) (on RemoteControl113 CoffeeTable112))
+    answer: ["2. I'll put RemoteControl113 back on the coffee table (CoffeeTable112), where it was."]
+  - text: bring me the cheese, then put it back in the fridge
+    goal: (then (bring Cheese25) (in Cheese25 Refrigerator20))
+    answer_lacks: [already in the fridge]
   # a quality no map records is said so, not answered yes for being there
   - text: is the cup on the counter dirty?
     intent: query
