@@ -713,6 +713,12 @@ class Goals:
             if target.misses:
                 # "in the drawer left of the sink": drawers, but no sink (or none left of it)
                 step.answer = f"{target.misses}."
+            elif head_noun(without_quantity(said)) in ("floor", "ground"):
+                # no map holds a floor to put things on (WordNet's nearest sense of
+                # "floor" that the ontology knows is a trading floor: no help)
+                step.status = IMPOSSIBLE
+                step.answer = ("I don't put things on the floor: I put them in or on "
+                               "furniture (say 'put it down' for the nearest table or counter).")
             elif target.cls is not None and target.confidence >= KNOWN:
                 step.answer = (f"There is no {head_noun(without_quantity(said))} here "
                                f"({short(str(target.cls))}) to {verb}.")

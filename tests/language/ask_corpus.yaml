@@ -2359,6 +2359,12 @@ requests:
   - text: bring me a cup to drink from
     intent: bring
     goal: bring Cup114
+  # no map holds a floor: said so, not grounded as a trading floor
+  - text: put the cup on the floor
+    intent: put
+    status: impossible
+    goal: null
+    answer: ["I don't put things on the floor: I put them in or on furniture"]
   # "put it back" after a step that carries it: where it was taken from
   - text: bring me the remote and then put it back
     steps: [bring, put-away]
