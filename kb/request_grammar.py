@@ -147,7 +147,7 @@ LEXICON: dict[str, tuple[str, ...]] = {
     "FIND": ("find", "locate", "look for", "search for", "search", "looking for",
              "i can not find", "we can not find", "i lost", "i have lost", "we lost",
              "i misplaced", "show me", "i cannot find", "we cannot find",
-             "go find", "i am looking for", "help me find", "finding", "find me", "list"),
+             "go find", "i am looking for", "help me find", "finding", "find me"),
     "WHERE": ("where",),
     # "where are you?" (and "where is the robot?", see lex): the robot itself
     "YOU": ("you",),
@@ -1216,7 +1216,7 @@ def _things_there(out: list[tuple[str, str]]) -> dict[int, tuple[str, str] | Non
         if out[verb][0] in _TAKES_THINGS and (verb == index - 1 or out[verb][0] in (
                 "BRING", "GIVE")):
             changes[index], changes[index + 1] = ("EVERYTHING", "everything"), None
-        elif out[index - 1] in (("FIND", "show me"), ("FIND", "list")):
+        elif out[index - 1] == ("FIND", "show me"):
             changes[index - 1] = None
     return changes
 
@@ -1647,8 +1647,7 @@ def _clause_opener(out: list[tuple[str, str]], index: int) -> str | None:
 
 #: Words that ask a "which" question of someone ("tell me which cup is clean").
 _ASKING = (["tell", "me"], ["can", "you", "tell", "me"], ["could", "you", "tell", "me"],
-           ["show", "me"], ["list"], ["do", "you", "know"], ["let", "me", "know"],
-           ["i", "wonder"],
+           ["show", "me"], ["do", "you", "know"], ["let", "me", "know"], ["i", "wonder"],
            ["i", "am", "wondering"], ["i", "was", "wondering"])
 
 
@@ -1724,6 +1723,20 @@ def _were_where(found: list[str]) -> list[str]:
     return ["where" if w == "were" and _clause_starts(found, i)
             and found[i + 1:i + 2] in (["is"], ["are"], ["do"], ["does"], ["did"], ["should"])
             else w for i, w in enumerate(found)]
+
+
+def _list_as_show(found: list[str]) -> list[str]:
+    """"List what is in the fridge", "list the cups": said as "show me ..." where "list"
+    begins the request (polite words before it aside); elsewhere it is a noun ("the
+    shopping list")."""
+    out: list[str] = []
+    for i, w in enumerate(found):
+        lead = i
+        while lead > 0 and found[lead - 1] in _GOING_LEAD:
+            lead -= 1
+        out += ["show", "me"] if w == "list" and _clause_starts(found, lead) \
+            and found[i + 1:i + 2] != ["of"] else [w]
+    return out
 
 
 #: Words that send the robot somewhere before the request proper ("go to the kitchen and").
@@ -2239,8 +2252,8 @@ def _or_not(found: list[str]) -> list[str]:
 #: The word-level rewrites :func:`lex` makes, in order: corrections taken back ("...,
 #: no wait, ..."), then other ways of saying what the grammar reads in one way ("which
 #: cup is the biggest" as "which is the biggest cup").
-_REWRITES = (_were_where, _going_first, _side_first, _corrected, _choice_first, _whole_home,
-             _put_there, _each_place_asked,
+_REWRITES = (_were_where, _list_as_show, _going_first, _side_first, _corrected, _choice_first,
+             _whole_home, _put_there, _each_place_asked,
              _same_place_again, _asked_which, _neither, _and_from, _at_least, _rank_order,
              _what_ranked, _which_extreme, _which_holds, _nothing_there, _have_in_it, _which_one,
              _which_place, _either_relation, _state_said_first, _over_here, _or_not,

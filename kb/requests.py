@@ -951,11 +951,10 @@ class Interpreter(Goals):
             grounded.individuals = candidates[:phrase.number]
             if len(candidates) < phrase.number:
                 # "a few plates" is about three, not a number said
-                vague = phrase.text.startswith(("a few ", "several "))
-                asked = phrase.text.split()[0 if phrase.text.startswith("several") else 1] \
-                    if vague else phrase.number
-                step.notes.append(f"you asked for {'a ' if asked == 'few' else ''}{asked}, "
-                                  f"there {'is' if len(candidates) == 1 else 'are'} only "
+                asked = next((q for q in ("a few", "several")
+                              if phrase.text.startswith(f"{q} ")), phrase.number)
+                step.notes.append(f"you asked for {asked}, there "
+                                  f"{'is' if len(candidates) == 1 else 'are'} only "
                                   f"{len(candidates)}")
             return
         if phrase.everything or phrase.quant == "all" or self._plural(phrase):

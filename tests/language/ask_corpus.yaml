@@ -2408,6 +2408,9 @@ requests:
   - text: list what is in the fridge
     intent: query
     answer: ["In the fridge (Refrigerator20): Butter26, Cheese25 and Yogurt27."]
+  - text: bring me the shopping list
+    error: true
+    answer: [I don't see any shopping lists here]
   - text: bring me the cup too
     intent: bring
     goal: bring Cup114
