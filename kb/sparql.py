@@ -18,8 +18,11 @@ from __future__ import annotations
 
 import json
 from collections.abc import Mapping
+from functools import lru_cache
 from typing import Any
 
+from rdflib.plugins.sparql import prepareQuery
+from rdflib.plugins.sparql.sparql import Query
 from rdflib.query import Result
 from rdflib.term import Node
 
@@ -42,13 +45,20 @@ def run(kb: KnowledgeBase, text: str, bindings: Mapping[str, Node] | None = None
                                          for v in (bindings or {}).values()):
         materialize(kb)
     try:
-        return kb.dataset.query(text, initNs=PREFIXES, initBindings=dict(bindings or {}))
+        return kb.dataset.query(_prepared(text), initBindings=dict(bindings or {}))
     except Exception as exc:  # pyparsing and rdflib raise several types
         line = getattr(exc, "lineno", None)
         column = getattr(exc, "col", None)
         message = getattr(exc, "msg", None) or str(exc).splitlines()[0]
         raise QueryError(f"SPARQL error: {message}", source="query", line=line,
                          column=column) from exc
+
+
+@lru_cache(maxsize=512)
+def _prepared(text: str) -> Query:
+    """A query parsed once: homekb asks its own queries again and again with new bindings,
+    and parsing (pyparsing) took about 20 ms a time, more than answering."""
+    return prepareQuery(text, initNs=PREFIXES)
 
 
 def select(kb: KnowledgeBase, text: str, bindings: Mapping[str, Node] | None = None) -> list:
