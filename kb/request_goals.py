@@ -1512,11 +1512,12 @@ class Goals:
         step.answer = (f"{capital(self.words.name(first))} is {word}: "
                        f"{self._choice_value(first_value, unit)}, against {join_words(said)}.")
         if not clause.which:  # "is the cheese heavier than the butter?"
-            asked = named[0][0]
-            step.query["answer"] = first == asked
-            step.answer = f"{'Yes' if first == asked else 'No'}: " + step.answer[:1].lower() \
-                + step.answer[1:] if step.answer.startswith("The ") else \
-                f"{'Yes' if first == asked else 'No'}: " + step.answer
+            yes = first == named[0][0]
+            step.query["answer"] = yes
+            said = step.answer
+            if said.startswith("The "):
+                said = said[:1].lower() + said[1:]
+            step.answer = f"{'Yes' if yes else 'No'}: {said}"
 
     def _choice_measure(self, clause: Clause, step: Step
                         ) -> tuple[Callable[[URIRef], float | None], str, str, int] | None:
